@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(Strider VERSION 0.1.0 LANGUAGES CXX)
+
+# Strider: a SimSpark (rcssserver3d) agent for the simulated NAO, with its own embedded
+# simulator. One CMake library per pipeline stage; target_link_libraries is the allowed
+# direction of dependency (see README.md, "Architecture").
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRIDER_WERROR "Treat warnings as errors" OFF)
+option(STRIDER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRIDER_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(STRIDER_BENCH "Build the Google Benchmark targets" ON)
+option(STRIDER_TESTS "Build the tests" ON)
+set(STRIDER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "Reference data: simspark/ (facts, model files, captures, reference runs) and paper/")
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(Strider)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+if(STRIDER_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(STRIDER_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+strider_set_warnings()
+if(STRIDER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(STRIDER_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+// Units. Inside Strider everything is SI (m, s, kg, rad, N); SimSpark's degrees appear only at
+// the protocol boundary (protocol/ and sim/'s wire writers), converted with these functions.
+
+#include <numbers>
+
+namespace strider {
+
+inline constexpr double kPi = std::numbers::pi;
+inline constexpr double kGravity_m_s2 = 9.81;  // SimSpark's gravity, (0, 0, -9.81)
+inline constexpr double kCycle_s = 0.02;       // one SimSpark cycle (one ODE step)
+
+constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
+constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
+
+}  // namespace strider
