@@ -44,7 +44,7 @@ if(STRIDER_SANITIZE)
 endif()
 
 add_subdirectory(src)
-if(STRIDER_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
+# tests/ holds the unit tests, the benchmarks (tests/bench) and the fuzzers (tests/fuzz); each
+# kind is switched by its own option.
+enable_testing()
+add_subdirectory(tests)

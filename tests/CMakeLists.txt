@@ -1,4 +1,6 @@
-include(GoogleTest)
+if(STRIDER_TESTS)
+  include(GoogleTest)
+endif()
 
 # strider::testing: paths to the reference data and small helpers shared by tests,
 # benchmarks and fuzzers.
