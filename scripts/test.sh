@@ -21,7 +21,7 @@ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=
   -DSTRIDER_FUZZ=ON -DSTRIDER_TESTS=OFF -DSTRIDER_BENCH=OFF >/dev/null
 cmake --build build/fuzz -j"$jobs"
 seconds=${STRIDER_FUZZ_SECONDS:-60}
-for fuzzer in build/fuzz/tests/fuzz/fuzz_*; do
+for fuzzer in $(find build/fuzz/tests -name "fuzz_*" -type f -executable | sort); do
   [ -x "$fuzzer" ] || continue
   name=$(basename "$fuzzer")
   corpus="build/fuzz/corpus/$name"
