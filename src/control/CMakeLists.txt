@@ -1,0 +1,6 @@
+# control: discretisation (eq. 6), discrete algebraic Riccati equations, LQG with integral
+# action, joint servo. Links planning (dynamics models) and common only.
+set(STRIDER_CONTROL_SOURCES
+  discretisation.cpp
+)
+strider_add_library(control SOURCES ${STRIDER_CONTROL_SOURCES} DEPS strider::common Eigen3::Eigen)
