@@ -1,4 +1,4 @@
 strider_add_library(robot
   SOURCES robot_model.cpp
   DEPS strider::common Eigen3::Eigen
-  PRIVATE_DEPS yaml-cpp::yaml-cpp)
+  PRIVATE_DEPS yaml-cpp)

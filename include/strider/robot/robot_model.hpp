@@ -53,6 +53,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -76,6 +77,22 @@ inline constexpr std::size_t kBodyCountNoToes = 23;   // types 0-3
 
 constexpr std::size_t index(BodyId b) { return static_cast<std::size_t>(b); }
 constexpr BodyId body_at(std::size_t i) { return static_cast<BodyId>(i); }
+
+// The rsg's Transform names of the bodies (the torso is the AgentAspect "body"), by BodyId.
+inline constexpr std::array<std::string_view, kBodyCount> kBodyNames{
+    "body",      "neck",      "head",
+    "lshoulder", "lupperarm", "lelbow", "llowerarm",
+    "rshoulder", "rupperarm", "relbow", "rlowerarm",
+    "lhip1",     "lhip2",     "lthigh", "lshank", "lankle", "lfoot",
+    "rhip1",     "rhip2",     "rthigh", "rshank", "rankle", "rfoot",
+    "ltoe",      "rtoe",
+};
+constexpr std::string_view name_of(BodyId b) { return kBodyNames[index(b)]; }
+constexpr std::optional<BodyId> body_from_name(std::string_view body_name) {
+  for (std::size_t i = 0; i < kBodyCount; ++i)
+    if (kBodyNames[i] == body_name) return body_at(i);
+  return std::nullopt;
+}
 // The body a joint moves (the hinge's child, ODE body1).
 constexpr BodyId child_body(JointId j) { return body_at(strider::index(j) + 1); }
 // The joint that connects a body to its parent; none for the torso.
