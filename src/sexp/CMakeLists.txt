@@ -1,0 +1,1 @@
+strider_add_library(sexp SOURCES sexp.cpp DEPS strider::common)
