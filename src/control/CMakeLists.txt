@@ -2,5 +2,7 @@
 # action, joint servo. Links planning (dynamics models) and common only.
 set(STRIDER_CONTROL_SOURCES
   discretisation.cpp
+  dare.cpp
+  lqg.cpp
 )
-strider_add_library(control SOURCES ${STRIDER_CONTROL_SOURCES} DEPS strider::common Eigen3::Eigen)
+strider_add_library(control SOURCES ${STRIDER_CONTROL_SOURCES} DEPS strider::planning strider::common Eigen3::Eigen)

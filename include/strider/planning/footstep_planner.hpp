@@ -1,0 +1,101 @@
+#pragma once
+// The footstep planner (paper, section 5, first planner).
+//
+// State: s = (x_l, y_l, theta_l, phi_l, x_r, y_r, theta_r, phi_r): each foot's pose on the
+// ground (world/odometry frame: x, y in m, theta = yaw in rad, counter-clockwise positive) and
+// its role. The paper's phi = +1 (swing) / -1 (support) is the FootRole enum here.
+//
+// Step action from the walk command (X, Y, alpha) = (step length, step width, step angle), all
+// per step and in the frame of the current support foot (x forward, y left, yaw
+// counter-clockwise positive). The swing foot lands, relative to the support foot, at
+//   dx = X,
+//   dy = +-(d_0 + max(0, +-Y))   (+ for a left swing foot, - for a right one; d_0 the nominal
+//                                 foot distance): a sidestep opens on the side it goes to and the
+//                                 next step closes back to d_0, so the feet move by Y per two steps,
+//   dtheta = alpha if the turn opens towards the swing side (alpha > 0 for a left swing foot,
+//            alpha < 0 for a right one), else 0 (the closing step brings the foot parallel):
+//            the robot turns by alpha every two steps.
+// The paper's polar form a = (R, sigma) is R = |(dx, dy)|, sigma = atan2(dy, dx).
+// Limits (FootstepParams), applied in this order:
+//   |X| <= max_step_length_m, |Y| <= max_step_width_m, |alpha| <= max_step_angle_rad;
+//   the lateral distance |dy| in [min_foot_distance_m, max_foot_distance_m] on the swing foot's
+//   own side of the support foot (the feet never cross);
+//   the Euclidean distance |(dx, dy)| <= max_foot_distance_m (dx is shortened to fit).
+// Afterwards the step is recorded: the landed foot becomes the next support foot and the roles
+// toggle (phi_l, phi_r swap sign).
+
+#include "strider/planning/sinusoid_planner.hpp"
+
+namespace strider::planning {
+
+enum class FootRole { Support, Swing };
+
+struct FootPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double theta_rad = 0.0;  // yaw
+};
+
+struct FootState {
+  FootPose pose;
+  FootRole role = FootRole::Support;
+};
+
+// s of section 5.
+struct FeetState {
+  FootState left;
+  FootState right{{0.0, 0.0, 0.0}, FootRole::Swing};
+
+  [[nodiscard]] Side swing_side() const {
+    return left.role == FootRole::Swing ? Side::Left : Side::Right;
+  }
+  [[nodiscard]] const FootState& foot(Side s) const { return s == Side::Left ? left : right; }
+  [[nodiscard]] FootState& foot(Side s) { return s == Side::Left ? left : right; }
+};
+
+struct WalkCommand {
+  double step_length_m = 0.0;  // X
+  double step_width_m = 0.0;   // Y
+  double step_angle_rad = 0.0; // alpha, counter-clockwise positive
+};
+
+struct FootstepParams {
+  double nominal_foot_distance_m = 0.10;  // d_0: lateral distance of the feet in place
+  double max_step_length_m = 0.10;
+  double max_step_width_m = 0.05;
+  double max_step_angle_rad = 0.35;
+  double min_foot_distance_m = 0.08;
+  double max_foot_distance_m = 0.20;
+};
+
+// The step relative to the support foot, after the limits.
+struct StepAction {
+  double dx_m = 0.0;
+  double dy_m = 0.0;
+  double dtheta_rad = 0.0;
+};
+
+struct FootstepInput {
+  FeetState feet;       // s at the start of the step (exactly one foot swings)
+  WalkCommand command;
+};
+
+struct FootstepOutput {
+  StepAction action;        // what was applied (limits included)
+  FootPose support;         // f_i: the support foot of this step
+  FootPose target;          // f_{i+1}: where the swing foot lands (next support foot)
+  FeetState next;           // s' = t(s, a), roles toggled
+};
+
+// Pure, allocation-free. Throws nothing; an input with both or neither foot swinging is read
+// as swing = the left foot's role decides (see FeetState::swing_side).
+[[nodiscard]] FootstepOutput plan_footstep(const FootstepInput& in, const FootstepParams& p);
+
+// Applies the limits and the rules above to a command for the given swing side.
+[[nodiscard]] StepAction step_action(const WalkCommand& command, Side swing,
+                                     const FootstepParams& p);
+
+// support (+) relative pose: the pose `rel` expressed in `support`'s frame, to world.
+[[nodiscard]] FootPose compose(const FootPose& support, const StepAction& rel);
+
+}  // namespace strider::planning

@@ -1,0 +1,48 @@
+#include "strider/planning/footstep_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace strider::planning {
+
+StepAction step_action(const WalkCommand& command, Side swing, const FootstepParams& p) {
+  const double side = swing == Side::Left ? 1.0 : -1.0;  // +y for a left swing foot
+  const double x = std::clamp(command.step_length_m, -p.max_step_length_m, p.max_step_length_m);
+  const double y = std::clamp(command.step_width_m, -p.max_step_width_m, p.max_step_width_m);
+  const double a =
+      std::clamp(command.step_angle_rad, -p.max_step_angle_rad, p.max_step_angle_rad);
+  StepAction s;
+  // Lateral: open by Y on the side the step goes to, close back to d_0 on the other.
+  const double lateral = p.nominal_foot_distance_m + std::max(0.0, side * y);
+  s.dy_m = side * std::clamp(lateral, p.min_foot_distance_m, p.max_foot_distance_m);
+  // Turn: open towards the swing side, close to parallel otherwise.
+  s.dtheta_rad = (side * a > 0.0) ? a : 0.0;
+  // Forward: shortened so that the feet stay within max_foot_distance_m.
+  const double max_dx = std::sqrt(std::max(
+      0.0, p.max_foot_distance_m * p.max_foot_distance_m - s.dy_m * s.dy_m));
+  s.dx_m = std::clamp(x, -max_dx, max_dx);
+  return s;
+}
+
+FootPose compose(const FootPose& support, const StepAction& rel) {
+  const double c = std::cos(support.theta_rad);
+  const double s = std::sin(support.theta_rad);
+  return FootPose{support.x_m + c * rel.dx_m - s * rel.dy_m,
+                  support.y_m + s * rel.dx_m + c * rel.dy_m, support.theta_rad + rel.dtheta_rad};
+}
+
+FootstepOutput plan_footstep(const FootstepInput& in, const FootstepParams& p) {
+  const Side swing = in.feet.swing_side();
+  const FootState& support = in.feet.foot(other(swing));
+  FootstepOutput out;
+  out.action = step_action(in.command, swing, p);
+  out.support = support.pose;
+  out.target = compose(support.pose, out.action);
+  // s' = t(s, a): the swing foot has landed; roles toggle.
+  out.next = in.feet;
+  out.next.foot(swing) = FootState{out.target, FootRole::Support};
+  out.next.foot(other(swing)).role = FootRole::Swing;
+  return out;
+}
+
+}  // namespace strider::planning
