@@ -1,0 +1,72 @@
+#pragma once
+// Torso attitude from the gyro and the accelerometer: a Mahony-style complementary filter on
+// SO(3) (Mahony, Hamel, Pflimlin, "Nonlinear complementary filters on the special orthogonal
+// group", IEEE TAC 2008, the "explicit complementary filter" with one vector measurement).
+//
+//   world_R_torso(k) = world_R_torso(k-1) * Exp((gyro + kp * e) * dt),   dt = kCycle_s
+//   e = a_hat x v_hat   (a_hat: measured up direction = accel / |accel|, torso frame;
+//                        v_hat: estimated up direction = world_R_torso^T e_z)
+// (Mahony's bias integrator is left out: SimSpark's gyro has no bias.)
+//
+// Why this filter (and not an EKF): in SimSpark the gyro is exact up to its 0.01 deg/s print
+// resolution (no noise, no bias), so integrating it is nearly perfect and only the initial tilt
+// and slow drift need correcting. The accelerometer is also noise-free but measures the specific
+// force, i.e. gravity PLUS the torso's own linear acceleration: +-1 m/s^2 while the robot rocks
+// (about 6 deg of apparent tilt). It is also a finite difference of the velocity one step late.
+// A complementary filter with a low crossover (kp, in 1/s; the tilt correction acts as a
+// first-order low-pass with cut-off kp / (2 pi) Hz on the accelerometer and a high-pass on the
+// gyro) keeps the gyro's accuracy at the gait frequencies and removes drift over ~1/kp seconds.
+// An EKF would need noise models that SimSpark does not have; this filter has one gain to
+// justify. Because the accelerometer is one step late, its up direction is compared with the
+// PREVIOUS cycle's estimate. Readings with | |a| - g | above a gate (free fall, landing spikes,
+// the 29.42 m/s^2 spike after a teleport) are not used; the gate is a ratio of g.
+//
+// The first accepted accelerometer reading initialises the tilt directly (yaw 0); before that the
+// filter integrates the gyro from the identity and reports initialised = false. Yaw is not
+// observable (no magnetometer): it is the integrated gyro, with an arbitrary origin.
+//
+// Frames: torso = Strider's robot frame of the torso (x forward, y left, z up); world = a
+// gravity-aligned frame (z up) whose yaw origin is the torso's yaw at initialisation.
+
+#include "strider/common/params.hpp"
+#include "strider/common/units.hpp"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace strider::estimation {
+
+// Declared once, with units and bounds, in declare_block below (estimator.attitude.*).
+struct AttitudeFilterParams {
+  double correction_gain_per_s = 0.0;  // kp: the accelerometer correction's bandwidth, rad/s
+  double accel_gate_ratio = 0.0;       // accelerometer used only when | |a| / g - 1 | <= this
+};
+
+void declare_block(params::Block& block, AttitudeFilterParams& p);
+
+struct AttitudeFilterState {
+  Eigen::Quaterniond world_q_torso = Eigen::Quaterniond::Identity();
+  bool initialised = false;  // the tilt has been set from an accepted accelerometer reading
+};
+
+struct AttitudeFilterOutput {
+  Eigen::Matrix3d world_R_torso = Eigen::Matrix3d::Identity();
+  bool initialised = false;
+  bool accel_used = false;  // this cycle's accelerometer reading passed the gate
+};
+
+// One cycle. torso_gyro_rad_s: angular velocity, torso frame. torso_accel_m_s2: specific force,
+// torso frame (+9.81 on z at rest). has_accel false: gyro only.
+AttitudeFilterOutput attitude_step(const Eigen::Vector3d& torso_gyro_rad_s,
+                                   const Eigen::Vector3d& torso_accel_m_s2, bool has_accel,
+                                   const AttitudeFilterParams& params, AttitudeFilterState& state);
+
+// The rotation with the given up direction (torso frame) and zero yaw in the sense of the
+// minimal rotation taking up_torso to world z.
+Eigen::Quaterniond tilt_from_up(const Eigen::Vector3d& torso_up);
+
+// Angle between the estimated and the true world z axis seen from the torso (tilt error), rad.
+double tilt_error_rad(const Eigen::Matrix3d& world_R_torso_estimate,
+                      const Eigen::Matrix3d& world_R_torso_truth);
+
+}  // namespace strider::estimation

@@ -1,0 +1,117 @@
+// The attitude filter against closed forms: exact tracking of a known rotation, the tilt error's
+// decay law, the low-pass attenuation of a linear acceleration, the accelerometer gate.
+#include <gtest/gtest.h>
+
+#include "strider/common/units.hpp"
+#include "strider/estimation/attitude_filter.hpp"
+#include "strider/estimation/state_estimator.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace strider::estimation {
+namespace {
+
+AttitudeFilterParams default_params() { return params::defaults<EstimatorParams>().attitude; }
+
+Eigen::Vector3d specific_force(const Eigen::Matrix3d& world_R_torso,
+                               const Eigen::Vector3d& world_accel = Eigen::Vector3d::Zero()) {
+  return world_R_torso.transpose() * (world_accel + Eigen::Vector3d(0, 0, kGravity_m_s2));
+}
+
+TEST(AttitudeFilter, DefaultsAreDeclaredOnce) {
+  const AttitudeFilterParams p = default_params();
+  EXPECT_DOUBLE_EQ(p.correction_gain_per_s, 0.2);
+  EXPECT_DOUBLE_EQ(p.accel_gate_ratio, 0.15);
+}
+
+TEST(AttitudeFilter, InitialisesTiltFromTheFirstAcceptedReading) {
+  const Eigen::Matrix3d truth =
+      (Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  AttitudeFilterState s;
+  const auto out = attitude_step(Eigen::Vector3d::Zero(), specific_force(truth), true, default_params(), s);
+  EXPECT_TRUE(out.initialised);
+  EXPECT_LT(tilt_error_rad(out.world_R_torso, truth), 1e-12);
+}
+
+TEST(AttitudeFilter, FreeFallAndTeleportSpikesAreGated) {
+  AttitudeFilterState s;
+  const auto p = default_params();
+  auto out = attitude_step(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), true, p, s);  // free fall
+  EXPECT_FALSE(out.accel_used);
+  EXPECT_FALSE(out.initialised);
+  out = attitude_step(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 29.42), true, p, s);  // teleport
+  EXPECT_FALSE(out.accel_used);
+  out = attitude_step(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 9.81), false, p, s);  // absent
+  EXPECT_FALSE(out.accel_used);
+  out = attitude_step(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 9.81), true, p, s);
+  EXPECT_TRUE(out.accel_used);
+  EXPECT_TRUE(out.initialised);
+}
+
+// A rotation at a constant body rate, exact gyro, accelerometer one step late (as the server's):
+// the filter stays on the true attitude (no correction is needed, none is made).
+TEST(AttitudeFilter, TracksAKnownRotationExactly) {
+  const Eigen::Vector3d omega(0.3, -0.2, 0.5);  // rad/s, torso frame
+  const Eigen::Matrix3d r0 = tilt_from_up(Eigen::Vector3d(0.1, 0.05, 1.0)).toRotationMatrix();
+  const Eigen::Matrix3d step = Eigen::AngleAxisd(omega.norm() * kCycle_s, omega.normalized()).toRotationMatrix();
+  AttitudeFilterState s;
+  const auto p = default_params();
+  Eigen::Matrix3d previous = r0;  // the accelerometer of cycle k sees the attitude of cycle k-1
+  Eigen::Matrix3d truth = r0 * step;
+  attitude_step(omega, specific_force(previous), true, p, s);
+  double worst = 0.0;
+  for (int k = 1; k < 500; ++k) {
+    previous = truth;
+    truth = truth * step;
+    const auto out = attitude_step(omega, specific_force(previous), true, p, s);
+    worst = std::max(worst, Eigen::AngleAxisd(out.world_R_torso.transpose() * truth).angle());
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Static robot, estimate tilted by e0: the correction obeys de/dt = -kp sin(e), whose solution is
+// tan(e/2) = tan(e0/2) exp(-kp t).
+TEST(AttitudeFilter, TiltErrorDecaysAsTheClosedForm) {
+  AttitudeFilterParams p = default_params();
+  p.correction_gain_per_s = 0.5;
+  const double e0 = 0.5;
+  AttitudeFilterState s;
+  s.initialised = true;
+  s.world_q_torso = Eigen::Quaterniond(Eigen::AngleAxisd(e0, Eigen::Vector3d::UnitX()));
+  const Eigen::Matrix3d truth = Eigen::Matrix3d::Identity();
+  for (int k = 1; k <= 100; ++k) {
+    const auto out = attitude_step(Eigen::Vector3d::Zero(), specific_force(truth), true, p, s);
+    const double t = k * kCycle_s;
+    const double expected = 2.0 * std::atan(std::tan(e0 / 2.0) * std::exp(-p.correction_gain_per_s * t));
+    // Forward-Euler discretisation of the law: relative error about k (kp dt)^2 / 2 <= 0.5 %.
+    EXPECT_NEAR(tilt_error_rad(out.world_R_torso, truth), expected, 0.01 * expected) << "t " << t;
+  }
+}
+
+// Upright torso rocked sideways with a = A sin(w t): the accelerometer's apparent tilt A/g sin(wt)
+// reaches the estimate through the first-order low-pass kp / (s + kp): amplitude
+// (A/g) kp / sqrt(kp^2 + w^2).
+TEST(AttitudeFilter, LinearAccelerationIsLowPassed) {
+  const auto p = default_params();
+  const double amplitude = 1.0, w = 2.0 * kPi * 1.0;
+  const Eigen::Matrix3d truth = Eigen::Matrix3d::Identity();
+  AttitudeFilterState s;
+  attitude_step(Eigen::Vector3d::Zero(), specific_force(truth), true, p, s);
+  double worst = 0.0;
+  for (int k = 1; k < 3000; ++k) {
+    const double t = k * kCycle_s;
+    const Eigen::Vector3d a(0, amplitude * std::sin(w * t), 0);
+    const auto out = attitude_step(Eigen::Vector3d::Zero(), specific_force(truth, a), true, p, s);
+    if (t > 20.0) worst = std::max(worst, tilt_error_rad(out.world_R_torso, truth));
+  }
+  const double kp = p.correction_gain_per_s;
+  const double expected = std::atan(amplitude / kGravity_m_s2) * kp / std::hypot(kp, w);
+  EXPECT_NEAR(worst, expected, 0.1 * expected);
+  EXPECT_LT(worst, deg_to_rad(0.25));
+}
+
+}  // namespace
+}  // namespace strider::estimation
