@@ -1,0 +1,19 @@
+# The walk's state machine, command filter and residual policy (declared in
+# include/strider/walk/walk_params.hpp / src/walk/walk_params.cpp; `strider-agent
+# --describe-params` lists every key with its range). Step and double-support times are the
+# planners' (params/walk.yaml).
+walk_machine:
+  initialize_s: 0.4            # Initialize: shift the COM over the first support foot
+  emergency:
+    max_torso_tilt_deg: 30     # trigger: torso tilt from vertical above this
+    max_com_outside_support_m: 0.03  # trigger: COM projection this far outside the support polygon
+    max_controller_error_m: 0.06     # trigger: |LQG estimated COM - reference| (x, y) above this
+    settle_tilt_deg: 8         # settled: tilt below this ...
+    settle_rate_deg_s: 30      # ... torso angular speed below this ...
+    settle_time_s: 0.5         # ... for this long without a break -> Idle
+    crouch_time_s: 0.4         # time to lower into the crouch; the shortest Emergency
+    crouch_depth_m: 0.03       # COM lowered by this in Emergency
+  command:
+    time_constant_s: 0.3       # first-order lag on (X, Y, alpha); 0 = none
+  policy:
+    file: ""                   # residual-policy weights (params/policy/*.policy); empty = zero residuals

@@ -1,0 +1,50 @@
+#include "strider/walk/walk_params.hpp"
+
+namespace strider::walk {
+
+void declare_params(params::Block& root, WalkMachineParams& p) {
+  using namespace strider::params;
+  Block m = root.block("walk_machine", "The walk's state machine, command filter and residual policy.");
+  m.real("initialize_s", p.initialize_s,
+         {.unit = kSeconds, .def = 0.4, .min = 0.02, .max = 3.0,
+          .doc = "Initialize state: time to shift the COM over the first support foot."});
+
+  Block e = m.block("emergency", "Emergency trigger (any bound exceeded) and recovery (all settle bounds met).");
+  EmergencyLimits& l = p.emergency.limits;
+  e.real("max_torso_tilt_deg", l.max_torso_tilt_rad,
+         {.unit = kDegrees, .def = 30, .min = 5, .max = 90,
+          .doc = "Trigger: estimated torso tilt from vertical above this."});
+  e.real("max_com_outside_support_m", l.max_com_outside_support_m,
+         {.unit = kMeters, .def = 0.03, .min = 0, .max = 0.3,
+          .doc = "Trigger: estimated COM ground projection this far outside the support polygon."});
+  e.real("max_controller_error_m", l.max_controller_error_m,
+         {.unit = kMeters, .def = 0.06, .min = 0.001, .max = 1,
+          .doc = "Trigger: norm of the LQG's estimated COM minus its reference (x, y) above this."});
+  e.real("settle_tilt_deg", l.settle_tilt_rad,
+         {.unit = kDegrees, .def = 8, .min = 0.5, .max = 45,
+          .doc = "Settled: torso tilt below this (must be below max_torso_tilt_deg)."});
+  e.real("settle_rate_deg_s", l.settle_rate_rad_s,
+         {.unit = kDegPerSecond, .def = 30, .min = 1, .max = 500,
+          .doc = "Settled: torso angular speed below this."});
+  e.real("settle_time_s", l.settle_time_s,
+         {.unit = kSeconds, .def = 0.5, .min = 0, .max = 5,
+          .doc = "Settled without a break this long before returning to Idle."});
+  e.real("crouch_time_s", l.crouch_time_s,
+         {.unit = kSeconds, .def = 0.4, .min = 0, .max = 3,
+          .doc = "Time to lower into the crouch; the shortest Emergency."});
+  e.real("crouch_depth_m", p.emergency.crouch_depth_m,
+         {.unit = kMeters, .def = 0.03, .min = 0, .max = 0.1,
+          .doc = "How far the COM is lowered in Emergency."});
+
+  Block c = m.block("command", "Walk command smoothing.");
+  c.real("time_constant_s", p.command_time_constant_s,
+         {.unit = kSeconds, .def = 0.3, .min = 0, .max = 5,
+          .doc = "First-order lag on (X, Y, alpha); 0 passes the command through."});
+
+  Block pol = m.block("policy", "Residual policy (arm residuals and COM height).");
+  pol.text("file", p.policy_file,
+           {.def = "", .doc = "Weights file (format in policy/policy_file.hpp); empty: zero residuals.",
+            .allow_empty = true});
+}
+
+}  // namespace strider::walk

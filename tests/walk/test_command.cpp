@@ -1,0 +1,65 @@
+// The command filter against the closed-form step response of a first-order lag, and the
+// steering-to-command conversion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "strider/walk/command.hpp"
+
+namespace strider::walk {
+namespace {
+
+TEST(CommandFilter, StepResponseIsTheClosedForm) {
+  const double tau = 0.3, dt = 0.02;
+  CommandFilter f(tau);
+  f.reset({0.01, -0.02, 0.1});
+  const WalkCommand u{0.05, 0.04, -0.2};
+  for (int k = 1; k <= 200; ++k) {
+    const WalkCommand& y = f.step(u, dt);
+    const double t = k * dt;
+    const double e = std::exp(-t / tau);  // y(t) = u + (y0 - u) e^{-t/tau}
+    ASSERT_NEAR(y.step_x_m, 0.05 + (0.01 - 0.05) * e, 1e-14) << "t=" << t;
+    ASSERT_NEAR(y.step_y_m, 0.04 + (-0.02 - 0.04) * e, 1e-14) << "t=" << t;
+    ASSERT_NEAR(y.step_angle_rad, -0.2 + (0.1 + 0.2) * e, 1e-14) << "t=" << t;
+  }
+  // One time constant reaches 1 - 1/e of the way (sample at t = 15 * 0.02 = 0.3 s).
+  CommandFilter g(tau);
+  WalkCommand y{};
+  for (int k = 0; k < 15; ++k) y = g.step({1.0, 0.0, 0.0}, dt);
+  EXPECT_NEAR(y.step_x_m, 1.0 - std::exp(-1.0), 1e-12);
+}
+
+TEST(CommandFilter, ZeroTimeConstantPassesThrough) {
+  CommandFilter f(0.0);
+  const WalkCommand u{0.05, -0.04, 0.17};
+  EXPECT_EQ(f.step(u, 0.02), u);
+  EXPECT_THROW(CommandFilter(-0.1), std::invalid_argument);
+}
+
+TEST(CommandFilter, IsIndependentOfTheCycleSplit) {
+  // Exact discretisation: two cycles of 0.01 s equal one of 0.02 s.
+  CommandFilter a(0.2), b(0.2);
+  const WalkCommand u{1.0, 2.0, 3.0};
+  a.step(u, 0.02);
+  b.step(u, 0.01);
+  b.step(u, 0.01);
+  EXPECT_NEAR(a.value().step_x_m, b.value().step_x_m, 1e-15);
+  EXPECT_NEAR(a.value().step_angle_rad, b.value().step_angle_rad, 1e-15);
+}
+
+TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
+  const StepLimits limits{0.08, 0.05, 0.35};
+  SteeringMessage m{SteeringVerb::Walk, 0.5, -1.0, 1.0, std::nullopt};
+  WalkCommand c = command_from_steering(m, limits, 0.2);
+  EXPECT_DOUBLE_EQ(c.step_x_m, 0.04);
+  EXPECT_DOUBLE_EQ(c.step_y_m, -0.05);
+  EXPECT_DOUBLE_EQ(c.step_angle_rad, 0.2);  // 1 rad/s for a 0.2 s step
+  m.turn_rate_rad_s = -5.0;                 // -1 rad per step: clamped
+  c = command_from_steering(m, limits, 0.2);
+  EXPECT_DOUBLE_EQ(c.step_angle_rad, -0.35);
+  m.verb = SteeringVerb::Stop;
+  EXPECT_EQ(command_from_steering(m, limits, 0.2), WalkCommand{});
+}
+
+}  // namespace
+}  // namespace strider::walk

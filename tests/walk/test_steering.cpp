@@ -1,0 +1,86 @@
+// The steering datagram parser and the inbox's latest-wins rule.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "strider/walk/steering.hpp"
+
+namespace strider::walk {
+namespace {
+
+TEST(SteeringParser, WellFormedMessages) {
+  SteeringParse p = parse_steering_datagram("walk 0.5 -0.25 0.3");
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.message.verb, SteeringVerb::Walk);
+  EXPECT_EQ(p.message.vx_fraction, 0.5);
+  EXPECT_EQ(p.message.vy_fraction, -0.25);
+  EXPECT_EQ(p.message.turn_rate_rad_s, 0.3);
+  EXPECT_FALSE(p.message.game_time_s.has_value());
+
+  p = parse_steering_datagram("walk\t+1  -1 -2.5e-1 12.34\r\n");
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.message.vx_fraction, 1.0);
+  EXPECT_EQ(p.message.vy_fraction, -1.0);
+  EXPECT_EQ(p.message.turn_rate_rad_s, -0.25);
+  EXPECT_EQ(p.message.game_time_s, 12.34);
+
+  p = parse_steering_datagram("stop\n");
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.message.verb, SteeringVerb::Stop);
+  p = parse_steering_datagram("stop 3");
+  ASSERT_TRUE(p.ok());
+  EXPECT_EQ(p.message.game_time_s, 3.0);
+}
+
+TEST(SteeringParser, MalformedMessagesGiveTheirError) {
+  const std::pair<std::string, SteeringError> cases[] = {
+      {"", SteeringError::Empty},
+      {" \t\r\n", SteeringError::Empty},
+      {"run 1 0 0", SteeringError::UnknownVerb},
+      {"WALK 1 0 0", SteeringError::UnknownVerb},
+      {"walk", SteeringError::MissingField},
+      {"walk 0.1 0.2", SteeringError::MissingField},
+      {"walk 0.1 0.2 0.3 4 5", SteeringError::TooManyFields},
+      {"walk 0 0 0 1 2 3 4 5 6 7", SteeringError::TooManyFields},
+      {"stop 1 2", SteeringError::TooManyFields},
+      {"walk x 0 0", SteeringError::BadNumber},
+      {"walk 0.1 0.2 nan", SteeringError::BadNumber},
+      {"walk 0.1 0.2 inf", SteeringError::BadNumber},
+      {"walk 0.1 0.2 1e999", SteeringError::BadNumber},
+      {"walk 0.1, 0.2 0.3", SteeringError::BadNumber},
+      {"walk ++1 0 0", SteeringError::BadNumber},
+      {"walk 0x1 0 0", SteeringError::BadNumber},
+      {"walk 1.5 0 0", SteeringError::OutOfRange},
+      {"walk 0 -1.01 0", SteeringError::OutOfRange},
+      {"walk 0 0 0 -1", SteeringError::OutOfRange},
+      {"walk 0 0 0\n walk 1 0 0", SteeringError::BadCharacter},
+      {std::string("walk 0 0\0 0", 11), SteeringError::BadCharacter},
+  };
+  for (const auto& [text, error] : cases) {
+    const SteeringParse p = parse_steering_datagram(text);
+    EXPECT_EQ(p.error, error) << "'" << text << "' gave " << static_cast<int>(p.error);
+  }
+}
+
+TEST(SteeringInbox, LatestWinsMalformedCountedStaleDropped) {
+  SteeringInbox inbox;
+  EXPECT_FALSE(inbox.latest().has_value());
+  inbox.receive("walk 0.1 0 0");
+  inbox.receive("garbage");
+  EXPECT_EQ(inbox.latest()->vx_fraction, 0.1);  // malformed ignored
+  EXPECT_EQ(inbox.malformed(), 1u);
+  EXPECT_EQ(inbox.last_error(), SteeringError::UnknownVerb);
+  inbox.receive("walk 0.2 0 0 5.0");
+  inbox.receive("walk 0.3 0 0 4.0");             // older game time: reordered, dropped
+  EXPECT_EQ(inbox.latest()->vx_fraction, 0.2);
+  EXPECT_EQ(inbox.stale(), 1u);
+  inbox.receive("walk 0.4 0 0");                 // no game time: arrival order wins
+  EXPECT_EQ(inbox.latest()->vx_fraction, 0.4);
+  inbox.receive("stop 6");
+  EXPECT_EQ(inbox.latest()->verb, SteeringVerb::Stop);
+  EXPECT_EQ(inbox.accepted(), 4u);
+  EXPECT_EQ(inbox.malformed(), 1u);
+}
+
+}  // namespace
+}  // namespace strider::walk
