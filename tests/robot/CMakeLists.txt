@@ -1,0 +1,8 @@
+# Test support: the RSG evaluator that reads the server's model files (tests only).
+add_library(strider_test_rsg STATIC rsg_scene.cpp)
+target_include_directories(strider_test_rsg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(strider_test_rsg PUBLIC cxx_std_20)
+
+strider_add_test(robot_model
+  SOURCES test_rsg_scene.cpp test_rsg_check.cpp
+  DEPS strider::robot strider_test_rsg)
