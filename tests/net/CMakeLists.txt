@@ -3,6 +3,10 @@ strider_add_test(net
   SOURCES test_frame_decoder.cpp test_connection.cpp test_frame_server.cpp
   DEPS strider::net Threads::Threads
   TIMEOUT 60)
+# libFuzzer (clang, -DSTRIDER_FUZZ=ON); seeds in tests/fuzz/seeds/framer/. The decoder's source is
+# compiled into the fuzzer itself so that libFuzzer's coverage instrumentation sees it.
+strider_add_fuzzer(framer SOURCES fuzz_framer.cpp ${PROJECT_SOURCE_DIR}/src/net/frame_decoder.cpp
+                   DEPS strider::common)
 # The steering listener (UDP) with loopback datagrams; its own binary for the allocation counter.
 strider_add_test(udp_command
   SOURCES test_udp_command.cpp ../policy/alloc_counter.cpp
