@@ -6,3 +6,7 @@ target_compile_features(strider_test_rsg PUBLIC cxx_std_20)
 strider_add_test(robot_model
   SOURCES test_rsg_scene.cpp test_rsg_check.cpp
   DEPS strider::robot strider_test_rsg)
+
+strider_add_test(robot_kinematics
+  SOURCES test_kinematics.cpp
+  DEPS strider::robot)
