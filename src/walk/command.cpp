@@ -15,19 +15,19 @@ const WalkCommand& CommandFilter::step(const WalkCommand& target, double dt_s) {
   // Exact zero-order-hold discretisation of tau dy/dt = u - y.
   const double keep = time_constant_s_ > 0.0 ? std::exp(-dt_s / time_constant_s_) : 0.0;
   const auto lag = [keep](double y, double u) { return u + (y - u) * keep; };
-  value_.step_x_m = lag(value_.step_x_m, target.step_x_m);
-  value_.step_y_m = lag(value_.step_y_m, target.step_y_m);
+  value_.step_length_m = lag(value_.step_length_m, target.step_length_m);
+  value_.step_width_m = lag(value_.step_width_m, target.step_width_m);
   value_.step_angle_rad = lag(value_.step_angle_rad, target.step_angle_rad);
   return value_;
 }
 
-WalkCommand command_from_steering(const SteeringMessage& message, const StepLimits& limits,
+WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s) {
   if (message.verb == SteeringVerb::Stop) return {};
   WalkCommand c;
-  c.step_x_m = message.vx_fraction * limits.max_step_x_m;
-  c.step_y_m = message.vy_fraction * limits.max_step_y_m;
-  c.step_angle_rad = std::clamp(message.turn_rate_rad_s * step_period_s, -limits.max_step_angle_rad,
+  c.step_length_m = message.vx_fraction * limits.max_step_length_m;
+  c.step_width_m = message.vy_fraction * limits.max_step_width_m;
+  c.step_angle_rad = std::clamp(message.turn_rate_rad_s * 2.0 * step_period_s, -limits.max_step_angle_rad,
                                 limits.max_step_angle_rad);
   return c;
 }

@@ -18,21 +18,24 @@ TEST(CommandFilter, StepResponseIsTheClosedForm) {
     const WalkCommand& y = f.step(u, dt);
     const double t = k * dt;
     const double e = std::exp(-t / tau);  // y(t) = u + (y0 - u) e^{-t/tau}
-    ASSERT_NEAR(y.step_x_m, 0.05 + (0.01 - 0.05) * e, 1e-14) << "t=" << t;
-    ASSERT_NEAR(y.step_y_m, 0.04 + (-0.02 - 0.04) * e, 1e-14) << "t=" << t;
+    ASSERT_NEAR(y.step_length_m, 0.05 + (0.01 - 0.05) * e, 1e-14) << "t=" << t;
+    ASSERT_NEAR(y.step_width_m, 0.04 + (-0.02 - 0.04) * e, 1e-14) << "t=" << t;
     ASSERT_NEAR(y.step_angle_rad, -0.2 + (0.1 + 0.2) * e, 1e-14) << "t=" << t;
   }
   // One time constant reaches 1 - 1/e of the way (sample at t = 15 * 0.02 = 0.3 s).
   CommandFilter g(tau);
   WalkCommand y{};
   for (int k = 0; k < 15; ++k) y = g.step({1.0, 0.0, 0.0}, dt);
-  EXPECT_NEAR(y.step_x_m, 1.0 - std::exp(-1.0), 1e-12);
+  EXPECT_NEAR(y.step_length_m, 1.0 - std::exp(-1.0), 1e-12);
 }
 
 TEST(CommandFilter, ZeroTimeConstantPassesThrough) {
   CommandFilter f(0.0);
   const WalkCommand u{0.05, -0.04, 0.17};
-  EXPECT_EQ(f.step(u, 0.02), u);
+  const WalkCommand y = f.step(u, 0.02);
+  EXPECT_EQ(y.step_length_m, u.step_length_m);
+  EXPECT_EQ(y.step_width_m, u.step_width_m);
+  EXPECT_EQ(y.step_angle_rad, u.step_angle_rad);
   EXPECT_THROW(CommandFilter(-0.1), std::invalid_argument);
 }
 
@@ -43,22 +46,28 @@ TEST(CommandFilter, IsIndependentOfTheCycleSplit) {
   a.step(u, 0.02);
   b.step(u, 0.01);
   b.step(u, 0.01);
-  EXPECT_NEAR(a.value().step_x_m, b.value().step_x_m, 1e-15);
+  EXPECT_NEAR(a.value().step_length_m, b.value().step_length_m, 1e-15);
   EXPECT_NEAR(a.value().step_angle_rad, b.value().step_angle_rad, 1e-15);
 }
 
 TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
-  const StepLimits limits{0.08, 0.05, 0.35};
-  SteeringMessage m{SteeringVerb::Walk, 0.5, -1.0, 1.0, std::nullopt};
+  planning::FootstepParams limits;
+  limits.max_step_length_m = 0.08;
+  limits.max_step_width_m = 0.05;
+  limits.max_step_angle_rad = 0.35;
+  SteeringMessage m{SteeringVerb::Walk, 0.5, -1.0, 0.5, std::nullopt};
   WalkCommand c = command_from_steering(m, limits, 0.2);
-  EXPECT_DOUBLE_EQ(c.step_x_m, 0.04);
-  EXPECT_DOUBLE_EQ(c.step_y_m, -0.05);
-  EXPECT_DOUBLE_EQ(c.step_angle_rad, 0.2);  // 1 rad/s for a 0.2 s step
-  m.turn_rate_rad_s = -5.0;                 // -1 rad per step: clamped
+  EXPECT_DOUBLE_EQ(c.step_length_m, 0.04);
+  EXPECT_DOUBLE_EQ(c.step_width_m, -0.05);
+  EXPECT_DOUBLE_EQ(c.step_angle_rad, 0.2);  // 0.5 rad/s: alpha every two 0.2 s steps = 0.2 rad
+  m.turn_rate_rad_s = -5.0;                 // -2 rad per two steps: clamped
   c = command_from_steering(m, limits, 0.2);
   EXPECT_DOUBLE_EQ(c.step_angle_rad, -0.35);
   m.verb = SteeringVerb::Stop;
-  EXPECT_EQ(command_from_steering(m, limits, 0.2), WalkCommand{});
+  c = command_from_steering(m, limits, 0.2);
+  EXPECT_EQ(c.step_length_m, 0.0);
+  EXPECT_EQ(c.step_width_m, 0.0);
+  EXPECT_EQ(c.step_angle_rad, 0.0);
 }
 
 }  // namespace

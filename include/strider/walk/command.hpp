@@ -4,19 +4,13 @@
 // rotation, smoothed by a first-order lag so that a sudden change of the signal becomes a gradual
 // change of the steps.
 
+#include "strider/planning/footstep_planner.hpp"
 #include "strider/walk/steering.hpp"
 
 namespace strider::walk {
 
-// One step's displacement of the swing foot relative to the previous step, robot frame:
-// X forward (m), Y left (m), alpha counter-clockwise (rad).
-struct WalkCommand {
-  double step_x_m = 0.0;
-  double step_y_m = 0.0;
-  double step_angle_rad = 0.0;
-
-  friend bool operator==(const WalkCommand&, const WalkCommand&) = default;
-};
+// The footstep planner's command (X, Y, alpha) per step; see planning/footstep_planner.hpp.
+using planning::WalkCommand;
 
 // First-order lag on each component: tau * dy/dt = u - y. Discretised exactly for an input
 // held constant over the cycle: y_{k+1} = u + (y_k - u) * exp(-dt / tau); so the step response
@@ -35,17 +29,12 @@ class CommandFilter {
   WalkCommand value_{};
 };
 
-// The largest step the footstep planner takes (its limits), the scale of a steering message.
-struct StepLimits {
-  double max_step_x_m = 0.0;      // > 0
-  double max_step_y_m = 0.0;      // > 0
-  double max_step_angle_rad = 0.0;  // > 0
-};
-
-// A steering message as a walk command: X = VX * max_step_x_m, Y = VY * max_step_y_m,
-// alpha = TURN_RATE * step_period_s (the turn of one step at that rate), clamped to
-// +-max_step_angle_rad. A Stop message gives the zero command.
-WalkCommand command_from_steering(const SteeringMessage& message, const StepLimits& limits,
+// A steering message as a walk command, scaled by the footstep planner's limits:
+//   X = VX * max_step_length_m, Y = VY * max_step_width_m,
+//   alpha = clamp(TURN_RATE * 2 * step_period_s, +-max_step_angle_rad)
+// (the footstep planner turns by alpha every two steps, so the robot turns at TURN_RATE).
+// A Stop message gives the zero command.
+WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s);
 
 }  // namespace strider::walk
