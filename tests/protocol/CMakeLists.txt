@@ -6,3 +6,20 @@ strider_add_test(protocol
 if(TARGET test_protocol)
   target_include_directories(test_protocol PRIVATE ${strider_protocol_test_support})
 endif()
+
+if(STRIDER_TESTS AND TARGET strider-dump)
+  # The dump over a recorded capture (every line decodes, exit 0), and over a file with one
+  # malformed line among good ones (reported, exit 1). run_dump.cmake checks status and summary.
+  add_test(NAME strider_dump_capture
+    COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:strider-dump>
+            -DINPUT=${STRIDER_SHARED_DIR}/simspark/captures/perception_50_type4_toes.txt
+            -DEXPECT_STATUS=0 "-DEXPECT_SUMMARY=read 50, decoded 50, failed 0"
+            -DEXPECT_JSON_LINES=50
+            -P ${PROJECT_SOURCE_DIR}/tests/protocol/run_dump.cmake)
+  add_test(NAME strider_dump_malformed
+    COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:strider-dump>
+            -DINPUT=${PROJECT_SOURCE_DIR}/tests/protocol/data/dump_malformed.txt
+            -DEXPECT_STATUS=1 "-DEXPECT_SUMMARY=read 4, decoded 2, failed 2"
+            -DEXPECT_JSON_LINES=2 "-DEXPECT_STDERR=line 3: message ends inside a list"
+            -P ${PROJECT_SOURCE_DIR}/tests/protocol/run_dump.cmake)
+endif()
