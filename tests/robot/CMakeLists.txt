@@ -4,7 +4,7 @@ target_include_directories(strider_test_rsg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(strider_test_rsg PUBLIC cxx_std_20)
 
 strider_add_test(robot_model
-  SOURCES test_rsg_scene.cpp test_rsg_check.cpp
+  SOURCES test_rsg_scene.cpp test_rsg_check.cpp test_robot_model_loader.cpp test_inertia.cpp
   DEPS strider::robot strider_test_rsg)
 
 strider_add_test(robot_kinematics
