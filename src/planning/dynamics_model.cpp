@@ -50,13 +50,20 @@ DynamicsModel::DynamicsModel(DynamicsModelKind kind, const TwoMassSplit& robot,
     beta_ = robot.torso_height_m / robot.com_height_m;        // eq. (4): beta = z_to / z_c
     torso_length_m_ = robot.torso_length_m;
   }
-  step_mean_mu_ = mean_mu(0.0, com_.step_period_s);
-  if (!(step_mean_mu_ > 0.0)) {
-    throw std::invalid_argument("DynamicsModel: the step-average of mu is " +
-                                std::to_string(step_mean_mu_) +
-                                " 1/s^2 (expected > 0: the COM acceleration amplitude A_z w^2 "
-                                "overwhelms gravity)");
+  if (time_varying()) {
+    // g + z'' must stay positive: otherwise the COM would fall faster than gravity and the feet
+    // leave the ground (no contact force, mu < 0).
+    const double w = 2.0 * kPi / com_.step_period_s;
+    const double peak_accel = std::abs(com_.amplitude_m) * w * w;
+    if (!(peak_accel < kGravity_m_s2)) {
+      throw std::invalid_argument(
+          "DynamicsModel: the vertical COM motion (eq. 3) peaks at |A_z| (2 pi / T)^2 = " +
+          std::to_string(peak_accel) + " m/s^2 with A_z = " + std::to_string(com_.amplitude_m) +
+          " m, T = " + std::to_string(com_.step_period_s) + " s (expected < g = " +
+          std::to_string(kGravity_m_s2) + " m/s^2)");
+    }
   }
+  step_mean_mu_ = mean_mu(0.0, com_.step_period_s);
 }
 
 bool DynamicsModel::time_varying() const {

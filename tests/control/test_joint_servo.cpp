@@ -1,0 +1,190 @@
+// Joint servo: the proportional law and its clamps in closed form, the "never into a stop"
+// invariant over random states, and a closed loop against a model of the server's hinge
+// (latency of two cycles, commands dropped at a limit, the last accepted speed persisting).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "../policy/alloc_counter.hpp"
+#include "strider/common/units.hpp"
+#include "strider/control/joint_servo.hpp"
+
+namespace {
+
+using strider::deg_to_rad;
+using strider::JointArray;
+using strider::JointId;
+using strider::control::JointServoLimits;
+using strider::control::JointServoParams;
+using strider::control::servo_joint;
+using strider::control::servo_step;
+
+constexpr double kLo = deg_to_rad(-25.0);  // hip pitch limits
+constexpr double kHi = deg_to_rad(100.0);
+constexpr double kVmax = 6.1395;
+
+JointServoParams params(double gain = 5.0) {
+  return {.gain_per_s = gain, .limit_margin_rad = deg_to_rad(0.5), .lookahead_s = 0.04};
+}
+
+TEST(JointServo, ProportionalInsideTheLimits) {
+  const auto s = servo_joint(0.2, 0.5, kLo, kHi, kVmax, params(5.0));
+  EXPECT_DOUBLE_EQ(s.speed_rad_s, 5.0 * 0.3);
+  EXPECT_FALSE(s.capped);
+  EXPECT_FALSE(s.at_limit);
+  EXPECT_DOUBLE_EQ(servo_joint(0.5, 0.2, kLo, kHi, kVmax, params(5.0)).speed_rad_s, -1.5);
+  EXPECT_EQ(servo_joint(0.5, 0.5, kLo, kHi, kVmax, params(5.0)).speed_rad_s, 0.0);
+}
+
+TEST(JointServo, ClampedToTheMaximumSpeed) {
+  const auto s = servo_joint(-0.3, 1.5, kLo, kHi, kVmax, params(20.0));
+  EXPECT_EQ(s.speed_rad_s, kVmax);
+  EXPECT_TRUE(s.capped);
+  EXPECT_EQ(servo_joint(1.5, -0.3, kLo, kHi, 2.0, params(20.0)).speed_rad_s, -2.0);
+}
+
+TEST(JointServo, TargetBeyondALimitStopsAtTheMargin) {
+  const double inner = kHi - deg_to_rad(0.5);
+  EXPECT_EQ(servo_joint(inner, deg_to_rad(150.0), kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
+  // Approaching: speed = gain x distance to the margin, below the latency cap.
+  const auto s = servo_joint(inner - 0.1, deg_to_rad(150.0), kLo, kHi, kVmax, params(5.0));
+  EXPECT_NEAR(s.speed_rad_s, 0.5, 1e-12);
+  EXPECT_TRUE(s.capped);
+}
+
+TEST(JointServo, HighGainIsCappedByTheLatencyNearALimit) {
+  const double inner = kHi - deg_to_rad(0.5);
+  const auto s = servo_joint(inner - 0.01, inner, kLo, kHi, kVmax, params(80.0));
+  EXPECT_NEAR(s.speed_rad_s, 0.01 / 0.04, 1e-12);  // 80 x 0.01 = 0.8 would overshoot in 0.04 s
+  EXPECT_TRUE(s.capped);
+}
+
+TEST(JointServo, AtOrPastALimitPointsBackInside) {
+  auto s = servo_joint(kHi + deg_to_rad(3.0), kHi, kLo, kHi, kVmax, params());
+  EXPECT_TRUE(s.at_limit);
+  EXPECT_LT(s.speed_rad_s, 0.0);
+  s = servo_joint(kLo, kLo - 1.0, kLo, kHi, kVmax, params());
+  EXPECT_TRUE(s.at_limit);
+  EXPECT_GT(s.speed_rad_s, 0.0);
+  EXPECT_NEAR(s.speed_rad_s, 5.0 * deg_to_rad(0.5), 1e-12);
+}
+
+TEST(JointServo, NonFiniteInputHoldsStill) {
+  EXPECT_EQ(servo_joint(std::nan(""), 0.0, kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
+  EXPECT_EQ(servo_joint(0.0, INFINITY, kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
+}
+
+TEST(JointServo, NeverDrivesTowardsAStopOverRandomStates) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(kLo - 0.2, kHi + 0.2);
+  std::uniform_real_distribution<double> gain(0.0, 100.0);
+  const double margin = deg_to_rad(0.5);
+  for (int i = 0; i < 100000; ++i) {
+    const double a = angle(rng);
+    const JointServoParams p = params(gain(rng));
+    const auto s = servo_joint(a, angle(rng), kLo, kHi, kVmax, p);
+    ASSERT_LE(std::abs(s.speed_rad_s), kVmax);
+    if (a >= kHi - margin) ASSERT_LE(s.speed_rad_s, 0.0) << a;
+    if (a <= kLo + margin) ASSERT_GE(s.speed_rad_s, 0.0) << a;
+    if (a > kLo + margin && a < kHi - margin) {
+      const double reach = a + s.speed_rad_s * p.lookahead_s;  // where the command carries it
+      ASSERT_LE(reach, kHi - margin + 1e-12);
+      ASSERT_GE(reach, kLo + margin - 1e-12);
+    }
+  }
+}
+
+// The server's hinge as FACTS.md describes it, reduced to kinematics: the speed command the agent
+// sends in reply to the perception of step k reaches the server at step k + 1, is dropped if the
+// joint is then at or past a limit, and otherwise replaces the persisting motor speed; the stop
+// holds the joint at the limit. Returns the number of dropped commands; `final_angle` gets the end.
+template <typename Servo>
+int run_hinge(Servo servo, double start, double target, int steps, double& final_angle, double& max_angle) {
+  constexpr double dt = strider::kCycle_s;
+  double angle = start;
+  double motor = 0.0;
+  double in_flight = 0.0;  // sent at the previous step, arrives now
+  int dropped = 0;
+  max_angle = angle;
+  for (int k = 0; k < steps; ++k) {
+    const double command = servo(angle, target);  // the agent's answer to this perception
+    if (k > 0) {
+      if (angle > kLo && angle < kHi) motor = in_flight;
+      else ++dropped;
+    }
+    in_flight = command;
+    angle = std::clamp(angle + dt * std::clamp(motor, -kVmax, kVmax), kLo, kHi);
+    max_angle = std::max(max_angle, angle);
+  }
+  final_angle = angle;
+  return dropped;
+}
+
+TEST(JointServo, ClosedLoopAgainstTheServerHingeNeverHitsTheStop) {
+  for (const double gain : {5.0, 20.0, 60.0}) {
+    const JointServoParams p = params(gain);
+    double end = 0.0;
+    double peak = 0.0;
+    const int dropped = run_hinge(
+        [&](double a, double t) { return servo_joint(a, t, kLo, kHi, kVmax, p).speed_rad_s; }, 0.0,
+        deg_to_rad(120.0), 400, end, peak);
+    EXPECT_EQ(dropped, 0) << gain;
+    EXPECT_LT(peak, kHi) << gain;
+    EXPECT_NEAR(end, kHi - deg_to_rad(0.5), 1e-3) << gain;
+  }
+}
+
+TEST(JointServo, ANaiveServoGetsStuckOnTheStop) {
+  // The reference the test above guards against: plain clamped P control into the stop.
+  double end = 0.0;
+  double peak = 0.0;
+  const int dropped = run_hinge(
+      [](double a, double t) { return std::clamp(20.0 * (t - a), -kVmax, kVmax); }, 0.0, deg_to_rad(120.0), 100,
+      end, peak);
+  EXPECT_GT(dropped, 0);
+  EXPECT_EQ(end, kHi);
+}
+
+JointServoLimits nao_like_limits(std::size_t joint_count) {
+  JointServoLimits l;
+  l.joint_count = joint_count;
+  l.lower_rad.fill(deg_to_rad(-45.0));
+  l.upper_rad.fill(deg_to_rad(45.0));
+  l.max_speed_rad_s.fill(kVmax);
+  return l;
+}
+
+TEST(JointServo, StepServesEveryJointOfTheTypeAndNoOther) {
+  JointArray<double> angle{};
+  JointArray<double> target{};
+  target.fill(0.1);
+  target[strider::index(JointId::LKnee)] = 0.3;
+  const auto out = servo_step(angle, target, nao_like_limits(strider::kJointCountNoToes), params(5.0));
+  EXPECT_DOUBLE_EQ(out.speed_rad_s[strider::index(JointId::HeadYaw)], 0.5);
+  EXPECT_DOUBLE_EQ(out.speed_rad_s[strider::index(JointId::LKnee)], 1.5);
+  EXPECT_EQ(out.speed_rad_s[strider::index(JointId::LToe)], 0.0);
+  EXPECT_EQ(out.speed_rad_s[strider::index(JointId::RToe)], 0.0);
+  const auto with_toes = servo_step(angle, target, nao_like_limits(strider::kJointCount), params(5.0));
+  EXPECT_DOUBLE_EQ(with_toes.speed_rad_s[strider::index(JointId::RToe)], 0.5);
+}
+
+TEST(JointServo, StepDoesNotAllocate) {
+  JointArray<double> angle{};
+  JointArray<double> target{};
+  target.fill(0.2);
+  const JointServoLimits limits = nao_like_limits(strider::kJointCount);
+  const JointServoParams p = params(5.0);
+  double sum = 0.0;
+  const strider::testing::AllocationCounter counter;
+  for (int i = 0; i < 1000; ++i) {
+    const auto out = servo_step(angle, target, limits, p);
+    sum += out.speed_rad_s[0];
+    angle[0] += 1e-4;
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_GT(sum, 0.0);
+}
+
+}  // namespace
