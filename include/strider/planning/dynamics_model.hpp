@@ -73,8 +73,9 @@ struct ModelCoefficients {
 
 class DynamicsModel {
  public:
-  // Throws std::invalid_argument naming the offending value (non-positive masses/heights,
-  // a COM that would touch the ground, a step period <= 0, or a mean mu <= 0).
+  // Throws std::invalid_argument naming the offending value: non-positive masses or heights,
+  // a step period <= 0, |A_z| >= z_0, or a vertical motion whose peak downward acceleration
+  // |A_z| (2 pi / T)^2 reaches g (mu(t) would turn negative: the feet would leave the ground).
   DynamicsModel(DynamicsModelKind kind, const TwoMassSplit& robot, const VerticalComMotion& com);
 
   [[nodiscard]] DynamicsModelKind kind() const { return kind_; }
