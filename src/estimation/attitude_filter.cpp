@@ -22,11 +22,17 @@ Eigen::Quaterniond exp_map(const Eigen::Vector3d& rotation_vector) {
 
 void declare_block(params::Block& b, AttitudeFilterParams& p) {
   b.real("correction_gain_per_s", p.correction_gain_per_s,
-         {.unit = params::kPerSecond, .def = 0.2, .min = 0.0, .max = 20.0,
+         {.unit = params::kPerSecond, .def = 0.1, .min = 0.0, .max = 20.0,
           .doc = "Tilt correction gain kp of the complementary filter (time constant 1/kp)."});
   b.real("accel_gate_ratio", p.accel_gate_ratio,
          {.unit = params::kUnitless, .def = 0.15, .min = 0.001, .max = 1.0,
           .doc = "Accelerometer used only when | |a| / g - 1 | is at most this."});
+  b.real("relevel_angle_deg", p.relevel_angle_rad,
+         {.unit = params::kDegrees, .def = 10.0, .min = 2.0, .max = 90.0,
+          .doc = "Disagreement between measured and estimated up that, held, resets the tilt."});
+  b.real("relevel_time_s", p.relevel_time_s,
+         {.unit = params::kSeconds, .def = 0.5, .min = 0.02, .max = 10.0,
+          .doc = "How long the disagreement must last before the tilt is reset."});
 }
 
 Eigen::Quaterniond tilt_from_up(const Eigen::Vector3d& torso_up) {
@@ -61,7 +67,19 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
       const Eigen::Vector3d v_hat = s.world_q_torso.conjugate() * Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d e = a_hat.cross(v_hat);
       correction = p.correction_gain_per_s * e;
+      const double disagreement = std::atan2(e.norm(), a_hat.dot(v_hat));
+      s.disagreement_s = disagreement > p.relevel_angle_rad ? s.disagreement_s + kCycle_s : 0.0;
+      if (s.disagreement_s >= p.relevel_time_s - 1e-9) {
+        // New tilt from the accelerometer, yaw kept: rotate the estimate by the rotation that
+        // takes the estimated up onto the measured one (about a horizontal axis).
+        s.world_q_torso = (s.world_q_torso * Eigen::Quaterniond::FromTwoVectors(a_hat, v_hat)).normalized();
+        correction.setZero();
+        s.disagreement_s = 0.0;
+        out.relevelled = true;
+      }
     }
+  } else {
+    s.disagreement_s = 0.0;
   }
   const Eigen::Vector3d omega = gyro_ok + correction;
   s.world_q_torso = (s.world_q_torso * exp_map(omega * kCycle_s)).normalized();

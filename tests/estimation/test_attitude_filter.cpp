@@ -22,7 +22,8 @@ Eigen::Vector3d specific_force(const Eigen::Matrix3d& world_R_torso,
 
 TEST(AttitudeFilter, DefaultsAreDeclaredOnce) {
   const AttitudeFilterParams p = default_params();
-  EXPECT_DOUBLE_EQ(p.correction_gain_per_s, 0.2);
+  EXPECT_DOUBLE_EQ(p.correction_gain_per_s, 0.1);
+  EXPECT_NEAR(p.relevel_angle_rad, deg_to_rad(10.0), 1e-15);
   EXPECT_DOUBLE_EQ(p.accel_gate_ratio, 0.15);
 }
 
@@ -77,6 +78,7 @@ TEST(AttitudeFilter, TracksAKnownRotationExactly) {
 TEST(AttitudeFilter, TiltErrorDecaysAsTheClosedForm) {
   AttitudeFilterParams p = default_params();
   p.correction_gain_per_s = 0.5;
+  p.relevel_angle_rad = deg_to_rad(90.0);  // no re-levelling: the law alone
   const double e0 = 0.5;
   AttitudeFilterState s;
   s.initialised = true;
@@ -101,16 +103,41 @@ TEST(AttitudeFilter, LinearAccelerationIsLowPassed) {
   AttitudeFilterState s;
   attitude_step(Eigen::Vector3d::Zero(), specific_force(truth), true, p, s);
   double worst = 0.0;
-  for (int k = 1; k < 3000; ++k) {
+  for (int k = 1; k < 5000; ++k) {
     const double t = k * kCycle_s;
     const Eigen::Vector3d a(0, amplitude * std::sin(w * t), 0);
     const auto out = attitude_step(Eigen::Vector3d::Zero(), specific_force(truth, a), true, p, s);
-    if (t > 20.0) worst = std::max(worst, tilt_error_rad(out.world_R_torso, truth));
+    EXPECT_FALSE(out.relevelled);
+    // After 60 s the start transient, exp(-kp t), has died out.
+    if (t > 60.0) worst = std::max(worst, tilt_error_rad(out.world_R_torso, truth));
   }
   const double kp = p.correction_gain_per_s;
   const double expected = std::atan(amplitude / kGravity_m_s2) * kp / std::hypot(kp, w);
   EXPECT_NEAR(worst, expected, 0.1 * expected);
   EXPECT_LT(worst, deg_to_rad(0.25));
+}
+
+// A teleport turns the torso by 30 deg (no gyro signal): after relevel_time_s of disagreement the
+// tilt is reset from the accelerometer, the heading of the torso's x axis kept.
+TEST(AttitudeFilter, RelevelsAfterATeleport) {
+  const auto p = default_params();
+  AttitudeFilterState s;
+  const Eigen::Matrix3d before = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d estimate_before =
+      attitude_step(Eigen::Vector3d::Zero(), specific_force(before), true, p, s).world_R_torso;
+  const double heading_before = std::atan2(estimate_before(1, 0), estimate_before(0, 0));
+  const Eigen::Matrix3d after = before * Eigen::AngleAxisd(deg_to_rad(30), Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const int cycles = static_cast<int>(std::lround(p.relevel_time_s / kCycle_s));
+  AttitudeFilterOutput out;
+  for (int k = 1; k <= cycles; ++k) {
+    out = attitude_step(Eigen::Vector3d::Zero(), specific_force(after), true, p, s);
+    EXPECT_EQ(out.relevelled, k == cycles) << k;
+  }
+  out = attitude_step(Eigen::Vector3d::Zero(), specific_force(after), true, p, s);
+  EXPECT_LT(tilt_error_rad(out.world_R_torso, after), 1e-9);
+  // Pitch about the torso's y axis: the torso's x axis keeps its (estimated) heading.
+  const Eigen::Vector3d x = out.world_R_torso.col(0);
+  EXPECT_NEAR(std::atan2(x.y(), x.x()), heading_before, 1e-9);
 }
 
 }  // namespace

@@ -22,7 +22,11 @@
 // the 29.42 m/s^2 spike after a teleport) are not used; the gate is a ratio of g.
 //
 // The first accepted accelerometer reading initialises the tilt directly (yaw 0); before that the
-// filter integrates the gyro from the identity and reports initialised = false. Yaw is not
+// filter integrates the gyro from the identity and reports initialised = false. Re-levelling:
+// when accepted readings disagree with the estimate by more than relevel_angle for relevel_time
+// without a break (a teleport, or the server's `move`, turns the robot without any gyro signal),
+// the tilt is reset from the accelerometer and the yaw kept. A walk cannot trigger it: 10 deg of
+// apparent tilt needs 1.7 m/s^2 of horizontal acceleration held for the whole 0.5 s. Yaw is not
 // observable (no magnetometer): it is the integrated gyro, with an arbitrary origin.
 //
 // Frames: torso = Strider's robot frame of the torso (x forward, y left, z up); world = a
@@ -40,6 +44,8 @@ namespace strider::estimation {
 struct AttitudeFilterParams {
   double correction_gain_per_s = 0.0;  // kp: the accelerometer correction's bandwidth, rad/s
   double accel_gate_ratio = 0.0;       // accelerometer used only when | |a| / g - 1 | <= this
+  double relevel_angle_rad = 0.0;      // persistent disagreement that resets the tilt, rad
+  double relevel_time_s = 0.0;         // ... when it lasts this long, s
 };
 
 void declare_block(params::Block& block, AttitudeFilterParams& p);
@@ -47,12 +53,14 @@ void declare_block(params::Block& block, AttitudeFilterParams& p);
 struct AttitudeFilterState {
   Eigen::Quaterniond world_q_torso = Eigen::Quaterniond::Identity();
   bool initialised = false;  // the tilt has been set from an accepted accelerometer reading
+  double disagreement_s = 0.0;  // how long accepted readings have disagreed by > relevel_angle
 };
 
 struct AttitudeFilterOutput {
   Eigen::Matrix3d world_R_torso = Eigen::Matrix3d::Identity();
   bool initialised = false;
   bool accel_used = false;  // this cycle's accelerometer reading passed the gate
+  bool relevelled = false;  // the tilt was reset from the accelerometer this cycle
 };
 
 // One cycle. torso_gyro_rad_s: angular velocity, torso frame. torso_accel_m_s2: specific force,
