@@ -10,3 +10,7 @@ strider_add_test(robot_model
 strider_add_test(robot_kinematics
   SOURCES test_kinematics.cpp
   DEPS strider::robot)
+
+strider_add_benchmark(robot_kinematics
+  SOURCES bench_kinematics.cpp
+  DEPS strider::robot)
