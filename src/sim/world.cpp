@@ -1,0 +1,1035 @@
+// The embedded simulator's world: rcssserver3d 0.7.3's NAO on ODE, as the server builds, steps
+// and senses it. What follows the server, and where (SimSpark / rcssserver3d sources):
+//
+// World (oxygen PhysicsServer / odeworld): gravity (0, 0, -9.81), world CFM 1e-5, ERP left at
+//   ODE's 0.2, contact surface layer 0.001, auto-disable on with ODE's defaults (set before the
+//   bodies are created, so every body inherits it), one dWorldStep of 0.02 s per cycle. The
+//   server hands these over as float; the float values are used here.
+// Collision (oxygen Space::HandleCollide): at most 4 contacts per geom pair (dCollide), nothing
+//   between bodies of the same robot (its Space disables inner collision), the robot's collider
+//   is the "direct" one, so its handler creates the contact joint, attached (robot body, ground).
+// Surfaces (ContactJointHandler::CalcSurfaceParam): the robot's handler and the field's mixed:
+//   mu = mu1/2 + mu2/2 (both dInfinity), and for soft ERP, soft CFM, bounce and slip the mean
+//   where both handlers set the mode, else the value of the one that does. The field's handler
+//   (soccer.rsg) sets soft ERP 0.2 and slip (its two-argument setContactSlip is rejected, so
+//   the default 5e-3 stays) but not the soft-CFM mode; robot 0.6 / 1e-4 / 5e-3. Result:
+//   soft ERP 0.4, soft CFM 1e-4, slip 5e-3, no bounce, unbounded friction (FACTS.md).
+// Drag (DragController): force -0.01 v and torque -0.01 w on every body before each step.
+// Hinges (hingejoint.rsg, HingeJoint, HingeEffector::Realize): FMax 10, CFM 1e-8, stop CFM 1e-8,
+//   stop ERP 0.8, fudge 1e-5, bounce 1, stops from the model; a speed command is clamped to the
+//   joint's max speed, set as the ODE motor velocity only while the angle is strictly inside the
+//   stops (otherwise dropped: the old velocity stays), and wakes the child body if non-zero. The
+//   command is a float on the server; so is the comparison of the angle (degrees) with the stops.
+// Latency: the command answering the perception stamped t drives the step t+0.02 -> t+0.04.
+// Accelerometer: (v - v_last) / dt - g in the torso frame, sampled before the step (so one step
+//   late); GYR: R^T w after the step; HJ: the ODE hinge angle after the step.
+// FRP (TouchPerceptorHandler, ForceResistancePerceptor): the contact joints of a foot (toe)
+//   collider carry feedback; the sensor sums f1 (force on the foot) and weights the contact
+//   points (from collision, before the step) by |f1|; both are expressed in the foot body's frame
+//   after the step. While the foot is frozen (feedback all zero) it repeats its last values.
+// Beam (BeamEffector): only in BeforeKickOff and after goals; noise uniform +-0.05 m, +-10 deg;
+//   x clamped to [-15, 0], y to [-10, 10], torso z 0.4; the right team's view is flipped; the
+//   move is MoveAndRotateAgent with the beam angle plus the team's init orientation (-90 / 90).
+// Move (SoccerBase::MoveAndRotateAgent): every body rotated about the torso centre by
+//   RotZ(angle) * R_torso^-1, torso centre put at the target, velocities zeroed.
+// Init (InitEffector, GameStateAspect): start slot left (-14.2, 9.2 - 1.2 k, 0.4), right
+//   (14.2, 9.2 - 1.2 k, 0.4), orientation -90 (left) / 90 (right).
+// Self-collision (BoxCollider::CheckCollisions + the SC freeze lists): while the game runs, two
+//   overlapping named boxes of one robot (a pair not excluded by addNotCollideWithColliderName)
+//   freeze the joints listed on both for 1 s: their commands are realized as speed 0. (The
+//   caller of CheckCollisions is not in the sources at hand; the arms' unnamed boxes are left
+//   out because the server's arms recording overlaps a lower arm with a thigh without a freeze.)
+#include "strider/sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "strider/common/frames.hpp"
+#include "strider/common/units.hpp"
+#include "strider/protocol/effector_reader.hpp"
+#include "strider/protocol/perception_writer.hpp"
+#include "strider/sim/vision.hpp"
+
+namespace strider::sim {
+namespace {
+
+using robot::BodyId;
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+constexpr double kStep_s = kCycle_s;
+// The server's values pass through single precision.
+const double kGravityZ_m_s2 = static_cast<double>(static_cast<float>(-kGravity_m_s2));
+const double kWorldCfm = static_cast<double>(1e-5f);
+const double kSurfaceLayer_m = static_cast<double>(0.001f);
+constexpr int kMaxContactsPerPair = 4;
+constexpr std::size_t kMaxWorldContacts = 512;
+constexpr std::size_t kMaxFrpContacts = 32;
+constexpr double kFreezeDuration_s = 1.0;
+constexpr double kAgentRadius_m = 0.4;   // the NAO's AgentRadius (beam height, start slots)
+constexpr double kBeamNoiseXY_m = 0.05;
+constexpr double kBeamNoiseAngle_deg = 10.0;
+constexpr double kHearDistance_m = 50.0;
+const Vec3 kCreationTorso_m(0.0, -1.0, 1.5);  // nao_hetero.rsg $TorsoInit
+
+// The server's scene-graph order of a robot's bodies (nao_hetero.rsg: torso, neck and head,
+// right arm, left arm, right leg, left leg; the toe after its foot). Bodies, joints and
+// colliders are created in this order, as the server does.
+constexpr std::array<BodyId, robot::kBodyCount> kSceneOrder{
+    BodyId::Torso,     BodyId::Neck,      BodyId::Head,
+    BodyId::RShoulder, BodyId::RUpperArm, BodyId::RElbow, BodyId::RLowerArm,
+    BodyId::LShoulder, BodyId::LUpperArm, BodyId::LElbow, BodyId::LLowerArm,
+    BodyId::RHip1,     BodyId::RHip2,     BodyId::RThigh, BodyId::RShank, BodyId::RAnkle, BodyId::RFoot, BodyId::RToe,
+    BodyId::LHip1,     BodyId::LHip2,     BodyId::LThigh, BodyId::LShank, BodyId::LAnkle, BodyId::LFoot, BodyId::LToe,
+};
+
+// ODE is initialised once per process; each thread that uses it gets its own data.
+void ensure_ode() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  (void)allocated;
+}
+
+Mat3 rot_z(double a) {
+  return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
+}
+
+Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+Mat3 to_mat(const dReal* r) {
+  Mat3 m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+void set_rotation(dBodyID b, const Mat3& m) {
+  dMatrix3 r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r[4 * i + j] = m(i, j);
+    r[4 * i + 3] = 0.0;
+  }
+  dBodySetRotation(b, r);
+}
+
+// A model vector (Strider axes) in SimSpark's body axes, where the server builds the robot.
+Vec3 ss(const Vec3& v_robot) { return to_simspark_body(v_robot); }
+
+// A contact surface as the server's handlers hold it (the values in float).
+struct Surface {
+  bool soft_erp_mode = false;
+  float soft_erp = 0.0f;
+  bool soft_cfm_mode = false;
+  float soft_cfm = 0.0f;
+  bool bounce_mode = false;
+  float bounce = 0.0f;
+  float bounce_vel = 0.0f;
+  bool slip_mode = false;
+  float slip = 0.0f;
+};
+
+Surface surface_from_model(const robot::ContactSurface& s) {
+  return {s.soft_erp_mode, static_cast<float>(s.soft_erp), s.soft_cfm_mode,
+          static_cast<float>(s.soft_cfm), s.bounce_mode, static_cast<float>(s.bounce_value),
+          static_cast<float>(s.min_bounce_vel_m_s), s.slip_mode, static_cast<float>(s.slip)};
+}
+
+// soccer.rsg's field plane handler (see the header comment for the slip and soft CFM).
+Surface field_surface() {
+  Surface s;
+  s.soft_erp_mode = true;
+  s.soft_erp = 0.2f;
+  s.soft_cfm_mode = false;
+  s.soft_cfm = 0.01f;
+  s.bounce_mode = false;
+  s.slip_mode = true;
+  s.slip = static_cast<float>(5e-3);
+  return s;
+}
+
+float mix(float a, bool has_a, float b, bool has_b) {
+  if (has_a && has_b) return (a + b) / 2.0f;
+  return has_a ? a : b;
+}
+
+dSurfaceParameters mix_surfaces(const Surface& a, const Surface& b) {
+  dSurfaceParameters p{};
+  p.mode = 0;
+  p.mu = dInfinity;
+  if (a.soft_cfm_mode || b.soft_cfm_mode) {
+    p.soft_cfm = mix(a.soft_cfm, a.soft_cfm_mode, b.soft_cfm, b.soft_cfm_mode);
+    p.mode |= dContactSoftCFM;
+  }
+  if (a.soft_erp_mode || b.soft_erp_mode) {
+    p.soft_erp = mix(a.soft_erp, a.soft_erp_mode, b.soft_erp, b.soft_erp_mode);
+    p.mode |= dContactSoftERP;
+  }
+  if (a.bounce_mode || b.bounce_mode) {
+    p.bounce = mix(a.bounce, a.bounce_mode, b.bounce, b.bounce_mode);
+    p.bounce_vel = mix(a.bounce_vel, a.bounce_mode, b.bounce_vel, b.bounce_mode);
+    p.mode |= dContactBounce;
+  }
+  if (a.slip_mode || b.slip_mode) {
+    p.slip1 = p.slip2 = mix(a.slip, a.slip_mode, b.slip, b.slip_mode);
+    p.mode |= dContactSlip1 | dContactSlip2;
+  }
+  return p;
+}
+
+struct ColliderSim {
+  dGeomID geom = nullptr;
+  BodyId body = BodyId::Torso;
+  std::optional<protocol::FootSensor> frp;  // a touch-perceptor collider feeds this FRP
+  bool box = false;
+  Vec3 half_extent_ss = Vec3::Zero();       // boxes, SimSpark body axes
+  std::string name;
+  std::vector<std::string> not_collide_with;
+  JointArray<bool> freeze{};
+  Surface surface;
+};
+
+struct Actions {
+  JointArray<float> speed{};
+  JointArray<bool> has{};
+  std::optional<protocol::BeamRequest> beam;
+  std::optional<protocol::SayText> say;
+};
+
+Actions actions_from(const protocol::EffectorCommand& c) {
+  Actions a;
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    a.has[i] = c.send_hinge[i];
+    a.speed[i] = static_cast<float>(c.hinge_speed_rad_s[i]);  // the server parses a float
+  }
+  a.beam = c.beam;
+  a.say = c.say;
+  return a;
+}
+
+struct FrpAccumulator {
+  std::array<Vec3, kMaxFrpContacts> pos{};
+  std::array<const dJointFeedback*, kMaxFrpContacts> feedback{};
+  std::size_t count = 0;
+  Vec3 last_center_ss = Vec3::Zero();
+  Vec3 last_force_ss = Vec3::Zero();
+};
+
+struct ContactRecord {
+  std::size_t robot = 0;
+  BodyId body = BodyId::Torso;
+  Vec3 pos = Vec3::Zero();
+  Vec3 normal = Vec3::Zero();
+  double depth = 0.0;
+  std::size_t joint = 0;  // index of the contact joint's feedback
+  bool on_body2 = false;  // the robot body is ODE's body2 of the joint (robot-robot contacts)
+};
+
+struct Said {
+  std::size_t robot = 0;
+  protocol::SayText text;
+};
+
+}  // namespace
+
+struct RobotSim {
+  robot::RobotModel model;
+  dSpaceID space = nullptr;
+  std::array<dBodyID, robot::kBodyCount> body{};
+  std::array<dJointID, kJointCount> hinge{};
+  std::array<float, kJointCount> lo_stop{};  // as the server holds them (float rad)
+  std::array<float, kJointCount> hi_stop{};
+  std::array<float, kJointCount> max_speed{};
+  std::vector<ColliderSim> colliders;
+  std::vector<std::pair<std::size_t, std::size_t>> self_pairs;  // box pairs the SC rule checks
+  Actions incoming;
+  Actions pending;
+  bool has_incoming = false;
+  bool has_pending = false;
+  Vec3 last_torso_vel = Vec3::Zero();
+  Vec3 acc_ss = Vec3::Zero();  // torso frame, SimSpark axes
+  std::array<FrpAccumulator, protocol::kFootSensorCount> frp{};
+  std::array<bool, protocol::kFootSensorCount> has_frp{};
+  JointArray<double> freeze_until_s{};
+  std::optional<protocol::TeamSide> side;
+  protocol::TeamName team;
+  int unum = 0;
+  bool announce = false;
+  Camera camera;
+  protocol::Perception perception;
+  RobotTruth truth;
+  bool truth_dirty = true;
+
+  RobotSim(const robot::RobotModel& m, bool vision_noise, std::uint64_t seed)
+      : model(m), camera(vision_noise, seed) {}
+};
+
+struct World::Impl {
+  WorldOptions options;
+  dWorldID world = nullptr;
+  dGeomID ground = nullptr;
+  dJointGroupID contact_group = nullptr;
+  Surface field = field_surface();
+  std::vector<std::unique_ptr<RobotSim>> robots;
+  std::array<dJointFeedback, kMaxWorldContacts> feedback{};
+  std::size_t joint_count = 0;  // contact joints this step (= feedback slots used)
+  std::array<ContactRecord, 2 * kMaxWorldContacts> contacts{};
+  std::size_t contact_count = 0;
+  std::array<dContact, kMaxContactsPerPair> scratch{};
+  protocol::PlayMode play_mode = protocol::PlayMode::BeforeKickOff;
+  double game_time = 0.0;
+  int score_left = 0;
+  int score_right = 0;
+  std::uint64_t cycle = 0;
+  Vec3 ball = Vec3(0.0, 0.0, kBallRadius_m);
+  NoiseSource beam_rng;
+  std::array<Vec3, 2> next_slot{Vec3(-kFieldLength_m / 2 + 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m),
+                                Vec3(kFieldLength_m / 2 - 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m)};
+  std::array<std::array<bool, 12>, 2> unum_taken{};
+  std::array<Said, kMaxRobots> said{};
+  std::size_t said_count = 0;
+  std::array<VisiblePlayer, kMaxRobots> visible_players{};
+  protocol::EffectorReader reader;
+  protocol::PerceptionWriter writer;
+
+  explicit Impl(const WorldOptions& o) : options(o), beam_rng(o.seed ^ 0x5EEDBEA3ULL) {
+    ensure_ode();
+    world = dWorldCreate();
+    dWorldSetGravity(world, 0.0, 0.0, kGravityZ_m_s2);
+    dWorldSetCFM(world, kWorldCfm);
+    dWorldSetContactSurfaceLayer(world, kSurfaceLayer_m);
+    dWorldSetAutoDisableFlag(world, o.auto_disable ? 1 : 0);
+    dWorldSetQuickStepNumIterations(world, o.quickstep_iterations);
+    ground = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
+    contact_group = dJointGroupCreate(0);
+  }
+
+  ~Impl() {
+    for (auto& r : robots) dSpaceDestroy(r->space);  // destroys the robot's geoms
+    dGeomDestroy(ground);
+    dJointGroupDestroy(contact_group);
+    dWorldDestroy(world);  // bodies and joints
+  }
+
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  RobotSim& robot_at(RobotIndex r) {
+    if (r >= robots.size()) throw std::out_of_range("strider::sim::World: no robot " + std::to_string(r));
+    return *robots[r];
+  }
+  const RobotSim& robot_at(RobotIndex r) const {
+    if (r >= robots.size()) throw std::out_of_range("strider::sim::World: no robot " + std::to_string(r));
+    return *robots[r];
+  }
+
+  // ---- building ------------------------------------------------------------------------------
+  RobotIndex add_robot(const robot::RobotModel& model) {
+    if (robots.size() >= kMaxRobots)
+      throw std::length_error("strider::sim::World: at most " + std::to_string(kMaxRobots) + " robots");
+    ensure_ode();
+    const std::uint64_t seed = options.seed * 0x9E3779B97F4A7C15ULL + robots.size() + 1;
+    auto sim = std::make_unique<RobotSim>(model, options.vision_noise, seed);
+    RobotSim& r = *sim;
+    r.space = dSimpleSpaceCreate(nullptr);
+    dSpaceSetCleanup(r.space, 1);
+
+    for (BodyId id : kSceneOrder) {
+      if (!model.has(id)) continue;
+      const robot::Body& b = model.body(id);
+      dBodyID body = dBodyCreate(world);
+      dMass m;
+      std::visit(
+          [&](const auto& shape) {
+            using S = std::decay_t<decltype(shape)>;
+            if constexpr (std::is_same_v<S, robot::BoxShape>) {
+              const Vec3 s = ss(shape.size_m).cwiseAbs();
+              dMassSetBoxTotal(&m, static_cast<float>(b.mass_kg), static_cast<float>(s.x()),
+                               static_cast<float>(s.y()), static_cast<float>(s.z()));
+            } else if constexpr (std::is_same_v<S, robot::SphereShape>) {
+              dMassSetSphereTotal(&m, static_cast<float>(b.mass_kg), static_cast<float>(shape.radius_m));
+            } else {
+              dMassSetCapsuleTotal(&m, static_cast<float>(b.mass_kg), 3, static_cast<float>(shape.radius_m),
+                                   static_cast<float>(shape.length_m));
+            }
+          },
+          b.mass_shape);
+      dBodySetMass(body, &m);
+      const Vec3 p = kCreationTorso_m + ss(b.torso_p_body_m);
+      dBodySetPosition(body, p.x(), p.y(), p.z());
+      r.body[index(id)] = body;
+
+      // The hinge that attaches this body to its parent (the HingeJoint node lives in the child).
+      if (const auto j = robot::parent_joint(id); j && model.has(*j)) {
+        const robot::Hinge& h = model.hinge(*j);
+        dJointID joint = dJointCreateHinge(world, nullptr);
+        dJointAttach(joint, body, r.body[index(h.parent)]);
+        const Vec3 a = kCreationTorso_m + ss(h.torso_p_anchor_m);
+        dJointSetHingeAnchor(joint, a.x(), a.y(), a.z());
+        const Vec3 axis = ss(h.axis);
+        dJointSetHingeAxis(joint, axis.x(), axis.y(), axis.z());
+        dJointSetHingeParam(joint, dParamFMax, static_cast<float>(h.dynamics.max_motor_force_n_m));
+        dJointSetHingeParam(joint, dParamCFM, static_cast<float>(h.dynamics.cfm));
+        dJointSetHingeParam(joint, dParamStopCFM, static_cast<float>(h.dynamics.stop_cfm));
+        dJointSetHingeParam(joint, dParamStopERP, static_cast<float>(h.dynamics.stop_erp));
+        dJointSetHingeParam(joint, dParamFudgeFactor, static_cast<float>(h.dynamics.fudge_factor));
+        dJointSetHingeParam(joint, dParamBounce, static_cast<float>(h.dynamics.bounce));
+        const auto ji = strider::index(*j);
+        r.lo_stop[ji] = static_cast<float>(h.lower_rad);
+        r.hi_stop[ji] = static_cast<float>(h.upper_rad);
+        r.max_speed[ji] = static_cast<float>(h.max_speed_rad_s);
+        dJointSetHingeParam(joint, dParamLoStop, r.lo_stop[ji]);
+        dJointSetHingeParam(joint, dParamHiStop, r.hi_stop[ji]);
+        r.hinge[ji] = joint;
+      }
+
+      // Its colliders.
+      for (const robot::Collider& c : model.colliders) {
+        if (c.body != id) continue;
+        ColliderSim cs;
+        cs.body = id;
+        cs.name = c.name;
+        cs.not_collide_with = c.not_collide_with;
+        cs.surface = surface_from_model(c.surface);
+        for (JointId fj : c.self_collision_freeze) cs.freeze[strider::index(fj)] = true;
+        std::visit(
+            [&](const auto& shape) {
+              using S = std::decay_t<decltype(shape)>;
+              if constexpr (std::is_same_v<S, robot::BoxShape>) {
+                const Vec3 s = ss(shape.size_m).cwiseAbs();
+                cs.geom = dCreateBox(r.space, static_cast<float>(s.x()), static_cast<float>(s.y()),
+                                     static_cast<float>(s.z()));
+                cs.box = true;
+                cs.half_extent_ss = s / 2.0;
+              } else if constexpr (std::is_same_v<S, robot::SphereShape>) {
+                cs.geom = dCreateSphere(r.space, static_cast<float>(shape.radius_m));
+              } else {
+                cs.geom = dCreateCapsule(r.space, static_cast<float>(shape.radius_m),
+                                         static_cast<float>(shape.length_m));
+              }
+            },
+            c.shape);
+        dGeomSetBody(cs.geom, body);
+        if (c.handler == robot::ContactHandlerKind::TouchPerceptor) {
+          for (const auto& fs : model.sensors.force) {
+            if (fs.body != id) continue;
+            for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k)
+              if (protocol::kFootSensorNames[k] == fs.name) cs.frp = static_cast<protocol::FootSensor>(k);
+          }
+        }
+        r.colliders.push_back(std::move(cs));
+      }
+    }
+    for (const auto& fs : model.sensors.force)
+      for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k)
+        if (protocol::kFootSensorNames[k] == fs.name) r.has_frp[k] = true;
+
+    // Box pairs for the self-collision rule: every pair of NAMED boxes not excluded by name.
+    // The arms' boxes are unnamed in naoarm.rsg; the server's recording arms_type0_k10 swings
+    // a lower arm through the thigh box without any freeze, so unnamed boxes take no part.
+    for (std::size_t a = 0; a < r.colliders.size(); ++a) {
+      for (std::size_t b = a + 1; b < r.colliders.size(); ++b) {
+        const auto& ca = r.colliders[a];
+        const auto& cb = r.colliders[b];
+        if (!ca.box || !cb.box || ca.name.empty() || cb.name.empty()) continue;
+        auto excluded = [](const ColliderSim& x, const ColliderSim& y) {
+          return !y.name.empty() &&
+                 std::find(x.not_collide_with.begin(), x.not_collide_with.end(), y.name) != x.not_collide_with.end();
+        };
+        if (excluded(ca, cb) || excluded(cb, ca)) continue;
+        r.self_pairs.emplace_back(a, b);
+      }
+    }
+
+    robots.push_back(std::move(sim));
+    const RobotIndex index_of = robots.size() - 1;
+    sense(index_of, false);
+    return index_of;
+  }
+
+  // ---- poses --------------------------------------------------------------------------------
+  Vec3 torso_position(const RobotSim& r) const { return to_vec(dBodyGetPosition(r.body[index(BodyId::Torso)])); }
+  Mat3 torso_rotation(const RobotSim& r) const { return to_mat(dBodyGetRotation(r.body[index(BodyId::Torso)])); }
+
+  template <typename F>
+  void for_each_body(RobotSim& r, F&& f) {
+    for (BodyId id : kSceneOrder)
+      if (r.model.has(id)) f(id, r.body[index(id)]);
+  }
+
+  void move_and_rotate(RobotSim& r, const Vec3& target, double angle_rad) {
+    const Vec3 agent = torso_position(r);
+    const Mat3 m = rot_z(angle_rad) * torso_rotation(r).transpose();
+    for_each_body(r, [&](BodyId, dBodyID b) {
+      const Vec3 p = target + m * (to_vec(dBodyGetPosition(b)) - agent);
+      const Mat3 rb = m * to_mat(dBodyGetRotation(b));
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      dBodySetLinearVel(b, 0.0, 0.0, 0.0);
+      dBodySetAngularVel(b, 0.0, 0.0, 0.0);
+      set_rotation(b, rb);
+    });
+    r.truth_dirty = true;
+  }
+
+  void move(RobotSim& r, const Vec3& target) {
+    const Vec3 agent = torso_position(r);
+    for_each_body(r, [&](BodyId, dBodyID b) {
+      const Vec3 p = target + (to_vec(dBodyGetPosition(b)) - agent);
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      dBodySetLinearVel(b, 0.0, 0.0, 0.0);
+      dBodySetAngularVel(b, 0.0, 0.0, 0.0);
+    });
+    r.truth_dirty = true;
+  }
+
+  void reset_zero_pose(RobotSim& r, const Vec3& torso, double yaw_rad) {
+    // SimSpark's torso axes have y forward: heading 0 (+x) is RotZ(-90 deg).
+    const Mat3 rot = rot_z(yaw_rad - std::numbers::pi / 2.0);
+    for_each_body(r, [&](BodyId id, dBodyID b) {
+      const Vec3 p = torso + rot * ss(r.model.body(id).torso_p_body_m);
+      dBodySetPosition(b, p.x(), p.y(), p.z());
+      set_rotation(b, rot);
+      dBodySetLinearVel(b, 0.0, 0.0, 0.0);
+      dBodySetAngularVel(b, 0.0, 0.0, 0.0);
+      dBodySetForce(b, 0.0, 0.0, 0.0);
+      dBodySetTorque(b, 0.0, 0.0, 0.0);
+      dBodyEnable(b);
+    });
+    for (std::size_t j = 0; j < kJointCount; ++j)
+      if (r.hinge[j]) dJointSetHingeParam(r.hinge[j], dParamVel, 0.0);
+    r.has_incoming = r.has_pending = false;
+    r.last_torso_vel = Vec3::Zero();
+    r.acc_ss = Vec3::Zero();
+    r.freeze_until_s.fill(0.0);
+    r.truth_dirty = true;
+  }
+
+  // ---- one cycle ----------------------------------------------------------------------------
+  bool game_running() const {
+    return play_mode != protocol::PlayMode::BeforeKickOff && play_mode != protocol::PlayMode::GameOver;
+  }
+  double now() const { return static_cast<double>(cycle) * kStep_s; }
+
+  void realize_hinges(RobotSim& r, const Actions& a) {
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (!a.has[j] || !r.hinge[j]) continue;
+      const float commanded = a.speed[j];
+      const float max_speed = r.max_speed[j];
+      float v = commanded > 0 ? std::min(commanded, max_speed) : std::max(commanded, -max_speed);
+      if (r.freeze_until_s[j] > now()) v = 0.0f;
+      const float angle_deg = static_cast<float>(rad_to_deg(dJointGetHingeAngle(r.hinge[j])));
+      if (angle_deg < r.hi_stop[j] * 180.0 / std::numbers::pi && angle_deg > r.lo_stop[j] * 180.0 / std::numbers::pi)
+        dJointSetHingeParam(r.hinge[j], dParamVel, v);
+      if (commanded != 0.0f) {
+        dBodyID child = dJointGetBody(r.hinge[j], 0);
+        if (child && !dBodyIsEnabled(child)) dBodyEnable(child);
+      }
+    }
+  }
+
+  void realize_beam(RobotSim& r, const protocol::BeamRequest& beam) {
+    using protocol::PlayMode;
+    if (!(play_mode == PlayMode::BeforeKickOff || play_mode == PlayMode::GoalLeft || play_mode == PlayMode::GoalRight))
+      return;
+    double x = beam.x_m;
+    double y = beam.y_m;
+    double angle_deg = rad_to_deg(beam.rot_rad);
+    if (options.beam_noise) {
+      x += kBeamNoiseXY_m * beam_rng.uniform(-1.0, 1.0);
+      y += kBeamNoiseXY_m * beam_rng.uniform(-1.0, 1.0);
+      angle_deg += kBeamNoiseAngle_deg * beam_rng.uniform(-1.0, 1.0);
+    }
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    x = std::clamp(x, -kFieldLength_m / 2.0, 0.0);
+    y = std::clamp(y, -kFieldWidth_m / 2.0, kFieldWidth_m / 2.0);
+    Vec3 pos(x, y, kAgentRadius_m);
+    const bool right = r.side == protocol::TeamSide::Right;
+    if (right) pos = Vec3(-x, -y, kAgentRadius_m);
+    angle_deg += right ? 90.0 : -90.0;
+    move_and_rotate(r, pos, deg_to_rad(angle_deg));
+  }
+
+  void pre_physics() {
+    said_count = 0;
+    // Actions (ActAgent): the command that answered the previous perception.
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotSim& r = *robots[i];
+      if (r.has_pending) {
+        realize_hinges(r, r.pending);
+        if (r.pending.say && said_count < said.size()) said[said_count++] = {i, *r.pending.say};
+      }
+    }
+    // PrePhysicsUpdate, in scene order: the torso's drag, the accelerometer, the beam, then
+    // the other bodies' drag (which therefore sees the velocities a beam zeroed).
+    for (auto& rp : robots) {
+      RobotSim& r = *rp;
+      dBodyID torso = r.body[index(BodyId::Torso)];
+      add_drag(r, BodyId::Torso, torso);
+      const Vec3 v = to_vec(dBodyGetLinearVel(torso));
+      const Vec3 acc_world = (v - r.last_torso_vel) / kStep_s - Vec3(0.0, 0.0, kGravityZ_m_s2);
+      r.acc_ss = torso_rotation(r).transpose() * acc_world;
+      r.last_torso_vel = v;
+      if (r.has_pending && r.pending.beam) realize_beam(r, *r.pending.beam);
+      for_each_body(r, [&](BodyId id, dBodyID b) {
+        if (id != BodyId::Torso) add_drag(r, id, b);
+      });
+      for (auto& f : r.frp) f.count = 0;
+      // The command that answered this cycle's perception is next.
+      r.pending = r.incoming;
+      r.has_pending = r.has_incoming;
+      r.has_incoming = false;
+    }
+  }
+
+  void add_drag(const RobotSim& r, BodyId id, dBodyID b) {
+    const robot::Body& body = r.model.body(id);
+    const float ld = static_cast<float>(body.linear_drag);
+    const float ad = static_cast<float>(body.angular_drag);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    if (ld > 0) dBodyAddForce(b, -ld * v[0], -ld * v[1], -ld * v[2]);
+    if (ad > 0) dBodyAddTorque(b, -ad * w[0], -ad * w[1], -ad * w[2]);
+  }
+
+  void add_contact(std::size_t robot_index, const ColliderSim& c, dContact& contact, const Surface& other,
+                   dBodyID other_body) {
+    if (joint_count >= kMaxWorldContacts) return;
+    RobotSim& r = *robots[robot_index];
+    contact.surface = mix_surfaces(c.surface, other);
+    dJointID j = dJointCreateContact(world, contact_group, &contact);
+    dJointAttach(j, r.body[index(c.body)], other_body);
+    dJointFeedback* fb = &feedback[joint_count];
+    *fb = dJointFeedback{};
+    dJointSetFeedback(j, fb);
+    contacts[contact_count++] = {robot_index, c.body, to_vec(contact.geom.pos), to_vec(contact.geom.normal),
+                                 contact.geom.depth, joint_count, false};
+    if (c.frp) {
+      FrpAccumulator& acc = r.frp[static_cast<std::size_t>(*c.frp)];
+      if (acc.count < kMaxFrpContacts) {
+        acc.pos[acc.count] = to_vec(contact.geom.pos);
+        acc.feedback[acc.count] = fb;
+        ++acc.count;
+      }
+    }
+    ++joint_count;
+  }
+
+  void collide() {
+    contact_count = 0;
+    joint_count = 0;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      RobotSim& r = *robots[i];
+      for (const ColliderSim& c : r.colliders) {
+        const int n = dCollide(c.geom, ground, kMaxContactsPerPair, &scratch[0].geom, sizeof(dContact));
+        for (int k = 0; k < n; ++k) add_contact(i, c, scratch[static_cast<std::size_t>(k)], field, nullptr);
+      }
+    }
+    // Robot against robot: the first robot's collider is the direct one.
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      for (std::size_t k = i + 1; k < robots.size(); ++k) {
+        RobotSim& a = *robots[i];
+        RobotSim& b = *robots[k];
+        for (const ColliderSim& ca : a.colliders) {
+          for (const ColliderSim& cb : b.colliders) {
+            const int n = dCollide(ca.geom, cb.geom, kMaxContactsPerPair, &scratch[0].geom, sizeof(dContact));
+            for (int m = 0; m < n; ++m) {
+              const std::size_t before = contact_count;
+              add_contact(i, ca, scratch[static_cast<std::size_t>(m)], cb.surface, b.body[index(cb.body)]);
+              if (contact_count > before) {
+                // The other robot's side of the same joint (ground truth only).
+                ContactRecord other = contacts[before];
+                other.robot = k;
+                other.body = cb.body;
+                other.on_body2 = true;
+                contacts[contact_count++] = other;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
+  // Separating-axis test of two boxes (BoxCollider::CheckCollisions, tolerance 0).
+  static bool boxes_overlap(const Vec3& pa, const Mat3& ra, const Vec3& ha, const Vec3& pb, const Mat3& rb,
+                            const Vec3& hb) {
+    const Vec3 d = pb - pa;
+    auto separated = [&](const Vec3& axis) {
+      if (axis.squaredNorm() < 1e-20) return false;
+      double reach = 0.0;
+      for (int i = 0; i < 3; ++i) reach += std::abs((ra.col(i) * ha[i]).dot(axis)) + std::abs((rb.col(i) * hb[i]).dot(axis));
+      return std::abs(d.dot(axis)) > reach;
+    };
+    for (int i = 0; i < 3; ++i)
+      if (separated(ra.col(i)) || separated(rb.col(i))) return false;
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (separated(ra.col(i).cross(rb.col(k)))) return false;
+    return true;
+  }
+
+  void self_collision_rule() {
+    if (!game_running()) return;
+    for (auto& rp : robots) {
+      RobotSim& r = *rp;
+      for (const auto& [a, b] : r.self_pairs) {
+        const ColliderSim& ca = r.colliders[a];
+        const ColliderSim& cb = r.colliders[b];
+        dBodyID ba = r.body[index(ca.body)];
+        dBodyID bb = r.body[index(cb.body)];
+        if (!boxes_overlap(to_vec(dBodyGetPosition(ba)), to_mat(dBodyGetRotation(ba)), ca.half_extent_ss,
+                           to_vec(dBodyGetPosition(bb)), to_mat(dBodyGetRotation(bb)), cb.half_extent_ss))
+          continue;
+        for (std::size_t j = 0; j < kJointCount; ++j)
+          if (ca.freeze[j] || cb.freeze[j]) r.freeze_until_s[j] = now() + kFreezeDuration_s;
+      }
+    }
+  }
+
+  void step() {
+    ensure_ode();
+    pre_physics();
+    collide();
+    if (options.fast)
+      dWorldQuickStep(world, kStep_s);
+    else
+      dWorldStep(world, kStep_s);
+    ++cycle;
+    if (game_running()) game_time += kStep_s;
+    self_collision_rule();
+    const bool see = options.vision && cycle % 3 == 0;
+    fill_visible_players();
+    for (std::size_t i = 0; i < robots.size(); ++i) sense(i, see);
+    dJointGroupEmpty(contact_group);
+  }
+
+  void bare_step() {
+    ensure_ode();
+    collide();
+    dWorldStep(world, kStep_s);
+    dJointGroupEmpty(contact_group);
+    contact_count = 0;
+    joint_count = 0;
+    for (auto& r : robots) {
+      for (auto& f : r->frp) f.count = 0;
+      r->truth_dirty = true;
+    }
+  }
+
+  // ---- perceptors ---------------------------------------------------------------------------
+  void fill_visible_players() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotSim& r = *robots[i];
+      VisiblePlayer& p = visible_players[i];
+      p.team = r.team;
+      p.unum = r.unum;
+      constexpr std::array<BodyId, protocol::kBodyPartCount> parts{BodyId::Head, BodyId::RLowerArm, BodyId::LLowerArm,
+                                                                   BodyId::RFoot, BodyId::LFoot};
+      for (std::size_t k = 0; k < parts.size(); ++k) p.world_p_part_m[k] = to_vec(dBodyGetPosition(r.body[index(parts[k])]));
+    }
+  }
+
+  void sense(std::size_t i, bool see) {
+    RobotSim& r = *robots[i];
+    protocol::Perception& p = r.perception;
+    p.has_time = true;
+    p.sim_time_s = now();
+    p.has_game_state = true;
+    p.game.game_time_s = game_time;
+    p.game.play_mode = play_mode;
+    p.game.score_left = score_left;
+    p.game.score_right = score_right;
+    if (r.announce) {
+      p.game.unum = r.unum;
+      p.game.team_side = r.side;
+      r.announce = false;
+    } else {
+      p.game.unum.reset();
+      p.game.team_side.reset();
+    }
+
+    const Mat3 torso_R = torso_rotation(r);
+    dBodyID torso = r.body[index(BodyId::Torso)];
+    p.has_gyro = true;
+    p.gyro_rad_s = from_simspark_body(torso_R.transpose() * to_vec(dBodyGetAngularVel(torso)));
+    p.has_accel = true;
+    p.accel_m_s2 = from_simspark_body(r.acc_ss);
+
+    p.joint_present.fill(false);
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (!r.hinge[j]) continue;
+      p.joint_present[j] = true;
+      p.joint_angle_rad[j] = dJointGetHingeAngle(r.hinge[j]);
+    }
+
+    for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k) {
+      protocol::FootContact& fc = p.foot[k];
+      FrpAccumulator& acc = r.frp[k];
+      if (!r.has_frp[k] || acc.count == 0) {
+        acc.last_center_ss.setZero();
+        acc.last_force_ss.setZero();
+        fc = protocol::FootContact{};
+        continue;
+      }
+      Vec3 force = Vec3::Zero();
+      Vec3 center = Vec3::Zero();
+      double sum = 0.0;
+      for (std::size_t c = 0; c < acc.count; ++c) {
+        const Vec3 f = to_vec(acc.feedback[c]->f1);
+        force += f;
+        const double len = f.norm();
+        center += acc.pos[c] * len;
+        sum += len;
+      }
+      if (sum != 0.0) {  // zero while the body is disabled: keep the last values
+        const BodyId foot = k == 0 ? BodyId::LFoot : k == 1 ? BodyId::RFoot : k == 2 ? BodyId::LToe : BodyId::RToe;
+        dBodyID fb = r.body[index(foot)];
+        const Mat3 foot_R = to_mat(dBodyGetRotation(fb));
+        acc.last_center_ss = foot_R.transpose() * (center / sum - to_vec(dBodyGetPosition(fb)));
+        acc.last_force_ss = foot_R.transpose() * force;
+      }
+      fc.contact = true;
+      fc.foot_p_contact_m = from_simspark_body(acc.last_center_ss);
+      fc.force_n = from_simspark_body(acc.last_force_ss);
+    }
+
+    if (see) {
+      dBodyID head = r.body[index(BodyId::Head)];
+      CameraPose cam{to_vec(dBodyGetPosition(head)), to_mat(dBodyGetRotation(head))};
+      std::size_t n = 0;
+      std::array<VisiblePlayer, kMaxRobots> seen_players{};
+      for (std::size_t o = 0; o < robots.size(); ++o)
+        if (!robots[o]->team.empty()) seen_players[n++] = visible_players[o];
+      r.camera.sense(cam, ball, std::span<const VisiblePlayer>(seen_players.data(), n), p.vision);
+    } else {
+      p.vision.present = false;
+    }
+
+    hear(i, p);
+    r.truth_dirty = true;
+  }
+
+  void hear(std::size_t listener, protocol::Perception& p) {
+    p.heard_count = 0;
+    const RobotSim& me = *robots[listener];
+    std::array<bool, 2> team_heard{};
+    for (std::size_t s = 0; s < said_count && p.heard_count < p.heard.size(); ++s) {
+      const RobotSim& speaker = *robots[said[s].robot];
+      const std::size_t team_slot = speaker.side == protocol::TeamSide::Right ? 1 : 0;
+      protocol::HeardMessage m;
+      m.team = speaker.team;
+      m.game_time_s = game_time;
+      m.message.assign(said[s].text.view());
+      if (said[s].robot == listener) {
+        m.direction_rad.reset();
+      } else {
+        if (team_heard[team_slot]) continue;  // one message per team and cycle
+        const Vec3 rel = to_vec(dBodyGetPosition(speaker.body[index(BodyId::Head)])) -
+                         to_vec(dBodyGetPosition(me.body[index(BodyId::Head)]));
+        if (rel.norm() > kHearDistance_m) continue;
+        const Vec3 local = to_mat(dBodyGetRotation(me.body[index(BodyId::Head)])).transpose() * rel;
+        m.direction_rad = std::atan2(local.y(), local.x()) - std::numbers::pi / 2.0;
+        if (*m.direction_rad <= -std::numbers::pi) *m.direction_rad += 2.0 * std::numbers::pi;
+        team_heard[team_slot] = true;
+      }
+      p.heard[p.heard_count++] = m;
+    }
+  }
+
+  const RobotTruth& truth(const RobotSim& rc) const {
+    RobotSim& r = const_cast<RobotSim&>(rc);
+    if (!r.truth_dirty) return r.truth;
+    RobotTruth& t = r.truth;
+    t.body_count = r.model.body_count();
+    double mass = 0.0;
+    t.world_p_com_m.setZero();
+    for (std::size_t k = 0; k < r.model.body_count(); ++k) {
+      dBodyID b = r.body[k];
+      BodyState& s = t.body[k];
+      s.world_p_m = to_vec(dBodyGetPosition(b));
+      s.world_R_simspark = to_mat(dBodyGetRotation(b));
+      s.world_R_body = s.world_R_simspark * simspark_R_robot();
+      s.world_v_m_s = to_vec(dBodyGetLinearVel(b));
+      s.world_w_rad_s = to_vec(dBodyGetAngularVel(b));
+      s.enabled = dBodyIsEnabled(b) != 0;
+      const double m = r.model.bodies[k].mass_kg;
+      t.world_p_com_m += m * s.world_p_m;
+      mass += m;
+    }
+    t.world_p_com_m /= mass;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (!r.hinge[j]) continue;
+      t.joint_angle_rad[j] = dJointGetHingeAngle(r.hinge[j]);
+      t.joint_rate_rad_s[j] = dJointGetHingeAngleRate(r.hinge[j]);
+    }
+    t.contact_count = 0;
+    std::size_t self_index = 0;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+      if (robots[i].get() == &r) self_index = i;
+    for (std::size_t c = 0; c < contact_count && t.contact_count < t.contact.size(); ++c) {
+      if (contacts[c].robot != self_index) continue;
+      ContactState& cs = t.contact[t.contact_count++];
+      cs.body = contacts[c].body;
+      cs.world_p_m = contacts[c].pos;
+      cs.world_normal = contacts[c].on_body2 ? Vec3(-contacts[c].normal) : contacts[c].normal;
+      cs.depth_m = contacts[c].depth;
+      const dJointFeedback& fb = feedback[contacts[c].joint];
+      cs.world_force_n = contacts[c].on_body2 ? to_vec(fb.f2) : to_vec(fb.f1);
+    }
+    r.truth_dirty = false;
+    return t;
+  }
+};
+
+// ---- World ----------------------------------------------------------------------------------
+
+World::World(WorldOptions options) : impl_(std::make_unique<Impl>(options)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+const WorldOptions& World::options() const { return impl_->options; }
+
+RobotIndex World::add_robot(const robot::RobotModel& model) { return impl_->add_robot(model); }
+std::size_t World::robot_count() const { return impl_->robots.size(); }
+const robot::RobotModel& World::model(RobotIndex r) const { return impl_->robot_at(r).model; }
+int World::robot_type(RobotIndex r) const { return impl_->robot_at(r).model.type.type; }
+
+int World::init_robot(RobotIndex ri, protocol::TeamSide side, std::string_view team_name, int unum) {
+  RobotSim& r = impl_->robot_at(ri);
+  const std::size_t s = side == protocol::TeamSide::Right ? 1 : 0;
+  auto& taken = impl_->unum_taken[s];
+  if (unum <= 0 || unum >= static_cast<int>(taken.size()) || taken[static_cast<std::size_t>(unum)]) {
+    unum = 0;
+    for (std::size_t k = 1; k < taken.size(); ++k)
+      if (!taken[k]) {
+        unum = static_cast<int>(k);
+        break;
+      }
+  }
+  if (unum > 0) taken[static_cast<std::size_t>(unum)] = true;
+  r.side = side;
+  r.team.assign(team_name);
+  r.unum = unum;
+  r.announce = true;
+  // GameStateAspect::RequestInitPosition: the slot, then the next one 3 agent radii lower.
+  Vec3& slot = impl_->next_slot[s];
+  const Vec3 pos = slot;
+  slot.y() -= 3.0 * kAgentRadius_m;
+  if (slot.y() < -kFieldWidth_m / 2.0) {
+    slot.y() = kFieldWidth_m / 2.0 - 2.0 * kAgentRadius_m;
+    slot.x() += (s == 0 ? 1.0 : -1.0) * 2.0 * kAgentRadius_m;
+  }
+  impl_->move_and_rotate(r, pos, deg_to_rad(s == 0 ? -90.0 : 90.0));
+  return unum;
+}
+
+std::optional<protocol::TeamSide> World::team_side(RobotIndex r) const { return impl_->robot_at(r).side; }
+int World::unum(RobotIndex r) const { return impl_->robot_at(r).unum; }
+
+void World::reset_zero_pose(RobotIndex r, const Eigen::Vector3d& world_p_torso_m, double yaw_rad) {
+  impl_->reset_zero_pose(impl_->robot_at(r), world_p_torso_m, yaw_rad);
+}
+void World::move_agent_pos(RobotIndex r, const Eigen::Vector3d& world_p_torso_m) {
+  impl_->move(impl_->robot_at(r), world_p_torso_m);
+}
+void World::move_agent(RobotIndex r, const Eigen::Vector3d& world_p_torso_m, double ang_deg) {
+  impl_->move_and_rotate(impl_->robot_at(r), world_p_torso_m, deg_to_rad(ang_deg));
+}
+
+void World::set_command(RobotIndex ri, const protocol::EffectorCommand& command) {
+  RobotSim& r = impl_->robot_at(ri);
+  r.incoming = actions_from(command);
+  r.has_incoming = true;
+}
+
+bool World::set_command_text(RobotIndex r, std::string_view agent_message) {
+  protocol::EffectorCommand cmd;
+  protocol::EffectorReadCounters counters;
+  if (impl_->reader.read(agent_message, cmd, counters)) return false;
+  set_command(r, cmd);
+  return true;
+}
+
+void World::set_pending_command(RobotIndex ri, const protocol::EffectorCommand& command) {
+  RobotSim& r = impl_->robot_at(ri);
+  r.pending = actions_from(command);
+  r.has_pending = true;
+}
+
+bool World::set_pending_command_text(RobotIndex r, std::string_view agent_message) {
+  protocol::EffectorCommand cmd;
+  protocol::EffectorReadCounters counters;
+  if (impl_->reader.read(agent_message, cmd, counters)) return false;
+  set_pending_command(r, cmd);
+  return true;
+}
+
+void World::apply_force(RobotIndex ri, robot::BodyId body, const Eigen::Vector3d& f) {
+  RobotSim& r = impl_->robot_at(ri);
+  dBodyID b = r.body.at(index(body));
+  if (!b) throw std::out_of_range("strider::sim::World::apply_force: the robot has no such body");
+  dBodyEnable(b);
+  dBodyAddForce(b, f.x(), f.y(), f.z());
+}
+
+void World::apply_force_at(RobotIndex ri, robot::BodyId body, const Eigen::Vector3d& f, const Eigen::Vector3d& p) {
+  RobotSim& r = impl_->robot_at(ri);
+  dBodyID b = r.body.at(index(body));
+  if (!b) throw std::out_of_range("strider::sim::World::apply_force_at: the robot has no such body");
+  dBodyEnable(b);
+  dBodyAddForceAtPos(b, f.x(), f.y(), f.z(), p.x(), p.y(), p.z());
+}
+
+void World::apply_impulse(RobotIndex r, robot::BodyId body, const Eigen::Vector3d& j) {
+  apply_force(r, body, j / kStep_s);
+}
+
+void World::set_play_mode(protocol::PlayMode mode) { impl_->play_mode = mode; }
+protocol::PlayMode World::play_mode() const { return impl_->play_mode; }
+void World::set_game_time(double t) { impl_->game_time = t; }
+double World::game_time_s() const { return impl_->game_time; }
+void World::set_score(int left, int right) {
+  impl_->score_left = left;
+  impl_->score_right = right;
+}
+double World::sim_time_s() const { return impl_->now(); }
+std::uint64_t World::cycle() const { return impl_->cycle; }
+void World::set_cycle(std::uint64_t c) { impl_->cycle = c; }
+void World::set_ball(const Eigen::Vector3d& p) { impl_->ball = p; }
+Eigen::Vector3d World::ball() const { return impl_->ball; }
+
+void World::step() { impl_->step(); }
+
+const protocol::Perception& World::perception(RobotIndex r) const { return impl_->robot_at(r).perception; }
+
+std::string_view World::perception_text(RobotIndex r) {
+  std::string_view text;
+  if (impl_->writer.write(impl_->robot_at(r).perception, text)) return {};
+  return text;
+}
+
+const RobotTruth& World::truth(RobotIndex r) const { return impl_->truth(impl_->robot_at(r)); }
+
+bool World::frozen(RobotIndex ri) const {
+  const RobotSim& r = impl_->robot_at(ri);
+  for (std::size_t k = 0; k < r.model.body_count(); ++k)
+    if (dBodyIsEnabled(r.body[k])) return false;
+  return true;
+}
+
+double World::joint_freeze_s(RobotIndex ri, JointId j) const {
+  const RobotSim& r = impl_->robot_at(ri);
+  return std::max(0.0, r.freeze_until_s[strider::index(j)] - impl_->now());
+}
+
+void bare_ode_step(World& world) { world.impl_->bare_step(); }
+
+}  // namespace strider::sim

@@ -1,0 +1,2 @@
+# Tests of the embedded simulator (the server side's tests are added beside these).
+strider_add_test(sim_replay SOURCES test_dynamic_replay.cpp DEPS strider::sim strider::robot)
