@@ -4,5 +4,6 @@ set(STRIDER_CONTROL_SOURCES
   discretisation.cpp
   dare.cpp
   lqg.cpp
+  joint_servo.cpp
 )
 strider_add_library(control SOURCES ${STRIDER_CONTROL_SOURCES} DEPS strider::planning strider::common Eigen3::Eigen)

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "../policy/alloc_counter.hpp"
 #include "strider/common/units.hpp"
@@ -18,6 +19,7 @@ using strider::JointArray;
 using strider::JointId;
 using strider::control::JointServoLimits;
 using strider::control::JointServoParams;
+using strider::control::JointServoInput;
 using strider::control::servo_joint;
 using strider::control::servo_step;
 
@@ -25,73 +27,93 @@ constexpr double kLo = deg_to_rad(-25.0);  // hip pitch limits
 constexpr double kHi = deg_to_rad(100.0);
 constexpr double kVmax = 6.1395;
 
-JointServoParams params(double gain = 5.0) {
-  return {.gain_per_s = gain, .limit_margin_rad = deg_to_rad(0.5), .lookahead_s = 0.04};
+JointServoParams params(double gain = 5.0) { return {.gain_per_s = gain, .limit_margin_rad = deg_to_rad(0.5)}; }
+
+// One joint at rest (no command in flight) unless a previous speed is given.
+strider::control::JointSpeed servo(double angle, double target, const JointServoParams& p, double previous = 0.0,
+                                   double vmax = kVmax) {
+  return servo_joint({angle, target, previous}, kLo, kHi, vmax, p);
 }
 
 TEST(JointServo, ProportionalInsideTheLimits) {
-  const auto s = servo_joint(0.2, 0.5, kLo, kHi, kVmax, params(5.0));
+  const auto s = servo(0.2, 0.5, params(5.0));
   EXPECT_DOUBLE_EQ(s.speed_rad_s, 5.0 * 0.3);
   EXPECT_FALSE(s.capped);
   EXPECT_FALSE(s.at_limit);
-  EXPECT_DOUBLE_EQ(servo_joint(0.5, 0.2, kLo, kHi, kVmax, params(5.0)).speed_rad_s, -1.5);
-  EXPECT_EQ(servo_joint(0.5, 0.5, kLo, kHi, kVmax, params(5.0)).speed_rad_s, 0.0);
+  EXPECT_DOUBLE_EQ(servo(0.5, 0.2, params(5.0)).speed_rad_s, -1.5);
+  EXPECT_EQ(servo(0.5, 0.5, params(5.0)).speed_rad_s, 0.0);
 }
 
 TEST(JointServo, ClampedToTheMaximumSpeed) {
-  const auto s = servo_joint(-0.3, 1.5, kLo, kHi, kVmax, params(20.0));
+  const auto s = servo(-0.3, 1.5, params(20.0));
   EXPECT_EQ(s.speed_rad_s, kVmax);
   EXPECT_TRUE(s.capped);
-  EXPECT_EQ(servo_joint(1.5, -0.3, kLo, kHi, 2.0, params(20.0)).speed_rad_s, -2.0);
+  EXPECT_EQ(servo(1.5, -0.3, params(20.0), 0.0, 2.0).speed_rad_s, -2.0);
 }
 
 TEST(JointServo, TargetBeyondALimitStopsAtTheMargin) {
   const double inner = kHi - deg_to_rad(0.5);
-  EXPECT_EQ(servo_joint(inner, deg_to_rad(150.0), kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
+  EXPECT_EQ(servo(inner, deg_to_rad(150.0), params()).speed_rad_s, 0.0);
   // Approaching: speed = gain x distance to the margin, below the latency cap.
-  const auto s = servo_joint(inner - 0.1, deg_to_rad(150.0), kLo, kHi, kVmax, params(5.0));
+  const auto s = servo(inner - 0.1, deg_to_rad(150.0), params(5.0));
   EXPECT_NEAR(s.speed_rad_s, 0.5, 1e-12);
   EXPECT_TRUE(s.capped);
 }
 
-TEST(JointServo, HighGainIsCappedByTheLatencyNearALimit) {
+TEST(JointServo, TheCommandInFlightIsAccountedFor) {
   const double inner = kHi - deg_to_rad(0.5);
-  const auto s = servo_joint(inner - 0.01, inner, kLo, kHi, kVmax, params(80.0));
-  EXPECT_NEAR(s.speed_rad_s, 0.01 / 0.04, 1e-12);  // 80 x 0.01 = 0.8 would overshoot in 0.04 s
+  // At rest 0.05 below the inner limit, gain 80 would ask 4 rad/s: one cycle of it would overshoot.
+  auto s = servo(inner - 0.05, inner, params(80.0));
+  EXPECT_NEAR(s.speed_rad_s, 0.05 / strider::kCycle_s, 1e-12);
   EXPECT_TRUE(s.capped);
+  // With 1.5 rad/s still in flight the joint reaches inner - 0.02 first: only 0.02 is left.
+  s = servo(inner - 0.05, inner, params(80.0), 1.5);
+  EXPECT_NEAR(s.speed_rad_s, 0.02 / strider::kCycle_s, 1e-12);
+  // With 3 rad/s in flight it will pass the inner limit anyway: no further push (but no brake
+  // either, the target is still ahead).
+  s = servo(inner - 0.05, inner, params(80.0), 3.0);
+  EXPECT_EQ(s.speed_rad_s, 0.0);
 }
 
 TEST(JointServo, AtOrPastALimitPointsBackInside) {
-  auto s = servo_joint(kHi + deg_to_rad(3.0), kHi, kLo, kHi, kVmax, params());
+  auto s = servo(kHi + deg_to_rad(3.0), kHi, params());
   EXPECT_TRUE(s.at_limit);
   EXPECT_LT(s.speed_rad_s, 0.0);
-  s = servo_joint(kLo, kLo - 1.0, kLo, kHi, kVmax, params());
+  s = servo(kLo, kLo - 1.0, params());
   EXPECT_TRUE(s.at_limit);
   EXPECT_GT(s.speed_rad_s, 0.0);
   EXPECT_NEAR(s.speed_rad_s, 5.0 * deg_to_rad(0.5), 1e-12);
 }
 
 TEST(JointServo, NonFiniteInputHoldsStill) {
-  EXPECT_EQ(servo_joint(std::nan(""), 0.0, kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
-  EXPECT_EQ(servo_joint(0.0, INFINITY, kLo, kHi, kVmax, params()).speed_rad_s, 0.0);
+  EXPECT_EQ(servo(std::nan(""), 0.0, params()).speed_rad_s, 0.0);
+  EXPECT_EQ(servo(0.0, INFINITY, params()).speed_rad_s, 0.0);
 }
 
 TEST(JointServo, NeverDrivesTowardsAStopOverRandomStates) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> angle(kLo - 0.2, kHi + 0.2);
   std::uniform_real_distribution<double> gain(0.0, 100.0);
+  std::uniform_real_distribution<double> previous(-kVmax, kVmax);
   const double margin = deg_to_rad(0.5);
   for (int i = 0; i < 100000; ++i) {
     const double a = angle(rng);
-    const JointServoParams p = params(gain(rng));
-    const auto s = servo_joint(a, angle(rng), kLo, kHi, kVmax, p);
+    const double v0 = previous(rng);
+    const auto s = servo(a, angle(rng), params(gain(rng)), v0);
     ASSERT_LE(std::abs(s.speed_rad_s), kVmax);
-    if (a >= kHi - margin) ASSERT_LE(s.speed_rad_s, 0.0) << a;
-    if (a <= kLo + margin) ASSERT_GE(s.speed_rad_s, 0.0) << a;
-    if (a > kLo + margin && a < kHi - margin) {
-      const double reach = a + s.speed_rad_s * p.lookahead_s;  // where the command carries it
-      ASSERT_LE(reach, kHi - margin + 1e-12);
-      ASSERT_GE(reach, kLo + margin - 1e-12);
+    const double predicted = a + strider::kCycle_s * v0;  // when this command takes over
+    const double reach = predicted + strider::kCycle_s * s.speed_rad_s;
+    if (s.speed_rad_s > 0.0) {
+      ASSERT_LE(reach, kHi - margin + 1e-12) << a << " " << v0;
+    }
+    if (s.speed_rad_s < 0.0) {
+      ASSERT_GE(reach, kLo + margin - 1e-12) << a << " " << v0;
+    }
+    if (a >= kHi) {
+      ASSERT_LE(s.speed_rad_s, 0.0);
+    }
+    if (a <= kLo) {
+      ASSERT_GE(s.speed_rad_s, 0.0);
     }
   }
 }
@@ -123,17 +145,44 @@ int run_hinge(Servo servo, double start, double target, int steps, double& final
 }
 
 TEST(JointServo, ClosedLoopAgainstTheServerHingeNeverHitsTheStop) {
-  for (const double gain : {5.0, 20.0, 60.0}) {
+  for (const double gain : {5.0, 12.5, 20.0, 60.0}) {
     const JointServoParams p = params(gain);
+    double previous = 0.0;
     double end = 0.0;
     double peak = 0.0;
     const int dropped = run_hinge(
-        [&](double a, double t) { return servo_joint(a, t, kLo, kHi, kVmax, p).speed_rad_s; }, 0.0,
-        deg_to_rad(120.0), 400, end, peak);
+        [&](double a, double t) {
+          previous = servo(a, t, p, previous).speed_rad_s;
+          return previous;
+        },
+        0.0, deg_to_rad(120.0), 400, end, peak);
     EXPECT_EQ(dropped, 0) << gain;
-    EXPECT_LT(peak, kHi) << gain;
-    EXPECT_NEAR(end, kHi - deg_to_rad(0.5), 1e-3) << gain;
+    EXPECT_LE(peak, kHi - deg_to_rad(0.5) + 1e-12) << gain;
+    if (gain <= 20.0) {
+      EXPECT_NEAR(end, kHi - deg_to_rad(0.5), 1e-6) << gain;
+    }
   }
+}
+
+TEST(JointServo, LowGainMatchesTheClosedFormOfTheDelayedLoop) {
+  // Far from the limits the servo is plain P control with the two-cycle latency:
+  // e[k+2] = e[k+1] - gain dt e[k]; with gain dt = 0.1 the poles are real (no overshoot).
+  const JointServoParams p = params(5.0);
+  double previous = 0.0;
+  double end = 0.0;
+  double peak = 0.0;
+  std::vector<double> angles;
+  run_hinge(
+      [&](double a, double t) {
+        angles.push_back(a);
+        previous = servo(a, t, p, previous).speed_rad_s;
+        return previous;
+      },
+      0.0, 0.5, 60, end, peak);
+  std::vector<double> e{0.5, 0.5};  // e[0], e[1]: nothing acts before the first command lands
+  while (e.size() < angles.size()) e.push_back(e[e.size() - 1] - 5.0 * strider::kCycle_s * e[e.size() - 2]);
+  for (std::size_t k = 0; k < angles.size(); ++k) EXPECT_NEAR(0.5 - angles[k], e[k], 1e-12) << k;
+  EXPECT_LE(peak, 0.5);
 }
 
 TEST(JointServo, ANaiveServoGetsStuckOnTheStop) {
@@ -161,27 +210,27 @@ TEST(JointServo, StepServesEveryJointOfTheTypeAndNoOther) {
   JointArray<double> target{};
   target.fill(0.1);
   target[strider::index(JointId::LKnee)] = 0.3;
-  const auto out = servo_step(angle, target, nao_like_limits(strider::kJointCountNoToes), params(5.0));
+  const auto out = servo_step({angle, target, {}}, nao_like_limits(strider::kJointCountNoToes), params(5.0));
   EXPECT_DOUBLE_EQ(out.speed_rad_s[strider::index(JointId::HeadYaw)], 0.5);
   EXPECT_DOUBLE_EQ(out.speed_rad_s[strider::index(JointId::LKnee)], 1.5);
   EXPECT_EQ(out.speed_rad_s[strider::index(JointId::LToe)], 0.0);
   EXPECT_EQ(out.speed_rad_s[strider::index(JointId::RToe)], 0.0);
-  const auto with_toes = servo_step(angle, target, nao_like_limits(strider::kJointCount), params(5.0));
+  const auto with_toes = servo_step({angle, target, {}}, nao_like_limits(strider::kJointCount), params(5.0));
   EXPECT_DOUBLE_EQ(with_toes.speed_rad_s[strider::index(JointId::RToe)], 0.5);
 }
 
 TEST(JointServo, StepDoesNotAllocate) {
-  JointArray<double> angle{};
-  JointArray<double> target{};
-  target.fill(0.2);
+  JointServoInput in;
+  in.target_rad.fill(0.2);
   const JointServoLimits limits = nao_like_limits(strider::kJointCount);
   const JointServoParams p = params(5.0);
   double sum = 0.0;
   const strider::testing::AllocationCounter counter;
   for (int i = 0; i < 1000; ++i) {
-    const auto out = servo_step(angle, target, limits, p);
+    const auto out = servo_step(in, limits, p);
+    in.previous_speed_rad_s = out.speed_rad_s;
     sum += out.speed_rad_s[0];
-    angle[0] += 1e-4;
+    in.angle_rad[0] += 1e-4;
   }
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_GT(sum, 0.0);

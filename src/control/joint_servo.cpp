@@ -1,0 +1,58 @@
+#include "strider/control/joint_servo.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "strider/common/units.hpp"
+
+namespace strider::control {
+
+void declare_block(params::Block& block, JointServoParams& p) {
+  block.real("gain_per_s", p.gain_per_s,
+             {.unit = params::kPerSecond, .def = 5.0, .min = 0.0, .max = 100.0,
+              .doc = "Servo gain: hinge speed = gain x (target - angle)."});
+  block.real("limit_margin_deg", p.limit_margin_rad,
+             {.unit = params::kDegrees, .def = 0.5, .min = 0.0, .max = 10.0,
+              .doc = "Targets and predicted angles are kept this far inside each joint limit."});
+}
+
+JointSpeed servo_joint(const JointState& joint, double lower_rad, double upper_rad, double max_speed_rad_s,
+                       const JointServoParams& params) {
+  JointSpeed out;
+  const double angle = joint.angle_rad;
+  if (!std::isfinite(angle) || !std::isfinite(joint.target_rad) || !std::isfinite(joint.previous_speed_rad_s)) {
+    out.capped = true;
+    return out;  // no measurement or no target: hold still
+  }
+  const double margin = std::min(params.limit_margin_rad, 0.5 * (upper_rad - lower_rad));
+  const double inner_lower = lower_rad + margin;
+  const double inner_upper = upper_rad - margin;
+  out.at_limit = angle <= lower_rad || angle >= upper_rad;
+
+  const double wanted = params.gain_per_s * (joint.target_rad - angle);
+  const double target = std::clamp(joint.target_rad, inner_lower, inner_upper);
+  double speed = std::clamp(params.gain_per_s * (target - angle), -max_speed_rad_s, max_speed_rad_s);
+  // Where the joint is when this command takes over from the one in flight; one cycle of this
+  // command must end inside the inner range.
+  const double predicted = angle + kCycle_s * joint.previous_speed_rad_s;
+  if (speed > 0.0) speed = std::min(speed, std::max(0.0, inner_upper - predicted) / kCycle_s);
+  if (speed < 0.0) speed = std::max(speed, -std::max(0.0, predicted - inner_lower) / kCycle_s);
+  out.speed_rad_s = speed;
+  out.capped = speed != wanted;
+  return out;
+}
+
+JointServoOutput servo_step(const JointServoInput& in, const JointServoLimits& limits, const JointServoParams& params) {
+  JointServoOutput out;
+  const std::size_t n = std::min(limits.joint_count, kJointCount);
+  for (std::size_t i = 0; i < n; ++i) {
+    const JointSpeed s = servo_joint({in.angle_rad[i], in.target_rad[i], in.previous_speed_rad_s[i]},
+                                     limits.lower_rad[i], limits.upper_rad[i], limits.max_speed_rad_s[i], params);
+    out.speed_rad_s[i] = s.speed_rad_s;
+    out.at_limit[i] = s.at_limit;
+    out.speed_capped[i] = s.capped;
+  }
+  return out;
+}
+
+}  // namespace strider::control
