@@ -102,6 +102,7 @@ void reset(Perception& p) {
   v.player_count = 0;
   v.line_count = 0;
   v.order_count = 0;
+  v.order_overflowed = false;
   v.overflow_count = 0;
   p.heard_count = 0;
   p.world_p_torso_m.reset();
@@ -110,8 +111,13 @@ void reset(Perception& p) {
 }
 
 void push_order(Vision& v, SeenKind kind, std::size_t index) {
-  if (v.order_count < kMaxSeenItems)
-    v.order[v.order_count++] = SeenRef{kind, static_cast<std::uint8_t>(index)};
+  if (v.order_overflowed) return;
+  if (v.order_count == kMaxSeenItems) {
+    v.order_overflowed = true;
+    v.order_count = 0;
+    return;
+  }
+  v.order[v.order_count++] = SeenRef{kind, static_cast<std::uint8_t>(index)};
 }
 
 Error decode_time(Node list, Perception& p) {

@@ -71,7 +71,7 @@ void seen_item(Writer& w, const Vision& v, SeenRef ref) {
       if (ref.index >= v.player_count) return;
       const SeenPlayer& pl = v.players[ref.index];
       w.space().open("P");
-      w.space().open("team").atom(pl.team.view()).close();
+      if (!pl.team.empty()) w.space().open("team").atom(pl.team.view()).close();
       if (pl.id) w.space().open("id").integer(*pl.id).close();
       for (std::size_t b = 0; b < kBodyPartCount; ++b) {
         if (!pl.part_seen[b]) continue;

@@ -23,3 +23,7 @@ if(STRIDER_TESTS AND TARGET strider-dump)
             -DEXPECT_JSON_LINES=2 "-DEXPECT_STDERR=line 3: message ends inside a list"
             -P ${PROJECT_SOURCE_DIR}/tests/protocol/run_dump.cmake)
 endif()
+
+# Fuzzers (clang, -DSTRIDER_FUZZ=ON); seeds in tests/fuzz/seeds/{perception,sexp}/.
+strider_add_fuzzer(perception SOURCES fuzz_perception.cpp DEPS strider::protocol)
+strider_add_fuzzer(sexp SOURCES fuzz_sexp.cpp DEPS strider::sexp)

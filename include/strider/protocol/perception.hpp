@@ -159,8 +159,11 @@ struct Vision {
   std::array<SeenLine, kMaxSeenLines> lines{};
   std::size_t line_count = 0;
   // Entries in message order. A writer given order_count == 0 uses the server's usual order.
+  // A message with more entries than order holds (repeated names) drops the order:
+  // order_overflowed is set and order_count is 0.
   std::array<SeenRef, kMaxSeenItems> order{};
   std::size_t order_count = 0;
+  bool order_overflowed = false;
   std::uint32_t overflow_count = 0;  // players/lines dropped because the arrays were full
 };
 
