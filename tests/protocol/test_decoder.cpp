@@ -382,6 +382,13 @@ TEST(PerceptionDecoder, EveryPlayModeAndTheTeamFields) {
   EXPECT_EQ(p.game.play_mode, PlayMode::Unknown);
   EXPECT_EQ(p.counters.unknown_names, 1u);
   EXPECT_EQ(decoder.decode("(GS (team middle))", p).code, sexp::ErrorCode::Malformed);
+  // "unknown" is the enum's name for Unknown, not a server play mode.
+  EXPECT_EQ(play_mode_from_name("unknown"), PlayMode::Unknown);
+  // The enum lists the server's play modes in the server's order, after Unknown: the server's
+  // play-mode number is value - BeforeKickOff.
+  EXPECT_EQ(static_cast<int>(PlayMode::PlayOn) - static_cast<int>(PlayMode::BeforeKickOff), 3);
+  EXPECT_EQ(static_cast<int>(PlayMode::GameOver) - static_cast<int>(PlayMode::BeforeKickOff), 12);
+  EXPECT_EQ(static_cast<int>(PlayMode::PassRight) - static_cast<int>(PlayMode::BeforeKickOff), 20);
 }
 
 TEST(PerceptionDecoder, HearBothFormats) {

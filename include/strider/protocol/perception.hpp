@@ -24,8 +24,9 @@ namespace strider::protocol {
 // ---------------------------------------------------------------------------------------------
 // Game state
 
-// The server's play modes (rcssserver3d's names, listed by play_mode_name()). Unknown: a name
-// this version does not know (the decoder counts it).
+// The server's play modes (rcssserver3d's names, listed by play_mode_name()), in the server's
+// order after Unknown: the server's play-mode number is value - BeforeKickOff (0 .. 20).
+// Unknown: a name this version does not know (the decoder counts it).
 enum class PlayMode : std::uint8_t {
   Unknown,
   BeforeKickOff,
