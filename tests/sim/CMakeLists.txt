@@ -1,3 +1,4 @@
 # Tests of the embedded simulator (the server side's tests are added beside these).
 strider_add_test(sim_replay SOURCES test_dynamic_replay.cpp DEPS strider::sim strider::robot)
 strider_add_test(sim_reference_runs SOURCES test_reference_runs.cpp DEPS strider::sim strider::robot)
+strider_add_test(sim_physics SOURCES test_physics.cpp DEPS strider::sim strider::robot Threads::Threads)
