@@ -12,7 +12,8 @@
 // One message may hold several commands; each top-level list is one. As on the server, a list
 // whose name is not a command is skipped and counted (the server logs "Couldn't parse command"),
 // a known command with missing or bad arguments does nothing (counted as rejected), and text
-// that is not an S-expression at all is dropped whole (counted).
+// that is not an S-expression at all is dropped whole (counted). The server's select, repos and
+// getAck are not supported (counted as unknown).
 //
 // Units: metres, m/s, s; the angle of `move` is converted here to the robot's heading in
 // radians (0 faces +x, counter-clockwise, as beam's rot), so both conventions live in one place.
@@ -72,6 +73,8 @@ struct TrainerCounters {
   std::uint32_t rejected_commands = 0;   // a known command with missing or bad arguments
   std::uint32_t malformed_messages = 0;  // not an S-expression (unbalanced, truncated, ...)
   std::uint32_t unknown_agents = 0;      // applied to a (unum, team) no robot has
+  std::uint32_t unsupported = 0;         // parsed but not applicable here: (ball (vel ...)), the
+                                         // World's ball having no dynamics
 };
 
 // Parses one monitor-port message, appending its commands to out (cleared first). The document
