@@ -20,7 +20,6 @@ HipAxisOutput plan_hip_axis(const HipAxisInput& in, const HipModel& m) {
   const double sq = std::sqrt(mu);
   const double tf = m.step_period_s;
   HipAxisOutput out;
-  out.xf_m = 0.5 * (in.support_m + in.next_support_m);
 
   // Torso sinusoid and the particular solution of its oscillating part.
   double kappa = 0.0;
@@ -36,6 +35,8 @@ HipAxisOutput plan_hip_axis(const HipAxisInput& in, const HipModel& m) {
     th_0 = sample(in.torso_rad, 0.0, tf, in.swing);
     th_f = sample(in.torso_rad, tf, tf, in.swing);
   }
+  // x_f: the total COM x_c + a theta_to midway between the support feet (see the header).
+  out.xf_m = 0.5 * (in.support_m + in.next_support_m) - m.theta_gain_m * th_f.value;
   const double g0 = in.zmp_m - m.theta_gain_m * theta0;
   const double xp_t = kappa * (th_t.value - theta0);
   const double xp_0 = kappa * (th_0.value - theta0);

@@ -46,8 +46,15 @@ TEST_P(HipPlanner, MeetsItsBoundaryValues) {
     EXPECT_NEAR(plan_hip_axis(in, hip_).com_m, in.x0_m, 1e-12) << kind_name(GetParam());
     in.t_s = hip_.step_period_s;
     const HipAxisOutput end = plan_hip_axis(in, hip_);
-    EXPECT_NEAR(end.com_m, 0.5 * (in.support_m + in.next_support_m), 1e-12);
-    EXPECT_DOUBLE_EQ(end.xf_m, 0.5 * (0.013 + 0.071));
+    // x_f: the total COM x_c + a theta midway between the feet (x_c itself for the LIPMs).
+    const double a = model_.coefficients(hip_.mu_1_s2).theta_gain_m;
+    const double mid = 0.5 * (in.support_m + in.next_support_m);
+    EXPECT_NEAR(end.com_m + a * end.torso_rad.value, mid, 1e-12);
+    EXPECT_DOUBLE_EQ(end.xf_m, end.com_m);
+    if (GetParam() != DynamicsModelKind::TwoMass) {
+      EXPECT_EQ(a, 0.0);
+      EXPECT_NEAR(end.com_m, mid, 1e-12);
+    }
   }
 }
 
@@ -89,7 +96,7 @@ TEST_P(HipPlanner, EqualsEquation9WithAConstantTorso) {
   const double gx = in.zmp_m - c.theta_gain_m * theta;  // + b/mu theta'' = 0
   const double sq = std::sqrt(hip_.mu_1_s2);
   const double t0 = 0.0, tf = hip_.step_period_s, x0 = in.x0_m;
-  const double xf = 0.5 * (in.support_m + in.next_support_m);
+  const double xf = 0.5 * (in.support_m + in.next_support_m) - c.theta_gain_m * theta;
   for (int i = 0; i <= 20; ++i) {
     const double t = tf * i / 20.0;
     in.t_s = t;

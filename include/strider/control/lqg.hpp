@@ -69,9 +69,14 @@ using IntegralVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxInputs, 1
 // Per-axis weights and noise. Entries follow the two-mass state order
 // [x_c, x_c', theta_to, theta_to'] and input order [p, theta_to'']; the LIPM variants use the
 // first two state entries, the first integral entry and the first input entry.
+// Default weights: chosen so that the paper's omnidirectional command sequence (through the
+// walk's command lag filter) keeps the commanded ZMP within about 60% of the NAO sole on every
+// model (tests/control/test_walk_invariants.cpp prints the figure): a ZMP deviation of 1 m costs
+// as much as a COM error of 1 m; velocity errors are weighted lightly, since the reference
+// velocity of eq. (9) jumps at step boundaries when the command changes.
 struct LqgParams {
-  std::array<double, kMaxStates> state_weight{1.0e4, 1.0, 1.0e2, 1.0};
-  std::array<double, kMaxInputs> integral_weight{1.0e2, 1.0};
+  std::array<double, kMaxStates> state_weight{1.0, 0.1, 1.0, 0.1};
+  std::array<double, kMaxInputs> integral_weight{1.0, 1.0};
   std::array<double, kMaxInputs> input_weight{1.0, 1.0e-4};
   std::array<double, kMaxStates> process_noise_variance{1e-8, 1e-6, 1e-8, 1e-6};
   std::array<double, kMaxStates> measurement_noise_variance{6.25e-4, 6.25e-4, 6.25e-4, 6.25e-4};

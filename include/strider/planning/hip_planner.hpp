@@ -16,8 +16,15 @@
 // variants, a = b = 0) this is eq. (9) verbatim.
 //
 // Boundary values: t_0 = 0, t_f = T (the step period), x_0 = the COM at the start of the step
-// (the previous step's x_f, so the COM is continuous across steps), x_f = (f_i + f_{i+1}) / 2,
-// midway between the current and the next support foot (paper, section 5).
+// (the previous step's x_f, so the COM is continuous across steps), and x_f midway between the
+// current and the next support foot (paper, section 5): x_f = (f_i + f_{i+1}) / 2 - a theta(t_f).
+// For the LIPM variants (a = 0) that is the paper's rule verbatim; for the two-mass model it puts
+// the total COM, x_c + a theta_to (the ZMP-neutral point of eq. (4)), midway, so that a leaning
+// torso shifts the hips back instead of dragging the whole COM off the feet.
+// Velocity at step boundaries: eq. (9) fixes positions only. In a steady gait (constant command
+// with Y = alpha = 0) the velocity is continuous as well when every torso sinusoid crosses its
+// offset at the step boundaries (cosine phase +-pi/2); otherwise the reference velocity jumps
+// and the LQG absorbs the jump.
 // mu: constant over the step. For the vertical-COM models mu(t) varies; the planner uses its
 // step average (DynamicsModel::step_mean_mu); the LQG works on the per-cycle mu.
 // Double support: eq. (9) assumes a constant ZMP over the step (T_ds = 0, the paper's setting);
