@@ -121,7 +121,7 @@ LegIkResult solve_leg_ik(const LegIkModel& leg, const Eigen::Matrix3d& torso_R_f
   if (!torso_R_foot.allFinite() || !torso_p_sole_m.allFinite()) {
     result.status.invalid_input = true;
     for (std::size_t i = 0; i < 6; ++i)
-      result.angles_rad[i] = std::clamp(0.0, leg.lower_rad[i], leg.upper_rad[i]);
+      result.angles_rad[i] = result.unclamped_rad[i] = std::clamp(0.0, leg.lower_rad[i], leg.upper_rad[i]);
     return result;
   }
   const Eigen::Vector3d& hip = leg.torso_p_hip_m;
@@ -213,6 +213,7 @@ LegIkResult solve_leg_ik(const LegIkModel& leg, const Eigen::Matrix3d& torso_R_f
   const LegAngles exact{q1, q2, q3, wrap_pi(q4), q5, q6};
   for (std::size_t i = 0; i < 6; ++i) {
     const double a = std::isfinite(exact[i]) ? exact[i] : 0.0;
+    result.unclamped_rad[i] = a;
     result.angles_rad[i] = std::clamp(a, leg.lower_rad[i], leg.upper_rad[i]);
     // A clamp by less than 1e-12 rad is rounding of a target exactly on a limit, not a violation.
     if (std::abs(result.angles_rad[i] - a) > 1e-12 || !std::isfinite(exact[i]))

@@ -14,3 +14,7 @@ strider_add_test(robot_kinematics
 strider_add_benchmark(robot_kinematics
   SOURCES bench_kinematics.cpp
   DEPS strider::robot)
+
+strider_add_test(leg_ik
+  SOURCES test_leg_ik.cpp
+  DEPS strider::robot)

@@ -86,7 +86,10 @@ struct LegIkStatus {
 };
 
 struct LegIkResult {
-  LegAngles angles_rad{};
+  LegAngles angles_rad{};  // within the joint limits, always finite
+  // The closed-form solution before the joint-limit clamp (for a reach-clamped target: of the
+  // moved target). Equal to angles_rad unless status.limit_clamped; may lie outside the limits.
+  LegAngles unclamped_rad{};
   LegIkStatus status;
 };
 
