@@ -468,7 +468,7 @@ void Schema::load_file(const std::filesystem::path& file) const {
 
 std::string Schema::default_yaml() const {
   std::ostringstream out;
-  out << "# Strider parameters: every key is required (see --describe-params).\n";
+  out << "# Strider parameters, written from their schema: every key is required.\n";
   for (const auto& c : root_->children) write_node(*c, 0, out);
   return out.str();
 }

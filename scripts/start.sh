@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Starts a team of Strider agents against a SimSpark server, in the background, as teams ship
+# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh.
+#
+#   scripts/start.sh HOST PORT TEAM [N]        N defaults to 11
+#
+# Environment: STRIDER_AGENT (the strider-agent binary; default: the first found under build/),
+# STRIDER_AGENT_ARGS (extra flags for every agent, e.g. "--type 2 --realtime"),
+# STRIDER_LOG_DIR (default: logs/agents/<UTC time>-<TEAM>).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+
+if [ $# -lt 3 ] || [ $# -gt 4 ]; then
+  echo "usage: $0 HOST PORT TEAM [N]" >&2
+  exit 2
+fi
+host=$1
+port=$2
+team=$3
+count=${4:-11}
+case $count in
+  ''|*[!0-9]*) echo "start.sh: N must be a number in 1..11, got '$count'" >&2; exit 2 ;;
+esac
+if [ "$count" -lt 1 ] || [ "$count" -gt 11 ]; then
+  echo "start.sh: N must be in 1..11, got $count" >&2
+  exit 2
+fi
+
+agent=${STRIDER_AGENT:-}
+if [ -z "$agent" ]; then
+  for dir in build/release build build/asan build/debug; do
+    if [ -x "$root/$dir/src/apps/agent/strider-agent" ]; then
+      agent="$root/$dir/src/apps/agent/strider-agent"
+      break
+    fi
+  done
+fi
+if [ -z "$agent" ] || [ ! -x "$agent" ]; then
+  echo "start.sh: strider-agent not found (build it, or set STRIDER_AGENT)" >&2
+  exit 2
+fi
+
+logdir=${STRIDER_LOG_DIR:-$root/logs/agents/$(date -u +%Y%m%d-%H%M%S)-$team}
+mkdir -p "$logdir" "$root/logs/agents"
+pidfile="$root/logs/agents/running.pids"
+
+read -r -a extra <<< "${STRIDER_AGENT_ARGS:-}"
+for unum in $(seq 1 "$count"); do
+  "$agent" --host "$host" --port "$port" --team "$team" --unum "$unum" \
+    --config "$root/config/agent.yaml" --params "$root/params" "${extra[@]}" \
+    > "$logdir/agent_$unum.log" 2>&1 &
+  echo "$!" >> "$pidfile"
+  sleep 0.2  # the server takes agents one at a time; keep the order of unums
+done
+echo "started $count agents of team $team against $host:$port; logs in $logdir; stop with scripts/kill.sh"

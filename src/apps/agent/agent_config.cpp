@@ -1,0 +1,74 @@
+#include "agent_config.hpp"
+
+namespace strider::agent {
+
+void declare_params(params::Block& root, AgentConfig& c) {
+  params::Block agent = root.block("agent", "strider-agent deployment: server, team, robot, start poses.");
+
+  params::Block server = agent.block("server", "The SimSpark server (rcssserver3d or strider-sim).");
+  server.text("host", c.server.host, {.def = "127.0.0.1", .doc = "Server host name or address (--host)."});
+  server.integer("port", c.server.port, {.def = 3100, .min = 1, .max = 65535, .doc = "Agent port (--port)."});
+  server.choice("mode", c.server.mode, {{"sync", SyncMode::Sync}, {"realtime", SyncMode::Realtime}}, SyncMode::Sync,
+                "sync: every answer ends with (syn) and the server waits for it; realtime: the server steps "
+                "every 20 ms (--sync / --realtime).");
+  server.real("connect_timeout_s", c.server.connect_timeout_s,
+              {.unit = params::kSeconds, .def = 5.0, .min = 0.1, .max = 120.0, .doc = "Give up connecting after this."});
+  server.real("read_timeout_s", c.server.read_timeout_s,
+              {.unit = params::kSeconds, .def = 10.0, .min = 0.05, .max = 600.0,
+               .doc = "A server silent this long ends the agent (--read-timeout-s)."});
+  server.real("write_timeout_s", c.server.write_timeout_s,
+              {.unit = params::kSeconds, .def = 5.0, .min = 0.05, .max = 600.0,
+               .doc = "A server that does not take a message this long ends the agent."});
+  server.boolean("keep_newest", c.server.keep_newest,
+                 {.def = true, .doc = "If several perceptions are waiting, answer only the newest."});
+
+  agent.text("team", c.team, {.def = "Strider", .doc = "Team name sent with init (--team)."});
+  agent.integer("unum", c.unum, {.def = 0, .min = 0, .max = 11, .doc = "Player number; 0 lets the server pick (--unum)."});
+  agent.integer("robot_type", c.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO type 0-4 (--type)."});
+  agent.text("rsg", c.rsg, {.def = "rsg/agent/nao/nao_hetero.rsg", .doc = "Scene file the server builds the robot from."});
+  agent.text("robot_file", c.robot_file,
+             {.def = "robots/nao.yaml", .doc = "Robot description (joint limits, speeds); relative to this file's folder."});
+
+  params::Block start = agent.block("start", "Beam poses in BeforeKickOff and after goals, one per unum 1-11.");
+  start.reals("x_m", c.start.x_m,
+              {.unit = params::kMeters, .def = {-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -2.5, -3.0},
+               .min = -15.0, .max = 0.0, .doc = "Field x (towards the opponent goal), own half."});
+  start.reals("y_m", c.start.y_m,
+              {.unit = params::kMeters, .def = {0.0, -4.0, 0.0, 4.0, -6.0, -2.0, 2.0, 6.0, -3.0, 3.0, 0.0},
+               .min = -10.0, .max = 10.0, .doc = "Field y (to the left)."});
+  start.reals("rot_deg", c.start.rot_rad,
+              {.unit = params::kDegrees, .def = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, .min = -180.0, .max = 180.0,
+               .doc = "Heading, counter-clockwise from +x."});
+}
+
+namespace {
+
+// A slight crouch (hip + knee + ankle pitch = 0 keeps the torso upright and the feet flat) with
+// the arms hanging at the sides.
+JointArray<double> standing_posture_deg() {
+  JointArray<double> d{};
+  const auto set = [&d](JointId j, double deg) { d[index(j)] = deg; };
+  set(JointId::LShoulderPitch, -90.0);
+  set(JointId::RShoulderPitch, -90.0);
+  set(JointId::LShoulderRoll, 8.0);
+  set(JointId::RShoulderRoll, -8.0);
+  for (const Side s : {Side::Left, Side::Right}) {
+    const auto leg = leg_joints(s);
+    set(leg[2], 20.0);   // hip pitch
+    set(leg[3], -40.0);  // knee
+    set(leg[4], 20.0);   // ankle pitch
+  }
+  return d;
+}
+
+}  // namespace
+
+void declare_params(params::Block& root, PostureParams& p) {
+  params::Block posture = root.block("posture", "The standing posture strider-agent holds until the walk takes over.");
+  posture.joints("angles_deg", p.angle_rad,
+                 {.unit = params::kDegrees, .def = standing_posture_deg(), .min = -130.0, .max = 130.0,
+                  .doc = "Target angle per joint (the servo also keeps each inside its limits)."});
+  posture.block("servo", p.servo, "Joint servo: hinge speed = gain x (target - angle), clamped.");
+}
+
+}  // namespace strider::agent

@@ -1,0 +1,55 @@
+#pragma once
+// strider-agent's two parameter files, each declared once through the schema (common/params.hpp):
+//   config/agent.yaml  what a deployment changes: server, team, robot type, timeouts, start poses
+//   params/posture.yaml  the standing posture the placeholder tick holds, and its servo gain
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include "strider/common/joints.hpp"
+#include "strider/common/params.hpp"
+#include "strider/control/joint_servo.hpp"
+
+namespace strider::agent {
+
+inline constexpr std::size_t kTeamSize = 11;
+
+enum class SyncMode { Sync, Realtime };
+
+struct ServerConfig {
+  std::string host;
+  int port = 0;
+  SyncMode mode = SyncMode::Sync;
+  double connect_timeout_s = 0.0;
+  double read_timeout_s = 0.0;
+  double write_timeout_s = 0.0;
+  bool keep_newest = false;
+};
+
+// Where each player beams in BeforeKickOff (and after a goal), indexed by unum - 1; the team's
+// own half (the server mirrors the right team).
+struct StartPoses {
+  std::array<double, kTeamSize> x_m{};
+  std::array<double, kTeamSize> y_m{};
+  std::array<double, kTeamSize> rot_rad{};
+};
+
+struct AgentConfig {
+  ServerConfig server;
+  std::string team;
+  int unum = 0;  // 0: the server picks
+  int robot_type = 0;
+  std::string rsg;         // scene file sent with (scene ...)
+  std::string robot_file;  // robot description, relative to the config file's folder
+  StartPoses start;
+};
+void declare_params(params::Block& root, AgentConfig& c);
+
+struct PostureParams {
+  JointArray<double> angle_rad{};
+  control::JointServoParams servo;
+};
+void declare_params(params::Block& root, PostureParams& p);
+
+}  // namespace strider::agent
