@@ -63,8 +63,9 @@ HipAxisOutput plan_hip_axis(const HipAxisInput& in, const HipModel& m) {
   if (m.has_torso) {
     out.reference = StateVector(4);
     out.reference << out.com_m, out.com_velocity_m_s, th_t.value, th_t.rate;
+    const double rate_next = sample(in.torso_rad, in.t_s + m.cycle_s, tf, in.swing).rate;
     out.reference_input = InputVector(2);
-    out.reference_input << in.zmp_m, th_t.accel;
+    out.reference_input << in.zmp_m, (rate_next - th_t.rate) / m.cycle_s;
   } else {
     out.reference = StateVector(2);
     out.reference << out.com_m, out.com_velocity_m_s;

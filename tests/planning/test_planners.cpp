@@ -117,7 +117,14 @@ TEST_P(HipPlanner, ReferenceVectorsFollowTheModelLayout) {
   EXPECT_EQ(o.reference_input(0), in.zmp_m);
   if (model_.state_dim() == 4) {
     EXPECT_EQ(o.reference(2), o.torso_rad.value);
-    EXPECT_EQ(o.reference_input(1), o.torso_rad.accel);
+    // Cycle-averaged torso acceleration: between the accelerations at t and t + dt.
+    HipAxisInput next = in;
+    next.t_s += hip_.cycle_s;
+    const double acc_next = plan_hip_axis(next, hip_).torso_rad.accel;
+    EXPECT_LE(o.reference_input(1), std::max(o.torso_rad.accel, acc_next) + 1e-12);
+    EXPECT_GE(o.reference_input(1), std::min(o.torso_rad.accel, acc_next) - 1e-12);
+    EXPECT_NEAR(o.reference_input(1) * hip_.cycle_s,
+                plan_hip_axis(next, hip_).torso_rad.rate - o.torso_rad.rate, 1e-15);
   }
 }
 

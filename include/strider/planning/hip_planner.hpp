@@ -42,6 +42,7 @@ struct HipModel {
   double theta_accel_gain_m = 0.0;  // b
   double step_period_s = 0.0;       // t_f - t_0
   bool has_torso = false;           // two-mass model: the torso states are part of X
+  double cycle_s = kCycle_s;        // control cycle of the LQG that consumes reference_input
 };
 
 [[nodiscard]] HipModel hip_model(const DynamicsModel& model);
@@ -64,7 +65,10 @@ struct HipAxisOutput {
   double g_m = 0.0;            // g(t) of eq. (9)
   double xf_m = 0.0;           // the boundary value at t_f
   StateVector reference;       // X_r = [x_c, x_c' (, theta, theta')]
-  InputVector reference_input; // u_r = [r_zmp (, theta'')]
+  // u_r = [r_zmp (, theta'' averaged over the coming cycle)]: the torso acceleration held by
+  // the zero-order hold over [t, t + dt] is (theta'(t + dt) - theta'(t)) / dt, so that the
+  // discrete model reproduces the planned torso velocity at the end of the cycle.
+  InputVector reference_input;
 };
 
 // eq. (9). Pure, allocation-free.
