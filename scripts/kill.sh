@@ -3,7 +3,7 @@
 #   scripts/kill.sh
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-pidfile="$root/logs/agents/running.pids"
+pidfile="$root/runs/agents/running.pids"
 if [ ! -f "$pidfile" ]; then
   echo "kill.sh: no running agents recorded ($pidfile)"
   exit 0

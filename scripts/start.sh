@@ -6,7 +6,7 @@
 #
 # Environment: STRIDER_AGENT (the strider-agent binary; default: the first found under build/),
 # STRIDER_AGENT_ARGS (extra flags for every agent, e.g. "--type 2 --realtime"),
-# STRIDER_LOG_DIR (default: logs/agents/<UTC time>-<TEAM>).
+# STRIDER_LOG_DIR (default: runs/agents/<UTC time>-<TEAM>).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -18,6 +18,9 @@ host=$1
 port=$2
 team=$3
 count=${4:-11}
+case $port in
+  ''|*[!0-9]*) echo "start.sh: PORT must be a number, got '$port'" >&2; exit 2 ;;
+esac
 case $count in
   ''|*[!0-9]*) echo "start.sh: N must be a number in 1..11, got '$count'" >&2; exit 2 ;;
 esac
@@ -40,9 +43,9 @@ if [ -z "$agent" ] || [ ! -x "$agent" ]; then
   exit 2
 fi
 
-logdir=${STRIDER_LOG_DIR:-$root/logs/agents/$(date -u +%Y%m%d-%H%M%S)-$team}
-mkdir -p "$logdir" "$root/logs/agents"
-pidfile="$root/logs/agents/running.pids"
+logdir=${STRIDER_LOG_DIR:-$root/runs/agents/$(date -u +%Y%m%d-%H%M%S)-$team}
+mkdir -p "$logdir" "$root/runs/agents"
+pidfile="$root/runs/agents/running.pids"
 
 read -r -a extra <<< "${STRIDER_AGENT_ARGS:-}"
 for unum in $(seq 1 "$count"); do
