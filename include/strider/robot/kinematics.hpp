@@ -37,7 +37,7 @@ struct KinematicModel {
   std::array<Link, kBodyCount> links{};              // links[index(b)]; links[0] (torso) unused
   std::array<double, kBodyCount> mass_kg{};
   double total_mass_kg = 0.0;
-  std::array<Eigen::Vector3d, 2> foot_p_sole_m{};    // by Side (0 left, 1 right), foot frame
+  std::array<Eigen::Vector3d, 2> foot_p_sole_m{{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}};  // by Side (0 left, 1 right), foot frame
 };
 
 KinematicModel make_kinematic_model(const RobotModel& model);
@@ -51,9 +51,13 @@ struct BodyPose {
 // cycle. Entries of bodies/joints the robot type lacks (the toes of types 0-3) are left as they
 // were.
 struct FkResult {
+  FkResult() {
+    torso_p_anchor_m.fill(Eigen::Vector3d::Zero());
+    torso_axis.fill(Eigen::Vector3d::Zero());
+  }
   std::array<BodyPose, kBodyCount> bodies{};          // by BodyId; bodies[Torso] = identity
-  JointArray<Eigen::Vector3d> torso_p_anchor_m{};     // each hinge's anchor, current pose
-  JointArray<Eigen::Vector3d> torso_axis{};           // each hinge's unit axis, current pose
+  JointArray<Eigen::Vector3d> torso_p_anchor_m;       // each hinge's anchor, current pose
+  JointArray<Eigen::Vector3d> torso_axis;             // each hinge's unit axis, current pose
   Eigen::Vector3d torso_p_com_m = Eigen::Vector3d::Zero();  // whole-body centre of mass
   // Foot frames (by Side: 0 left, 1 right): origin at the sole point (centre of the foot box's
   // bottom face), axes the foot body's.
