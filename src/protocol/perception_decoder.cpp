@@ -1,6 +1,7 @@
 #include "strider/protocol/perception_decoder.hpp"
 
 #include <cstddef>
+#include <optional>
 
 #include "strider/common/frames.hpp"
 #include "strider/common/units.hpp"
@@ -171,14 +172,59 @@ Error decode_game_state(Node list, Perception& p) {
   return kOk;
 }
 
+// The joint of an HJ name (hj1 hj2, laj1-4, raj1-4, llj1-7, rlj1-7) without a table search.
+std::optional<JointId> joint_from_hj_name(std::string_view n) {
+  if (n.size() == 3 && n[0] == 'h' && n[1] == 'j') {
+    if (n[2] == '1') return JointId::HeadYaw;
+    if (n[2] == '2') return JointId::HeadPitch;
+    return std::nullopt;
+  }
+  if (n.size() != 4 || n[2] != 'j' || n[3] < '1' || n[3] > '7') return std::nullopt;
+  const auto d = static_cast<std::size_t>(n[3] - '1');
+  const bool left = n[0] == 'l';
+  if (!left && n[0] != 'r') return std::nullopt;
+  if (n[1] == 'a') {
+    if (d >= 4) return std::nullopt;
+    return joint_at(index(left ? JointId::LShoulderPitch : JointId::RShoulderPitch) + d);
+  }
+  if (n[1] != 'l') return std::nullopt;
+  if (d == 6) return left ? JointId::LToe : JointId::RToe;
+  return joint_at(index(left ? JointId::LHipYawPitch : JointId::RHipYawPitch) + d);
+}
+
+// The (key value) fields of a perceptor such as (HJ (n hj1) (ax 1.00)), in one pass.
+template <typename OnField>
+Error for_each_field(Node list, OnField&& on_field) {
+  bool first = true;
+  for (Node f : list.children()) {
+    if (first) {
+      first = false;
+      continue;
+    }
+    if (!f.is_list()) continue;
+    if (const auto err = on_field(f.head(), f)) return err;
+  }
+  return kOk;
+}
+
 Error decode_hinge(Node list, Perception& p) {
   std::string_view name;
-  if (const auto err = read_name(list, name)) return err;
-  Node ax;
-  if (!find_field(list, "ax", ax) || ax.size() != 2) return missing(list.offset(), "missing (ax DEG)");
+  bool has_ax = false;
   double deg = 0.0;
-  if (const auto err = sexp::to_double(ax.child(1), deg)) return err;
-  const auto joint = joint_from_perceptor(name);
+  const auto err = for_each_field(list, [&](std::string_view key, Node f) -> Error {
+    if (key == "n" && f.size() == 2 && f.child(1).is_atom()) {
+      name = f.child(1).text();
+    } else if (key == "ax") {
+      if (f.size() != 2) return missing(f.offset(), "expected (ax DEG)");
+      has_ax = true;
+      return sexp::to_double(f.child(1), deg);
+    }
+    return kOk;
+  });
+  if (err) return err;
+  if (name.empty()) return missing(list.offset(), "missing (n NAME)");
+  if (!has_ax) return missing(list.offset(), "missing (ax DEG)");
+  const auto joint = joint_from_hj_name(name);
   if (!joint) {
     ++p.counters.unknown_joints;
     return kOk;

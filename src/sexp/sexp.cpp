@@ -11,47 +11,28 @@ namespace strider::sexp {
 
 namespace {
 
-constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
-constexpr bool is_delimiter(char c) { return is_space(c) || c == '(' || c == ')' || c == '\0'; }
+// Character classes of the reader.
+enum class CharClass : std::uint8_t { Atom, Space, Open, Close, Nul };
+
+constexpr std::array<CharClass, 256> make_classes() {
+  std::array<CharClass, 256> t{};
+  t.fill(CharClass::Atom);
+  t[static_cast<unsigned char>(' ')] = CharClass::Space;
+  t[static_cast<unsigned char>('\t')] = CharClass::Space;
+  t[static_cast<unsigned char>('\n')] = CharClass::Space;
+  t[static_cast<unsigned char>('\r')] = CharClass::Space;
+  t[static_cast<unsigned char>('(')] = CharClass::Open;
+  t[static_cast<unsigned char>(')')] = CharClass::Close;
+  t[0] = CharClass::Nul;
+  return t;
+}
+constexpr std::array<CharClass, 256> kClass = make_classes();
+
+constexpr CharClass class_of(char c) { return kClass[static_cast<unsigned char>(c)]; }
+
+constexpr std::size_t kInitialNodes = 4096;  // a 2 KB perception has about 700
 
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------
-// Node
-
-bool Node::is_list() const { return doc_->nodes_[index_].list; }
-
-std::string_view Node::text() const {
-  const auto& e = doc_->nodes_[index_];
-  return doc_->text_.substr(e.offset, e.length);
-}
-
-std::size_t Node::offset() const { return doc_->nodes_[index_].offset; }
-
-std::size_t Node::size() const { return doc_->nodes_[index_].child_count; }
-
-std::string_view Node::head() const {
-  if (!is_list() || empty()) return {};
-  const Node first(doc_, index_ + 1);
-  return first.is_atom() ? first.text() : std::string_view{};
-}
-
-Node Node::child(std::size_t i) const {
-  std::uint32_t at = index_ + 1;
-  for (std::size_t k = 0; k < i; ++k) at += doc_->nodes_[at].subtree;
-  return Node(doc_, at);
-}
-
-Node::Iterator& Node::Iterator::operator++() {
-  index_ += doc_->nodes_[index_].subtree;
-  --remaining_;
-  return *this;
-}
-
-Node::Range Node::children() const {
-  const auto count = doc_->nodes_[index_].child_count;
-  return {Iterator(doc_, index_ + 1, count), Iterator(doc_, index_ + 1, 0)};
-}
 
 // ---------------------------------------------------------------------------------------------
 // Document
@@ -60,73 +41,128 @@ Document::Document(Limits limits) : limits_(limits) {
   limits_.max_depth = std::clamp<std::size_t>(limits_.max_depth, 1, kMaxDepthCap);
   limits_.max_nodes = std::clamp<std::size_t>(limits_.max_nodes, 1, std::numeric_limits<std::uint32_t>::max() / 2);
   limits_.max_bytes = std::min<std::size_t>(limits_.max_bytes, std::numeric_limits<std::uint32_t>::max() / 2);
-  nodes_.reserve(std::min<std::size_t>(limits_.max_nodes, 1024));
+  nodes_.resize(std::min(limits_.max_nodes, kInitialNodes) + 1);
+  nodes_[0] = {0, 0, 1, 0, true};
 }
 
 Error Document::fail(ErrorCode code, std::size_t offset, std::string_view message) {
-  nodes_.clear();
+  count_ = 0;
   text_ = {};
+  nodes_[0] = {0, 0, 1, 0, true};  // root() stays valid: an empty list
   return Error{code, offset, message};
 }
 
 Error Document::parse(std::string_view text) {
-  nodes_.clear();
+  count_ = 0;
   text_ = text;
   if (text.size() > limits_.max_bytes)
     return fail(ErrorCode::TooLarge, limits_.max_bytes, "message larger than the reader's byte limit");
+  // Every node but the root starts at a byte of its own, so text.size() + 1 nodes always fit.
+  const std::size_t needed = std::min(text.size(), limits_.max_nodes) + 1;
+  if (nodes_.size() < needed) nodes_.resize(needed);
 
+  detail::Entry* const nodes = nodes_.data();
+  const std::uint32_t max_nodes = static_cast<std::uint32_t>(limits_.max_nodes);
+  const std::size_t max_depth = limits_.max_depth;
   // Node 0: the root pseudo-list holding the top-level expressions.
-  nodes_.push_back({0, static_cast<std::uint32_t>(text.size()), 1, 0, true});
+  nodes[0] = {0, static_cast<std::uint32_t>(text.size()), 1, 0, true};
+  std::uint32_t count = 1;
   // open[d]: index of the list open at depth d (open[0] is the root).
-  std::array<std::uint32_t, kMaxDepthCap + 1> open{};
+  std::array<std::uint32_t, kMaxDepthCap + 1> open;
+  open[0] = 0;
   std::size_t depth = 0;
 
-  const std::size_t n = text.size();
-  std::size_t i = 0;
-  while (i < n) {
-    const char c = text[i];
-    if (is_space(c)) {
-      ++i;
-      continue;
+  const char* const begin = text.data();
+  const char* const end = begin + text.size();
+  const char* p = begin;
+  while (p < end) {
+    switch (class_of(*p)) {
+      case CharClass::Space:
+        ++p;
+        break;
+      case CharClass::Close: {
+        if (depth == 0) return fail(ErrorCode::Unbalanced, static_cast<std::size_t>(p - begin), "unbalanced ')': no list is open");
+        detail::Entry& list = nodes[open[depth]];
+        list.length = static_cast<std::uint32_t>(p + 1 - begin) - list.offset;
+        list.subtree = count - open[depth];
+        --depth;
+        ++p;
+        break;
+      }
+      case CharClass::Open:
+        if (count >= max_nodes) return fail(ErrorCode::TooManyNodes, static_cast<std::size_t>(p - begin), "more nodes than the reader's node limit");
+        if (depth + 1 > max_depth)
+          return fail(ErrorCode::TooDeep, static_cast<std::size_t>(p - begin), "lists nested deeper than the reader's depth limit");
+        ++nodes[open[depth]].child_count;
+        open[++depth] = count;
+        nodes[count++] = {static_cast<std::uint32_t>(p - begin), 0, 1, 0, true};
+        ++p;
+        break;
+      case CharClass::Nul:
+        return fail(ErrorCode::NulByte, static_cast<std::size_t>(p - begin), "NUL byte in the message");
+      case CharClass::Atom: {
+        if (count >= max_nodes) return fail(ErrorCode::TooManyNodes, static_cast<std::size_t>(p - begin), "more nodes than the reader's node limit");
+        const char* const start = p;
+        do ++p;
+        while (p < end && class_of(*p) == CharClass::Atom);
+        ++nodes[open[depth]].child_count;
+        nodes[count++] = {static_cast<std::uint32_t>(start - begin), static_cast<std::uint32_t>(p - start), 1, 0, false};
+        break;
+      }
     }
-    if (c == '\0') return fail(ErrorCode::NulByte, i, "NUL byte in the message");
-    if (c == ')') {
-      if (depth == 0) return fail(ErrorCode::Unbalanced, i, "unbalanced ')': no list is open");
-      auto& list = nodes_[open[depth]];
-      list.length = static_cast<std::uint32_t>(i + 1 - list.offset);
-      list.subtree = static_cast<std::uint32_t>(nodes_.size() - open[depth]);
-      --depth;
-      ++i;
-      continue;
-    }
-    if (nodes_.size() >= limits_.max_nodes)
-      return fail(ErrorCode::TooManyNodes, i, "more nodes than the reader's node limit");
-    ++nodes_[open[depth]].child_count;
-    if (c == '(') {
-      if (depth + 1 > limits_.max_depth)
-        return fail(ErrorCode::TooDeep, i, "lists nested deeper than the reader's depth limit");
-      open[++depth] = static_cast<std::uint32_t>(nodes_.size());
-      nodes_.push_back({static_cast<std::uint32_t>(i), 0, 1, 0, true});
-      ++i;
-      continue;
-    }
-    const std::size_t start = i;
-    while (i < n && !is_delimiter(text[i])) ++i;
-    nodes_.push_back({static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(i - start), 1, 0, false});
   }
-  if (depth != 0) return fail(ErrorCode::Truncated, n, "message ends inside a list (missing ')')");
-  if (nodes_[0].child_count == 0) return fail(ErrorCode::Empty, 0, "empty message");
-  nodes_[0].subtree = static_cast<std::uint32_t>(nodes_.size());
+  if (depth != 0) return fail(ErrorCode::Truncated, text.size(), "message ends inside a list (missing ')')");
+  if (nodes[0].child_count == 0) return fail(ErrorCode::Empty, 0, "empty message");
+  nodes[0].subtree = count;
+  count_ = count;
   return kOk;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Numbers
 
+namespace {
+
+constexpr std::array<double, 16> kPow10{1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+constexpr int kFastDigits = 15;  // 10^15 < 2^53: the mantissa is exact in a double
+
+// [-]digits[.digits] with at most 15 digits: m / 10^k with m and 10^k exact doubles, so one
+// IEEE division gives the correctly rounded value, the same as std::from_chars. False for
+// anything else (the caller falls back to std::from_chars).
+bool fast_decimal(const char* p, const char* end, double& out) {
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t m = 0;
+  int digits = 0;
+  int fraction = 0;
+  while (p < end && *p >= '0' && *p <= '9' && digits <= kFastDigits) {
+    m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+    ++digits;
+    ++p;
+  }
+  if (p < end && *p == '.') {
+    ++p;
+    while (p < end && *p >= '0' && *p <= '9' && digits <= kFastDigits) {
+      m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+      ++digits;
+      ++fraction;
+      ++p;
+    }
+  }
+  if (p != end || digits == 0 || digits > kFastDigits) return false;
+  const double v = static_cast<double>(m) / kPow10[static_cast<std::size_t>(fraction)];
+  out = negative ? -v : v;
+  return true;
+}
+
+}  // namespace
+
 Error parse_double(std::string_view text, std::size_t offset, double& out) {
-  double v = 0.0;
   const char* first = text.data();
   const char* last = first + text.size();
+  if (fast_decimal(first, last, out)) return kOk;
+  double v = 0.0;
   const auto [ptr, ec] = std::from_chars(first, last, v, std::chars_format::general);
   if (text.empty() || ec != std::errc{} || ptr != last || !std::isfinite(v))
     return Error{ErrorCode::BadNumber, offset, "not a finite decimal number"};

@@ -27,3 +27,10 @@ endif()
 # Fuzzers (clang, -DSTRIDER_FUZZ=ON); seeds in tests/fuzz/seeds/{perception,sexp}/.
 strider_add_fuzzer(perception SOURCES fuzz_perception.cpp DEPS strider::protocol)
 strider_add_fuzzer(sexp SOURCES fuzz_sexp.cpp DEPS strider::sexp)
+
+# Benchmark: bench_decode (Release build; scripts/bench.sh runs it).
+strider_add_benchmark(decode SOURCES bench_decode.cpp ${strider_protocol_test_support}/alloc_counter.cpp
+  DEPS strider::protocol)
+if(TARGET bench_decode)
+  target_include_directories(bench_decode PRIVATE ${strider_protocol_test_support})
+endif()

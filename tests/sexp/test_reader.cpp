@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <random>
 #include <memory>
 #include <string>
 #include <vector>
@@ -156,6 +160,37 @@ TEST(SexpNumbers, ConvertsWholeAtomsOnly) {
   EXPECT_EQ(to_int(v.child(10), i).code, ErrorCode::BadNumber) << "out of int range";
   EXPECT_EQ(to_int(v.child(1), i).code, ErrorCode::BadNumber) << "95.93 is not an integer";
   EXPECT_EQ(to_double(v.child(11), d).code, ErrorCode::NotAnAtom);
+}
+
+TEST(SexpNumbers, AgreesWithFromCharsBitForBit) {
+  // The reader's fast decimal path must give exactly std::from_chars' value (and accept exactly
+  // what it accepts), so that -0.00 and every rounding stay as the standard library has them.
+  std::mt19937_64 rng(11);
+  const auto digits = [&](int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += static_cast<char>('0' + rng() % 10);
+    return s;
+  };
+  std::vector<std::string> cases = {"0", "-0", "-0.00", "0.00", "1.", ".5", "-.5", "-", ".", "-.", "00012.50",
+                                    "123456789012345", "1234567890123456", "0.000000000000001", "9007199254740993",
+                                    "1e5", "1E-3", "--1", "1-", "+1", "0x10", "1..2", "12a"};
+  for (int i = 0; i < 200000; ++i) {
+    std::string s = (rng() % 2) ? "-" : "";
+    s += digits(static_cast<int>(rng() % 10));
+    if (rng() % 4 != 0) s += "." + digits(static_cast<int>(rng() % 10));
+    cases.push_back(s);
+  }
+  for (const auto& s : cases) {
+    double expected = 0.0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), expected);
+    const bool accepted = !s.empty() && ec == std::errc{} && ptr == s.data() + s.size() && std::isfinite(expected);
+    double ours = 0.0;
+    const Error err = parse_double(s, 0, ours);
+    ASSERT_EQ(err.ok(), accepted) << "'" << s << "'";
+    if (accepted) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(ours), std::bit_cast<std::uint64_t>(expected)) << "'" << s << "'";
+    }
+  }
 }
 
 TEST(SexpReader, ParsesEveryRecordedPerception) {

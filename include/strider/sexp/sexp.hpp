@@ -53,32 +53,57 @@ inline constexpr std::size_t kMaxDepthCap = 64;  // Limits::max_depth is clamped
 
 class Document;
 
-// One node of a parsed document (an atom or a list); a cheap handle.
+namespace detail {
+// One parsed node, stored in pre-order: a list's children follow it; the next sibling of node i is
+// node i + subtree.
+struct Entry {
+  std::uint32_t offset;       // first byte
+  std::uint32_t length;       // bytes
+  std::uint32_t subtree;      // nodes in this subtree, itself included
+  std::uint32_t child_count;  // lists only
+  bool list;
+};
+}  // namespace detail
+
+// One node of a parsed document (an atom or a list); a cheap handle, valid while the Document
+// and its buffer are unchanged.
 class Node {
  public:
   Node() = default;
-  bool is_list() const;
-  bool is_atom() const { return !is_list(); }
+  bool is_list() const { return e_->list; }
+  bool is_atom() const { return !e_->list; }
   // Atom: its text. List: the source text from '(' to ')' inclusive.
-  std::string_view text() const;
-  std::size_t offset() const;       // byte offset of the node in the buffer
-  std::size_t size() const;         // number of children (0 for an atom)
-  bool empty() const { return size() == 0; }
+  std::string_view text() const { return {text_ + e_->offset, e_->length}; }
+  std::size_t offset() const { return e_->offset; }  // byte offset of the node in the buffer
+  std::size_t size() const { return e_->child_count; }  // number of children (0 for an atom)
+  bool empty() const { return e_->child_count == 0; }
   // The first child if it is an atom (a list's "name"), else an empty view.
-  std::string_view head() const;
-  Node child(std::size_t i) const;  // i < size(); O(i)
+  std::string_view head() const {
+    if (!e_->list || e_->child_count == 0 || e_[1].list) return {};
+    return {text_ + e_[1].offset, e_[1].length};
+  }
+  // Child i (i < size()); O(i).
+  Node child(std::size_t i) const {
+    const detail::Entry* at = e_ + 1;
+    for (std::size_t k = 0; k < i; ++k) at += at->subtree;
+    return Node(at, text_);
+  }
 
   class Iterator {
    public:
-    Iterator(const Document* doc, std::uint32_t index, std::uint32_t remaining)
-        : doc_(doc), index_(index), remaining_(remaining) {}
-    Node operator*() const { return Node(doc_, index_); }
-    Iterator& operator++();
+    Iterator(const detail::Entry* at, const char* text, std::uint32_t remaining)
+        : at_(at), text_(text), remaining_(remaining) {}
+    Node operator*() const { return Node(at_, text_); }
+    Iterator& operator++() {
+      at_ += at_->subtree;
+      --remaining_;
+      return *this;
+    }
     bool operator==(const Iterator& o) const { return remaining_ == o.remaining_; }
 
    private:
-    const Document* doc_;
-    std::uint32_t index_;
+    const detail::Entry* at_;
+    const char* text_;
     std::uint32_t remaining_;
   };
   struct Range {
@@ -86,13 +111,13 @@ class Node {
     Iterator begin() const { return b; }
     Iterator end() const { return e; }
   };
-  Range children() const;
+  Range children() const { return {Iterator(e_ + 1, text_, e_->child_count), Iterator(e_ + 1, text_, 0)}; }
 
  private:
   friend class Document;
-  Node(const Document* doc, std::uint32_t index) : doc_(doc), index_(index) {}
-  const Document* doc_ = nullptr;
-  std::uint32_t index_ = 0;
+  Node(const detail::Entry* e, const char* text) : e_(e), text_(text) {}
+  const detail::Entry* e_ = nullptr;
+  const char* text_ = nullptr;
 };
 
 class Document {
@@ -100,33 +125,27 @@ class Document {
   explicit Document(Limits limits = {});
 
   // Parses text (which must stay alive while nodes are used). On error the document is empty.
+  // Allocates only when text could hold more nodes than any message parsed before.
   Error parse(std::string_view text);
 
-  // The whole message as a list of its top-level expressions.
-  Node root() const { return Node(this, 0); }
+  // The whole message as a list of its top-level expressions (valid after a successful parse).
+  Node root() const { return Node(nodes_.data(), text_.data()); }
   std::string_view source() const { return text_; }
-  std::size_t node_count() const { return nodes_.size(); }
-  std::size_t capacity() const { return nodes_.capacity(); }
-  void reserve(std::size_t nodes) { nodes_.reserve(nodes); }
+  std::size_t node_count() const { return count_; }
+  std::size_t capacity() const { return nodes_.size(); }
   const Limits& limits() const { return limits_; }
 
  private:
-  friend class Node;
-  struct Entry {
-    std::uint32_t offset;       // first byte
-    std::uint32_t length;       // bytes
-    std::uint32_t subtree;      // nodes in this subtree, itself included
-    std::uint32_t child_count;  // lists only
-    bool list;
-  };
   Error fail(ErrorCode code, std::size_t offset, std::string_view message);
 
   Limits limits_;
   std::string_view text_;
-  std::vector<Entry> nodes_;
+  std::vector<detail::Entry> nodes_;  // storage, sized up front; count_ are in use
+  std::size_t count_ = 0;
 };
 
-// Number conversion of an atom (std::from_chars, the whole atom, finite values only).
+// Number conversion of an atom: the whole atom, finite values only, decimal. Results are those of
+// std::from_chars (correctly rounded); plain decimals of up to 15 digits take an exact fast path.
 Error to_double(Node atom, double& out);
 Error to_int(Node atom, int& out);
 Error parse_double(std::string_view text, std::size_t offset, double& out);
