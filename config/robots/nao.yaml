@@ -308,6 +308,14 @@ bodies:
       self_collision_freeze: [rle1, rle2, rle3, rle4, rle5, rle6, rle7]
     force_sensor: rf1
 
+# The server's creation order of the bodies (nao_hetero.rsg's scene graph); bodies the type
+# lacks are skipped.
+creation_order: [body, neck, head,
+                 rshoulder, rupperarm, relbow, rlowerarm,
+                 lshoulder, lupperarm, lelbow, llowerarm,
+                 rhip1, rhip2, rthigh, rshank, rankle, rfoot, rtoe,
+                 lhip1, lhip2, lthigh, lshank, lankle, lfoot, ltoe]
+
 sensors:
   imu: {body: body, gyro: torso, accelerometer: torso}
   camera: {body: head, view_cone_horizontal_deg: 120, view_cone_vertical_deg: 120, interval_cycles: 3}

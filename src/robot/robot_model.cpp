@@ -221,7 +221,7 @@ RobotModel load_robot_model(const std::filesystem::path& path, int robot_type) {
   }
 
   Reader r(file, {});
-  r.check_keys(root, "(root)", {"defaults", "robot_types", "bodies", "sensors"});
+  r.check_keys(root, "(root)", {"defaults", "robot_types", "bodies", "creation_order", "sensors"});
 
   std::map<std::string, double> params;
   YAML::Node overrides;
@@ -437,6 +437,23 @@ RobotModel load_robot_model(const std::filesystem::path& path, int robot_type) {
       if (!found) r.fail(pending[k].path + ".not_collide_with", "no collider named '" + other + "'");
     }
   }
+
+  // Creation order: a permutation of the type's bodies.
+  const YAML::Node order = r.get(root, "creation_order", "(root)");
+  if (!order.IsSequence()) r.fail("creation_order", "expected a list of body names");
+  std::vector<bool> listed(body_count, false);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const std::string p = "creation_order[" + std::to_string(i) + "]";
+    const std::string n = r.string(order[i], p);
+    const auto b = body_from_name(n);
+    if (!b) r.fail(p, "unknown body '" + n + "'");
+    if (!model.has(*b)) continue;
+    if (listed[index(*b)]) r.fail(p, "body '" + n + "' listed twice");
+    listed[index(*b)] = true;
+    model.creation_order.push_back(*b);
+  }
+  for (std::size_t i = 0; i < body_count; ++i)
+    if (!listed[i]) r.fail("creation_order", "body '" + std::string(name_of(body_at(i))) + "' is missing");
 
   // Sensors.
   const YAML::Node sensors = r.get(root, "sensors", "(root)");

@@ -97,6 +97,9 @@ TEST(RobotModelLoader, ErrorsNameTheFileAndTheKey) {
   e = error_after("      lfoot:\n        offset_from_parent_m", "      lfeet:\n        offset_from_parent_m", 4);
   EXPECT_NE(e.find("robot_types.4.overrides.lfeet: no such body"), std::string::npos) << e;
 
+  e = error_after("rhip1, rhip2, rthigh,", "rhip1, rthigh,");
+  EXPECT_NE(e.find("creation_order: body 'rhip2' is missing"), std::string::npos) << e;
+
   EXPECT_EQ(error_after("mass_kg: 1.2171", "mass_kg: 1.2171"), "");  // the unmodified file loads
 }
 

@@ -305,6 +305,15 @@ TEST_P(RsgCheck, SolePointsAreTheFootBoxBottoms) {
   }
 }
 
+TEST_P(RsgCheck, CreationOrderIsTheSceneGraphOrder) {
+  std::vector<std::string> rsg_order;
+  for (const auto& child : space_of(*scene_).children)
+    if (!child->children_of("RigidBody").empty()) rsg_order.push_back(child->name);
+  std::vector<std::string> yaml_order;
+  for (const BodyId b : model_.creation_order) yaml_order.emplace_back(name_of(b));
+  EXPECT_EQ(yaml_order, rsg_order);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllTypes, RsgCheck, ::testing::Values(0, 1, 2, 3, 4));
 
 TEST(RsgCheck, NaoRsgIsType0) {

@@ -240,9 +240,14 @@ struct RobotModel {
   RobotTypeParameters type;
   std::vector<Body> bodies;        // indexed by BodyId: bodies[index(b)].id == b
   std::vector<Hinge> hinges;       // indexed by JointId: hinges[index(j)].id == j
-  std::vector<Collider> colliders;
+  std::vector<Collider> colliders;   // in the YAML's order; look them up by body
   Sensors sensors;
   std::array<Foot, 2> feet;        // indexed by Side: feet[0] left, feet[1] right
+  // The order in which the server creates the bodies (the rsg's scene-graph order: torso, neck,
+  // head, right arm, left arm, right leg, left leg, each toe after its foot); each body's hinge
+  // and collider are created with it. ODE steps bodies and joints in creation order, so a
+  // faithful simulator creates them in this order too.
+  std::vector<BodyId> creation_order;
   double total_mass_kg;            // sum of the bodies' masses
 
   std::size_t body_count() const { return bodies.size(); }
