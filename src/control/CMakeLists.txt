@@ -4,6 +4,7 @@ set(STRIDER_CONTROL_SOURCES
   discretisation.cpp
   dare.cpp
   lqg.cpp
+  walk_params.cpp
   joint_servo.cpp
 )
 strider_add_library(control SOURCES ${STRIDER_CONTROL_SOURCES} DEPS strider::planning strider::common Eigen3::Eigen)

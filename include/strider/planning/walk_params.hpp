@@ -1,0 +1,45 @@
+#pragma once
+// The planners' parameters (block `walk` of params/walk.yaml; the LQG's weights are the
+// sub-block `walk.lqg`, declared in control/walk_params.hpp). Declared once with unit, default,
+// bounds and meaning in src/planning/walk_params.cpp; converted to the planners' own structs by
+// the functions below (start-up only).
+
+#include "strider/common/params.hpp"
+#include "strider/planning/dynamics_model.hpp"
+#include "strider/planning/footstep_planner.hpp"
+#include "strider/planning/sinusoid_planner.hpp"
+#include "strider/planning/swing_planner.hpp"
+#include "strider/planning/zmp_planner.hpp"
+
+namespace strider::planning {
+
+struct WalkPlannerParams {
+  DynamicsModelKind model = DynamicsModelKind::TwoMass;
+  double single_support_s = 0.2;   // T_ss
+  double double_support_s = 0.0;   // T_ds
+  FootstepParams footsteps;
+  double swing_height_m = 0.03;    // Z_swing
+  double com_height_m = 0.24;      // z_0 of eq. (3)
+  double com_amplitude_m = 0.0;    // A_z
+  double com_phase_rad = 0.0;      // phi
+  double torso_inclination_rad = 0.0;  // TI_to: sagittal lean offset
+  double torso_amplitude_rad = 0.0;    // A_to: sagittal lean amplitude (one step period)
+  double torso_phase_rad = kPi / 2;
+  double torso_sway_amplitude_rad = 0.0;  // frontal lean amplitude (two-step period)
+  double torso_sway_phase_rad = kPi / 2;
+  double arm_swing_offset_rad = 0.0;
+  double arm_swing_amplitude_rad = 0.0;   // two-step period
+  double arm_swing_phase_rad = 0.0;
+  WalkCommand default_command;            // (X, Y, alpha) when the caller gives none
+};
+
+// Declares the planner keys inside an already opened block (`walk`).
+void declare_block(params::Block& walk, WalkPlannerParams& p);
+
+[[nodiscard]] double step_period_s(const WalkPlannerParams& p);
+[[nodiscard]] VerticalComMotion com_motion(const WalkPlannerParams& p);
+[[nodiscard]] SinusoidParams sinusoid_params(const WalkPlannerParams& p);
+[[nodiscard]] ZmpParams zmp_params(const WalkPlannerParams& p);
+[[nodiscard]] SwingParams swing_params(const WalkPlannerParams& p);
+
+}  // namespace strider::planning

@@ -1,0 +1,79 @@
+# The paper's best parameters (its table "The best parameters", found by the GA for the fastest
+# forward walk, 0.866 m/s in the paper): T_ss, the command (x, y, alpha), z_sw, TI_to, A_z and
+# A_to, marked "paper:" below; every other key as in params/walk.yaml. A_to is read as degrees
+# (the table gives no unit; TI_to beside it is in degrees). Keys are declared in
+# include/strider/planning/walk_params.hpp and include/strider/control/walk_params.hpp.
+# Walking engine: planners (section 5) and LQG (section 4).
+walk:
+  # Dynamics model: lipm (eq. 2), lipm_vertical_com (eq. 2 + eq. 3), two_mass (eq. 4 + eq. 3). (one of {lipm, lipm_vertical_com, two_mass}, default two_mass)
+  model: two_mass
+  # T_ss: single-support time of a step (the paper's step time). (real in [0.06, 1.0] s, default 0.2)
+  single_support_s: 0.1274   # paper: T_ss = 0.1274 s
+  # T_ds: double-support time of eq. (7); 0 as in the paper. (real in [0.0, 0.5] s, default 0.0)
+  double_support_s: 0.0
+  # Footstep planner limits (per step, support-foot frame).
+  footstep:
+    # Lateral distance of the feet when walking in place. (real in [0.04, 0.3] m, default 0.1)
+    nominal_foot_distance_m: 0.1
+    # Limit on |X|. (real in [0.0, 0.3] m, default 0.1)
+    max_step_length_m: 0.1
+    # Limit on |Y|. (real in [0.0, 0.2] m, default 0.05)
+    max_step_width_m: 0.05
+    # Limit on |alpha|. (real in [0.0, 60.0] deg, default 20.0)
+    max_step_angle_deg: 20.0
+    # Least lateral distance of the swing foot from the support foot (no crossing). (real in [0.02, 0.3] m, default 0.08)
+    min_foot_distance_m: 0.08
+    # Largest distance of the swing foot from the support foot. (real in [0.05, 0.5] m, default 0.2)
+    max_foot_distance_m: 0.2
+  # Swing-leg planner.
+  swing:
+    # Z_swing: swing foot height at the apex, mid-step. (real in [0.0, 0.12] m, default 0.03)
+    height_m: 0.038   # paper: z_sw = 0.038 m
+  # COM height sinusoid, eq. (3).
+  com:
+    # z_0: mean COM height. (real in [0.1, 0.45] m, default 0.24)
+    height_m: 0.24
+    # A_z: amplitude (|A_z| (2 pi / T)^2 must stay below g). (real in [-0.03, 0.03] m, default 0.0)
+    amplitude_m: -0.004   # paper: A_z = -0.004
+    # phi: phase shift. (real in [-180.0, 180.0] deg, default 0.0)
+    phase_deg: 0.0
+  # Torso lean sinusoids (sagittal per step, frontal per gait cycle).
+  torso:
+    # TI_to: forward lean offset of the torso. (real in [-20.0, 20.0] deg, default 0.0)
+    inclination_deg: 5.601   # paper: TI_to = 5.601 deg
+    # A_to: sagittal lean amplitude, one period per step. (real in [-10.0, 10.0] deg, default 0.0)
+    amplitude_deg: -1.9195   # paper: A_to = -1.9195
+    # Sagittal phase; +-90 crosses the offset at step boundaries (continuous velocity). (real in [-180.0, 180.0] deg, default 90.0)
+    phase_deg: 90.0
+    # Frontal lean amplitude, one period per two steps. (real in [-10.0, 10.0] deg, default 0.0)
+    sway_amplitude_deg: 0.0
+    # Frontal phase; 90 leans farthest over the support foot mid-step. (real in [-180.0, 180.0] deg, default 90.0)
+    sway_phase_deg: 90.0
+  # Arm swing sinusoid (left shoulder pitch; right opposite).
+  arms:
+    # Shoulder pitch offset. (real in [-45.0, 45.0] deg, default 0.0)
+    offset_deg: 0.0
+    # Swing amplitude, one period per two steps. (real in [-45.0, 45.0] deg, default 0.0)
+    amplitude_deg: 0.0
+    # Swing phase. (real in [-180.0, 180.0] deg, default 0.0)
+    phase_deg: 0.0
+  # Walk command (per step) used when the caller gives none.
+  command:
+    # X: step length. (real in [-0.3, 0.3] m, default 0.0)
+    step_length_m: 0.09059   # paper: x = 0.09059 m
+    # Y: step width (left +). (real in [-0.2, 0.2] m, default 0.0)
+    step_width_m: 0.010086   # paper: y = 0.010086 m
+    # alpha: step angle (counter-clockwise +). (real in [-60.0, 60.0] deg, default 0.0)
+    step_angle_deg: -0.2899   # paper: alpha = -0.2899 deg
+  # LQG controller with integral action, per axis.
+  lqg:
+    # Q on [x_c, x_c', theta_to, theta_to'] errors (LIPM models use the first two). (list of 4 reals, each in [1e-09, 1e+09])
+    state_weight: [1.0, 0.1, 1.0, 0.1]
+    # Q on the integrated x_c and theta_to errors (LIPM models use the first). (list of 2 reals, each in [1e-09, 1e+09])
+    integral_weight: [1.0, 1.0]
+    # R on the ZMP and torso angular acceleration corrections. (list of 2 reals, each in [1e-12, 1e+09])
+    input_weight: [1.0, 1e-04]
+    # Kalman W, per cycle: [m^2, (m/s)^2, rad^2, (rad/s)^2]. (list of 4 reals, each in [1e-16, 1.0])
+    process_noise_variance: [1e-08, 1e-06, 1e-08, 1e-06]
+    # Kalman V: [m^2, (m/s)^2, rad^2, (rad/s)^2]; 6.25e-4 as in the paper's Fig. 4. (list of 4 reals, each in [1e-16, 1.0])
+    measurement_noise_variance: [0.000625, 0.000625, 0.000625, 0.000625]

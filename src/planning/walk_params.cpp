@@ -1,0 +1,112 @@
+#include "strider/planning/walk_params.hpp"
+
+namespace strider::planning {
+
+void declare_block(params::Block& walk, WalkPlannerParams& p) {
+  using namespace strider::params;
+  walk.choice<DynamicsModelKind>(
+      "model", p.model,
+      {{"lipm", DynamicsModelKind::Lipm},
+       {"lipm_vertical_com", DynamicsModelKind::LipmVerticalCom},
+       {"two_mass", DynamicsModelKind::TwoMass}},
+      DynamicsModelKind::TwoMass,
+      "Dynamics model: lipm (eq. 2), lipm_vertical_com (eq. 2 + eq. 3), two_mass (eq. 4 + eq. 3).");
+  walk.real("single_support_s", p.single_support_s,
+            {.unit = kSeconds, .def = 0.2, .min = 0.06, .max = 1.0,
+             .doc = "T_ss: single-support time of a step (the paper's step time)."});
+  walk.real("double_support_s", p.double_support_s,
+            {.unit = kSeconds, .def = 0.0, .min = 0.0, .max = 0.5,
+             .doc = "T_ds: double-support time of eq. (7); 0 as in the paper."});
+
+  Block f = walk.block("footstep", "Footstep planner limits (per step, support-foot frame).");
+  FootstepParams& fp = p.footsteps;
+  f.real("nominal_foot_distance_m", fp.nominal_foot_distance_m,
+         {.unit = kMeters, .def = 0.10, .min = 0.04, .max = 0.3,
+          .doc = "Lateral distance of the feet when walking in place."});
+  f.real("max_step_length_m", fp.max_step_length_m,
+         {.unit = kMeters, .def = 0.10, .min = 0.0, .max = 0.3, .doc = "Limit on |X|."});
+  f.real("max_step_width_m", fp.max_step_width_m,
+         {.unit = kMeters, .def = 0.05, .min = 0.0, .max = 0.2, .doc = "Limit on |Y|."});
+  f.real("max_step_angle_deg", fp.max_step_angle_rad,
+         {.unit = kDegrees, .def = 20.0, .min = 0.0, .max = 60.0, .doc = "Limit on |alpha|."});
+  f.real("min_foot_distance_m", fp.min_foot_distance_m,
+         {.unit = kMeters, .def = 0.08, .min = 0.02, .max = 0.3,
+          .doc = "Least lateral distance of the swing foot from the support foot (no crossing)."});
+  f.real("max_foot_distance_m", fp.max_foot_distance_m,
+         {.unit = kMeters, .def = 0.20, .min = 0.05, .max = 0.5,
+          .doc = "Largest distance of the swing foot from the support foot."});
+
+  Block s = walk.block("swing", "Swing-leg planner.");
+  s.real("height_m", p.swing_height_m,
+         {.unit = kMeters, .def = 0.03, .min = 0.0, .max = 0.12,
+          .doc = "Z_swing: swing foot height at the apex, mid-step."});
+
+  Block c = walk.block("com", "COM height sinusoid, eq. (3).");
+  c.real("height_m", p.com_height_m,
+         {.unit = kMeters, .def = 0.24, .min = 0.1, .max = 0.45, .doc = "z_0: mean COM height."});
+  c.real("amplitude_m", p.com_amplitude_m,
+         {.unit = kMeters, .def = 0.0, .min = -0.03, .max = 0.03,
+          .doc = "A_z: amplitude (|A_z| (2 pi / T)^2 must stay below g)."});
+  c.real("phase_deg", p.com_phase_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -180.0, .max = 180.0, .doc = "phi: phase shift."});
+
+  Block t = walk.block("torso", "Torso lean sinusoids (sagittal per step, frontal per gait cycle).");
+  t.real("inclination_deg", p.torso_inclination_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -20.0, .max = 20.0,
+          .doc = "TI_to: forward lean offset of the torso."});
+  t.real("amplitude_deg", p.torso_amplitude_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -10.0, .max = 10.0,
+          .doc = "A_to: sagittal lean amplitude, one period per step."});
+  t.real("phase_deg", p.torso_phase_rad,
+         {.unit = kDegrees, .def = 90.0, .min = -180.0, .max = 180.0,
+          .doc = "Sagittal phase; +-90 crosses the offset at step boundaries (continuous velocity)."});
+  t.real("sway_amplitude_deg", p.torso_sway_amplitude_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -10.0, .max = 10.0,
+          .doc = "Frontal lean amplitude, one period per two steps."});
+  t.real("sway_phase_deg", p.torso_sway_phase_rad,
+         {.unit = kDegrees, .def = 90.0, .min = -180.0, .max = 180.0,
+          .doc = "Frontal phase; 90 leans farthest over the support foot mid-step."});
+
+  Block a = walk.block("arms", "Arm swing sinusoid (left shoulder pitch; right opposite).");
+  a.real("offset_deg", p.arm_swing_offset_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -45.0, .max = 45.0, .doc = "Shoulder pitch offset."});
+  a.real("amplitude_deg", p.arm_swing_amplitude_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -45.0, .max = 45.0,
+          .doc = "Swing amplitude, one period per two steps."});
+  a.real("phase_deg", p.arm_swing_phase_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -180.0, .max = 180.0, .doc = "Swing phase."});
+
+  Block d = walk.block("command", "Walk command (per step) used when the caller gives none.");
+  d.real("step_length_m", p.default_command.step_length_m,
+         {.unit = kMeters, .def = 0.0, .min = -0.3, .max = 0.3, .doc = "X: step length."});
+  d.real("step_width_m", p.default_command.step_width_m,
+         {.unit = kMeters, .def = 0.0, .min = -0.2, .max = 0.2, .doc = "Y: step width (left +)."});
+  d.real("step_angle_deg", p.default_command.step_angle_rad,
+         {.unit = kDegrees, .def = 0.0, .min = -60.0, .max = 60.0,
+          .doc = "alpha: step angle (counter-clockwise +)."});
+}
+
+double step_period_s(const WalkPlannerParams& p) { return p.single_support_s + p.double_support_s; }
+
+VerticalComMotion com_motion(const WalkPlannerParams& p) {
+  return VerticalComMotion{p.com_height_m, p.com_amplitude_m, p.com_phase_rad, step_period_s(p)};
+}
+
+SinusoidParams sinusoid_params(const WalkPlannerParams& p) {
+  SinusoidParams s;
+  s.com = com_motion(p);
+  s.torso_lean_x_rad = Sinusoid{p.torso_inclination_rad, p.torso_amplitude_rad, p.torso_phase_rad, 1};
+  s.torso_lean_y_rad = Sinusoid{0.0, p.torso_sway_amplitude_rad, p.torso_sway_phase_rad, 2};
+  s.arm_swing_rad = Sinusoid{p.arm_swing_offset_rad, p.arm_swing_amplitude_rad, p.arm_swing_phase_rad, 2};
+  return s;
+}
+
+ZmpParams zmp_params(const WalkPlannerParams& p) {
+  return ZmpParams{p.single_support_s, p.double_support_s};
+}
+
+SwingParams swing_params(const WalkPlannerParams& p) {
+  return SwingParams{p.single_support_s, p.swing_height_m};
+}
+
+}  // namespace strider::planning

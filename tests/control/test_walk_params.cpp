@@ -1,0 +1,82 @@
+// params/walk.yaml and params/walk_paper_best.yaml load through the schema, hold the documented
+// values, and build every model's LQG at start-up.
+#include <gtest/gtest.h>
+
+#include "../planning/model_fixtures.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::control {
+namespace {
+
+using planning::DynamicsModelKind;
+
+WalkParams load_file(const char* name) {
+  return params::load<WalkParams>(strider::testing::source_dir() / "params" / name);
+}
+
+TEST(WalkParams, DefaultFileHoldsTheSchemaDefaults) {
+  const WalkParams file = load_file("walk.yaml");
+  const WalkParams def = params::defaults<WalkParams>();
+  EXPECT_EQ(file.planners.model, def.planners.model);
+  EXPECT_EQ(file.planners.single_support_s, def.planners.single_support_s);
+  EXPECT_EQ(file.planners.double_support_s, 0.0);  // the paper's setting
+  EXPECT_EQ(file.planners.footsteps.max_step_angle_rad, def.planners.footsteps.max_step_angle_rad);
+  EXPECT_EQ(file.lqg.state_weight, def.lqg.state_weight);
+  EXPECT_EQ(file.lqg.measurement_noise_variance, def.lqg.measurement_noise_variance);
+  // The schema defaults are the structs' own defaults.
+  const LqgParams plain;
+  EXPECT_EQ(def.lqg.state_weight, plain.state_weight);
+  EXPECT_EQ(def.lqg.input_weight, plain.input_weight);
+  EXPECT_EQ(def.lqg.process_noise_variance, plain.process_noise_variance);
+  const planning::FootstepParams fp;
+  EXPECT_DOUBLE_EQ(def.planners.footsteps.max_step_length_m, fp.max_step_length_m);
+  EXPECT_DOUBLE_EQ(def.planners.footsteps.nominal_foot_distance_m, fp.nominal_foot_distance_m);
+}
+
+TEST(WalkParams, PaperBestFileHoldsThePapersTable) {
+  const WalkParams p = load_file("walk_paper_best.yaml");
+  EXPECT_DOUBLE_EQ(p.planners.single_support_s, 0.1274);
+  EXPECT_DOUBLE_EQ(p.planners.default_command.step_length_m, 0.09059);
+  EXPECT_DOUBLE_EQ(p.planners.default_command.step_width_m, 0.010086);
+  EXPECT_NEAR(p.planners.default_command.step_angle_rad, deg_to_rad(-0.2899), 1e-15);
+  EXPECT_DOUBLE_EQ(p.planners.swing_height_m, 0.038);
+  EXPECT_NEAR(p.planners.torso_inclination_rad, deg_to_rad(5.601), 1e-15);
+  EXPECT_DOUBLE_EQ(p.planners.com_amplitude_m, -0.004);
+  EXPECT_NEAR(p.planners.torso_amplitude_rad, deg_to_rad(-1.9195), 1e-15);
+  // The tuned step fits the default limits.
+  EXPECT_LE(p.planners.default_command.step_length_m, p.planners.footsteps.max_step_length_m);
+}
+
+TEST(WalkParams, BothFilesBuildEveryModelsController) {
+  for (const char* file : {"walk.yaml", "walk_paper_best.yaml"}) {
+    const WalkParams p = load_file(file);
+    for (DynamicsModelKind kind : {DynamicsModelKind::Lipm, DynamicsModelKind::LipmVerticalCom,
+                                   DynamicsModelKind::TwoMass}) {
+      const planning::DynamicsModel model(kind, strider::testing::nao_like_split(),
+                                          planning::com_motion(p.planners));
+      const LqgController lqg(model, p.lqg);
+      EXPECT_EQ(lqg.bin_count(),
+                model.time_varying()
+                    ? static_cast<int>(std::ceil(planning::step_period_s(p.planners) / kCycle_s - 1e-9))
+                    : 1)
+          << file;
+      EXPECT_LT(lqg.bin(0).closed_loop_radius, 1.0) << file;
+    }
+  }
+}
+
+TEST(WalkParams, OutOfRangeValueStopsStartUpNamingTheKey) {
+  const std::string yaml = params::default_yaml<WalkParams>();
+  const std::string bad = yaml.substr(0, yaml.find("single_support_s: 0.2")) + "single_support_s: 3.0" +
+                          yaml.substr(yaml.find("single_support_s: 0.2") + 21);
+  try {
+    (void)params::load_string<WalkParams>(bad, "walk.yaml");
+    FAIL() << "expected params::Error";
+  } catch (const params::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("walk.single_support_s"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace strider::control
