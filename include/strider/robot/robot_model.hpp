@@ -6,8 +6,9 @@
 //
 // FRAMES AND REFERENCE POINTS (every number in this header)
 // - All vectors are in Strider's robot frame: x forward, y left, z up (common/frames.hpp).
-//   SimSpark's model files (rsg) use the body frame x right, y forward, z up; the loader and the
-//   rsg check test convert with strider::from_simspark_body and nothing else. Box sizes are
+//   SimSpark's model files (rsg) use the body frame x right, y forward, z up. The YAML is
+//   written in the robot frame; the rsg check test (tests/robot/test_rsg_check.cpp) converts the
+//   rsg's numbers with strider::from_simspark_body and compares every one. Box sizes are
 //   converted the same way (a SimSpark box 0.08 x 0.16 x 0.02 (x right, y forward) is 0.16 long
 //   in x, 0.08 wide in y here).
 // - "Torso frame" = the torso body's frame: origin at the torso box centre (= the torso's centre
@@ -35,7 +36,8 @@
 // positive hip roll on either leg moves the foot to the robot's left (with the feet fixed: the
 // torso shifts to the robot's right). The roll- and yaw-type joints (hip roll, ankle roll,
 // shoulder roll, elbow yaw, elbow roll) have the same axis on both sides, so their left/right
-// mirror image has the opposite sign; pitch joints and hip yaw-pitch mirror with the same sign.
+// mirror image has the opposite sign (as has head yaw in a mirrored pose); pitch joints and the
+// hip yaw-pitch (axis (0, 0.7071, -+0.7071) left/right) mirror with the same sign.
 //
 // Sensor frames: GYR, ACC (torso) and FRP (foot/toe) are reported by the server in SimSpark's
 // body frame of that body (FRP: contact point relative to the body centre); the protocol stage
