@@ -8,7 +8,7 @@ strider_add_test(robot_model
   DEPS strider::robot strider_test_rsg)
 
 strider_add_test(robot_kinematics
-  SOURCES test_kinematics.cpp
+  SOURCES test_kinematics.cpp test_kinematics_recorded.cpp
   DEPS strider::robot)
 
 strider_add_benchmark(robot_kinematics
