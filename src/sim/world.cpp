@@ -32,6 +32,9 @@
 //   move is MoveAndRotateAgent with the beam angle plus the team's init orientation (-90 / 90).
 // Move (SoccerBase::MoveAndRotateAgent): every body rotated about the torso centre by
 //   RotZ(angle) * R_torso^-1, torso centre put at the target, velocities zeroed.
+// Ball (ball.rsg): 0.026 kg sphere of radius 0.042, drag 0.018 / 0.00004 with the stillness
+//   decelerator (factor 1.5, base 3), contact handler bounce 0.8 (from 0.8 m/s), slip 4, soft
+//   ERP 0.5, soft CFM 0.05, mixed with the other surface as above.
 // Init (InitEffector, GameStateAspect): start slot left (-14.2, 9.2 - 1.2 k, 0.4), right
 //   (14.2, 9.2 - 1.2 k, 0.4), orientation -90 (left) / 90 (right).
 // Self-collision (BoxCollider::CheckCollisions + the SC freeze lists): while the game runs, two
@@ -79,6 +82,12 @@ constexpr double kBeamNoiseXY_m = 0.05;
 constexpr double kBeamNoiseAngle_deg = 10.0;
 constexpr double kHearDistance_m = 50.0;
 const Vec3 kCreationTorso_m(0.0, -1.0, 1.5);  // nao_hetero.rsg $TorsoInit
+// ball.rsg: the ball's body, drag (with the "stillness" decelerator) and contact handler.
+constexpr double kBallMass_kg = 0.026;
+constexpr float kBallLinearDrag = 0.018f;
+constexpr float kBallAngularDrag = 0.00004f;
+constexpr float kBallStillnessFactor = 1.5f;
+constexpr float kBallStillnessBase = 3.0f;
 
 // The server's scene-graph order of a robot's bodies (nao_hetero.rsg: torso, neck and head,
 // right arm, left arm, right leg, left leg; the toe after its foot). Bodies, joints and
@@ -152,6 +161,21 @@ Surface field_surface() {
   s.bounce_mode = false;
   s.slip_mode = true;
   s.slip = static_cast<float>(5e-3);
+  return s;
+}
+
+// ball.rsg's ContactJointHandler.
+Surface ball_surface() {
+  Surface s;
+  s.bounce_mode = true;
+  s.bounce = 0.8f;
+  s.bounce_vel = 0.8f;
+  s.slip_mode = true;
+  s.slip = 4.0f;
+  s.soft_erp_mode = true;
+  s.soft_erp = 0.5f;
+  s.soft_cfm_mode = true;
+  s.soft_cfm = 0.05f;
   return s;
 }
 
@@ -277,6 +301,9 @@ struct World::Impl {
   dGeomID ground = nullptr;
   dJointGroupID contact_group = nullptr;
   Surface field = field_surface();
+  Surface ball_handler = ball_surface();
+  dBodyID ball_body = nullptr;
+  dGeomID ball_geom = nullptr;
   std::vector<std::unique_ptr<RobotSim>> robots;
   std::array<dJointFeedback, kMaxWorldContacts> feedback{};
   std::size_t joint_count = 0;  // contact joints this step (= feedback slots used)
@@ -288,7 +315,6 @@ struct World::Impl {
   int score_left = 0;
   int score_right = 0;
   std::uint64_t cycle = 0;
-  Vec3 ball = Vec3(0.0, 0.0, kBallRadius_m);
   NoiseSource beam_rng;
   std::array<Vec3, 2> next_slot{Vec3(-kFieldLength_m / 2 + 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m),
                                 Vec3(kFieldLength_m / 2 - 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m)};
@@ -309,11 +335,45 @@ struct World::Impl {
     dWorldSetQuickStepNumIterations(world, o.quickstep_iterations);
     ground = dCreatePlane(nullptr, 0.0, 0.0, 1.0, 0.0);
     contact_group = dJointGroupCreate(0);
+    // The ball is part of the field scene, created before any robot.
+    ball_body = dBodyCreate(world);
+    dMass m;
+    dMassSetSphereTotal(&m, static_cast<float>(kBallMass_kg), static_cast<float>(kBallRadius_m));
+    dBodySetMass(ball_body, &m);
+    dBodySetPosition(ball_body, 0.0, 0.0, kBallRadius_m);
+    ball_geom = dCreateSphere(nullptr, static_cast<float>(kBallRadius_m));
+    dGeomSetBody(ball_geom, ball_body);
+  }
+
+  Vec3 ball_position() const { return to_vec(dBodyGetPosition(ball_body)); }
+
+  void ball_drag() {
+    const Vec3 v = to_vec(dBodyGetLinearVel(ball_body));
+    const Vec3 w = to_vec(dBodyGetAngularVel(ball_body));
+    Vec3 f = -kBallLinearDrag * v;
+    Vec3 t = -kBallAngularDrag * w;
+    // DragController's decelerator: an extra drag that fades with speed, base^-|v|.
+    f -= v * std::pow(kBallStillnessBase, -v.norm()) * kBallStillnessFactor * kBallLinearDrag;
+    t -= w * std::pow(kBallStillnessBase, -w.norm()) * kBallStillnessFactor * kBallAngularDrag;
+    dBodyAddForce(ball_body, f.x(), f.y(), f.z());
+    dBodyAddTorque(ball_body, t.x(), t.y(), t.z());
+  }
+
+  void remove_robot(RobotIndex index_of) {
+    RobotSim& r = robot_at(index_of);
+    if (r.side && r.unum > 0) unum_taken[r.side == protocol::TeamSide::Right ? 1 : 0][static_cast<std::size_t>(r.unum)] = false;
+    for (dJointID j : r.hinge)
+      if (j) dJointDestroy(j);
+    for (dBodyID b : r.body)
+      if (b) dBodyDestroy(b);
+    dSpaceDestroy(r.space);
+    robots.erase(robots.begin() + static_cast<std::ptrdiff_t>(index_of));
   }
 
   ~Impl() {
     for (auto& r : robots) dSpaceDestroy(r->space);  // destroys the robot's geoms
     dGeomDestroy(ground);
+    dGeomDestroy(ball_geom);
     dJointGroupDestroy(contact_group);
     dWorldDestroy(world);  // bodies and joints
   }
@@ -566,8 +626,10 @@ struct World::Impl {
         if (r.pending.say && said_count < said.size()) said[said_count++] = {i, *r.pending.say};
       }
     }
-    // PrePhysicsUpdate, in scene order: the torso's drag, the accelerometer, the beam, then
-    // the other bodies' drag (which therefore sees the velocities a beam zeroed).
+    // PrePhysicsUpdate, in scene order: the ball's drag (field scene); per robot the torso's
+    // drag, the accelerometer, the beam, then the other bodies' drag (which therefore sees the
+    // velocities a beam zeroed).
+    ball_drag();
     for (auto& rp : robots) {
       RobotSim& r = *rp;
       dBodyID torso = r.body[index(BodyId::Torso)];
@@ -629,6 +691,24 @@ struct World::Impl {
       for (const ColliderSim& c : r.colliders) {
         const int n = dCollide(c.geom, ground, kMaxContactsPerPair, &scratch[0].geom, sizeof(dContact));
         for (int k = 0; k < n; ++k) add_contact(i, c, scratch[static_cast<std::size_t>(k)], field, nullptr);
+      }
+    }
+    // The ball against the ground, and every robot collider against the ball (the robot's
+    // collider is the direct one).
+    {
+      const int n = dCollide(ball_geom, ground, kMaxContactsPerPair, &scratch[0].geom, sizeof(dContact));
+      for (int k = 0; k < n && joint_count < kMaxWorldContacts; ++k) {
+        dContact& c = scratch[static_cast<std::size_t>(k)];
+        c.surface = mix_surfaces(ball_handler, field);
+        dJointID j = dJointCreateContact(world, contact_group, &c);
+        dJointAttach(j, ball_body, nullptr);
+        dJointSetFeedback(j, &feedback[joint_count++]);
+      }
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      for (const ColliderSim& c : robots[i]->colliders) {
+        const int n = dCollide(c.geom, ball_geom, kMaxContactsPerPair, &scratch[0].geom, sizeof(dContact));
+        for (int k = 0; k < n; ++k) add_contact(i, c, scratch[static_cast<std::size_t>(k)], ball_handler, ball_body);
       }
     }
     // Robot against robot: the first robot's collider is the direct one.
@@ -807,7 +887,7 @@ struct World::Impl {
       std::array<VisiblePlayer, kMaxRobots> seen_players{};
       for (std::size_t o = 0; o < robots.size(); ++o)
         if (!robots[o]->team.empty()) seen_players[n++] = visible_players[o];
-      r.camera.sense(cam, ball, std::span<const VisiblePlayer>(seen_players.data(), n), p.vision);
+      r.camera.sense(cam, ball_position(), std::span<const VisiblePlayer>(seen_players.data(), n), p.vision);
     } else {
       p.vision.present = false;
     }
@@ -1003,8 +1083,20 @@ void World::set_score(int left, int right) {
 double World::sim_time_s() const { return impl_->now(); }
 std::uint64_t World::cycle() const { return impl_->cycle; }
 void World::set_cycle(std::uint64_t c) { impl_->cycle = c; }
-void World::set_ball(const Eigen::Vector3d& p) { impl_->ball = p; }
-Eigen::Vector3d World::ball() const { return impl_->ball; }
+void World::set_ball(const Eigen::Vector3d& p) {
+  dBodyID b = impl_->ball_body;
+  dBodySetPosition(b, p.x(), p.y(), p.z());
+  dBodySetLinearVel(b, 0.0, 0.0, 0.0);
+  dBodySetAngularVel(b, 0.0, 0.0, 0.0);
+  dBodyEnable(b);
+}
+void World::set_ball_velocity(const Eigen::Vector3d& v) {
+  dBodySetLinearVel(impl_->ball_body, v.x(), v.y(), v.z());
+  dBodyEnable(impl_->ball_body);
+}
+Eigen::Vector3d World::ball() const { return impl_->ball_position(); }
+Eigen::Vector3d World::ball_velocity() const { return to_vec(dBodyGetLinearVel(impl_->ball_body)); }
+void World::remove_robot(RobotIndex r) { impl_->remove_robot(r); }
 
 void World::step() { impl_->step(); }
 

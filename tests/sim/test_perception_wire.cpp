@@ -124,7 +124,8 @@ void compare_with_server(const char* name, int type) {
     EXPECT_LT((ours.gyro_rad_s - server.gyro_rad_s).norm(), deg_to_rad(1.0)) << t;
     EXPECT_LT((ours.accel_m_s2 - server.accel_m_s2).norm(), 0.15) << t;
     for (std::size_t j = 0; j < kJointCount; ++j) {
-      if (server.joint_present[j]) EXPECT_NEAR(ours.joint_angle_rad[j], server.joint_angle_rad[j], deg_to_rad(0.011)) << t;
+      if (!server.joint_present[j]) continue;
+      EXPECT_NEAR(ours.joint_angle_rad[j], server.joint_angle_rad[j], deg_to_rad(0.011)) << t;
     }
     for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k) {
       ASSERT_EQ(ours.foot[k].contact, server.foot[k].contact) << t;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "replay_runner.hpp"
+#include "strider/sim/vision.hpp"
 
 namespace strider::sim::testing {
 namespace {
@@ -69,7 +70,7 @@ TEST(Physics, FreeFallFollowsGravityAndDragUntilContact) {
   const RobotIndex r = w.add_robot(nao(0));
   const double sole_depth = 0.385;
   const double z0 = 0.5 + sole_depth;  // soles 0.5 m above the ground
-  w.reset_zero_pose(r, Eigen::Vector3d(0.0, 0.0, z0), 0.0);
+  w.reset_zero_pose(r, Eigen::Vector3d(3.0, 3.0, z0), 0.0);  // clear of the ball
   // Closed form of ODE's semi-implicit Euler with the server's gravity (float -9.81) and drag
   // (-0.01 v on each of the 23 bodies, explicit): v' = a v - h g, z' = z + h v'.
   const double g = -static_cast<double>(static_cast<float>(-9.81));
@@ -389,6 +390,59 @@ TEST(Determinism, IndependentWorldsOnThreads) {
   for (std::size_t i = 0; i < results.size(); ++i) threads.emplace_back([&results, i] { results[i] = trajectory(3, 100); });
   for (auto& t : threads) t.join();
   for (const auto& r : results) EXPECT_EQ(r, reference);
+}
+
+}  // namespace
+}  // namespace strider::sim::testing
+
+namespace strider::sim::testing {
+namespace {
+
+TEST(Ball, DropsBouncesAndComesToRestOnTheGround) {
+  World w(quiet());
+  w.set_ball(Eigen::Vector3d(1.0, 1.0, 0.5));
+  double min_z = 1.0;
+  bool rose_again = false;
+  double last_z = 0.5;
+  for (int c = 0; c < 150; ++c) {
+    w.step();
+    const double z = w.ball().z();
+    min_z = std::min(min_z, z);
+    if (min_z < 0.06 && z > last_z + 1e-4) rose_again = true;  // a bounce
+    last_z = z;
+  }
+  EXPECT_TRUE(rose_again);
+  EXPECT_NEAR(w.ball().z(), kBallRadius_m, 2e-3);
+  EXPECT_LT(w.ball_velocity().norm(), 0.05);
+}
+
+TEST(Ball, RollsAndSlowsDown) {
+  World w(quiet());
+  w.set_ball(Eigen::Vector3d(0.0, 0.0, kBallRadius_m));
+  w.set_ball_velocity(Eigen::Vector3d(2.0, 0.0, 0.0));
+  for (int c = 0; c < 100; ++c) w.step();
+  const double x2 = w.ball().x();
+  const double v2 = w.ball_velocity().x();
+  EXPECT_GT(x2, 0.5);
+  EXPECT_GT(v2, 0.0);
+  EXPECT_LT(v2, 2.0);
+  EXPECT_NEAR(w.ball().y(), 0.0, 1e-6);
+}
+
+TEST(Robots, RemoveShiftsTheLaterRobotsDownAndFreesTheNumber) {
+  World w(quiet());
+  for (int i = 0; i < 3; ++i) {
+    const RobotIndex r = w.add_robot(nao(0));
+    w.init_robot(r, protocol::TeamSide::Left, "A", 0);
+  }
+  const Eigen::Vector3d third = w.truth(2).body[0].world_p_m;
+  w.remove_robot(1);
+  ASSERT_EQ(w.robot_count(), 2u);
+  EXPECT_EQ(w.unum(1), 3);
+  EXPECT_LT((w.truth(1).body[0].world_p_m - third).norm(), 1e-12);
+  for (int c = 0; c < 10; ++c) w.step();
+  const RobotIndex r = w.add_robot(nao(0));
+  EXPECT_EQ(w.init_robot(r, protocol::TeamSide::Left, "A", 0), 2);
 }
 
 }  // namespace

@@ -99,6 +99,9 @@ class World {
   // +y (the body frame of the model file), mid-air, no team yet. Its first perception is ready
   // at once. At most kMaxRobots.
   RobotIndex add_robot(const robot::RobotModel& model);
+  // Removes the robot (an agent that left or was killed); the robots after it move down one
+  // index. Its uniform number becomes free.
+  void remove_robot(RobotIndex r);
   std::size_t robot_count() const;
   const robot::RobotModel& model(RobotIndex r) const;
   int robot_type(RobotIndex r) const;
@@ -160,8 +163,12 @@ class World {
   // Sets the cycle counter (sim time = cycle * 0.02); vision comes on cycles divisible by 3.
   void set_cycle(std::uint64_t cycle);
 
+  // The ball (ball.rsg: 0.026 kg, radius 0.042 m, its drag and bouncy contact), a body of the
+  // world: set_ball puts it at rest at a point, set_ball_velocity gives it a velocity.
   void set_ball(const Eigen::Vector3d& world_p_ball_m);
+  void set_ball_velocity(const Eigen::Vector3d& world_v_ball_m_s);
   Eigen::Vector3d ball() const;
+  Eigen::Vector3d ball_velocity() const;
 
   // ---- one cycle ----------------------------------------------------------------------------
   void step();
