@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace strider::estimation {
@@ -80,6 +81,37 @@ EstimatedState step(const EstimatorInput& in, const EstimatorParams& p, Estimato
   ws.previous_heading_rad = heading;
   ws.has_previous = true;
   return out;
+}
+
+double foot_load_n(const protocol::FootContact& contact) {
+  if (!contact.contact || !std::isfinite(contact.force_n.z())) return 0.0;
+  return std::max(0.0, contact.force_n.z());
+}
+
+EstimatorInput make_estimator_input(const robot::KinematicModel& kinematics,
+                                    const protocol::Perception& perception, robot::FkResult& fk) {
+  using protocol::FootSensor;
+  EstimatorInput in;
+  in.torso_gyro_rad_s = perception.gyro_rad_s;
+  in.has_gyro = perception.has_gyro;
+  in.torso_accel_m_s2 = perception.accel_m_s2;
+  in.has_accel = perception.has_accel;
+  in.left_load_n = foot_load_n(perception.foot_contact(FootSensor::LeftFoot)) +
+                   foot_load_n(perception.foot_contact(FootSensor::LeftToe));
+  in.right_load_n = foot_load_n(perception.foot_contact(FootSensor::RightFoot)) +
+                    foot_load_n(perception.foot_contact(FootSensor::RightToe));
+  JointArray<double> q{};
+  for (std::size_t i = 0; i < kJointCount; ++i) {
+    const double a = perception.joint_angle_rad[i];
+    q[i] = perception.joint_present[i] && std::isfinite(a) ? a : 0.0;
+  }
+  robot::forward_kinematics(kinematics, q, fk);
+  in.torso_p_com_m = fk.torso_p_com_m;
+  for (std::size_t f = 0; f < 2; ++f) {
+    in.torso_R_foot[f] = fk.torso_T_sole[f].torso_R_body;
+    in.torso_p_sole_m[f] = fk.torso_T_sole[f].torso_p_body_m;
+  }
+  return in;
 }
 
 }  // namespace strider::estimation

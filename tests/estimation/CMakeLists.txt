@@ -2,3 +2,8 @@ strider_add_test(estimation_filters
   SOURCES test_attitude_filter.cpp test_lag_filter.cpp test_support_detector.cpp
           test_state_estimator_synthetic.cpp
   DEPS strider::estimation)
+
+# The estimator on the real server's recorded perceptions against its exact torso poses.
+strider_add_test(estimation_recorded
+  SOURCES test_estimator_recorded.cpp
+  DEPS strider::estimation strider::protocol strider::robot)

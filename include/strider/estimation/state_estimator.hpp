@@ -27,6 +27,8 @@
 #include "strider/estimation/estimated_state.hpp"
 #include "strider/estimation/lag_filter.hpp"
 #include "strider/estimation/support_detector.hpp"
+#include "strider/protocol/perception.hpp"
+#include "strider/robot/kinematics.hpp"
 
 #include <Eigen/Core>
 
@@ -68,5 +70,14 @@ struct EstimatorWorkspace {
 };
 
 EstimatedState step(const EstimatorInput& in, const EstimatorParams& params, EstimatorWorkspace& ws);
+
+// Foot load from one FRP: its normal force (foot-frame z) while present, else 0.
+double foot_load_n(const protocol::FootContact& contact);
+
+// The estimator's input from a decoded perception: gyro, accelerometer, foot (+ toe) loads, and
+// the forward kinematics of the perceived joint angles (absent joints count as 0). fk is the
+// caller's preallocated FK workspace (it holds every body's pose afterwards). No allocation.
+EstimatorInput make_estimator_input(const robot::KinematicModel& kinematics,
+                                    const protocol::Perception& perception, robot::FkResult& fk);
 
 }  // namespace strider::estimation
