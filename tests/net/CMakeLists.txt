@@ -1,6 +1,7 @@
 # net: the framer alone, then client and server against scripted loopback peers.
 strider_add_test(net
-  SOURCES test_frame_decoder.cpp test_connection.cpp test_frame_server.cpp
+  SOURCES test_frame_decoder.cpp test_connection.cpp test_frame_server.cpp test_net_alloc.cpp
+          ../policy/alloc_counter.cpp
   DEPS strider::net Threads::Threads
   TIMEOUT 60)
 # libFuzzer (clang, -DSTRIDER_FUZZ=ON); seeds in tests/fuzz/seeds/framer/. The decoder's source is
