@@ -7,3 +7,8 @@ strider_add_test(estimation_filters
 strider_add_test(estimation_recorded
   SOURCES test_estimator_recorded.cpp
   DEPS strider::estimation strider::protocol strider::robot)
+
+# Kinematics and the estimator against the embedded simulator's ground truth.
+strider_add_test(estimation_vs_sim
+  SOURCES test_estimator_vs_sim.cpp
+  DEPS strider::estimation strider::sim strider::protocol strider::robot)
