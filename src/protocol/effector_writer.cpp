@@ -33,7 +33,7 @@ std::size_t unsigned_zero(std::span<char> text, std::size_t len) {
 
 // A beam coordinate: up to 4 decimals, trailing zeros dropped ("-14.2", "9.2", "0", "90").
 void beam_number(sexp::Writer& out, double value) {
-  std::array<char, 352> tmp{};
+  std::array<char, 352> tmp;
   std::size_t len = sexp::format_fixed(value, kBeamDecimals, tmp);
   while (len > 0 && tmp[len - 1] == '0') --len;
   if (len > 0 && tmp[len - 1] == '.') --len;
@@ -67,7 +67,7 @@ Error write_effectors(const EffectorCommand& cmd, sexp::Writer& out) {
     beam_number(out, rad_to_deg(cmd.beam->rot_rad));
     out.close();
   }
-  std::array<char, 352> tmp{};
+  std::array<char, 352> tmp;
   for (std::size_t i = 0; i < kJointCount; ++i) {
     if (!cmd.send_hinge[i]) continue;
     const std::size_t len = format_speed(cmd.hinge_speed_rad_s[i], tmp);

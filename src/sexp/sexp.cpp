@@ -194,8 +194,49 @@ Error to_int(Node atom, int& out) {
 // ---------------------------------------------------------------------------------------------
 // Writer
 
+namespace {
+
+// printf("%.*f") for moderate values without the general algorithm: scaled = |value| * 10^d is
+// then below 1e10, so it is within 2e-6 of the exact product and rounds the same way unless it
+// lies within 1e-5 of a halfway point (those go to std::to_chars, exact like printf).
+constexpr double kFastScaledLimit = 1e10;
+constexpr double kTieMargin = 1e-5;
+constexpr int kFastDecimals = 9;
+
+std::size_t fast_fixed(double value, int decimals, std::span<char> out) {
+  if (decimals > kFastDecimals || !std::isfinite(value)) return 0;
+  const double scaled = std::abs(value) * kPow10[static_cast<std::size_t>(decimals)];
+  if (!(scaled < kFastScaledLimit)) return 0;
+  const double whole = std::floor(scaled);
+  const double fraction = scaled - whole;
+  if (std::abs(fraction - 0.5) <= kTieMargin) return 0;
+  const auto n = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1u : 0u);
+  const auto scale = static_cast<std::uint64_t>(kPow10[static_cast<std::size_t>(decimals)]);
+  std::array<char, 40> tmp;
+  std::size_t len = 0;
+  if (std::signbit(value)) tmp[len++] = '-';  // printf keeps the sign of a value that rounds to 0
+  const auto [ptr, ec] = std::to_chars(tmp.data() + len, tmp.data() + tmp.size(), n / scale);
+  if (ec != std::errc{}) return 0;
+  len = static_cast<std::size_t>(ptr - tmp.data());
+  if (decimals > 0) {
+    tmp[len++] = '.';
+    std::uint64_t frac = n % scale;
+    for (int i = decimals - 1; i >= 0; --i) {
+      tmp[len + static_cast<std::size_t>(i)] = static_cast<char>('0' + frac % 10);
+      frac /= 10;
+    }
+    len += static_cast<std::size_t>(decimals);
+  }
+  if (len > out.size()) return 0;
+  std::copy_n(tmp.data(), len, out.data());
+  return len;
+}
+
+}  // namespace
+
 std::size_t format_fixed(double value, int decimals, std::span<char> out) {
   decimals = std::clamp(decimals, 0, 17);
+  if (const std::size_t len = fast_fixed(value, decimals, out)) return len;
   const auto [ptr, ec] =
       std::to_chars(out.data(), out.data() + out.size(), value, std::chars_format::fixed, decimals);
   if (ec != std::errc{}) return 0;
@@ -240,7 +281,7 @@ Writer& Writer::raw(std::string_view text) {
 
 Writer& Writer::number(double value, int decimals) {
   // Finite values of up to 1e308 with 17 decimals fit 330 chars.
-  std::array<char, 352> tmp{};
+  std::array<char, 352> tmp;
   tmp[0] = ' ';
   const std::size_t len = format_fixed(value, decimals, std::span(tmp).subspan(1));
   if (len == 0) {

@@ -31,17 +31,31 @@ TEST(SexpWriter, FormatsLikePrintf) {
   std::array<char, 512> ref{};
   for (int i = 0; i < 20000; ++i) {
     const double value = std::copysign(std::pow(10.0, mag(rng)), mag(rng));
-    for (int decimals : {0, 2, 5}) {
+    for (int decimals : {0, 1, 2, 3, 5, 9, 12}) {
       const std::size_t len = format_fixed(value, decimals, ours);
       std::snprintf(ref.data(), ref.size(), "%.*f", decimals, value);
       ASSERT_EQ(std::string_view(ours.data(), len), std::string_view(ref.data())) << value;
     }
   }
   // Halfway cases round as printf does (on the exact binary value).
-  for (double value : {0.125, 0.375, 2.675, -0.005, 1.005, 1e15 + 0.5}) {
-    const std::size_t len = format_fixed(value, 2, ours);
-    std::snprintf(ref.data(), ref.size(), "%.2f", value);
-    EXPECT_EQ(std::string_view(ours.data(), len), std::string_view(ref.data()));
+  for (double value : {0.125, 0.375, 2.675, -0.005, 1.005, 1e15 + 0.5, -0.0, 0.0, 0.004999999, -0.0049999, 0.5, 1.5,
+                       2.5, -2.5, 99.995, 1e8 - 0.005, 1e8 + 0.005, 123456.785, 0.000005, -0.000005}) {
+    for (int decimals : {0, 2, 5}) {
+      const std::size_t len = format_fixed(value, decimals, ours);
+      std::snprintf(ref.data(), ref.size(), "%.*f", decimals, value);
+      EXPECT_EQ(std::string_view(ours.data(), len), std::string_view(ref.data())) << value << " " << decimals;
+    }
+  }
+  // Every two-decimal value the server prints for angles, and speeds at five decimals.
+  for (int i = -36000; i <= 36000; ++i) {
+    const double deg = i / 100.0;
+    const std::size_t len = format_fixed(deg, 2, ours);
+    std::snprintf(ref.data(), ref.size(), "%.2f", deg);
+    ASSERT_EQ(std::string_view(ours.data(), len), std::string_view(ref.data()));
+    const double speed = i * 1.7e-4;
+    const std::size_t len5 = format_fixed(speed, 5, ours);
+    std::snprintf(ref.data(), ref.size(), "%.5f", speed);
+    ASSERT_EQ(std::string_view(ours.data(), len5), std::string_view(ref.data()));
   }
 }
 
