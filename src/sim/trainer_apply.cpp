@@ -30,8 +30,7 @@ TrainerEffect apply_trainer_command(const TrainerCommand& command, World& world,
           if (c.move_world_p_torso_m) world.move_agent(*r, *c.move_world_p_torso_m, rad_to_deg(c.move_heading_rad) - 90.0);
         } else if constexpr (std::is_same_v<T, BallCommand>) {
           if (c.world_p_ball_m) world.set_ball(*c.world_p_ball_m);
-          // The World's ball is a point without dynamics: a velocity has nothing to act on.
-          if (c.world_v_ball_m_s) ++counters.unsupported;
+          if (c.world_v_ball_m_s) world.set_ball_velocity(*c.world_v_ball_m_s);
         } else if constexpr (std::is_same_v<T, PlayModeCommand>) {
           world.set_play_mode(c.mode);
         } else if constexpr (std::is_same_v<T, KickOffCommand>) {

@@ -12,6 +12,7 @@
 #include <functional>
 #include <string>
 
+#include "strider_test_paths.hpp"
 #include "test_server_support.hpp"
 
 namespace {
@@ -44,8 +45,9 @@ std::vector<std::string> sim_command() {
 }
 
 std::vector<std::string> agent_command(const Ports& ports, int unum) {
-  return {STRIDER_AGENT_BIN, "--host", "127.0.0.1", "--port", std::to_string(ports.agent), "--team", "Strider",
-          "--unum", std::to_string(unum), "--type", "0"};
+  return {STRIDER_AGENT_BIN, "--sync", "--host", "127.0.0.1", "--port", std::to_string(ports.agent),
+          "--team", "Strider", "--unum", std::to_string(unum), "--type", "0",
+          "--config", (strider::testing::source_dir() / "config/agent.yaml").string()};
 }
 
 // Reads monitor messages until `count` robots are on the field with their numbers.

@@ -73,8 +73,6 @@ struct TrainerCounters {
   std::uint32_t rejected_commands = 0;   // a known command with missing or bad arguments
   std::uint32_t malformed_messages = 0;  // not an S-expression (unbalanced, truncated, ...)
   std::uint32_t unknown_agents = 0;      // applied to a (unum, team) no robot has
-  std::uint32_t unsupported = 0;         // parsed but not applicable here: (ball (vel ...)), the
-                                         // World's ball having no dynamics
 };
 
 // Parses one monitor-port message, appending its commands to out (cleared first). The document
