@@ -4,6 +4,7 @@
 # planners' (params/walk.yaml).
 walk_machine:
   initialize_s: 0.4            # Initialize: shift the COM over the first support foot
+  initialize_shift_fraction: 0.5   # ... this part of the way from the feet's midpoint
   emergency:
     max_torso_tilt_deg: 30     # trigger: torso tilt from vertical above this
     max_com_outside_support_m: 0.03  # trigger: COM projection this far outside the support polygon
@@ -15,5 +16,11 @@ walk_machine:
     crouch_depth_m: 0.03       # COM lowered by this in Emergency
   command:
     time_constant_s: 0.3       # first-order lag on (X, Y, alpha); 0 = none
+  lqg_output:
+    enabled: true                  # false: planned references straight to IK (open loop)
+    max_com_correction_m: 0.02     # the LQG's shift of the COM target, per axis, at most this
+    max_lean_correction_deg: 5     # its change of the torso lean target (two-mass model)
   policy:
     file: ""                   # residual-policy weights (params/policy/*.policy); empty = zero residuals
+    min_com_height_m: 0.15     # bounds on the COM height the policy sets for the next cycle
+    max_com_height_m: 0.35

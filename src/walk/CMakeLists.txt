@@ -1,3 +1,4 @@
 strider_add_library(walk
-  SOURCES command.cpp steering.cpp state_machine.cpp support_polygon.cpp walk_params.cpp
-  DEPS strider::policy strider::planning strider::common Eigen3::Eigen)
+  SOURCES command.cpp steering.cpp state_machine.cpp support_polygon.cpp walk_params.cpp walk_engine.cpp
+  DEPS strider::policy strider::control strider::planning strider::estimation strider::robot
+       strider::protocol strider::common Eigen3::Eigen)

@@ -8,6 +8,9 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
   m.real("initialize_s", p.initialize_s,
          {.unit = kSeconds, .def = 0.4, .min = 0.02, .max = 3.0,
           .doc = "Initialize state: time to shift the COM over the first support foot."});
+  m.real("initialize_shift_fraction", p.initialize_shift_fraction,
+         {.def = 0.5, .min = 0, .max = 1,
+          .doc = "Initialize moves the COM this part of the way from the feet's midpoint to the first support foot."});
 
   Block e = m.block("emergency", "Emergency trigger (any bound exceeded) and recovery (all settle bounds met).");
   EmergencyLimits& l = p.emergency.limits;
@@ -41,10 +44,26 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
          {.unit = kSeconds, .def = 0.3, .min = 0, .max = 5,
           .doc = "First-order lag on (X, Y, alpha); 0 passes the command through."});
 
+  Block lqg = m.block("lqg_output", "Bounds on the LQG's correction of the planned targets (per axis).");
+  lqg.boolean("enabled", p.lqg_enabled,
+              {.def = true, .doc = "Track the references with the LQG; false sends the planned references to IK (open loop)."});
+  lqg.real("max_com_correction_m", p.max_com_correction_m,
+           {.unit = kMeters, .def = 0.02, .min = 0, .max = 0.2,
+            .doc = "Largest feedback shift of the COM target from the planned COM."});
+  lqg.real("max_lean_correction_deg", p.max_lean_correction_rad,
+           {.unit = kDegrees, .def = 5, .min = 0, .max = 30,
+            .doc = "Largest feedback change of the torso lean target (two-mass model)."});
+
   Block pol = m.block("policy", "Residual policy (arm residuals and COM height).");
   pol.text("file", p.policy_file,
            {.def = "", .doc = "Weights file (format in policy/policy_file.hpp); empty: zero residuals.",
             .allow_empty = true});
+  pol.real("min_com_height_m", p.min_com_height_m,
+           {.unit = kMeters, .def = 0.15, .min = 0.05, .max = 0.5,
+            .doc = "Lowest COM height the policy may set (the planners' next cycle)."});
+  pol.real("max_com_height_m", p.max_com_height_m,
+           {.unit = kMeters, .def = 0.35, .min = 0.05, .max = 0.5,
+            .doc = "Highest COM height the policy may set."});
 }
 
 }  // namespace strider::walk

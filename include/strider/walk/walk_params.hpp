@@ -18,9 +18,18 @@ struct EmergencyParams {
 
 struct WalkMachineParams {
   double initialize_s = 0.4;
+  double initialize_shift_fraction = 0.5;  // Initialize moves the COM this part of the way from
+                                           // the feet's midpoint to the first support foot
   EmergencyParams emergency;
   double command_time_constant_s = 0.3;
   std::string policy_file;  // empty: no policy, zero residuals; relative paths from the repo root
+  double min_com_height_m = 0.15;  // bounds on the COM height the policy may set
+  double max_com_height_m = 0.35;
+  // Bounds on the LQG's feedback correction of the planned COM and torso lean (per axis): the
+  // IK target is the planned next state plus the correction clamped to these.
+  bool lqg_enabled = true;  // false: the planners' references go to IK unchanged (open loop)
+  double max_com_correction_m = 0.02;
+  double max_lean_correction_rad = 0.087;
 };
 
 void declare_params(params::Block& root, WalkMachineParams& p);

@@ -1,0 +1,212 @@
+#pragma once
+// The walk tick: one 20 ms cycle of the walking engine, Perception in, EffectorCommand out
+// (DESIGN.md, "The data flow of one 20 ms cycle"; paper, section 7 and its figure of the overall
+// architecture):
+//
+//   Perception -> estimate (FK of the measured joints + IMU + foot loads)
+//     -> state machine (Idle, Initialize, SingleSupport, DoubleSupport, Emergency)
+//     -> planners: footstep -> ZMP (eq. 7) -> swing -> sinusoids (eq. 3) -> hip (eq. 9)
+//     -> LQG per axis (section 4)  -> corrected COM / torso targets
+//     -> leg IK + arm targets      -> the analytical joint targets
+//     -> residual policy           -> arm residuals; COM height for the next cycle's planners
+//     -> joint servo               -> EffectorCommand (hinge speeds)
+//
+// Frames. Footsteps live in the odometry frame of the footstep planner (x, y on the ground, yaw;
+// its origin is the feet's midpoint at construction). Each cycle is planned and controlled in
+// the PLAN FRAME: the current support foot's sole, x along that foot, z up (the estimator's
+// levelled support frame, estimated_state.hpp). The LQG axes are the plan frame's x (sagittal)
+// and y (frontal). When the support foot changes, the plan frame changes, and both LQGs are
+// restarted from the measured state in the new frame (their integrators start empty every step).
+// The LQG's x_c is taken to be the whole-body COM (measured by FK + IMU). Its target for the
+// next cycle reaches IK as the planned next state plus its feedback correction clamped to
+// max_com_correction_m / max_lean_correction_rad (walk_params.hpp): a robot that cannot follow
+// the model then meets the controller-error emergency instead of a run-away target.
+//
+// What each state plans (plan frame):
+//   Idle           COM over the feet's midpoint at the nominal height (+ the policy's offset;
+//                  height changes are rate limited), feet where they are.
+//   Initialize     COM moved smoothly (cosine blend) initialize_shift_fraction of the way from
+//                  the midpoint to the first support foot.
+//   SingleSupport  on entry: the footstep planner places the swing foot from the filtered walk
+//   DoubleSupport  command. Then ZMP, swing spline, sinusoids and the hip trajectory (x_0 = the
+//                  COM reference at the step start, x_f midway between the feet), tracked by the LQG.
+//   Emergency      stop stepping: the other foot is lowered to the ground where it is (over the
+//                  crouch time), the COM moves to the middle of the feet and is lowered by
+//                  crouch_depth_m, arms at their posture, the LQG is off (restarted on the next
+//                  step). See state_machine.hpp for the trigger and the way back to Idle.
+// Torso yaw: half the other foot's yaw (between the feet).
+//
+// Allocation: everything is built in the constructor (gains, IK constants, workspaces, the
+// command); tick() allocates nothing (a test counts operator new).
+
+#include <cstdint>
+#include <filesystem>
+
+#include <Eigen/Core>
+
+#include "strider/control/joint_servo.hpp"
+#include "strider/control/lqg.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider/estimation/state_estimator.hpp"
+#include "strider/planning/dynamics_model.hpp"
+#include "strider/planning/footstep_planner.hpp"
+#include "strider/planning/hip_planner.hpp"
+#include "strider/planning/sinusoid_planner.hpp"
+#include "strider/planning/swing_planner.hpp"
+#include "strider/planning/zmp_planner.hpp"
+#include "strider/policy/residual_policy.hpp"
+#include "strider/protocol/effector_command.hpp"
+#include "strider/protocol/perception.hpp"
+#include "strider/robot/arm_targets.hpp"
+#include "strider/robot/kinematics.hpp"
+#include "strider/robot/leg_ik.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/walk/command.hpp"
+#include "strider/walk/state_machine.hpp"
+#include "strider/walk/walk_params.hpp"
+
+namespace strider::walk {
+
+struct WalkEngineConfig {
+  control::WalkParams walk;             // planners + LQG (params/walk.yaml, the control stage's)
+  estimation::EstimatorParams estimator;
+  control::JointServoParams servo;
+  WalkMachineParams machine;            // params/walk_machine.yaml
+  robot::ArmAngles left_arm_posture;    // the right arm takes the mirror image
+};
+
+// The parameter schemas' defaults (walk, estimator, joint servo, walk machine); arms hanging by
+// the sides.
+WalkEngineConfig default_walk_engine_config();
+
+// default_walk_engine_config() with params_dir/walk.yaml and params_dir/walk_machine.yaml loaded
+// over it (params::Error names the file and key on any problem).
+WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir);
+
+// A pose on the ground plus height, in the plan frame.
+struct PlanFoot {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double z_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// What the tick did, for logs and tests (copied, never allocated).
+struct WalkTelemetry {
+  WalkPhase phase;
+  estimation::EstimatedState estimate;
+  SafetySignals safety;
+  WalkCommand command;                                      // after the lag filter
+  Eigen::Vector3d plan_p_com_reference_m = Eigen::Vector3d::Zero();  // planners' COM
+  Eigen::Vector3d plan_p_com_target_m = Eigen::Vector3d::Zero();     // after the LQG (to IK)
+  Eigen::Vector3d plan_p_com_measured_m = Eigen::Vector3d::Zero();
+  Eigen::Vector2d plan_p_zmp_reference_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d plan_p_zmp_commanded_m = Eigen::Vector2d::Zero();  // LQG's u
+  PlanFoot other_foot;                                      // the non-support foot's target
+  double torso_lean_x_rad = 0.0;                            // targets
+  double torso_lean_y_rad = 0.0;
+  bool lqg_active = false;
+  bool ik_exact = true;                                     // both legs solved without clamping
+  JointArray<double> analytical_target_rad{};               // after IK and arm targets
+  JointArray<double> joint_target_rad{};                    // after the policy
+  double policy_com_height_m = 0.0;                         // for the next cycle
+  std::uint64_t ticks = 0;
+  std::uint64_t ik_clamped = 0;        // cycles with a leg IK reach or limit clamp
+  std::uint64_t lqg_rejected = 0;      // measurements the LQG refused
+};
+
+class WalkEngine {
+ public:
+  // Builds every model, gain and workspace. Throws std::invalid_argument for inconsistent
+  // timings (naming them), control::DareError from the LQG design, robot::RobotModelError from
+  // the IK model.
+  WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& config,
+             policy::ResidualPolicy policy = policy::ResidualPolicy());
+
+  // The caller's walk command (smoothed by the lag filter) and whether to walk at all.
+  void set_command(const WalkCommand& command, bool walk);
+
+  // One cycle. No heap allocation.
+  const protocol::EffectorCommand& tick(const protocol::Perception& perception);
+
+  const WalkTelemetry& telemetry() const { return telemetry_; }
+  const planning::FeetState& feet() const { return feet_; }
+
+ private:
+  struct AxisReference {
+    planning::StateVector state;
+    planning::InputVector input;
+  };
+
+  void perceive(const protocol::Perception& perception);
+  MachineInput machine_input();
+  void begin_step(const WalkPhase& phase);
+  void plan(const WalkPhase& phase);
+  void control(const WalkPhase& phase);
+  void solve_targets();
+  void apply_policy(const protocol::Perception& perception);
+  void servo(const protocol::Perception& perception);
+
+  planning::FootPose to_odometry(const PlanFoot& f) const;
+  PlanFoot to_plan(const planning::FootPose& f) const;
+  void measure_in_plan_frame();
+
+  // Constants.
+  WalkEngineConfig config_;
+  planning::ZmpParams zmp_params_;        // derived from config_.walk.planners
+  planning::SwingParams swing_params_;
+  planning::SinusoidParams sinusoid_params_;
+  robot::KinematicModel kinematics_;
+  std::array<robot::LegIkModel, 2> leg_ik_;
+  robot::ArmTargetModel arms_;
+  control::JointServoLimits servo_limits_;
+  planning::DynamicsModel dynamics_;
+  planning::HipModel hip_model_;
+  double sole_length_m_ = 0.0;
+  double sole_width_m_ = 0.0;
+
+  // Stages with state.
+  CommandFilter command_filter_;
+  WalkStateMachine machine_;
+  estimation::EstimatorWorkspace estimator_ws_;
+  control::LqgController lqg_x_;
+  control::LqgController lqg_y_;
+  policy::ResidualPolicy policy_;
+
+  // Caller's request.
+  WalkCommand command_target_;
+  bool walk_requested_ = false;
+
+  // Per-cycle data (preallocated members; nothing is created in tick()).
+  robot::FkResult fk_measured_;
+  robot::FkResult fk_target_;
+  estimation::EstimatorInput estimator_in_;
+  planning::FeetState feet_;
+  planning::FootPose support_pose_;      // plan frame origin, odometry frame
+  planning::FootPose step_support_;      // f_i of the current step
+  planning::FootPose step_target_;       // f_{i+1}
+  planning::FootPose step_swing_start_;  // the swing foot at lift-off
+  Eigen::Vector2d step_x0_m_ = Eigen::Vector2d::Zero();  // COM at the step start, plan frame
+  Eigen::Vector3d odometry_p_com_reference_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d initialize_start_m_ = Eigen::Vector2d::Zero();
+  PlanFoot emergency_other_start_;
+  Eigen::Vector3d emergency_com_start_m_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d plan_v_com_measured_m_s_ = Eigen::Vector3d::Zero();
+  double measured_lean_x_rad_ = 0.0, measured_lean_y_rad_ = 0.0;
+  double measured_lean_x_rate_rad_s_ = 0.0, measured_lean_y_rate_rad_s_ = 0.0;
+  double nominal_com_height_m_ = 0.0;   // this cycle's planned height before the policy offset
+  double com_height_offset_m_ = 0.0;    // the policy's output of the last cycle
+  double controller_error_m_ = 0.0;     // the last cycle's LQG COM estimate - reference
+  AxisReference ref_x_, ref_y_;
+  planning::SinusoidOutput sinusoids_;
+  bool lqg_active_ = false;
+  JointArray<double> previous_angle_rad_{};
+  bool has_previous_angle_ = false;
+  policy::PolicyInput policy_in_;
+  policy::PolicyOutput policy_out_;
+  control::JointServoInput servo_in_;
+  protocol::EffectorCommand command_;
+  WalkTelemetry telemetry_;
+};
+
+}  // namespace strider::walk

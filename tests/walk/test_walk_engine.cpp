@@ -1,0 +1,302 @@
+// The walk tick, closed around a kinematic plant: the joints follow the commanded hinge speeds
+// exactly (within their limits), the torso is upright unless a test tilts it, and the lower foot
+// carries the weight. Checks: no heap allocation in the tick after start-up (through every
+// state, the emergency included, with and without a policy network); the leg targets realise
+// the planned swing foot and COM (FK of the targets, an independent computation); the emergency
+// response; a zero policy changes nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <array>
+
+#include "../policy/alloc_counter.hpp"
+#include "strider/policy/policy_file.hpp"
+#include "strider/robot/kinematics.hpp"
+#include "strider/walk/walk_engine.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::walk {
+namespace {
+
+const robot::RobotModel& nao() {
+  static const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  return model;
+}
+
+// Joints integrate the commanded speeds; torso attitude set by the test; loads from the FK.
+class KinematicPlant {
+ public:
+  explicit KinematicPlant(const robot::RobotModel& model) : model_(model), kin_(robot::make_kinematic_model(model)) {
+    perception_.has_gyro = true;
+    perception_.has_accel = true;
+    perception_.has_time = true;
+    for (std::size_t j = 0; j < model.joint_count(); ++j) perception_.joint_present[j] = true;
+    set_attitude(0.0, 0.0);
+    update_loads();
+  }
+
+  const protocol::Perception& perception() const { return perception_; }
+
+  // Tilt the torso to `roll_rad` about x, reporting the rate it took to get there.
+  void set_attitude(double roll_rad, double roll_rate_rad_s) {
+    const Eigen::Matrix3d world_R_torso = Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    perception_.accel_m_s2 = world_R_torso.transpose() * Eigen::Vector3d(0, 0, kGravity_m_s2);
+    perception_.gyro_rad_s = {roll_rate_rad_s, 0.0, 0.0};
+  }
+
+  void apply(const protocol::EffectorCommand& cmd) {
+    for (std::size_t j = 0; j < model_.joint_count(); ++j) {
+      if (!cmd.send_hinge[j]) continue;
+      const robot::Hinge& h = model_.hinge(joint_at(j));
+      const double speed = std::clamp(cmd.hinge_speed_rad_s[j], -h.max_speed_rad_s, h.max_speed_rad_s);
+      perception_.joint_angle_rad[j] = std::clamp(perception_.joint_angle_rad[j] + speed * kCycle_s, h.lower_rad, h.upper_rad);
+    }
+    perception_.sim_time_s += kCycle_s;
+    update_loads();
+  }
+
+ private:
+  void update_loads() {
+    robot::forward_kinematics(kin_, perception_.joint_angle_rad, fk_);
+    const double zl = fk_.sole(Side::Left).torso_p_body_m.z(), zr = fk_.sole(Side::Right).torso_p_body_m.z();
+    auto& lf = perception_.foot_contact(protocol::FootSensor::LeftFoot);
+    auto& rf = perception_.foot_contact(protocol::FootSensor::RightFoot);
+    const double weight = model_.total_mass_kg * kGravity_m_s2;
+    const double dz = zl - zr;  // > 0: the left sole is higher
+    lf.contact = dz < 0.005;
+    rf.contact = dz > -0.005;
+    const double share_left = lf.contact && rf.contact ? 0.5 - dz / 0.01 : (lf.contact ? 1.0 : 0.0);
+    lf.force_n = {0, 0, lf.contact ? weight * share_left : 0.0};
+    rf.force_n = {0, 0, rf.contact ? weight * (1.0 - share_left) : 0.0};
+  }
+
+  const robot::RobotModel& model_;
+  robot::KinematicModel kin_;
+  robot::FkResult fk_;
+  protocol::Perception perception_;
+};
+
+// The kinematic plant has no inverted-pendulum dynamics (the COM goes where the joints put it),
+// so the LQG's model-based estimate drifts from it: the controller-error trigger is disabled
+// here (its logic is tested in test_state_machine.cpp); a stiff servo keeps the plant close to
+// the targets.
+WalkEngineConfig test_config() {
+  WalkEngineConfig c = default_walk_engine_config();
+  c.machine.command_time_constant_s = 0.1;
+  c.machine.emergency.limits.max_controller_error_m = 1.0;
+  c.servo.gain_per_s = 30.0;
+  return c;
+}
+
+policy::ResidualPolicy random_policy() {
+  policy::Mlp z = policy::Mlp::zeros(policy::kObservationSize, {64, 64}, policy::kActionSize);
+  std::vector<policy::DenseLayer> layers = z.layers();
+  for (policy::DenseLayer& l : layers)
+    for (Eigen::Index i = 0; i < l.weight.size(); ++i) l.weight.data()[i] = 0.05 * std::sin(0.7 * static_cast<double>(i));
+  policy::MlpScaling s = z.scaling();
+  s.output_min = Eigen::VectorXd::Constant(9, -0.05);
+  s.output_max = Eigen::VectorXd::Constant(9, 0.05);
+  s.output_min[8] = -0.01;
+  s.output_max[8] = 0.01;
+  return policy::ResidualPolicy(policy::Mlp(layers, policy::Activation::Tanh, s));
+}
+
+// A script through every state: stand, walk (forward, turning), an emergency tilt, recovery,
+// walk again, stop.
+struct Script {
+  int stand = 10, walk = 60, tilt = 15, hold = 10, settle = 60, walk_again = 30, stop = 40;
+  int total() const { return stand + walk + tilt + hold + settle + walk_again + stop; }
+};
+
+void drive(WalkEngine& engine, KinematicPlant& plant, const Script& s, int k) {
+  int t = k;
+  const WalkCommand forward_turning{0.04, 0.0, 0.1};
+  if (t < s.stand) { engine.set_command({}, false); return; }
+  t -= s.stand;
+  if (t < s.walk) { engine.set_command(forward_turning, true); return; }
+  t -= s.walk;
+  const double rate = 3.0;  // rad/s, over `tilt` cycles: 0.9 rad
+  if (t < s.tilt) { plant.set_attitude(rate * kCycle_s * (t + 1), rate); return; }
+  t -= s.tilt;
+  if (t < s.hold) { plant.set_attitude(rate * kCycle_s * s.tilt, 0.0); return; }
+  t -= s.hold;
+  if (t < s.settle) {
+    const double back = std::max(0.0, rate * kCycle_s * (s.tilt - t - 1));
+    plant.set_attitude(back, back > 0.0 ? -rate : 0.0);
+    return;
+  }
+  t -= s.settle;
+  if (t < s.walk_again) { engine.set_command(forward_turning, true); return; }
+  engine.set_command({}, false);
+}
+
+TEST(WalkEngine, NoHeapAllocationInTheTickAfterStartUp) {
+  for (const bool with_policy : {false, true}) {
+    KinematicPlant plant(nao());
+    WalkEngine engine(nao(), test_config(), with_policy ? random_policy() : policy::ResidualPolicy());
+    engine.tick(plant.perception());  // the first cycle initialises the filters
+    const Script script;
+    std::array<bool, 5> seen{};  // by WalkState
+    strider::testing::AllocationCounter counter;
+    for (int k = 0; k < script.total(); ++k) {
+      drive(engine, plant, script, k);
+      plant.apply(engine.tick(plant.perception()));
+      seen[static_cast<std::size_t>(engine.telemetry().phase.state)] = true;
+    }
+    EXPECT_EQ(counter.count(), 0u) << (with_policy ? "with" : "without") << " a policy";
+    // The run went through every state, so every path of the tick was measured.
+    for (const WalkState st : {WalkState::Idle, WalkState::Initialize, WalkState::SingleSupport, WalkState::Emergency})
+      EXPECT_TRUE(seen[static_cast<std::size_t>(st)]) << state_name(st);
+  }
+}
+
+TEST(WalkEngine, DoubleSupportPathDoesNotAllocateEither) {
+  WalkEngineConfig c = test_config();
+  c.walk.planners.double_support_s = 0.04;
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.tick(plant.perception());
+  strider::testing::AllocationCounter counter;
+  bool double_support = false;
+  engine.set_command({0.03, 0.0, 0.0}, true);
+  for (int k = 0; k < 80; ++k) {
+    plant.apply(engine.tick(plant.perception()));
+    double_support = double_support || engine.telemetry().phase.state == WalkState::DoubleSupport;
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(double_support);
+}
+
+TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
+  // Open loop (the LQG's feedback off): the targets are the planners' references.
+  WalkEngineConfig c = test_config();
+  c.machine.lqg_enabled = false;
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  const robot::KinematicModel kin = robot::make_kinematic_model(nao());
+  robot::FkResult fk;
+  engine.set_command({0.04, 0.0, 0.0}, true);
+  double apex = 0.0;
+  int single_support_cycles = 0, exact_cycles = 0;
+  for (int k = 0; k < 120; ++k) {
+    plant.apply(engine.tick(plant.perception()));
+    const WalkTelemetry& t = engine.telemetry();
+    if (t.phase.state != WalkState::SingleSupport) continue;
+    ++single_support_cycles;
+    if (!t.ik_exact) continue;  // a clamped solution is not the requested pose (counted below)
+    ++exact_cycles;
+    // FK of the commanded (analytical) targets: the other sole relative to the support sole.
+    robot::forward_kinematics(kin, t.analytical_target_rad, fk);
+    const Side support = t.phase.support;
+    const Side other = support == Side::Left ? Side::Right : Side::Left;
+    const robot::BodyPose& s = fk.sole(support);
+    const Eigen::Vector3d support_p_other = s.torso_R_body.transpose() * (fk.sole(other).torso_p_body_m - s.torso_p_body_m);
+    EXPECT_NEAR(support_p_other.z(), t.other_foot.z_m, 1e-6) << "cycle " << k;
+    EXPECT_NEAR(support_p_other.x(), t.other_foot.x_m, 1e-6) << "cycle " << k;
+    EXPECT_NEAR(support_p_other.y(), t.other_foot.y_m, 1e-6) << "cycle " << k;
+    apex = std::max(apex, support_p_other.z());
+    // The COM of the targets sits on the COM target (two IK passes: the COM offset of the new
+    // posture, within what one pass changes).
+    const Eigen::Vector3d support_p_com = s.torso_R_body.transpose() * (fk.torso_p_com_m - s.torso_p_body_m);
+    EXPECT_NEAR(support_p_com.z(), t.plan_p_com_target_m.z(), 2e-3) << "cycle " << k;
+    EXPECT_NEAR(support_p_com.x(), t.plan_p_com_target_m.x(), 2e-3) << "cycle " << k;
+    EXPECT_NEAR(support_p_com.y(), t.plan_p_com_target_m.y(), 2e-3) << "cycle " << k;
+  }
+  EXPECT_GT(single_support_cycles, 40);
+  EXPECT_GT(exact_cycles, single_support_cycles * 9 / 10);
+  EXPECT_NEAR(apex, c.walk.planners.swing_height_m, 2e-3);  // the spline's apex height (a sample lands near it)
+  // The robot went forward: the feet advanced by about the commanded step.
+  EXPECT_GT(std::min(engine.feet().left.pose.x_m, engine.feet().right.pose.x_m), 0.04);
+}
+
+TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
+  const WalkEngineConfig c = test_config();
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.set_command({0.04, 0.0, 0.0}, true);
+  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
+  const double height_before = engine.telemetry().plan_p_com_reference_m.z();
+  // Tilt the torso beyond the bound (30 deg) at 3 rad/s.
+  int k = 0;
+  for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
+    plant.set_attitude(3.0 * kCycle_s * (k + 1), 3.0);
+    plant.apply(engine.tick(plant.perception()));
+  }
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
+  // Rolling the torso swings the estimated COM (about 0.26 m up) sideways by 0.26 sin(roll): it
+  // leaves the support polygon by the 3 cm margin before the tilt reaches 30 deg.
+  EXPECT_EQ(engine.telemetry().phase.cause, EmergencyCause::ComOutsideSupport);
+  EXPECT_LT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad);
+  const double tilt = 3.0 * kCycle_s * k;
+  plant.set_attitude(tilt, 0.0);
+  const int crouch_cycles = static_cast<int>(std::lround(c.machine.emergency.limits.crouch_time_s / kCycle_s));
+  for (int i = 0; i < crouch_cycles + 2; ++i) plant.apply(engine.tick(plant.perception()));
+  const WalkTelemetry& t = engine.telemetry();
+  EXPECT_EQ(t.phase.state, WalkState::Emergency);  // still tilted: not settled
+  EXPECT_NEAR(t.other_foot.z_m, 0.0, 1e-12);        // the other foot is down
+  EXPECT_NEAR(t.plan_p_com_reference_m.z(), height_before - c.machine.emergency.crouch_depth_m, 0.01);
+  EXPECT_NEAR(t.plan_p_com_reference_m.x(), 0.5 * t.other_foot.x_m, 1e-9);  // COM between the feet
+  EXPECT_NEAR(t.plan_p_com_reference_m.y(), 0.5 * t.other_foot.y_m, 1e-9);
+  EXPECT_FALSE(t.lqg_active);
+  // Back upright: settled for settle_time_s -> Idle; the walk request still stands -> Initialize.
+  plant.set_attitude(0.0, 0.0);
+  bool idle = false;
+  for (int i = 0; i < 200 && !idle; ++i) {
+    plant.apply(engine.tick(plant.perception()));
+    idle = engine.telemetry().phase.state == WalkState::Idle;
+  }
+  EXPECT_TRUE(idle);
+  plant.apply(engine.tick(plant.perception()));
+  EXPECT_EQ(engine.telemetry().phase.state, WalkState::Initialize);
+}
+
+TEST(WalkEngine, ZeroPolicyFileChangesNothing) {
+  const WalkEngineConfig c = test_config();
+  KinematicPlant plant_a(nao()), plant_b(nao());
+  WalkEngine a(nao(), c);
+  WalkEngine b(nao(), c, policy::ResidualPolicy::from_file(strider::testing::source_dir() / "params/policy/zero.policy"));
+  a.set_command({0.04, 0.02, 0.1}, true);
+  b.set_command({0.04, 0.02, 0.1}, true);
+  for (int k = 0; k < 80; ++k) {
+    const protocol::EffectorCommand& ca = a.tick(plant_a.perception());
+    const protocol::EffectorCommand& cb = b.tick(plant_b.perception());
+    ASSERT_EQ(ca.hinge_speed_rad_s, cb.hinge_speed_rad_s) << "cycle " << k;
+    plant_a.apply(ca);
+    plant_b.apply(cb);
+  }
+}
+
+TEST(WalkEngine, StopEndsInIdleAndEveryJointIsCommanded) {
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), test_config());
+  engine.set_command({0.03, 0.0, 0.0}, true);
+  for (int k = 0; k < 50; ++k) plant.apply(engine.tick(plant.perception()));
+  engine.set_command({}, false);
+  for (int k = 0; k < 20; ++k) plant.apply(engine.tick(plant.perception()));
+  EXPECT_EQ(engine.telemetry().phase.state, WalkState::Idle);
+  const protocol::EffectorCommand& cmd = engine.tick(plant.perception());
+  for (std::size_t j = 0; j < nao().joint_count(); ++j) EXPECT_TRUE(cmd.send_hinge[j]) << names(joint_at(j)).label;
+}
+
+TEST(WalkEngine, RejectsBadServoGainAndComHeightOutsideThePolicyBounds) {
+  WalkEngineConfig c = test_config();
+  c.servo.gain_per_s = 0.0;
+  EXPECT_THROW(WalkEngine(nao(), c), std::invalid_argument);
+  c = test_config();
+  c.machine.max_com_height_m = c.walk.planners.com_height_m - 0.01;
+  EXPECT_THROW(WalkEngine(nao(), c), std::invalid_argument);
+}
+
+TEST(WalkEngine, ShippedParameterFilesLoad) {
+  const WalkEngineConfig c = load_walk_engine_config(strider::testing::source_dir() / "params");
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.set_command({0.02, 0.0, 0.0}, true);
+  for (int k = 0; k < 30; ++k) plant.apply(engine.tick(plant.perception()));
+  EXPECT_EQ(engine.telemetry().ticks, 30u);
+}
+
+}  // namespace
+}  // namespace strider::walk
