@@ -45,6 +45,8 @@
 #include "strider/sim/world.hpp"
 
 #include <algorithm>
+#include <cstdarg>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -100,10 +102,22 @@ constexpr std::array<BodyId, robot::kBodyCount> kSceneOrder{
     BodyId::LHip1,     BodyId::LHip2,     BodyId::LThigh, BodyId::LShank, BodyId::LAnkle, BodyId::LFoot, BodyId::LToe,
 };
 
+// ODE reports internal errors (a NaN state, seen with the fast solver on this model) through
+// its handlers and aborts when they return; these throw instead, so the caller can recover.
+[[noreturn]] void throw_ode_error(int num, const char* msg, va_list ap) {
+  std::array<char, 512> text{};
+  std::vsnprintf(text.data(), text.size(), msg, ap);
+  throw SimulationError("ODE error " + std::to_string(num) + ": " + text.data());
+}
+
 // ODE is initialised once per process; each thread that uses it gets its own data.
 void ensure_ode() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetErrorHandler(throw_ode_error);
+    dSetDebugHandler(throw_ode_error);
+  });
   thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
   (void)allocated;
 }

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -42,10 +43,21 @@ struct WorldOptions {
   std::uint64_t seed = 1;     // beam and vision noise (and the camera's calibration offset)
   bool beam_noise = true;     // server default: uniform +-0.05 m, +-10 deg
   bool vision_noise = true;   // server default (RestrictedVisionPerceptor addNoise true)
-  bool fast = false;          // dWorldQuickStep instead of dWorldStep (NOT what the server does)
+  // dWorldQuickStep instead of dWorldStep: NOT what the server does, and on this model (tiny
+  // hip/ankle spheres, joint CFM 1e-8) the iterative solver does not converge: the robot cannot
+  // stand (it collapses while settling, at 20 to 1000 iterations) and ODE may end in a NaN state
+  // (step() then throws SimulationError). Kept for experiments and the benchmark only.
+  bool fast = false;
   int quickstep_iterations = 20;  // only with fast (ODE's default)
   bool vision = true;         // See every third cycle (off: never, saves time in learners)
   bool auto_disable = true;   // ODE auto-disable as on the server (off only for experiments)
+};
+
+// ODE reported an internal error (a degenerate, NaN state). Seen only with the fast solver, on
+// which this model does not stand (see WorldOptions::fast); the world is unusable afterwards.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Index of a robot in its world, in the order of add_robot().
@@ -171,6 +183,7 @@ class World {
   Eigen::Vector3d ball_velocity() const;
 
   // ---- one cycle ----------------------------------------------------------------------------
+  // Throws SimulationError if ODE reports an internal error (fast solver only, in practice).
   void step();
 
   // ---- reading ------------------------------------------------------------------------------
