@@ -12,3 +12,8 @@ strider_add_test(estimation_recorded
 strider_add_test(estimation_vs_sim
   SOURCES test_estimator_vs_sim.cpp
   DEPS strider::estimation strider::sim strider::protocol strider::robot)
+
+# One cycle's kinematics: FK + COM + both legs' IK (target <= 5 us), and one estimator step.
+strider_add_benchmark(kinematics
+  SOURCES bench_kinematics.cpp
+  DEPS strider::estimation strider::robot)
