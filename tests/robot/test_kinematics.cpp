@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <new>
@@ -280,6 +281,12 @@ TEST_P(Fk, TwoMassSplitAddsUpToTheWholeRobot) {
       EXPECT_DOUBLE_EQ(t.z_c_m, t.sole_p_lower_body_com_m.z());
       EXPECT_DOUBLE_EQ(t.z_to_m, t.sole_p_torso_com_m.z());
       EXPECT_NEAR(t.torso_length_m, (t.sole_p_torso_com_m - t.sole_p_hip_pivot_m).norm(), 1e-12);
+      // eq. (4): mu = (1 + alpha) / (1 + alpha beta) omega^2 with omega^2 = g / z_c is g over the
+      // whole-body COM height (the two masses' ZMP is the whole robot's).
+      if (t.z_c_m > 0.02) {
+        const double mu = (1.0 + t.alpha()) / (1.0 + t.alpha() * t.beta()) * 9.81 / t.z_c_m;
+        EXPECT_NEAR(mu, 9.81 / t.sole_p_com_m.z(), 1e-9 * std::abs(mu));
+      }
     }
   }
 }

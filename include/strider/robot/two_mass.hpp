@@ -16,7 +16,9 @@
 //    support foot frame (origin at the sole point, axes the foot's; the foot is taken flat on the
 //    ground, as the paper's estimator does, section 4.1). Eq. (4) follows from the ZMP of eq. (1)
 //    with these two masses at constant heights, so z_c is the height of m_c (not of the
-//    whole-body COM, which is also given for comparison).
+//    whole-body COM, which is also given for comparison). With this split eq. (4)'s
+//    mu = (1 + alpha) / (1 + alpha beta) * g / z_c equals g / (whole-body COM height): the model
+//    reduces to the LIPM of the whole-body COM when the torso does not pitch.
 // All positions below are in the support foot frame.
 
 #include "strider/common/joints.hpp"
