@@ -447,3 +447,38 @@ TEST(Robots, RemoveShiftsTheLaterRobotsDownAndFreesTheNumber) {
 
 }  // namespace
 }  // namespace strider::sim::testing
+
+namespace strider::sim::testing {
+namespace {
+
+TEST(Hear, ASayIsHeardBySpeakerAsSelfAndByOthersWithADirection) {
+  World w(quiet());
+  const RobotIndex a = w.add_robot(nao(0));
+  const RobotIndex b = w.add_robot(nao(0));
+  w.init_robot(a, protocol::TeamSide::Left, "A", 1);
+  w.init_robot(b, protocol::TeamSide::Left, "A", 2);
+  w.reset_zero_pose(a, Eigen::Vector3d(-5.0, 0.0, 0.4), 0.0);
+  w.reset_zero_pose(b, Eigen::Vector3d(-3.0, 0.0, 0.4), 0.0);  // 2 m ahead of a: a is behind b
+  protocol::EffectorCommand say;
+  say.say = protocol::SayText::make("HELLO");
+  w.set_command(a, say);
+  w.step();
+  EXPECT_EQ(w.perception(a).heard_count, 0u);  // realized with the next step, like every action
+  w.step();
+  ASSERT_EQ(w.perception(a).heard_count, 1u);
+  EXPECT_EQ(w.perception(a).heard[0].message.view(), "HELLO");
+  EXPECT_FALSE(w.perception(a).heard[0].direction_rad.has_value());  // "self"
+  ASSERT_EQ(w.perception(b).heard_count, 1u);
+  ASSERT_TRUE(w.perception(b).heard[0].direction_rad.has_value());
+  EXPECT_NEAR(std::abs(*w.perception(b).heard[0].direction_rad), std::numbers::pi, deg_to_rad(2.0));
+  EXPECT_EQ(w.perception(b).heard[0].team.view(), "A");
+  const std::string heard(w.perception_text(a));
+  EXPECT_NE(heard.find("(hear A 0.00 self HELLO)"), std::string::npos) << heard;
+  w.step();
+  EXPECT_EQ(w.perception(b).heard_count, 0u);
+  const std::string text(w.perception_text(a));
+  EXPECT_EQ(text.find("(hear"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace strider::sim::testing
