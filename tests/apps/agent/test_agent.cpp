@@ -171,6 +171,39 @@ TEST(Agent, StopsCleanlyAfterTheRequestedCyclesInRealtimeMode) {
   EXPECT_NE(agent.err().find("done after 5 cycles"), std::string::npos) << agent.err();
 }
 
+TEST(Agent, ServerPicksTheUnumAndSecondsOfServerTimeEndTheSession) {
+  // With unum 0 the agent learns its number from the GS of the third recorded perception
+  // ("(GS (unum 1) (team left) ...") and beams to player 1's pose then; --seconds 0.1 of server
+  // time (2465.74 -> 2465.84) is six perceptions.
+  const auto lines = capture_lines();
+  const auto config = params::load<agent::AgentConfig>(source("config/agent.yaml"));
+  net::FrameServer server;
+  auto args = agent_args(server.port(), {"--seconds", "0.1"});
+  args[7] = "0";  // --unum 0
+  ChildProcess agent(STRIDER_AGENT_BIN, args, temp_dir("unum0"));
+  const auto id = accept_agent(server);
+  ASSERT_TRUE(id.has_value()) << agent.err();
+  ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
+  std::vector<std::string> replies;
+  for (std::size_t k = 0; k < 6; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    const auto reply = server.receive(*id, 5.0);
+    ASSERT_TRUE(reply.has_value()) << agent.err();
+    replies.emplace_back(*reply);
+  }
+  EXPECT_EQ(replies[0], "(init (unum 0)(teamname StriderTest))(syn)");
+  EXPECT_EQ(replies[1].find("(beam"), std::string::npos) << replies[1];
+  static const std::regex beam(R"(\(beam (-?[0-9.]+) (-?[0-9.]+) (-?[0-9.]+)\))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(replies[2], m, beam)) << replies[2];
+  EXPECT_NEAR(std::stod(m[1].str()), config.start.x_m[0], 1e-4);
+  EXPECT_NEAR(std::stod(m[2].str()), config.start.y_m[0], 1e-4);
+  const auto status = agent.wait(10.0);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0) << agent.err();
+  EXPECT_NE(agent.err().find("done after 6 cycles"), std::string::npos) << agent.err();
+}
+
 TEST(Agent, SilentServerEndsTheAgentAfterTheReadTimeout) {
   net::FrameServer server;
   ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--read-timeout-s", "0.3"}), temp_dir("silent"));
