@@ -277,13 +277,14 @@ TEST(PerceptionDecoder, AxesMatchRecordedTorsoMotion) {
   std::map<std::string, std::size_t> col;
   for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
   std::vector<Row> rows;
+  const std::array<std::array<const char*, 3>, 3> r_names{{{"R11", "R12", "R13"}, {"R21", "R22", "R23"}, {"R31", "R32", "R33"}}};
   for (std::size_t r = 1; r < csv.size(); ++r) {
     const auto c = split_csv(csv[r]);
     Row row;
     row.world_p_torso = {num(c[col["x"]]), num(c[col["y"]]), num(c[col["z"]])};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        row.world_R_torso(i, j) = num(c[col["R" + std::to_string(i + 1) + std::to_string(j + 1)]]);
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t j = 0; j < 3; ++j)
+        row.world_R_torso(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = num(c[col[r_names[i][j]]]);
     rows.push_back(row);
   }
   PerceptionDecoder decoder;

@@ -175,10 +175,14 @@ TEST(SexpNumbers, AgreesWithFromCharsBitForBit) {
                                     "123456789012345", "1234567890123456", "0.000000000000001", "9007199254740993",
                                     "1e5", "1E-3", "--1", "1-", "+1", "0x10", "1..2", "12a"};
   for (int i = 0; i < 200000; ++i) {
-    std::string s = (rng() % 2) ? "-" : "";
-    s += digits(static_cast<int>(rng() % 10));
-    if (rng() % 4 != 0) s += "." + digits(static_cast<int>(rng() % 10));
-    cases.push_back(s);
+    std::string s;
+    if (rng() % 2) s.push_back('-');
+    s.append(digits(static_cast<int>(rng() % 10)));
+    if (rng() % 4 != 0) {
+      s.push_back('.');
+      s.append(digits(static_cast<int>(rng() % 10)));
+    }
+    cases.push_back(std::move(s));
   }
   for (const auto& s : cases) {
     double expected = 0.0;
