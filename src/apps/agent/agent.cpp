@@ -1,5 +1,7 @@
 #include "agent.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -73,6 +75,11 @@ SessionSummary run_session(const AgentConfig& config, const PostureParams& postu
         if (perception.game.unum) unum = *perception.game.unum;
       }
       if (perception.has_time && !first_time_s) first_time_s = perception.sim_time_s;
+      if (perception.has_accel && perception.accel_m_s2.norm() > 0.0)
+        summary.torso_tilt_rad = std::acos(std::clamp(perception.accel_m_s2.z() / perception.accel_m_s2.norm(), -1.0, 1.0));
+      summary.foot_force_z_n = 0.0;
+      for (const protocol::FootContact& f : perception.foot)
+        if (f.contact) summary.foot_force_z_n += f.force_n.z();
       if (!init_sent) {
         cmd.init = init;
         init_sent = true;

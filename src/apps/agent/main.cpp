@@ -14,6 +14,7 @@
 
 #include "agent.hpp"
 #include "agent_config.hpp"
+#include "strider/common/units.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/protocol/effector_command.hpp"
 #include "strider/robot/robot_model.hpp"
@@ -133,8 +134,11 @@ int run(int argc, char** argv) {
   const robot::RobotModel model = robot::load_robot_model(robot_file, config.robot_type);
 
   const agent::SessionSummary s = agent::run_session(config, posture, servo_limits(model), stop);
-  std::fprintf(stderr, "strider-agent: done after %lld cycles (%lld perceptions failed to decode, %zu skipped)\n",
-               static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures), s.frames_skipped);
+  std::fprintf(stderr,
+               "strider-agent: done after %lld cycles (%lld perceptions failed to decode, %zu skipped); "
+               "last perception: torso tilt %.1f deg, foot force %.1f N\n",
+               static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures), s.frames_skipped,
+               rad_to_deg(s.torso_tilt_rad), s.foot_force_z_n);
   return 0;
 }
 
