@@ -42,9 +42,16 @@ if(STRIDER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(STRIDER_FUZZ)
+  # Every library is instrumented for coverage and checked by ASan/UBSan, so the fuzzers see
+  # and check the code they exercise, not only their own entry points.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
-add_subdirectory(src)
-# tests/ holds the unit tests, the benchmarks (tests/bench) and the fuzzers (tests/fuzz); each
-# kind is switched by its own option.
+# Before src/ so that apps may register their own ctest runs.
 enable_testing()
+add_subdirectory(src)
+# tests/ holds the unit tests, the benchmarks and the fuzzers of every stage; each kind is
+# switched by its own option.
 add_subdirectory(tests)
