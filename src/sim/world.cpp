@@ -791,10 +791,12 @@ struct World::Impl {
     ensure_ode();
     pre_physics();
     collide();
-    if (options.fast)
+    if (options.fast) {
       dWorldQuickStep(world, kStep_s);
-    else
+      check_divergence();
+    } else {
       dWorldStep(world, kStep_s);
+    }
     ++cycle;
     if (game_running()) game_time += kStep_s;
     self_collision_rule();
@@ -802,6 +804,24 @@ struct World::Impl {
     fill_visible_players();
     for (std::size_t i = 0; i < robots.size(); ++i) sense(i, see);
     dJointGroupEmpty(contact_group);
+  }
+
+  // The iterative solver can blow this model up; stop at the first absurd velocity, before ODE
+  // itself trips over a NaN quaternion inside a step (which would leave its job memory behind).
+  void check_divergence() {
+    constexpr double kMaxSpeed_m_s = 100.0;
+    constexpr double kMaxRate_rad_s = 5000.0;
+    for (const auto& r : robots) {
+      for (std::size_t k = 0; k < r->model.body_count(); ++k) {
+        const Vec3 v = to_vec(dBodyGetLinearVel(r->body[k]));
+        const Vec3 w = to_vec(dBodyGetAngularVel(r->body[k]));
+        if (!v.allFinite() || !w.allFinite() || v.norm() > kMaxSpeed_m_s || w.norm() > kMaxRate_rad_s) {
+          dJointGroupEmpty(contact_group);
+          throw SimulationError("strider::sim::World: the fast solver diverged (body speed " +
+                                std::to_string(v.norm()) + " m/s, rate " + std::to_string(w.norm()) + " rad/s)");
+        }
+      }
+    }
   }
 
   void bare_step() {
