@@ -120,6 +120,39 @@ void LqgController::reset(const StateVector& x0) {
   integral_ = IntegralVector::Zero(m_);
 }
 
+bool LqgController::set_memory(const StateVector& prediction, const IntegralVector& integral) {
+  if (prediction.size() != n_ || integral.size() != m_) return false;
+  predicted_ = prediction;
+  integral_ = integral;
+  return true;
+}
+
+bool change_frame(LqgController& x_axis, LqgController& y_axis, double yaw_rad, double origin_x_m,
+                  double origin_y_m) {
+  if (x_axis.state_dim() != y_axis.state_dim() || x_axis.input_dim() != y_axis.input_dim()) {
+    return false;
+  }
+  const double c = std::cos(yaw_rad);
+  const double s = std::sin(yaw_rad);
+  StateVector px = x_axis.prediction();
+  StateVector py = y_axis.prediction();
+  IntegralVector ix = x_axis.integral();
+  IntegralVector iy = y_axis.integral();
+  px(0) -= origin_x_m;  // positions: translate, then rotate like every other state
+  py(0) -= origin_y_m;
+  for (Eigen::Index i = 0; i < px.size(); ++i) {
+    const double vx = px(i), vy = py(i);
+    px(i) = c * vx + s * vy;
+    py(i) = -s * vx + c * vy;
+  }
+  for (Eigen::Index i = 0; i < ix.size(); ++i) {
+    const double vx = ix(i), vy = iy(i);
+    ix(i) = c * vx + s * vy;
+    iy(i) = -s * vx + c * vy;
+  }
+  return x_axis.set_memory(px, ix) && y_axis.set_memory(py, iy);
+}
+
 int LqgController::bin_index(double t_s) const {
   const int last = bin_count() - 1;
   if (last == 0 || !(t_s > 0.0)) return 0;

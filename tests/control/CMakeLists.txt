@@ -6,6 +6,7 @@ set(STRIDER_CONTROL_TEST_SOURCES
   test_walk_invariants.cpp
   test_lqg_noise.cpp
   test_walk_params.cpp
+  test_lqg_frames.cpp
 )
 strider_add_test(control SOURCES ${STRIDER_CONTROL_TEST_SOURCES} DEPS strider::control)
 # The joint servo in its own binary: it counts heap allocations (tests/policy/alloc_counter).

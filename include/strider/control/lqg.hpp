@@ -132,6 +132,10 @@ class LqgController {
   [[nodiscard]] int bin_index(double t_s) const;
   [[nodiscard]] const LqgBin& bin(int j) const { return bins_.at(static_cast<std::size_t>(j)); }
   [[nodiscard]] const IntegralVector& integral() const { return integral_; }
+  // The estimate for the coming cycle (x_pred) and the integrator: the controller's memory.
+  [[nodiscard]] const StateVector& prediction() const { return predicted_; }
+  // Replaces that memory (used by change_frame); false, and nothing changed, if a size differs.
+  [[nodiscard]] bool set_memory(const StateVector& prediction, const IntegralVector& integral);
   // Index of the state integrated by integrator i (0: x_c, 1: theta_to).
   [[nodiscard]] static int integrated_state(int i) { return 2 * i; }
 
@@ -143,5 +147,17 @@ class LqgController {
   StateVector predicted_;
   IntegralVector integral_;
 };
+
+// Frames. The two axis controllers work in one horizontal frame chosen by the walk tick; the
+// recommended one is the current support foot's (x forward, y left), so that the sagittal
+// and frontal torso leans of the sinusoid planner stay on their axes while the robot turns. At
+// a step switch the tick re-expresses the planners' inputs in the new support foot's frame and
+// calls change_frame so that the controllers' memory follows: with the new frame's origin
+// (origin_x_m, origin_y_m) and yaw_rad given in the old frame, positions map to
+// R(-yaw) (p - origin) and every other state (velocities, torso leans and their rates, the
+// integrated errors) to R(-yaw) v. Allocation-free; false (nothing changed) if the two
+// controllers' dimensions differ.
+[[nodiscard]] bool change_frame(LqgController& x_axis, LqgController& y_axis, double yaw_rad, double origin_x_m,
+                  double origin_y_m);
 
 }  // namespace strider::control
