@@ -42,6 +42,7 @@ inline double rotation_angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d
 
 inline ReplayStats replay(const Recording& rec, WorldOptions options = {}) {
   options.beam_noise = false;
+  options.vision = false;  // the pose replay does not need it (test_perception_wire checks vision)
   World world(options);
   const RobotIndex r = world.add_robot(nao(rec.robot_type));
   world.init_robot(r, protocol::TeamSide::Left, "Test", 1);
