@@ -1,0 +1,87 @@
+// strider-optimize: tunes parameters with a genetic algorithm or CMA-ES (see
+// include/strider/learn/optimizer.hpp and params/optimize/*.yaml).
+//
+//   strider-optimize --config params/optimize/sphere8.yaml [--method ga|cmaes] [--out DIR]
+//                    [--resume] [--threads N] [--generations N] [--seed N]
+//
+// Writes DIR/checkpoint.txt (each generation), DIR/best.yaml and DIR/fitness.csv; plot with
+// scripts/plot_fitness.py DIR/fitness.csv.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "strider/learn/fitness.hpp"
+#include "strider/learn/optimizer.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: strider-optimize --config FILE [--method ga|cmaes] [--out DIR] [--resume]\n"
+    "                        [--threads N] [--generations N] [--seed N]\n";
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace strider::learn;
+  std::string config_path, out_dir = "runs/optimize", method, threads, generations, seed;
+  bool resume = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string& dst) {
+      if (i + 1 >= argc) {
+        std::cerr << "strider-optimize: " << a << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      dst = argv[++i];
+    };
+    if (a == "--config") value(config_path);
+    else if (a == "--out") value(out_dir);
+    else if (a == "--method") value(method);
+    else if (a == "--threads") value(threads);
+    else if (a == "--generations") value(generations);
+    else if (a == "--seed") value(seed);
+    else if (a == "--resume") resume = true;
+    else if (a == "--help" || a == "-h") {
+      std::cout << kUsage << "fitnesses:";
+      for (const auto& n : fitness_names()) std::cout << ' ' << n;
+      std::cout << '\n';
+      return 0;
+    } else {
+      std::cerr << "strider-optimize: unknown option " << a << '\n' << kUsage;
+      return 2;
+    }
+  }
+  if (config_path.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  try {
+    OptimizeConfig config = load_optimize_config(config_path);
+    if (!method.empty()) config.method = parse_method(method);
+    if (!threads.empty()) config.threads = std::stoi(threads);
+    if (!generations.empty()) config.generations = std::stoi(generations);
+    if (!seed.empty()) config.seed = std::stoull(seed);
+    std::filesystem::create_directories(out_dir);
+    const std::filesystem::path dir(out_dir);
+    const FitnessEntry fitness = find_fitness(config.fitness);
+    const RunResult result = run_optimizer(
+        config, fitness.evaluate, {.checkpoint_path = (dir / "checkpoint.txt").string(), .resume = resume, .progress = &std::cout});
+    write_file(dir / "best.yaml", best_parameters_yaml(config, result));
+    write_file(dir / "fitness.csv", fitness_csv(result));
+    std::cout << "best fitness " << result.best_f << " after " << result.evaluations << " evaluations; wrote "
+              << (dir / "best.yaml").string() << " and " << (dir / "fitness.csv").string() << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "strider-optimize: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
