@@ -296,4 +296,21 @@ TEST(Server, RealTimeModeStepsAt50HzWithoutAgents) {
   EXPECT_NEAR(elapsed_s, 0.5, 0.1);
 }
 
+TEST(Server, MonitorEverySecondCycleLikeTheServer) {
+  sim::ServerOptions o = sync_options();
+  o.mode = sim::StepMode::RealTime;
+  o.monitor_interval_cycles = 2;
+  RunningServer s(o);
+  Monitor monitor(s.server().monitor_port());
+  monitor.send("(playMode PlayOn)");
+  for (int i = 0; i < 3; ++i) monitor.next();  // the command takes effect
+  double last_s = monitor.game_time_s();
+  for (int i = 0; i < 10; ++i) {
+    monitor.next();
+    // Game time runs 0.02 s a cycle; one update every second cycle: 0.04 s apart.
+    EXPECT_NEAR(monitor.game_time_s() - last_s, 0.04, 1e-4);
+    last_s = monitor.game_time_s();
+  }
+}
+
 }  // namespace
