@@ -300,7 +300,10 @@ void WalkEngine::begin_step(const WalkPhase& phase) {
   step_target_ = out.target;
   feet_ = out.next;
   support_pose_ = step_support_;
-  const PlanFoot x0 = to_plan({odometry_p_com_reference_m_.x(), odometry_p_com_reference_m_.y(), 0.0});
+  // x_0 of eq. (9): the previous step's x_f (its value at t_f, the instant this step starts), or
+  // the COM reference where Initialize left it.
+  const Eigen::Vector2d start = step_end_valid_ ? odometry_step_end_m_ : odometry_p_com_reference_m_.head<2>();
+  const PlanFoot x0 = to_plan({start.x(), start.y(), 0.0});
   step_x0_m_ = {x0.x_m, x0.y_m};
   lqg_active_ = false;  // the plan frame changed: restart the LQGs in the new frame
 }
@@ -308,7 +311,12 @@ void WalkEngine::begin_step(const WalkPhase& phase) {
 void WalkEngine::plan(const WalkPhase& phase) {
   const bool walking = phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport;
   if (phase.entered && phase.state == WalkState::SingleSupport) begin_step(phase);
-  if (!walking) support_pose_ = feet_.foot(to_planning(phase.support)).pose;
+  if (!walking) {
+    support_pose_ = feet_.foot(to_planning(phase.support)).pose;
+    step_end_valid_ = false;
+  } else {
+    step_end_valid_ = true;  // set below from this step's x_f
+  }
 
   const planning::Side swing_side = planning::other(to_planning(phase.support));
   const double t_step = phase.state == WalkState::DoubleSupport ? zmp_params_.single_support_s + phase.time_s : phase.time_s;
@@ -360,6 +368,8 @@ void WalkEngine::plan(const WalkPhase& phase) {
           {t_step, step_x0_m_.x(), 0.0, target.x_m, 0.0, sinusoid_params_.torso_lean_x_rad, swing_side}, hip_model_);
       const planning::HipAxisOutput hy = planning::plan_hip_axis(
           {t_step, step_x0_m_.y(), 0.0, target.y_m, 0.0, sinusoid_params_.torso_lean_y_rad, swing_side}, hip_model_);
+      const planning::FootPose end = to_odometry({hx.xf_m, hy.xf_m, 0.0, 0.0});
+      odometry_step_end_m_ = {end.x_m, end.y_m};
       ref_x_ = {hx.reference, hx.reference_input};
       ref_y_ = {hy.reference, hy.reference_input};
       com = {hx.com_m, hy.com_m, sinusoids_.com_height_m.value};
@@ -394,6 +404,7 @@ void WalkEngine::plan(const WalkPhase& phase) {
   telemetry_.torso_lean_y_rad = lean_y;
   const planning::FootPose odo = to_odometry({com.x(), com.y(), 0.0, 0.0});
   odometry_p_com_reference_m_ = {odo.x_m, odo.y_m, com.z()};
+  telemetry_.odometry_p_com_reference_m = odometry_p_com_reference_m_;
 }
 
 void WalkEngine::control(const WalkPhase& phase) {

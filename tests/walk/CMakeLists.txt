@@ -3,3 +3,4 @@ strider_add_test(walk
           test_walk_params.cpp test_walk_engine.cpp ../policy/alloc_counter.cpp
   DEPS strider::walk)
 strider_add_fuzzer(steering_datagram SOURCES fuzz_steering_datagram.cpp DEPS strider::walk)
+strider_add_benchmark(walk SOURCES bench_walk.cpp DEPS strider::walk)

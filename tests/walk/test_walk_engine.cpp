@@ -210,6 +210,37 @@ TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
   EXPECT_GT(std::min(engine.feet().left.pose.x_m, engine.feet().right.pose.x_m), 0.04);
 }
 
+TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
+  // Open loop, forward and turning: the planned COM (odometry frame) never jumps, in particular
+  // not where a step hands over to the next (x_0 of eq. (9) = the previous step's x_f).
+  WalkEngineConfig c = test_config();
+  c.machine.lqg_enabled = false;
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.set_command({0.05, 0.0, 0.15}, true);
+  Eigen::Vector3d last = engine.telemetry().odometry_p_com_reference_m;
+  double largest = 0.0, previous_jump = 0.0;
+  int boundaries = 0;
+  for (int k = 0; k < 150; ++k) {
+    if (k == 120) engine.set_command({}, false);
+    plant.apply(engine.tick(plant.perception()));
+    const WalkTelemetry& t = engine.telemetry();
+    const double jump = (t.odometry_p_com_reference_m - last).head<2>().norm();
+    if (k > 0) largest = std::max(largest, jump);
+    if (t.phase.entered && t.phase.state == WalkState::SingleSupport && t.phase.steps > 1) {
+      // The COM moves fastest at the hand-over (LIPM); the cycle across it moves it as far as the
+      // cycle before it, neither repeating a sample (0) nor skipping one (2x).
+      ++boundaries;
+      EXPECT_GT(jump, 0.7 * previous_jump) << "step boundary at cycle " << k;
+      EXPECT_LT(jump, 1.3 * previous_jump) << "step boundary at cycle " << k;
+    }
+    previous_jump = jump;
+    last = t.odometry_p_com_reference_m;
+  }
+  EXPECT_GT(boundaries, 5);
+  EXPECT_LT(largest, 0.01);  // < 0.5 m/s anywhere
+}
+
 TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   const WalkEngineConfig c = test_config();
   KinematicPlant plant(nao());

@@ -100,6 +100,7 @@ struct WalkTelemetry {
   Eigen::Vector3d plan_p_com_reference_m = Eigen::Vector3d::Zero();  // planners' COM
   Eigen::Vector3d plan_p_com_target_m = Eigen::Vector3d::Zero();     // after the LQG (to IK)
   Eigen::Vector3d plan_p_com_measured_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d odometry_p_com_reference_m = Eigen::Vector3d::Zero();  // planners' COM, odometry frame
   Eigen::Vector2d plan_p_zmp_reference_m = Eigen::Vector2d::Zero();
   Eigen::Vector2d plan_p_zmp_commanded_m = Eigen::Vector2d::Zero();  // LQG's u
   PlanFoot other_foot;                                      // the non-support foot's target
@@ -187,6 +188,8 @@ class WalkEngine {
   planning::FootPose step_target_;       // f_{i+1}
   planning::FootPose step_swing_start_;  // the swing foot at lift-off
   Eigen::Vector2d step_x0_m_ = Eigen::Vector2d::Zero();  // COM at the step start, plan frame
+  Eigen::Vector2d odometry_step_end_m_ = Eigen::Vector2d::Zero();  // x_f of the step, odometry frame
+  bool step_end_valid_ = false;          // the last cycle was a step (its x_f starts the next one)
   Eigen::Vector3d odometry_p_com_reference_m_ = Eigen::Vector3d::Zero();
   Eigen::Vector2d initialize_start_m_ = Eigen::Vector2d::Zero();
   PlanFoot emergency_other_start_;
