@@ -1,0 +1,68 @@
+#pragma once
+// Metrics of scenario runs, computed from the per-cycle log (ground truth columns) alone, so each
+// can be checked on a synthetic log with a known answer.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "strider/scenario/run_log.hpp"
+
+namespace strider::scenario {
+
+// The robot has fallen: torso tilted more than kFallTilt_rad or its centre below kFallHeight_m.
+inline constexpr double kFallTilt_rad = 1.0;
+inline constexpr double kFallHeight_m = 0.25;
+bool is_fallen(double torso_z_m, double torso_tilt_rad);
+
+// Index of the first fallen row, or rows.size().
+std::size_t first_fall(std::span<const CycleRow> rows);
+
+// Velocity achieved over the rows with time in [t0_s, t1_s): each cycle's torso displacement
+// projected on the torso heading of that cycle (forward) and its left normal (lateral), summed
+// and divided by the time covered; yaw rate = unwrapped heading change / time.
+struct Velocity {
+  double forward_m_s = 0.0;
+  double lateral_m_s = 0.0;
+  double yaw_rate_rad_s = 0.0;
+  double duration_s = 0.0;  // time actually covered by the rows (0: no rows)
+};
+Velocity achieved_velocity(std::span<const CycleRow> rows, double t0_s, double t1_s);
+
+// The velocity a walk command asks for (footstep_planner.hpp): the body advances X per step,
+// the feet move by Y per two steps, the robot turns by alpha per two steps; step_period_s is
+// single support + double support.
+Velocity commanded_velocity(double x_m, double y_m, double alpha_rad, double step_period_s);
+
+// Smallest signed difference a - b of two angles, in (-pi, pi].
+double angle_difference(double a_rad, double b_rad);
+
+// eq. (10): f = -|dx| + |dy| + eps, eps = 100 if the robot fell, else 0 (dx, dy: distance
+// covered along the field's x and y axes). Lower is better.
+inline constexpr double kFallPenalty = 100.0;
+double ga_fitness(double dx_m, double dy_m, bool fallen);
+
+// eq. (11) summed over the rows: r = max(v . o, 0) + k per cycle, v = P_t - P_{t-1} (torso on
+// the ground), o = the torso's heading unit vector; k = 0.01 (the paper's). Rows after a fall
+// are not counted.
+inline constexpr double kAliveReward = 0.01;
+double ppo_return(std::span<const CycleRow> rows, double k = kAliveReward);
+
+// Sum over consecutive rows of |q_t - q_{t-1}| over the given joints (measured angles).
+double joint_angular_displacement_rad(std::span<const CycleRow> rows, std::span<const JointId> joints);
+
+// Distance on the ground from the first row's torso to the last one's.
+double ground_distance_m(std::span<const CycleRow> rows);
+
+// Largest distance on the ground of the torso from the line through the first row's torso
+// along direction heading_rad.
+double max_lateral_deviation_m(std::span<const CycleRow> rows, double heading_rad);
+
+struct MeanSd {
+  double mean = 0.0;
+  double sd = 0.0;   // sample standard deviation (n - 1); 0 for fewer than two values
+  std::size_t n = 0;
+};
+MeanSd mean_sd(std::span<const double> values);
+
+}  // namespace strider::scenario

@@ -1,0 +1,93 @@
+#pragma once
+// Scenarios (paper, section 8, and issue "the paper's experiments as scenarios") as code over
+// the world interface (world.hpp): each runs episodes of the walk tick in a ScenarioWorld and
+// turns the per-cycle logs into metrics.
+//
+//   omni            the omnidirectional run: walking in place; t = 10 s X = 0.05 m; 20 s X = 0,
+//                   Y = 0.04 m; 30 s X = 0.05 m with Y; 40 s also alpha = 10 deg; 60 s all zero
+//                   (to 70 s); step time 0.2 s. Falls, achieved velocity per segment vs command.
+//   max-speed       10 m from the halfway line, straight to it at the largest step length:
+//                   time, mean speed, lateral deviation, falls; eq. (10) over a 10 s walk.
+//   stability       random start in a 2 m square, forward at full speed, turning at a random
+//                   |alpha| in [30, 60] deg/s outside it until facing its centre again; ends when
+//                   the torso is below 0.3 m or at the time cap. Length and speed mean +- SD,
+//                   return of eq. (11).
+//   straight        12 m held by a proportional heading controller: success rate, mean speed,
+//                   angular displacement of the arm joints and of all joints per metre.
+//
+// time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3).
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "strider/planning/footstep_planner.hpp"
+
+#include "strider/planning/dynamics_model.hpp"
+#include "strider/scenario/run_log.hpp"
+#include "strider/scenario/world.hpp"
+#include "strider/walk/walk_engine.hpp"
+
+namespace strider::scenario {
+
+// Makes the world of one episode (one per thread; called from the worker threads).
+using WorldFactory = std::function<std::unique_ptr<ScenarioWorld>(std::uint64_t seed)>;
+
+struct RunOptions {
+  int episodes = 0;                 // 0: the scenario's default
+  std::uint64_t seed = 1;
+  double time_scale = 1.0;          // in (0, 1]
+  unsigned threads = 2;             // at most; one world per thread
+  bool progress = true;             // episodes done, rate, time left on stderr
+  walk::WalkEngineConfig walk = walk::default_walk_engine_config();
+};
+
+struct Metric {
+  std::string key;
+  double value = 0.0;
+  std::string unit;
+};
+
+// One omni segment: the command and the velocity it asked for and got.
+struct SegmentResult {
+  double t0_s = 0.0, t1_s = 0.0;
+  double x_m = 0.0, y_m = 0.0, alpha_rad = 0.0;
+  double cmd_forward_m_s = 0.0, cmd_lateral_m_s = 0.0, cmd_yaw_rate_rad_s = 0.0;
+  double forward_m_s = 0.0, lateral_m_s = 0.0, yaw_rate_rad_s = 0.0;
+  double covered_s = 0.0;  // time walked in the segment before a fall (or its length)
+};
+
+struct ScenarioResult {
+  std::string name;
+  std::vector<Metric> metrics;
+  std::vector<SegmentResult> segments;  // omni only
+  std::vector<std::string> summary;     // human-readable lines
+  RunLog log;                           // the first episode's log
+  double value(std::string_view key) const;  // throws std::out_of_range if absent
+};
+
+// A fixed command held for a duration (walk = false: stand).
+struct CommandSegment {
+  double duration_s = 0.0;
+  planning::WalkCommand command;
+  bool walk = true;
+};
+// Places the robot at (x, y, yaw), stands 1 s, then plays the segments; stops early at a fall.
+// The log's time starts after the stand.
+RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
+                            const std::vector<CommandSegment>& segments, double x_m, double y_m,
+                            double yaw_rad);
+
+std::vector<std::string> scenario_names();
+// Throws std::invalid_argument for an unknown name.
+ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_world, const RunOptions& options);
+
+// Writes metrics.json (name, metrics, segments) into dir.
+void write_metrics_json(const ScenarioResult& result, const std::filesystem::path& file);
+
+}  // namespace strider::scenario

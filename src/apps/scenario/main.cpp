@@ -1,0 +1,119 @@
+// strider-scenario: runs one of the paper's experiments (include/strider/scenario/scenario.hpp)
+// and writes the per-cycle CSV, metrics.json and PNG plots into --out.
+//
+//   strider-scenario NAME [--world embedded] [--episodes N] [--seed S] [--params FILE|DIR]
+//                    [--model lipm|lipm-vertical|two-mass] [--out DIR] [--time-scale F]
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <boost/program_options.hpp>
+
+#include "strider/common/params.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/scenario/scenario.hpp"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using namespace strider;
+
+namespace {
+
+bool has_matplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string name, world_kind = "embedded", params, model_name, out_dir, robots = STRIDER_DEFAULT_ROBOTS;
+  std::string server_host;
+  int episodes = 0, port = 3100, monitor_port = 3200, robot_type = 0;
+  unsigned threads = 2;
+  std::uint64_t seed = 1;
+  double time_scale = 1.0;
+  bool noise = false, no_plot = false;
+  po::options_description opts("strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight");
+  opts.add_options()("help,h", "this help")
+      ("world", po::value(&world_kind)->default_value(world_kind), "embedded (the in-process simulator)")
+      ("server", po::value(&server_host), "a SimSpark server's host (not available yet, see --world)")
+      ("port", po::value(&port)->default_value(port), "the server's agent port")
+      ("monitor-port", po::value(&monitor_port)->default_value(monitor_port), "the server's monitor port")
+      ("episodes", po::value(&episodes)->default_value(0), "episodes (0: the scenario's default)")
+      ("seed", po::value(&seed)->default_value(seed), "random seed")
+      ("params", po::value(&params), "walk parameters: a directory with walk.yaml and walk_machine.yaml, or a walk.yaml-like file")
+      ("model", po::value(&model_name), "dynamics model: lipm, lipm-vertical, two-mass (overrides the parameters)")
+      ("out", po::value(&out_dir), "output directory (default runs/scenario/NAME)")
+      ("time-scale", po::value(&time_scale)->default_value(1.0), "shorten every duration and distance by this factor")
+      ("threads", po::value(&threads)->default_value(threads), "worker threads (one world each)")
+      ("robots", po::value(&robots)->default_value(robots), "robot description")
+      ("robot-type", po::value(&robot_type)->default_value(0), "NAO type 0-4")
+      ("noise", po::bool_switch(&noise), "the server's beam and vision noise")
+      ("no-plot", po::bool_switch(&no_plot), "do not run scripts/plot_run.py")
+      ("name", po::value(&name), "scenario");
+  po::positional_options_description pos;
+  pos.add("name", 1);
+  try {
+    po::variables_map vm;
+    po::store(po::command_line_parser(argc, argv).options(opts).positional(pos).run(), vm);
+    po::notify(vm);
+    if (vm.count("help") || name.empty()) {
+      std::cout << opts << "\n";
+      return name.empty() && !vm.count("help") ? 2 : 0;
+    }
+    if (vm.count("server") || world_kind != "embedded") {
+      std::cerr << "strider-scenario: only --world embedded is implemented in this version\n";
+      return 2;
+    }
+    scenario::RunOptions o;
+    o.episodes = episodes;
+    o.seed = seed;
+    o.time_scale = time_scale;
+    o.threads = threads;
+    const fs::path p = params.empty() ? fs::path(STRIDER_DEFAULT_PARAMS) : fs::path(params);
+    if (fs::is_directory(p)) {
+      o.walk = walk::load_walk_engine_config(p);
+    } else {
+      o.walk.walk = params::load<control::WalkParams>(p);
+    }
+    if (!model_name.empty()) {
+      if (model_name == "lipm") o.walk.walk.planners.model = planning::DynamicsModelKind::Lipm;
+      else if (model_name == "lipm-vertical") o.walk.walk.planners.model = planning::DynamicsModelKind::LipmVerticalCom;
+      else if (model_name == "two-mass") o.walk.walk.planners.model = planning::DynamicsModelKind::TwoMass;
+      else throw std::invalid_argument("--model must be lipm, lipm-vertical or two-mass");
+    }
+    const robot::RobotModel model = robot::load_robot_model(robots, robot_type);
+    const scenario::WorldFactory factory = [&](std::uint64_t s) -> std::unique_ptr<scenario::ScenarioWorld> {
+      return std::make_unique<scenario::EmbeddedWorld>(model, s, noise);
+    };
+    const fs::path out = out_dir.empty() ? fs::path("runs/scenario") / name : fs::path(out_dir);
+    fs::create_directories(out);
+    const scenario::ScenarioResult r = scenario::run_scenario(name, factory, o);
+    const fs::path csv = out / "run.csv", json = out / "metrics.json";
+    scenario::write_csv(r.log, csv);
+    scenario::write_metrics_json(r, json);
+    std::cout << "strider-scenario " << name << " (embedded, seed " << seed << ")\n";
+    for (const auto& l : r.summary) std::cout << "  " << l << "\n";
+    std::cout << "log: " << csv.string() << "\nmetrics: " << json.string() << "\n";
+    if (!no_plot) {
+      if (has_matplotlib()) {
+        const std::string cmd = std::string("/usr/bin/python3 '") + STRIDER_PLOT_SCRIPT + "' '" + csv.string() +
+                                "' --metrics '" + json.string() + "' --out '" + out.string() + "'";
+        if (std::system(cmd.c_str()) == 0) std::cout << "plots: " << out.string() << "/*.png\n";
+        else std::cout << "plots: scripts/plot_run.py failed\n";
+      } else {
+        std::cout << "plots: skipped (/usr/bin/python3 with matplotlib not found)\n";
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "strider-scenario: " << e.what() << "\n";
+    return 1;
+  }
+}

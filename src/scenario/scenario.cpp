@@ -1,0 +1,528 @@
+#include "strider/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "strider/common/units.hpp"
+#include "strider/scenario/metrics.hpp"
+
+namespace strider::scenario {
+
+namespace {
+
+using planning::WalkCommand;
+
+// The agent stands (walk off) this long after placement before the scenario starts.
+constexpr double kSettle_s = 1.0;
+
+// One episode: a world, the walk tick, the log.
+class Episode {
+ public:
+  Episode(ScenarioWorld& world, const walk::WalkEngineConfig& config, int episode, std::size_t max_cycles)
+      : world_(world), engine_(world.model(), config), episode_(episode) {
+    log_.reserve(max_cycles + static_cast<std::size_t>(kSettle_s / kCycle_s) + 2);
+  }
+
+  // Places the robot, PlayOn, stands kSettle_s. The log's time starts at 0 after that.
+  void start(double x_m, double y_m, double yaw_rad) {
+    world_.place(x_m, y_m, yaw_rad);
+    world_.set_play_mode(protocol::PlayMode::PlayOn);
+    engine_.set_command({}, false);
+    const int n = static_cast<int>(std::lround(kSettle_s / kCycle_s));
+    for (int i = 0; i < n; ++i) world_.step(engine_.tick(world_.perception()));
+    t0_s_ = world_.truth().time_s;
+  }
+
+  // One cycle with the command; returns true once the robot has fallen.
+  bool cycle(const WalkCommand& command, bool walk) {
+    engine_.set_command(command, walk);
+    const protocol::EffectorCommand& out = engine_.tick(world_.perception());
+    world_.step(out);
+    record(command, walk);
+    return log_.rows().back().fallen;
+  }
+
+  double time_s() const { return world_.truth().time_s - t0_s_; }
+  const GroundTruth& truth() const { return world_.truth(); }
+  ScenarioWorld& world() { return world_; }
+  RunLog& log() { return log_; }
+
+ private:
+  void record(const WalkCommand& command, bool walk) {
+    const walk::WalkTelemetry& tm = engine_.telemetry();
+    const GroundTruth& gt = world_.truth();
+    CycleRow r;
+    r.time_s = gt.time_s - t0_s_;
+    r.episode = episode_;
+    r.cmd_x_m = command.step_length_m;
+    r.cmd_y_m = command.step_width_m;
+    r.cmd_alpha_rad = command.step_angle_rad;
+    r.walk = walk;
+    r.walk_state = static_cast<int>(tm.phase.state);
+    r.support_left = tm.phase.support == Side::Left ? 1 : 0;
+    r.com_ref_x_m = tm.plan_p_com_reference_m.x();
+    r.com_ref_y_m = tm.plan_p_com_reference_m.y();
+    r.com_ref_z_m = tm.plan_p_com_reference_m.z();
+    r.com_est_x_m = tm.plan_p_com_measured_m.x();
+    r.com_est_y_m = tm.plan_p_com_measured_m.y();
+    r.com_est_z_m = tm.plan_p_com_measured_m.z();
+    r.zmp_ref_x_m = tm.plan_p_zmp_reference_m.x();
+    r.zmp_ref_y_m = tm.plan_p_zmp_reference_m.y();
+    r.zmp_cmd_x_m = tm.plan_p_zmp_commanded_m.x();
+    r.zmp_cmd_y_m = tm.plan_p_zmp_commanded_m.y();
+    const planning::FeetState& feet = engine_.feet();
+    r.left_x_m = feet.left.pose.x_m;
+    r.left_y_m = feet.left.pose.y_m;
+    r.left_yaw_rad = feet.left.pose.theta_rad;
+    r.right_x_m = feet.right.pose.x_m;
+    r.right_y_m = feet.right.pose.y_m;
+    r.right_yaw_rad = feet.right.pose.theta_rad;
+    r.joint_target_rad = tm.joint_target_rad;
+    r.joint_angle_rad = world_.perception().joint_angle_rad;
+    r.torso_x_m = gt.world_p_torso_m.x();
+    r.torso_y_m = gt.world_p_torso_m.y();
+    r.torso_z_m = gt.world_p_torso_m.z();
+    r.torso_yaw_rad = gt.yaw_rad();
+    r.torso_tilt_rad = gt.tilt_rad();
+    r.com_x_m = gt.world_p_com_m.x();
+    r.com_y_m = gt.world_p_com_m.y();
+    r.com_z_m = gt.world_p_com_m.z();
+    r.fallen = is_fallen(r.torso_z_m, r.torso_tilt_rad) || (!log_.empty() && log_.rows().back().fallen);
+    log_.push(r);
+  }
+
+  ScenarioWorld& world_;
+  walk::WalkEngine engine_;
+  int episode_;
+  RunLog log_;
+  double t0_s_ = 0.0;
+};
+
+std::size_t cycles_for(double seconds) { return static_cast<std::size_t>(std::ceil(seconds / kCycle_s)) + 1; }
+
+double step_period(const RunOptions& o) { return planning::step_period_s(o.walk.walk.planners); }
+
+// Runs fn(episode) for episodes 0..n-1 on up to options.threads threads, each episode with its
+// own world, and prints progress. fn must be thread-safe across distinct episodes.
+template <typename Result, typename Fn>
+std::vector<Result> run_episodes(int n, const RunOptions& options, std::string_view name, Fn fn) {
+  std::vector<Result> results(static_cast<std::size_t>(n));
+  std::atomic<int> next{0};
+  std::atomic<int> done{0};
+  std::mutex error_mutex;
+  std::exception_ptr error;
+  const auto start = std::chrono::steady_clock::now();
+  std::mutex print_mutex;
+  const auto worker = [&] {
+    for (int e = next++; e < n; e = next++) {
+      try {
+        results[static_cast<std::size_t>(e)] = fn(e);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = n;
+        return;
+      }
+      const int d = ++done;
+      if (options.progress) {
+        const std::lock_guard<std::mutex> lock(print_mutex);
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double rate = d / std::max(elapsed, 1e-9);
+        std::fprintf(stderr, "\r%.*s: %d/%d episodes, %.2f episodes/s, %.0f s left   ",
+                     static_cast<int>(name.size()), name.data(), d, n, rate, (n - d) / rate);
+        if (d == n) std::fprintf(stderr, "\n");
+      }
+    }
+  };
+  const unsigned threads = std::clamp<unsigned>(options.threads, 1u, static_cast<unsigned>(std::max(n, 1)));
+  std::vector<std::thread> pool;
+  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return results;
+}
+
+std::uint64_t episode_seed(const RunOptions& o, int e) { return o.seed * 1000003ULL + static_cast<std::uint64_t>(e); }
+
+template <typename... Args>
+std::string line(const char* fmt, Args... args) {
+  char text[256];
+  std::snprintf(text, sizeof text, fmt, args...);
+  return text;
+}
+
+// ---------------------------------------------------------------------------------------------
+// omni
+
+struct OmniSegment {
+  double t0_s, t1_s, x_m, y_m, alpha_deg;
+};
+// The paper's omnidirectional run (section 8), ending 10 s after the stop command.
+constexpr std::array<OmniSegment, 6> kOmni{{{0, 10, 0, 0, 0},
+                                            {10, 20, 0.05, 0, 0},
+                                            {20, 30, 0, 0.04, 0},
+                                            {30, 40, 0.05, 0.04, 0},
+                                            {40, 60, 0.05, 0.04, 10},
+                                            {60, 70, 0, 0, 0}}};
+
+ScenarioResult run_omni(const WorldFactory& make_world, const RunOptions& o) {
+  const double s = o.time_scale;
+  const double end_s = kOmni.back().t1_s * s;
+  ScenarioResult res;
+  res.name = "omni";
+  auto world = make_world(episode_seed(o, 0));
+  Episode ep(*world, o.walk, 0, cycles_for(end_s));
+  ep.start(0.0, 0.0, 0.0);
+  bool fell = false;
+  while (ep.time_s() < end_s - 1e-9 && !fell) {
+    const double t = ep.time_s();
+    const OmniSegment* seg = &kOmni.back();
+    for (const auto& g : kOmni)
+      if (t >= g.t0_s * s && t < g.t1_s * s) { seg = &g; break; }
+    fell = ep.cycle({seg->x_m, seg->y_m, deg_to_rad(seg->alpha_deg)}, true);
+  }
+  res.log = std::move(ep.log());
+  const auto& rows = res.log.rows();
+  const std::size_t fall = first_fall(rows);
+  const double fall_time = fall < rows.size() ? rows[fall].time_s : -1.0;
+  const std::span<const CycleRow> upright(rows.data(), fall);
+  res.metrics.push_back({"falls", fall < rows.size() ? 1.0 : 0.0, ""});
+  res.metrics.push_back({"fall_time", fall_time, "s"});
+  res.metrics.push_back({"duration", rows.empty() ? 0.0 : rows.back().time_s, "s"});
+  res.summary.push_back(fall < rows.size() ? line("fell at t = %.2f s", fall_time) : std::string("no fall"));
+  res.summary.push_back("segment       command (fwd m/s, lat m/s, yaw deg/s)   achieved");
+  int i = 0;
+  for (const auto& g : kOmni) {
+    SegmentResult r;
+    r.t0_s = g.t0_s * s;
+    r.t1_s = g.t1_s * s;
+    r.x_m = g.x_m;
+    r.y_m = g.y_m;
+    r.alpha_rad = deg_to_rad(g.alpha_deg);
+    // The first second of a segment is the command filter's and the gait's transition.
+    const double skip = std::min(1.0, 0.25 * (r.t1_s - r.t0_s));
+    const Velocity c = commanded_velocity(r.x_m, r.y_m, r.alpha_rad, step_period(o));
+    const Velocity a = achieved_velocity(upright, r.t0_s + skip, r.t1_s);
+    r.cmd_forward_m_s = c.forward_m_s;
+    r.cmd_lateral_m_s = c.lateral_m_s;
+    r.cmd_yaw_rate_rad_s = c.yaw_rate_rad_s;
+    r.forward_m_s = a.forward_m_s;
+    r.lateral_m_s = a.lateral_m_s;
+    r.yaw_rate_rad_s = a.yaw_rate_rad_s;
+    r.covered_s = a.duration_s;
+    const std::string k = "segment" + std::to_string(i++) + "_";
+    res.metrics.push_back({k + "forward", r.forward_m_s, "m/s"});
+    res.metrics.push_back({k + "lateral", r.lateral_m_s, "m/s"});
+    res.metrics.push_back({k + "yaw_rate", r.yaw_rate_rad_s, "rad/s"});
+    res.metrics.push_back({k + "covered", r.covered_s, "s"});
+    res.summary.push_back(line("%4.1f-%4.1f s   (%6.3f, %6.3f, %6.1f)   (%6.3f, %6.3f, %6.1f) over %.1f s", r.t0_s,
+                               r.t1_s, c.forward_m_s, c.lateral_m_s, rad_to_deg(c.yaw_rate_rad_s),
+                               a.forward_m_s, a.lateral_m_s, rad_to_deg(a.yaw_rate_rad_s), a.duration_s));
+    res.segments.push_back(r);
+  }
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// max-speed
+
+struct MaxSpeedEpisode {
+  RunLog log;
+  bool reached = false, fell = false;
+  double time_s = 0, speed_m_s = 0, deviation_m = 0;
+  double fitness = 0, fit_dx_m = 0, fit_dy_m = 0;
+  bool fit_fell = false;
+};
+
+ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o) {
+  const double s = o.time_scale;
+  const double distance_m = 10.0 * s;
+  const double cap_s = 120.0 * s;
+  const double fitness_s = 10.0 * s;
+  const int n = o.episodes > 0 ? o.episodes : 3;
+  const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
+  auto eps = run_episodes<MaxSpeedEpisode>(n, o, "max-speed", [&](int e) {
+    MaxSpeedEpisode r;
+    {  // to the halfway line (x = 0) from 10 m before it
+      auto world = make_world(episode_seed(o, e));
+      Episode ep(*world, o.walk, e, cycles_for(cap_s));
+      ep.start(-distance_m, 0.0, 0.0);
+      const double x0 = ep.truth().world_p_torso_m.x();
+      while (ep.time_s() < cap_s && !r.fell && ep.truth().world_p_torso_m.x() < x0 + distance_m)
+        r.fell = ep.cycle(full, true);
+      r.reached = !r.fell && ep.truth().world_p_torso_m.x() >= x0 + distance_m;
+      r.time_s = ep.time_s();
+      r.speed_m_s = (ep.truth().world_p_torso_m.x() - x0) / std::max(r.time_s, kCycle_s);
+      r.deviation_m = max_lateral_deviation_m(ep.log().rows(), 0.0);
+      r.log = std::move(ep.log());
+    }
+    {  // eq. (10) over a 10 s walk
+      auto world = make_world(episode_seed(o, e) + 7);
+      Episode ep(*world, o.walk, e, cycles_for(fitness_s));
+      ep.start(-distance_m, 0.0, 0.0);
+      const Eigen::Vector3d p0 = ep.truth().world_p_torso_m;
+      while (ep.time_s() < fitness_s - 1e-9 && !r.fit_fell) r.fit_fell = ep.cycle(full, true);
+      r.fit_dx_m = ep.truth().world_p_torso_m.x() - p0.x();
+      r.fit_dy_m = ep.truth().world_p_torso_m.y() - p0.y();
+      r.fitness = ga_fitness(r.fit_dx_m, r.fit_dy_m, r.fit_fell);
+    }
+    return r;
+  });
+  ScenarioResult res;
+  res.name = "max-speed";
+  std::vector<double> times, speeds, devs, fits;
+  int falls = 0, reached = 0;
+  for (const auto& r : eps) {
+    times.push_back(r.time_s);
+    speeds.push_back(r.speed_m_s);
+    devs.push_back(r.deviation_m);
+    fits.push_back(r.fitness);
+    falls += (r.fell ? 1 : 0) + (r.fit_fell ? 1 : 0);
+    reached += r.reached ? 1 : 0;
+  }
+  const MeanSd t = mean_sd(times), v = mean_sd(speeds), d = mean_sd(devs), f = mean_sd(fits);
+  res.metrics = {{"episodes", static_cast<double>(n), ""},
+                 {"distance", distance_m, "m"},
+                 {"reached", static_cast<double>(reached), ""},
+                 {"falls", static_cast<double>(falls), ""},
+                 {"time_mean", t.mean, "s"},
+                 {"time_sd", t.sd, "s"},
+                 {"speed_mean", v.mean, "m/s"},
+                 {"speed_sd", v.sd, "m/s"},
+                 {"lateral_deviation_mean", d.mean, "m"},
+                 {"fitness_mean", f.mean, ""},
+                 {"fitness_sd", f.sd, ""}};
+  res.summary.push_back(line("%d/%d reached the line %.1f m away; falls %d (runs and fitness walks)", reached, n,
+                             distance_m, falls));
+  res.summary.push_back(line("time %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, lateral deviation %.3f m", t.mean,
+                             t.sd, v.mean, v.sd, d.mean));
+  res.summary.push_back(line("eq. (10) fitness over %.1f s: %.3f +- %.3f (step length %.3f m)", fitness_s, f.mean,
+                             f.sd, full.step_length_m));
+  res.log = std::move(eps.front().log);
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// stability
+
+inline constexpr double kStabilityEndHeight_m = 0.3;  // the paper's episode end
+
+struct StabilityEpisode {
+  RunLog log;
+  double length_s = 0, speed_m_s = 0, ret = 0;
+  bool ended_low = false;
+};
+
+ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o) {
+  const double s = o.time_scale;
+  const double cap_s = 60.0 * s;
+  const int n = o.episodes > 0 ? o.episodes : 4;
+  const double half_m = 1.0;  // the 2 m square around the field's centre
+  const double T = step_period(o);
+  const double max_alpha = o.walk.walk.planners.footsteps.max_step_angle_rad;
+  const double full_x = o.walk.walk.planners.footsteps.max_step_length_m;
+  auto eps = run_episodes<StabilityEpisode>(n, o, "stability", [&](int e) {
+    std::mt19937_64 rng(episode_seed(o, e));
+    std::uniform_real_distribution<double> u(-half_m, half_m), heading(-std::numbers::pi, std::numbers::pi),
+        rate(deg_to_rad(30.0), deg_to_rad(60.0));
+    std::bernoulli_distribution sign(0.5);
+    StabilityEpisode r;
+    auto world = make_world(episode_seed(o, e));
+    Episode ep(*world, o.walk, e, cycles_for(cap_s));
+    ep.start(u(rng), u(rng), heading(rng));
+    bool turning = false;
+    double alpha = 0.0;
+    while (ep.time_s() < cap_s) {
+      const GroundTruth& g = ep.truth();
+      if (g.world_p_torso_m.z() < kStabilityEndHeight_m && ep.time_s() > 0.0) { r.ended_low = true; break; }
+      const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
+      const bool outside = std::abs(px) > half_m || std::abs(py) > half_m;
+      const double to_centre = std::atan2(-py, -px);
+      const bool facing = std::abs(angle_difference(to_centre, g.yaw_rad())) < deg_to_rad(15.0);
+      if (!turning && outside && !facing) {
+        turning = true;
+        // alpha per two steps for the turn rate (footstep_planner.hpp)
+        alpha = std::clamp(rate(rng) * 2.0 * T, 0.0, max_alpha) * (sign(rng) ? 1.0 : -1.0);
+      }
+      if (turning && (facing || !outside)) turning = false;
+      ep.cycle({full_x, 0.0, turning ? alpha : 0.0}, true);
+    }
+    const auto& rows = ep.log().rows();
+    r.length_s = ep.time_s();
+    double path = 0.0;
+    for (std::size_t i = 1; i < rows.size(); ++i)
+      path += std::hypot(rows[i].torso_x_m - rows[i - 1].torso_x_m, rows[i].torso_y_m - rows[i - 1].torso_y_m);
+    r.speed_m_s = path / std::max(r.length_s, kCycle_s);
+    r.ret = ppo_return(rows);
+    r.log = std::move(ep.log());
+    return r;
+  });
+  ScenarioResult res;
+  res.name = "stability";
+  std::vector<double> len, spd, ret;
+  int low = 0;
+  for (const auto& r : eps) {
+    len.push_back(r.length_s);
+    spd.push_back(r.speed_m_s);
+    ret.push_back(r.ret);
+    low += r.ended_low ? 1 : 0;
+  }
+  const MeanSd l = mean_sd(len), v = mean_sd(spd), g = mean_sd(ret);
+  res.metrics = {{"episodes", static_cast<double>(n), ""},     {"time_cap", cap_s, "s"},
+                 {"ended_low", static_cast<double>(low), ""},   {"length_mean", l.mean, "s"},
+                 {"length_sd", l.sd, "s"},                      {"speed_mean", v.mean, "m/s"},
+                 {"speed_sd", v.sd, "m/s"},                     {"return_mean", g.mean, ""},
+                 {"return_sd", g.sd, ""}};
+  res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m", n, cap_s, low,
+                             kStabilityEndHeight_m));
+  res.summary.push_back(line("episode length %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, eq. (11) return %.2f +- %.2f",
+                             l.mean, l.sd, v.mean, v.sd, g.mean, g.sd));
+  res.log = std::move(eps.front().log);
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// straight
+
+struct StraightEpisode {
+  RunLog log;
+  bool success = false;
+  double speed_m_s = 0, arm_per_m = 0, all_per_m = 0;
+};
+
+constexpr double kHeadingGain = 1.0;  // turn rate (rad/s) per rad of heading error
+
+ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o) {
+  const double s = o.time_scale;
+  const double length_m = 12.0 * s;
+  const double cap_s = 120.0 * s;
+  const int n = o.episodes > 0 ? o.episodes : 3;
+  const double T = step_period(o);
+  const double max_alpha = o.walk.walk.planners.footsteps.max_step_angle_rad;
+  const double full_x = o.walk.walk.planners.footsteps.max_step_length_m;
+  std::vector<JointId> arms, all;
+  for (Side side : {Side::Left, Side::Right})
+    for (JointId j : arm_joints(side)) arms.push_back(j);
+  for (std::size_t i = 0; i < kJointCountNoToes; ++i) all.push_back(joint_at(i));
+  auto eps = run_episodes<StraightEpisode>(n, o, "straight", [&](int e) {
+    StraightEpisode r;
+    auto world = make_world(episode_seed(o, e));
+    Episode ep(*world, o.walk, e, cycles_for(cap_s));
+    const double x_start = -length_m / 2;
+    ep.start(x_start, 0.0, 0.0);
+    const double goal_x = ep.truth().world_p_torso_m.x() + length_m;
+    bool fell = false;
+    while (ep.time_s() < cap_s && !fell && ep.truth().world_p_torso_m.x() < goal_x) {
+      const GroundTruth& g = ep.truth();
+      // proportional heading controller towards the end of the line (goal_x, 0)
+      const double desired = std::atan2(-g.world_p_torso_m.y(), goal_x - g.world_p_torso_m.x());
+      const double rate = kHeadingGain * angle_difference(desired, g.yaw_rad());
+      const double alpha = std::clamp(rate * 2.0 * T, -max_alpha, max_alpha);
+      fell = ep.cycle({full_x, 0.0, alpha}, true);
+    }
+    const auto& rows = ep.log().rows();
+    r.success = !fell && ep.truth().world_p_torso_m.x() >= goal_x;
+    const double dist = std::max(ground_distance_m(rows), 1e-3);
+    r.speed_m_s = ground_distance_m(rows) / std::max(ep.time_s(), kCycle_s);
+    r.arm_per_m = joint_angular_displacement_rad(rows, arms) / dist;
+    r.all_per_m = joint_angular_displacement_rad(rows, all) / dist;
+    r.log = std::move(ep.log());
+    return r;
+  });
+  ScenarioResult res;
+  res.name = "straight";
+  std::vector<double> spd, arm, alls;
+  int ok = 0;
+  for (const auto& r : eps) {
+    ok += r.success ? 1 : 0;
+    spd.push_back(r.speed_m_s);
+    arm.push_back(r.arm_per_m);
+    alls.push_back(r.all_per_m);
+  }
+  const MeanSd v = mean_sd(spd), a = mean_sd(arm), j = mean_sd(alls);
+  res.metrics = {{"episodes", static_cast<double>(n), ""},
+                 {"length", length_m, "m"},
+                 {"success_rate", static_cast<double>(ok) / n, ""},
+                 {"speed_mean", v.mean, "m/s"},
+                 {"speed_sd", v.sd, "m/s"},
+                 {"arm_displacement_per_m", a.mean, "rad/m"},
+                 {"all_displacement_per_m", j.mean, "rad/m"}};
+  res.summary.push_back(line("%d/%d walked the %.1f m line; mean speed %.3f +- %.3f m/s", ok, n, length_m, v.mean, v.sd));
+  res.summary.push_back(line("angular displacement per metre: arms %.2f rad/m, all joints %.2f rad/m", a.mean, j.mean));
+  res.log = std::move(eps.front().log);
+  return res;
+}
+
+}  // namespace
+
+RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
+                            const std::vector<CommandSegment>& segments, double x_m, double y_m,
+                            double yaw_rad) {
+  double total = 0.0;
+  for (const auto& s : segments) total += s.duration_s;
+  Episode ep(world, config, 0, cycles_for(total));
+  ep.start(x_m, y_m, yaw_rad);
+  double end = 0.0;
+  for (const auto& s : segments) {
+    end += s.duration_s;
+    while (ep.time_s() < end - 1e-9)
+      if (ep.cycle(s.command, s.walk)) return std::move(ep.log());
+  }
+  return std::move(ep.log());
+}
+
+double ScenarioResult::value(std::string_view key) const {
+  for (const auto& m : metrics)
+    if (m.key == key) return m.value;
+  throw std::out_of_range("no metric " + std::string(key) + " in " + name);
+}
+
+std::vector<std::string> scenario_names() { return {"omni", "max-speed", "stability", "straight"}; }
+
+ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_world, const RunOptions& options) {
+  if (!(options.time_scale > 0.0 && options.time_scale <= 1.0))
+    throw std::invalid_argument("time_scale must be in (0, 1]");
+  if (name == "omni") return run_omni(make_world, options);
+  if (name == "max-speed") return run_max_speed(make_world, options);
+  if (name == "stability") return run_stability(make_world, options);
+  if (name == "straight") return run_straight(make_world, options);
+  throw std::invalid_argument("unknown scenario " + std::string(name));
+}
+
+void write_metrics_json(const ScenarioResult& result, const std::filesystem::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + file.string());
+  std::fprintf(f, "{\n  \"scenario\": \"%s\",\n  \"metrics\": {", result.name.c_str());
+  for (std::size_t i = 0; i < result.metrics.size(); ++i) {
+    const Metric& m = result.metrics[i];
+    std::fprintf(f, "%s\n    \"%s\": {\"value\": %.9g, \"unit\": \"%s\"}", i ? "," : "", m.key.c_str(),
+                 std::isfinite(m.value) ? m.value : 0.0, m.unit.c_str());
+  }
+  std::fprintf(f, "\n  },\n  \"segments\": [");
+  for (std::size_t i = 0; i < result.segments.size(); ++i) {
+    const SegmentResult& g = result.segments[i];
+    std::fprintf(f,
+                 "%s\n    {\"t0_s\": %.3f, \"t1_s\": %.3f, \"x_m\": %.4f, \"y_m\": %.4f, \"alpha_rad\": %.5f, "
+                 "\"cmd_forward_m_s\": %.5f, \"cmd_lateral_m_s\": %.5f, \"cmd_yaw_rate_rad_s\": %.5f, "
+                 "\"forward_m_s\": %.5f, \"lateral_m_s\": %.5f, \"yaw_rate_rad_s\": %.5f, \"covered_s\": %.3f}",
+                 i ? "," : "", g.t0_s, g.t1_s, g.x_m, g.y_m, g.alpha_rad, g.cmd_forward_m_s, g.cmd_lateral_m_s,
+                 g.cmd_yaw_rate_rad_s, g.forward_m_s, g.lateral_m_s, g.yaw_rate_rad_s, g.covered_s);
+  }
+  std::fprintf(f, "\n  ]\n}\n");
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw std::runtime_error("error writing " + file.string());
+}
+
+}  // namespace strider::scenario

@@ -1,0 +1,32 @@
+#pragma once
+// Shared set-up of the scenario tests: the NAO of config/robots/nao.yaml in the embedded world.
+#include <memory>
+
+#include "strider/robot/robot_model.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/scenario/scenario.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::scenario::testing {
+
+inline const robot::RobotModel& nao() {
+  static const robot::RobotModel m =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  return m;
+}
+
+inline WorldFactory embedded() {
+  return [](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<EmbeddedWorld>(nao(), seed, false);
+  };
+}
+
+inline RunOptions short_options(double time_scale) {
+  RunOptions o;
+  o.time_scale = time_scale;
+  o.progress = false;
+  o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  return o;
+}
+
+}  // namespace strider::scenario::testing

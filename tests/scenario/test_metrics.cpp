@@ -1,0 +1,139 @@
+// Each metric on a synthetic log whose answer is known in closed form.
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "strider/common/units.hpp"
+#include "strider/scenario/metrics.hpp"
+
+using namespace strider;
+using namespace strider::scenario;
+
+namespace {
+
+// A torso moving at (v_fwd, v_lat) in its own frame while turning at w, from yaw0, for n cycles.
+std::vector<CycleRow> walk_log(double v_fwd, double v_lat, double w, double yaw0, int n) {
+  std::vector<CycleRow> rows;
+  double x = 1.0, y = -2.0, yaw = yaw0;
+  for (int i = 0; i < n; ++i) {
+    CycleRow r;
+    r.time_s = i * kCycle_s;
+    r.torso_x_m = x;
+    r.torso_y_m = y;
+    r.torso_z_m = 0.33;
+    r.torso_yaw_rad = std::remainder(yaw, 2 * std::numbers::pi);
+    rows.push_back(r);
+    x += (v_fwd * std::cos(yaw) - v_lat * std::sin(yaw)) * kCycle_s;
+    y += (v_fwd * std::sin(yaw) + v_lat * std::cos(yaw)) * kCycle_s;
+    yaw += w * kCycle_s;
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(Metrics, AchievedVelocityOfAStraightDiagonalWalk) {
+  const auto rows = walk_log(0.2, -0.05, 0.0, 0.7, 501);
+  const Velocity v = achieved_velocity(rows, 0.0, 100.0);
+  EXPECT_NEAR(v.forward_m_s, 0.2, 1e-12);
+  EXPECT_NEAR(v.lateral_m_s, -0.05, 1e-12);
+  EXPECT_NEAR(v.yaw_rate_rad_s, 0.0, 1e-12);
+  EXPECT_NEAR(v.duration_s, 10.0, 1e-9);
+}
+
+TEST(Metrics, AchievedVelocityWhileTurningAcrossPi) {
+  // Turning at 25 deg/s from 170 deg: the heading wraps at +-180 deg.
+  const double w = deg_to_rad(25.0);
+  const auto rows = walk_log(0.25, 0.1, w, deg_to_rad(170.0), 1001);
+  const Velocity v = achieved_velocity(rows, 2.0, 12.0);  // a window of 10 s
+  // Each cycle's displacement was made along the heading at its start: exact per-cycle.
+  EXPECT_NEAR(v.forward_m_s, 0.25, 1e-9);
+  EXPECT_NEAR(v.lateral_m_s, 0.1, 1e-9);
+  EXPECT_NEAR(v.yaw_rate_rad_s, w, 1e-9);
+  EXPECT_NEAR(v.duration_s, 10.0 - kCycle_s, 1e-9);
+}
+
+TEST(Metrics, NoRowsInTheWindowGiveZeroDuration) {
+  const auto rows = walk_log(0.2, 0, 0, 0, 10);
+  EXPECT_EQ(achieved_velocity(rows, 5.0, 6.0).duration_s, 0.0);
+}
+
+TEST(Metrics, CommandedVelocityFollowsTheFootstepPlannersStepActions) {
+  // X per step, Y and alpha per two steps; the paper's omni run: 0.2 s steps.
+  const Velocity v = commanded_velocity(0.05, 0.04, deg_to_rad(10.0), 0.2);
+  EXPECT_NEAR(v.forward_m_s, 0.25, 1e-15);
+  EXPECT_NEAR(v.lateral_m_s, 0.1, 1e-15);
+  EXPECT_NEAR(v.yaw_rate_rad_s, deg_to_rad(25.0), 1e-15);
+}
+
+TEST(Metrics, GaFitnessIsEquationTen) {
+  EXPECT_DOUBLE_EQ(ga_fitness(5.0, 0.5, false), -4.5);
+  EXPECT_DOUBLE_EQ(ga_fitness(-5.0, -0.5, false), -4.5);
+  EXPECT_DOUBLE_EQ(ga_fitness(2.0, 0.0, true), 98.0);
+}
+
+TEST(Metrics, PpoReturnIsEquationElevenSummed) {
+  // 0.2 m/s straight ahead for 100 cycles: each cycle r = 0.004 + 0.01; 99 transitions.
+  auto rows = walk_log(0.2, 0.0, 0.0, 0.3, 100);
+  EXPECT_NEAR(ppo_return(rows), 99 * (0.2 * kCycle_s + kAliveReward), 1e-12);
+  // Backwards: only k is earned.
+  rows = walk_log(-0.2, 0.0, 0.0, 0.3, 100);
+  EXPECT_NEAR(ppo_return(rows), 99 * kAliveReward, 1e-12);
+  // Sideways: v . o = 0.
+  rows = walk_log(0.0, 0.3, 0.0, 0.3, 100);
+  EXPECT_NEAR(ppo_return(rows), 99 * kAliveReward, 1e-12);
+  // A fall at row 50 ends the sum: rows 1..49 counted.
+  rows = walk_log(0.2, 0.0, 0.0, 0.3, 100);
+  for (std::size_t i = 50; i < rows.size(); ++i) rows[i].fallen = true;
+  EXPECT_NEAR(ppo_return(rows), 49 * (0.2 * kCycle_s + kAliveReward), 1e-12);
+}
+
+TEST(Metrics, JointDisplacementSumsAbsoluteChanges) {
+  std::vector<CycleRow> rows(5);
+  const double q[5] = {0.0, 0.1, -0.1, -0.1, 0.2};  // |changes| 0.1 + 0.2 + 0 + 0.3 = 0.6
+  for (int i = 0; i < 5; ++i) {
+    rows[i].joint_angle_rad[index(JointId::LKnee)] = q[i];
+    rows[i].joint_angle_rad[index(JointId::RKnee)] = 2 * q[i];
+  }
+  const std::vector<JointId> one{JointId::LKnee}, two{JointId::LKnee, JointId::RKnee};
+  EXPECT_NEAR(joint_angular_displacement_rad(rows, one), 0.6, 1e-12);
+  EXPECT_NEAR(joint_angular_displacement_rad(rows, two), 1.8, 1e-12);
+}
+
+TEST(Metrics, DistanceAndLateralDeviation) {
+  std::vector<CycleRow> rows(3);
+  rows[0].torso_x_m = 0; rows[0].torso_y_m = 0;
+  rows[1].torso_x_m = 2; rows[1].torso_y_m = 0.3;
+  rows[2].torso_x_m = 3; rows[2].torso_y_m = 4;
+  EXPECT_NEAR(ground_distance_m(rows), 5.0, 1e-12);
+  EXPECT_NEAR(max_lateral_deviation_m(rows, 0.0), 4.0, 1e-12);
+  // Along the diagonal x = y: the point (2, 0.3) is |0.3 - 2| / sqrt 2 off it, (3, 4) 1 / sqrt 2.
+  EXPECT_NEAR(max_lateral_deviation_m(rows, std::numbers::pi / 4), 1.7 / std::sqrt(2.0), 1e-12);
+}
+
+TEST(Metrics, MeanAndSampleSd) {
+  const std::vector<double> v{2, 4, 4, 4, 5, 5, 7, 9};
+  const MeanSd m = mean_sd(v);
+  EXPECT_DOUBLE_EQ(m.mean, 5.0);
+  EXPECT_NEAR(m.sd, std::sqrt(32.0 / 7.0), 1e-12);
+  EXPECT_EQ(m.n, 8u);
+  EXPECT_EQ(mean_sd(std::vector<double>{3.0}).sd, 0.0);
+}
+
+TEST(Metrics, FallDetection) {
+  EXPECT_FALSE(is_fallen(0.33, 0.2));
+  EXPECT_TRUE(is_fallen(0.2, 0.0));
+  EXPECT_TRUE(is_fallen(0.33, 1.2));
+  std::vector<CycleRow> rows(4);
+  EXPECT_EQ(first_fall(rows), 4u);
+  rows[2].fallen = rows[3].fallen = true;
+  EXPECT_EQ(first_fall(rows), 2u);
+}
+
+TEST(Metrics, AngleDifferenceWraps) {
+  EXPECT_NEAR(angle_difference(deg_to_rad(170), deg_to_rad(-170)), deg_to_rad(-20), 1e-12);
+  EXPECT_NEAR(angle_difference(deg_to_rad(-170), deg_to_rad(170)), deg_to_rad(20), 1e-12);
+  EXPECT_NEAR(angle_difference(0.5, 0.2), 0.3, 1e-12);
+}

@@ -1,0 +1,139 @@
+// Short versions of every scenario on the embedded simulator: each runs, and its metrics are
+// produced and plausible (finite, in physical ranges, consistent with each other and with the
+// log). Whether the walk reaches its commands is test_scenario_walking's question.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "scenario_support.hpp"
+#include "strider/common/units.hpp"
+#include "strider/scenario/metrics.hpp"
+
+using namespace strider;
+using namespace strider::scenario;
+using strider::scenario::testing::embedded;
+using strider::scenario::testing::short_options;
+
+namespace {
+
+void expect_finite(const ScenarioResult& r) {
+  ASSERT_FALSE(r.metrics.empty());
+  for (const auto& m : r.metrics) EXPECT_TRUE(std::isfinite(m.value)) << r.name << " " << m.key;
+}
+
+void expect_log_consistent(const RunLog& log) {
+  ASSERT_GT(log.size(), 10u);
+  const auto& rows = log.rows();
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_NEAR(rows[i].time_s - rows[i - 1].time_s, kCycle_s, 1e-9);
+    // Ground truth moves continuously (no teleports): < 2 m/s.
+    ASSERT_LT(std::hypot(rows[i].torso_x_m - rows[i - 1].torso_x_m, rows[i].torso_y_m - rows[i - 1].torso_y_m),
+              2.0 * kCycle_s);
+  }
+  // The log never reallocated: the reservation covered the run.
+  EXPECT_LE(log.size(), log.capacity());
+}
+
+}  // namespace
+
+TEST(Scenarios, OmniShort) {
+  const ScenarioResult r = run_scenario("omni", embedded(), short_options(0.1));  // 7 s
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  ASSERT_EQ(r.segments.size(), 6u);
+  EXPECT_NEAR(r.value("duration"), 7.0, 0.03 + (r.value("falls") > 0 ? 7.0 : 0.0));
+  const bool fell = r.value("falls") > 0;
+  EXPECT_EQ(fell, first_fall(r.log.rows()) < r.log.size());
+  for (const auto& s : r.segments) {
+    // The commands are the paper's.
+    EXPECT_NEAR(s.cmd_forward_m_s, s.x_m / 0.2, 1e-12);
+    if (s.covered_s > 0) {
+      EXPECT_LT(std::abs(s.forward_m_s), 1.0);
+      EXPECT_LT(std::abs(s.lateral_m_s), 1.0);
+      EXPECT_LT(std::abs(s.yaw_rate_rad_s), 3.0);
+    }
+    if (!fell) EXPECT_GT(s.covered_s, 0.5 * (s.t1_s - s.t0_s) - 0.05);
+  }
+  // The torso stays up at walking height while not fallen.
+  for (const auto& row : r.log.rows())
+    if (!row.fallen) EXPECT_GT(row.torso_z_m, kFallHeight_m);
+}
+
+TEST(Scenarios, MaxSpeedShort) {
+  RunOptions o = short_options(0.1);  // 1 m, fitness over 1 s
+  o.episodes = 2;
+  const ScenarioResult r = run_scenario("max-speed", embedded(), o);
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  EXPECT_EQ(r.value("episodes"), 2.0);
+  EXPECT_GE(r.value("time_mean"), 0.0);
+  EXPECT_LE(r.value("time_mean"), 12.0 + 0.02);  // the cap
+  EXPECT_LT(std::abs(r.value("speed_mean")), 1.5);
+  EXPECT_GE(r.value("lateral_deviation_mean"), 0.0);
+  // eq. (10): |f| <= distance covered (< 1.5 m/s over 1 s) unless a fall added 100.
+  const double f = r.value("fitness_mean");
+  EXPECT_TRUE(std::abs(f) < 1.5 || (f > 97.0 && f < 101.5)) << f;
+}
+
+TEST(Scenarios, StabilityShort) {
+  RunOptions o = short_options(0.05);  // cap 3 s
+  o.episodes = 2;
+  const ScenarioResult r = run_scenario("stability", embedded(), o);
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  EXPECT_GT(r.value("length_mean"), 0.0);
+  EXPECT_LE(r.value("length_mean"), 3.0 + 0.03);
+  EXPECT_GE(r.value("speed_mean"), 0.0);
+  EXPECT_LT(r.value("speed_mean"), 1.5);
+  // eq. (11): at least k per cycle survived, at most k + 1.5 m/s * 0.02 s.
+  const double cycles = r.value("length_mean") / kCycle_s;
+  EXPECT_GE(r.value("return_mean"), 0.0);
+  EXPECT_LE(r.value("return_mean"), cycles * (kAliveReward + 1.5 * kCycle_s) + 1e-9);
+}
+
+TEST(Scenarios, StraightShort) {
+  RunOptions o = short_options(0.1);  // 1.2 m, cap 12 s
+  o.episodes = 2;
+  const ScenarioResult r = run_scenario("straight", embedded(), o);
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  EXPECT_GE(r.value("success_rate"), 0.0);
+  EXPECT_LE(r.value("success_rate"), 1.0);
+  EXPECT_GE(r.value("arm_displacement_per_m"), 0.0);
+  EXPECT_GE(r.value("all_displacement_per_m"), r.value("arm_displacement_per_m"));
+}
+
+TEST(Scenarios, UnknownNameAndBadScaleAreRejected) {
+  EXPECT_THROW(run_scenario("nope", embedded(), short_options(0.1)), std::invalid_argument);
+  EXPECT_THROW(run_scenario("omni", embedded(), short_options(0.0)), std::invalid_argument);
+}
+
+TEST(Scenarios, CsvAndJsonAreWritten) {
+  const ScenarioResult r = run_scenario("omni", embedded(), short_options(0.02));
+  const auto dir = std::filesystem::temp_directory_path() / ("strider_scenario_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_csv(r.log, dir / "run.csv");
+  write_metrics_json(r, dir / "metrics.json");
+  std::ifstream csv(dir / "run.csv");
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_EQ(header, csv_header());
+  std::size_t columns = 1, values = 1;
+  for (char c : header) columns += c == ',';
+  for (char c : first) values += c == ',';
+  EXPECT_EQ(columns, values);
+  std::size_t lines = 1;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, r.log.size());
+  std::ifstream json(dir / "metrics.json");
+  const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"scenario\": \"omni\""), std::string::npos);
+  EXPECT_NE(text.find("\"segment1_forward\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
