@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+#include <sstream>
+
+#include "strider/learn/fitness.hpp"
 #include "strider/learn/optimize_config.hpp"
 #include "strider_test_paths.hpp"
 
@@ -98,7 +102,29 @@ TEST(OptimizeConfig, MissingFileNamesIt) {
   }
 }
 
+// Names in walk files must be scalar keys of params/walk.yaml (the walk's own parameter file).
+bool is_walk_yaml_key(const std::string& dotted) {
+  YAML::Node node = YAML::LoadFile((std::filesystem::path(strider::testing::source_dir()) / "params" / "walk.yaml").string());
+  std::stringstream path(dotted);
+  std::string part;
+  while (std::getline(path, part, '.')) {
+    if (!node.IsMap() || !node[part]) return false;
+    node = node[part];
+  }
+  return node.IsScalar();
+}
+
 TEST(OptimizeConfig, ShippedFilesLoad) {
+  // The walk fitness is registered by the scenario stage; here a stand-in with the same
+  // parameter check (keys of params/walk.yaml) so the shipped walk file is checked too.
+  try {
+    find_fitness("max-speed");
+  } catch (const std::invalid_argument&) {
+    register_fitness({"max-speed", "stand-in", [](const FitnessInput&) { return 0.0; }, is_walk_yaml_key,
+                      "scalar keys of params/walk.yaml"});
+  }
+  EXPECT_FALSE(is_walk_yaml_key("walk.swing"));
+  EXPECT_FALSE(is_walk_yaml_key("walk.swing.apex_m"));
   const auto dir = std::filesystem::path(strider::testing::source_dir()) / "params" / "optimize";
   int loaded = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir)) {
@@ -107,7 +133,7 @@ TEST(OptimizeConfig, ShippedFilesLoad) {
     EXPECT_FALSE(c.parameters.empty()) << f.path();
     ++loaded;
   }
-  EXPECT_GE(loaded, 3);
+  EXPECT_GE(loaded, 4);
 }
 
 }  // namespace
