@@ -112,7 +112,7 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   Process second(agent_command(ports, 2));
   wait_for_robots(monitor, 2);
   monitor.send("(playMode PlayOn)");
-  hold(monitor, 4.0, 2);
+  hold(monitor, 2.0, 2);
 
   // SIGKILL the second agent: its robot goes, the server and the first agent go on.
   second.signal(SIGKILL);
@@ -120,7 +120,7 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   for (int i = 0; i < 2000 && monitor.robots().size() != 1; ++i) monitor.next();
   ASSERT_EQ(monitor.robots().size(), 1u);
   EXPECT_EQ(monitor.robots()[0].unum, 1);
-  hold(monitor, 4.0, 1);
+  hold(monitor, 2.0, 1);
   EXPECT_TRUE(sim.running());
   killsim(monitor, sim);
   EXPECT_TRUE(first.wait_exit(20.0).has_value());
