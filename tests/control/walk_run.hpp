@@ -156,7 +156,7 @@ inline WalkRun run_walk(const WalkSettings& ws, planning::FeetState feet,
         ref0[axis] = h.com_m;
         tru0[axis] = plant[axis](0);
         tgt0[axis] = lo.target(0);
-        plant[axis] = rk4(model, t, kCycle_s, plant[axis], lo.input, 50);
+        plant[axis] = rk4(model, t, kCycle_s, plant[axis], lo.input, 10);
       }
       (void)n;
       c.zmp_commanded = Point2{u0[0], u0[1]};
