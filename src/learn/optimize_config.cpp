@@ -198,6 +198,29 @@ OptimizeConfig load_optimize_config(const std::string& path) {
   return parse(root, path);
 }
 
+void apply_start_file(OptimizeConfig& config, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot be read");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": YAML error: " + e.what());
+  }
+  const Reader r{path};
+  for (ParameterSpec& p : config.parameters) {
+    YAML::Node node;
+    node.reset(root);  // rebinding (plain assignment would overwrite root's content)
+    std::stringstream parts(p.name);
+    std::string part;
+    while (std::getline(parts, part, '.')) {
+      if (!node.IsMap() || !node[part]) r.fail(p.name, "missing (a parameter of " + config.file + ")");
+      node.reset(node[part]);
+    }
+    p.start = r.real(node, p.name, p.min, p.max);
+  }
+}
+
 const char* method_name(Method m) { return m == Method::Ga ? "ga" : "cmaes"; }
 
 Method parse_method(const std::string& text) {

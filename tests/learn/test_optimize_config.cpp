@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "strider/learn/fitness.hpp"
@@ -93,6 +94,34 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"stray_block", "parameters:", "parameters: {}\n  unused:", "optimize.unused: unknown key"}),
     [](const ::testing::TestParamInfo<BadCase>& tp) { return std::string(tp.param.label); });
 
+TEST(OptimizeConfig, StartFromAParameterFile) {
+  OptimizeConfig c = load_optimize_config_string(kGood, "good.yaml");
+  const auto path = std::filesystem::temp_directory_path() / "strider_learn_start.yaml";
+  {
+    std::ofstream out(path);
+    out << "x0: 1.25\nx1: 2.5\nother: {a: 1}\n";
+  }
+  apply_start_file(c, path.string());
+  EXPECT_DOUBLE_EQ(c.parameters[0].start, 1.25);
+  EXPECT_DOUBLE_EQ(c.parameters[1].start, 2.5);
+  {
+    std::ofstream out(path);
+    out << "x0: 7\nx1: 0\n";
+  }
+  try {
+    apply_start_file(c, path.string());
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ": x0: 7 is outside [-2, 2]"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "x0: 1\n";
+  }
+  EXPECT_THROW(apply_start_file(c, path.string()), ConfigError);
+  std::filesystem::remove(path);
+}
+
 TEST(OptimizeConfig, MissingFileNamesIt) {
   try {
     load_optimize_config("/nonexistent/opt.yaml");
@@ -109,7 +138,7 @@ bool is_walk_yaml_key(const std::string& dotted) {
   std::string part;
   while (std::getline(path, part, '.')) {
     if (!node.IsMap() || !node[part]) return false;
-    node = node[part];
+    node.reset(node[part]);
   }
   return node.IsScalar();
 }

@@ -3,6 +3,19 @@
 // ("sphere", "rastrigin", "rosenbrock"); later stages register their own (the scenario stage's
 // walk fitnesses such as "max-speed") with register_fitness() before loading an optimisation
 // file, so the learn library never depends on them. All fitnesses are minimised.
+//
+// Plugging in a walk fitness (in the scenario stage or in strider-optimize's main, which may
+// link strider::scenario):
+//   learn::register_fitness({.name = "max-speed", .doc = "eq. (10) on the 10 s forward walk",
+//     .evaluate = [base](const learn::FitnessInput& in) {
+//       // base: params/walk.yaml as a YAML node; overlay in.names[i] (dotted key paths) with
+//       // in.values[i], load it with params::load_string<control::WalkParams>, run the
+//       // max-speed scenario on an embedded World seeded with in.seed, and return
+//       // -|dx| + |dy| + (fell ? 100 : 0); a parameter set the walk rejects scores as a fall.
+//     },
+//     .knows_parameter = [](const std::string& name) { /* a real key of the walk schema */ },
+//     .parameter_help = "key paths of params/walk.yaml"});
+// evaluate runs on several threads at once: each call must own its World and walk state.
 
 #include <cstdint>
 #include <functional>

@@ -65,6 +65,11 @@ struct OptimizeConfig {
 OptimizeConfig load_optimize_config(const std::string& path);
 OptimizeConfig load_optimize_config_string(const std::string& yaml, const std::string& name);
 
+// Replaces each parameter's start by its value in a parameter file (e.g. params/walk.yaml, key
+// path = the dotted name). Throws ConfigError naming the file and key if a key is missing or
+// the value lies outside the parameter's bounds.
+void apply_start_file(OptimizeConfig& config, const std::string& path);
+
 const char* method_name(Method m);
 Method parse_method(const std::string& text);  // "ga" | "cmaes"; throws ConfigError otherwise
 

@@ -1,9 +1,10 @@
 // strider-optimize: tunes parameters with a genetic algorithm or CMA-ES (see
 // include/strider/learn/optimizer.hpp and params/optimize/*.yaml).
 //
-//   strider-optimize --config params/optimize/sphere8.yaml [--method ga|cmaes] [--out DIR]
+//   strider-optimize --config params/optimize/rastrigin.yaml [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR]
 //                    [--resume] [--threads N] [--generations N] [--seed N]
 //
+// --start takes each parameter's starting value from a parameter file (key path = its name).
 // Writes DIR/checkpoint.txt (each generation), DIR/best.yaml and DIR/fitness.csv; plot with
 // scripts/plot_fitness.py DIR/fitness.csv.
 
@@ -19,7 +20,7 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: strider-optimize --config FILE [--method ga|cmaes] [--out DIR] [--resume]\n"
+    "usage: strider-optimize --config FILE [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR] [--resume]\n"
     "                        [--threads N] [--generations N] [--seed N]\n";
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
@@ -32,7 +33,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 int main(int argc, char** argv) {
   using namespace strider::learn;
-  std::string config_path, out_dir = "runs/optimize", method, threads, generations, seed;
+  std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
   bool resume = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--config") value(config_path);
     else if (a == "--out") value(out_dir);
+    else if (a == "--start") value(start_path);
     else if (a == "--method") value(method);
     else if (a == "--threads") value(threads);
     else if (a == "--generations") value(generations);
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   }
   try {
     OptimizeConfig config = load_optimize_config(config_path);
+    if (!start_path.empty()) apply_start_file(config, start_path);
     if (!method.empty()) config.method = parse_method(method);
     if (!threads.empty()) config.threads = std::stoi(threads);
     if (!generations.empty()) config.generations = std::stoi(generations);
