@@ -158,6 +158,21 @@ TEST(Cmaes, OptimumOnTheBoundStaysInside) {
   EXPECT_NEAR(r.best_f, 8.0, 1e-3);
 }
 
+// Every GA operator pair, with the optimum in a corner of the box (sphere over [1, 5]^8, minimum
+// 8 at x = 1): candidates stay inside, and the corner is approached within 60 generations.
+TEST(Ga, EveryOperatorPairStaysInsideTheBounds) {
+  for (Crossover crossover : {Crossover::Sbx, Crossover::BlxAlpha})
+    for (Mutation mutation : {Mutation::Polynomial, Mutation::Gaussian}) {
+      OptimizeConfig c = config(Method::Ga, "sphere", 1, 5, 4, 60);  // 40 + 59 x 38 = 2282 evaluations
+      c.ga.crossover = crossover;
+      c.ga.mutation = mutation;
+      c.ga.initial_spread = 2;  // most seeds land outside and are reflected in
+      const RunResult r = run(c);
+      EXPECT_LT(r.best_f, 8.5) << static_cast<int>(crossover) << " " << static_cast<int>(mutation);
+      EXPECT_GE(r.best_f, 8.0);
+    }
+}
+
 void expect_identical(const RunResult& a, const RunResult& b) {
   EXPECT_EQ(a.best_f, b.best_f);
   EXPECT_EQ(a.best_x, b.best_x);
