@@ -22,7 +22,11 @@ OptimizeConfig config(Method method, const std::string& fitness, double lo, doub
   c.fitness = fitness;
   c.seed = 7;
   c.generations = generations;
-  for (int i = 0; i < 8; ++i) c.parameters.push_back({"x" + std::to_string(i), lo, hi, start});
+  for (int i = 0; i < 8; ++i) {
+    std::string name(1, 'x');  // append, not operator+: GCC 12 -Wrestrict false positive
+    name.append(std::to_string(i));
+    c.parameters.push_back({name, lo, hi, start});
+  }
   return c;
 }
 
