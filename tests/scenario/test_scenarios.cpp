@@ -57,11 +57,15 @@ TEST(Scenarios, OmniShort) {
       EXPECT_LT(std::abs(s.lateral_m_s), 1.0);
       EXPECT_LT(std::abs(s.yaw_rate_rad_s), 3.0);
     }
-    if (!fell) EXPECT_GT(s.covered_s, 0.5 * (s.t1_s - s.t0_s) - 0.05);
+    if (!fell) {
+      EXPECT_GT(s.covered_s, 0.5 * (s.t1_s - s.t0_s) - 0.05);
+    }
   }
   // The torso stays up at walking height while not fallen.
   for (const auto& row : r.log.rows())
-    if (!row.fallen) EXPECT_GT(row.torso_z_m, kFallHeight_m);
+    if (!row.fallen) {
+      EXPECT_GT(row.torso_z_m, kFallHeight_m);
+    }
 }
 
 TEST(Scenarios, MaxSpeedShort) {
