@@ -10,7 +10,7 @@ namespace strider::scenario {
 
 std::string csv_header() {
   std::string h =
-      "time_s,episode,cmd_x_m,cmd_y_m,cmd_alpha_rad,walk,walk_state,support_left,"
+      "time_s,episode,cmd_x_m,cmd_y_m,cmd_alpha_rad,walk,walk_state,support_left,emergency_cause,"
       "com_ref_x_m,com_ref_y_m,com_ref_z_m,com_est_x_m,com_est_y_m,com_est_z_m,"
       "zmp_ref_x_m,zmp_ref_y_m,zmp_cmd_x_m,zmp_cmd_y_m,"
       "left_x_m,left_y_m,left_yaw_rad,right_x_m,right_y_m,right_yaw_rad";
@@ -28,9 +28,10 @@ void write_csv(const RunLog& log, const std::filesystem::path& file) {
   std::fprintf(out, "%s\n", csv_header().c_str());
   for (const CycleRow& r : log.rows()) {
     const std::string_view state = walk::state_name(static_cast<walk::WalkState>(r.walk_state));
-    std::fprintf(out, "%.2f,%d,%.5f,%.5f,%.5f,%d,%.*s,%d", r.time_s, r.episode, r.cmd_x_m, r.cmd_y_m,
+    const std::string_view cause = walk::cause_name(static_cast<walk::EmergencyCause>(r.emergency_cause));
+    std::fprintf(out, "%.2f,%d,%.5f,%.5f,%.5f,%d,%.*s,%d,%.*s", r.time_s, r.episode, r.cmd_x_m, r.cmd_y_m,
                  r.cmd_alpha_rad, r.walk ? 1 : 0, static_cast<int>(state.size()), state.data(),
-                 r.support_left);
+                 r.support_left, static_cast<int>(cause.size()), cause.data());
     for (double v : {r.com_ref_x_m, r.com_ref_y_m, r.com_ref_z_m, r.com_est_x_m, r.com_est_y_m,
                      r.com_est_z_m, r.zmp_ref_x_m, r.zmp_ref_y_m, r.zmp_cmd_x_m, r.zmp_cmd_y_m,
                      r.left_x_m, r.left_y_m, r.left_yaw_rad, r.right_x_m, r.right_y_m, r.right_yaw_rad})

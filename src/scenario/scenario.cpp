@@ -69,6 +69,7 @@ class Episode {
     r.walk = walk;
     r.walk_state = static_cast<int>(tm.phase.state);
     r.support_left = tm.phase.support == Side::Left ? 1 : 0;
+    r.emergency_cause = static_cast<int>(tm.phase.cause);
     r.com_ref_x_m = tm.plan_p_com_reference_m.x();
     r.com_ref_y_m = tm.plan_p_com_reference_m.y();
     r.com_ref_z_m = tm.plan_p_com_reference_m.z();

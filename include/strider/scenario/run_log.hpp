@@ -21,6 +21,7 @@ struct CycleRow {
   bool walk = false;
   int walk_state = 0;    // walk::WalkState as its underlying value (the CSV names it)
   int support_left = 1;  // 1: the support foot is the left one
+  int emergency_cause = 0;  // walk::EmergencyCause of the current or last Emergency (named in the CSV)
   // The walk's plan frame (support sole): reference and estimated (measured) COM, ZMP.
   double com_ref_x_m = 0.0, com_ref_y_m = 0.0, com_ref_z_m = 0.0;
   double com_est_x_m = 0.0, com_est_y_m = 0.0, com_est_z_m = 0.0;
