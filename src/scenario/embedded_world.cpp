@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
 namespace strider::scenario {
 
@@ -14,15 +13,6 @@ namespace {
 // Torso centre above the ground with every joint at 0 and the soles on the ground (the sole
 // point lies 0.385 m below the torso centre on the NAO of nao.yaml), plus 5 mm to drop in.
 constexpr double kZeroPoseTorsoHeight_m = 0.39;
-
-// Worlds stepped from two threads at once have failed inside ODE ("ODE error 1: assertion
-// current_job->m_prev_job_next_ptr == NULL failed in ReleaseAJob()": ODE's default stepping
-// threading implementation is shared by every world of the process). Until sim::World gives
-// each world its own, the physics step is serialised; the walk ticks still run in parallel.
-std::mutex& ode_step_mutex() {
-  static std::mutex m;
-  return m;
-}
 }  // namespace
 
 EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise)
@@ -34,7 +24,6 @@ EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed,
 }
 
 void EmbeddedWorld::place(double x_m, double y_m, double yaw_rad) {
-  const std::lock_guard<std::mutex> lock(ode_step_mutex());
   world_.reset_zero_pose(robot_, Eigen::Vector3d(x_m, y_m, kZeroPoseTorsoHeight_m), yaw_rad);
   read_truth();
 }
@@ -43,10 +32,7 @@ void EmbeddedWorld::set_play_mode(protocol::PlayMode mode) { world_.set_play_mod
 
 void EmbeddedWorld::step(const protocol::EffectorCommand& command) {
   world_.set_command(robot_, command);
-  {
-    const std::lock_guard<std::mutex> lock(ode_step_mutex());
-    world_.step();
-  }
+  world_.step();
   read_truth();
 }
 

@@ -312,6 +312,9 @@ struct RobotSim {
 struct World::Impl {
   WorldOptions options;
   dWorldID world = nullptr;
+  // Each world steps with its own (self-threaded) job list: ODE's default implementation is one
+  // object shared by every world of the process, which breaks when worlds step on two threads.
+  dThreadingImplementationID threading = nullptr;
   dGeomID ground = nullptr;
   dJointGroupID contact_group = nullptr;
   Surface field = field_surface();
@@ -342,6 +345,8 @@ struct World::Impl {
   explicit Impl(const WorldOptions& o) : options(o), beam_rng(o.seed ^ 0x5EEDBEA3ULL) {
     ensure_ode();
     world = dWorldCreate();
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading), threading);
     dWorldSetGravity(world, 0.0, 0.0, kGravityZ_m_s2);
     dWorldSetCFM(world, kWorldCfm);
     dWorldSetContactSurfaceLayer(world, kSurfaceLayer_m);
@@ -389,7 +394,9 @@ struct World::Impl {
     dGeomDestroy(ground);
     dGeomDestroy(ball_geom);
     dJointGroupDestroy(contact_group);
+    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
     dWorldDestroy(world);  // bodies and joints
+    dThreadingFreeImplementation(threading);
   }
 
   Impl(const Impl&) = delete;
