@@ -47,6 +47,7 @@ if(STRIDER_FUZZ)
   # and check the code they exercise, not only their own entry points.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  add_custom_target(strider_fuzzers)  # every fuzz_* target (strider_add_fuzzer)
 endif()
 
 # Before src/ so that apps may register their own ctest runs.

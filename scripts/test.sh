@@ -19,7 +19,7 @@ ctest --test-dir build/asan --output-on-failure -j"$jobs"
 echo "== Fuzzers (clang, libFuzzer)"
 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DSTRIDER_FUZZ=ON -DSTRIDER_TESTS=OFF -DSTRIDER_BENCH=OFF >/dev/null
-cmake --build build/fuzz -j"$jobs"
+cmake --build build/fuzz -j"$jobs" --target strider_fuzzers
 seconds=${STRIDER_FUZZ_SECONDS:-60}
 for fuzzer in $(find build/fuzz/tests -name "fuzz_*" -type f -executable | sort); do
   [ -x "$fuzzer" ] || continue

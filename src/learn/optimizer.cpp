@@ -213,8 +213,10 @@ RunResult run_optimizer(const OptimizeConfig& config, const FitnessFunction& fit
 
 std::string best_parameters_yaml(const OptimizeConfig& config, const RunResult& result) {
   // Nested maps from dotted names, in file order of first appearance.
+  // keys[i] names children[i] (std::vector may hold the incomplete Node; std::pair may not).
   struct Node {
-    std::vector<std::pair<std::string, Node>> children;
+    std::vector<std::string> keys;
+    std::vector<Node> children;
     std::string value;
   };
   Node root;
@@ -223,12 +225,13 @@ std::string best_parameters_yaml(const OptimizeConfig& config, const RunResult& 
     std::stringstream path(config.parameters[i].name);
     std::string part;
     while (std::getline(path, part, '.')) {
-      auto it = std::find_if(n->children.begin(), n->children.end(), [&](const auto& c) { return c.first == part; });
-      if (it == n->children.end()) {
-        n->children.emplace_back(part, Node{});
-        it = n->children.end() - 1;
+      const auto it = std::find(n->keys.begin(), n->keys.end(), part);
+      const auto at = static_cast<std::size_t>(it - n->keys.begin());
+      if (it == n->keys.end()) {
+        n->keys.push_back(part);
+        n->children.emplace_back();
       }
-      n = &it->second;
+      n = &n->children[at];
     }
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", result.best_x[i]);
@@ -240,8 +243,9 @@ std::string best_parameters_yaml(const OptimizeConfig& config, const RunResult& 
   out << "# strider-optimize: " << config.file << ", method " << method_name(config.method) << ", fitness "
       << config.fitness << " = " << buf << " after " << result.evaluations << " evaluations\n";
   auto emit = [&](auto&& self, const Node& n, int depth) -> void {
-    for (const auto& [k, c] : n.children) {
-      out << std::string(static_cast<std::size_t>(depth) * 2, ' ') << k << ':';
+    for (std::size_t i = 0; i < n.children.size(); ++i) {
+      const Node& c = n.children[i];
+      out << std::string(static_cast<std::size_t>(depth) * 2, ' ') << n.keys[i] << ':';
       if (c.children.empty()) {
         out << ' ' << c.value << '\n';
       } else {
