@@ -20,6 +20,9 @@ walk_machine:
     enabled: true                  # false: planned references straight to IK (open loop)
     max_com_correction_m: 0.02     # the LQG's shift of the COM target, per axis, at most this
     max_lean_correction_deg: 5     # its change of the torso lean target (two-mass model)
+  joint_servo:
+    gain_per_s: 40             # hinge speed = gain x (target - predicted angle); 50 = one cycle
+    limit_margin_deg: 0.5      # targets and predicted angles stay this far inside each limit
   policy:
     file: ""                   # residual-policy weights (params/policy/*.policy); empty = zero residuals
     min_com_height_m: 0.15     # bounds on the COM height the policy sets for the next cycle

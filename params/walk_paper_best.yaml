@@ -25,6 +25,8 @@ walk:
     min_foot_distance_m: 0.08
     # Largest distance of the swing foot from the support foot. (real in [0.05, 0.5] m, default 0.2)
     max_foot_distance_m: 0.2
+    # Least gap between the soles when a step turns the swing foot (the server freezes overlapping feet). (real in [0.0, 0.1] m, default 0.01)
+    sole_clearance_m: 0.01
   # Swing-leg planner.
   swing:
     # Z_swing: swing foot height at the apex, mid-step. (real in [0.0, 0.12] m, default 0.03)
@@ -73,7 +75,7 @@ walk:
     integral_weight: [1.0, 1.0]
     # R on the ZMP and torso angular acceleration corrections. (list of 2 reals, each in [1e-12, 1e+09])
     input_weight: [1.0, 1e-04]
-    # Kalman W, per cycle: [m^2, (m/s)^2, rad^2, (rad/s)^2]. (list of 4 reals, each in [1e-16, 1.0])
-    process_noise_variance: [1e-08, 1e-06, 1e-08, 1e-06]
-    # Kalman V: [m^2, (m/s)^2, rad^2, (rad/s)^2]; 6.25e-4 as in the paper's Fig. 4. (list of 4 reals, each in [1e-16, 1.0])
-    measurement_noise_variance: [0.000625, 0.000625, 0.000625, 0.000625]
+    # Kalman W, per cycle: [m^2, (m/s)^2, rad^2, (rad/s)^2]: how far the robot departs from the model. (list of 4 reals, each in [1e-16, 1.0])
+    process_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]
+    # Kalman V: [m^2, (m/s)^2, rad^2, (rad/s)^2]: FK + IMU measurement noise (the paper's Fig. 4 uses 6.25e-4). (list of 4 reals, each in [1e-16, 1.0])
+    measurement_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]

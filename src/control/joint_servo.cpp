@@ -9,8 +9,8 @@ namespace strider::control {
 
 void declare_block(params::Block& block, JointServoParams& p) {
   block.real("gain_per_s", p.gain_per_s,
-             {.unit = params::kPerSecond, .def = 5.0, .min = 0.0, .max = 100.0,
-              .doc = "Servo gain: hinge speed = gain x (target - angle)."});
+             {.unit = params::kPerSecond, .def = 25.0, .min = 0.0, .max = 50.0,
+              .doc = "Servo gain: hinge speed = gain x (target - predicted angle); 50 /s (1 / cycle) reaches a still target in one command."});
   block.real("limit_margin_deg", p.limit_margin_rad,
              {.unit = params::kDegrees, .def = 0.5, .min = 0.0, .max = 10.0,
               .doc = "Targets and predicted angles are kept this far inside each joint limit."});
@@ -29,12 +29,13 @@ JointSpeed servo_joint(const JointState& joint, double lower_rad, double upper_r
   const double inner_upper = upper_rad - margin;
   out.at_limit = angle <= lower_rad || angle >= upper_rad;
 
-  const double wanted = params.gain_per_s * (joint.target_rad - angle);
+  // Where the joint is when this command takes over from the one in flight (which the server
+  // drops if the joint is at a limit when it arrives: there, the angle itself).
+  const double predicted = out.at_limit ? angle : angle + kCycle_s * joint.previous_speed_rad_s;
+  const double wanted = params.gain_per_s * (joint.target_rad - predicted);
   const double target = std::clamp(joint.target_rad, inner_lower, inner_upper);
-  double speed = std::clamp(params.gain_per_s * (target - angle), -max_speed_rad_s, max_speed_rad_s);
-  // Where the joint is when this command takes over from the one in flight; one cycle of this
-  // command must end inside the inner range.
-  const double predicted = angle + kCycle_s * joint.previous_speed_rad_s;
+  double speed = std::clamp(params.gain_per_s * (target - predicted), -max_speed_rad_s, max_speed_rad_s);
+  // One cycle of this command must end inside the inner range.
   if (speed > 0.0) speed = std::min(speed, std::max(0.0, inner_upper - predicted) / kCycle_s);
   if (speed < 0.0) speed = std::max(speed, -std::max(0.0, predicted - inner_lower) / kCycle_s);
   out.speed_rad_s = speed;

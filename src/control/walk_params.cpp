@@ -14,11 +14,11 @@ void declare_block(params::Block& b, LqgParams& p) {
           {.def = {1.0, 1e-4}, .min = 1e-12, .max = 1e9,
            .doc = "R on the ZMP and torso angular acceleration corrections."});
   b.reals("process_noise_variance", p.process_noise_variance,
-          {.def = {1e-8, 1e-6, 1e-8, 1e-6}, .min = 1e-16, .max = 1.0,
-           .doc = "Kalman W, per cycle: [m^2, (m/s)^2, rad^2, (rad/s)^2]."});
+          {.def = {1e-6, 1e-4, 1e-6, 1e-4}, .min = 1e-16, .max = 1.0,
+           .doc = "Kalman W, per cycle: [m^2, (m/s)^2, rad^2, (rad/s)^2]: how far the robot departs from the model."});
   b.reals("measurement_noise_variance", p.measurement_noise_variance,
-          {.def = {6.25e-4, 6.25e-4, 6.25e-4, 6.25e-4}, .min = 1e-16, .max = 1.0,
-           .doc = "Kalman V: [m^2, (m/s)^2, rad^2, (rad/s)^2]; 6.25e-4 as in the paper's Fig. 4."});
+          {.def = {1e-6, 1e-4, 1e-6, 1e-4}, .min = 1e-16, .max = 1.0,
+           .doc = "Kalman V: [m^2, (m/s)^2, rad^2, (rad/s)^2]: FK + IMU measurement noise (the paper's Fig. 4 uses 6.25e-4)."});
 }
 
 void declare_params(params::Block& root, WalkParams& p) {

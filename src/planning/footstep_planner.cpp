@@ -12,11 +12,17 @@ StepAction step_action(const WalkCommand& command, Side swing, const FootstepPar
   const double a =
       std::clamp(command.step_angle_rad, -p.max_step_angle_rad, p.max_step_angle_rad);
   StepAction s;
-  // Lateral: open by Y on the side the step goes to, close back to d_0 on the other.
-  const double lateral = p.nominal_foot_distance_m + std::max(0.0, side * y);
-  s.dy_m = side * std::clamp(lateral, p.min_foot_distance_m, p.max_foot_distance_m);
   // Turn: open towards the swing side, close to parallel otherwise.
   s.dtheta_rad = (side * a > 0.0) ? a : 0.0;
+  // Lateral: open by Y on the side the step goes to, close back to d_0 on the other; wide
+  // enough for the turned sole to clear the support sole.
+  double lateral = p.nominal_foot_distance_m + std::max(0.0, side * y);
+  if (p.sole_length_m > 0.0 && p.sole_width_m > 0.0) {
+    const double clear = 0.5 * p.sole_width_m * (1.0 + std::cos(s.dtheta_rad)) +
+                         0.5 * p.sole_length_m * std::abs(std::sin(s.dtheta_rad)) + p.sole_clearance_m;
+    lateral = std::max(lateral, clear);
+  }
+  s.dy_m = side * std::clamp(lateral, p.min_foot_distance_m, p.max_foot_distance_m);
   // Forward: shortened so that the feet stay within max_foot_distance_m.
   const double max_dx = std::sqrt(std::max(
       0.0, p.max_foot_distance_m * p.max_foot_distance_m - s.dy_m * s.dy_m));

@@ -35,6 +35,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
   f.real("max_foot_distance_m", fp.max_foot_distance_m,
          {.unit = kMeters, .def = 0.20, .min = 0.05, .max = 0.5,
           .doc = "Largest distance of the swing foot from the support foot."});
+  f.real("sole_clearance_m", fp.sole_clearance_m,
+         {.unit = kMeters, .def = 0.01, .min = 0.0, .max = 0.1,
+          .doc = "Least gap between the soles when a step turns the swing foot (the server freezes overlapping feet)."});
 
   Block s = walk.block("swing", "Swing-leg planner.");
   s.real("height_m", p.swing_height_m,

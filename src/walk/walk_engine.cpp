@@ -83,7 +83,7 @@ control::JointServoLimits servo_limits_of(const robot::RobotModel& model) {
 
 const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("WalkEngine: " + what); };
-  if (!(c.servo.gain_per_s > 0.0)) fail("servo.gain_per_s must be > 0");
+  if (!(c.machine.servo.gain_per_s > 0.0)) fail("walk_machine.joint_servo.gain_per_s must be > 0");
   if (!(c.walk.lqg.cycle_s > 0.0) || std::abs(c.walk.lqg.cycle_s - kCycle_s) > 1e-12)
     fail("lqg.cycle_s must be the cycle, " + std::to_string(kCycle_s) + " s");
   const double z0 = c.walk.planners.com_height_m, az = std::abs(c.walk.planners.com_amplitude_m);
@@ -93,14 +93,6 @@ const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   return c;
 }
 
-// Parameter-file wrapper for the servo's block (the servo declares only its block).
-struct ServoParamsFile {
-  control::JointServoParams servo;
-};
-void declare_params(params::Block& root, ServoParamsFile& f) {
-  root.block("joint_servo", f.servo, "Joint servo (target angle -> hinge speed).");
-}
-
 }  // namespace
 
 WalkEngineConfig default_walk_engine_config() {
@@ -108,7 +100,6 @@ WalkEngineConfig default_walk_engine_config() {
   c.walk = params::defaults<control::WalkParams>();
   c.estimator = params::defaults<estimation::EstimatorParams>();
   c.machine = params::defaults<WalkMachineParams>();
-  c.servo = params::defaults<ServoParamsFile>().servo;
   // Arms by the sides: shoulder pitch -90 deg (0 points forward), slightly out and bent.
   c.left_arm_posture = {deg_to_rad(-90.0), deg_to_rad(8.0), 0.0, deg_to_rad(-15.0)};
   return c;
@@ -183,6 +174,8 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       lqg_x_(dynamics_, config.walk.lqg),
       lqg_y_(dynamics_, config.walk.lqg),
       policy_(std::move(policy)) {
+  config_.walk.planners.footsteps.sole_length_m = sole_length_m_;
+  config_.walk.planners.footsteps.sole_width_m = sole_width_m_;
   const double d0 = config_.walk.planners.footsteps.nominal_foot_distance_m;
   feet_.left = {{0.0, 0.5 * d0, 0.0}, planning::FootRole::Support};
   feet_.right = {{0.0, -0.5 * d0, 0.0}, planning::FootRole::Swing};
@@ -211,6 +204,7 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   measure_in_plan_frame();                                         // COM and torso lean in the plan frame
   const WalkPhase& phase = machine_.step(machine_input(), kCycle_s);  // state machine
   plan(phase);                                                     // footstep -> ZMP -> swing -> sinusoids -> hip
+  if (phase.entered) measure_in_plan_frame();                      // a new step: the plan frame moved
   control(phase);                                                  // LQG
   solve_targets();                                                 // leg IK + arm targets
   apply_policy(perception);                                        // residual policy
@@ -278,12 +272,11 @@ MachineInput WalkEngine::machine_input() {
   s.torso_rate_rad_s = estimator_in_.torso_gyro_rad_s.norm();
   std::array<SoleRect, 2> soles{};
   soles[0] = {Eigen::Vector2d::Zero(), 0.0, sole_length_m_, sole_width_m_};
-  std::size_t n = 1;
-  const PlanFoot& o = telemetry_.other_foot;
-  if (machine_.phase().state != WalkState::SingleSupport)
-    soles[n++] = {Eigen::Vector2d(o.x_m, o.y_m), o.yaw_rad, sole_length_m_, sole_width_m_};
-  s.com_outside_support_m =
-      distance_outside_support(telemetry_.plan_p_com_measured_m.head<2>(), std::span<const SoleRect>(soles.data(), n));
+  // The other sole: where it is, or in single support where it lands (the walk's COM passes
+  // between the feet at every step boundary, so the stance sole alone is no bound for it).
+  const PlanFoot o = machine_.phase().state == WalkState::SingleSupport ? to_plan(step_target_) : telemetry_.other_foot;
+  soles[1] = {Eigen::Vector2d(o.x_m, o.y_m), o.yaw_rad, sole_length_m_, sole_width_m_};
+  s.com_outside_support_m = distance_outside_support(telemetry_.plan_p_com_measured_m.head<2>(), soles);
   s.controller_error_m = controller_error_m_;
   telemetry_.safety = s;
   return in;
@@ -498,7 +491,7 @@ void WalkEngine::servo(const protocol::Perception& p) {
   servo_in_.angle_rad = p.joint_angle_rad;
   servo_in_.target_rad = policy_out_.joint_target_rad;
   servo_in_.previous_speed_rad_s = command_.hinge_speed_rad_s;  // last cycle's, still acting
-  const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, config_.servo);
+  const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, config_.machine.servo);
   for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
 }
 

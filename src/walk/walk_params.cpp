@@ -54,6 +54,9 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
            {.unit = kDegrees, .def = 5, .min = 0, .max = 30,
             .doc = "Largest feedback change of the torso lean target (two-mass model)."});
 
+  Block servo = m.block("joint_servo", "Joint servo: IK targets -> hinge speeds (control/joint_servo.hpp).");
+  control::declare_block(servo, p.servo);
+
   Block pol = m.block("policy", "Residual policy (arm residuals and COM height).");
   pol.text("file", p.policy_file,
            {.def = "", .doc = "Weights file (format in policy/policy_file.hpp); empty: zero residuals.",

@@ -69,10 +69,12 @@ TEST(JointServo, TheCommandInFlightIsAccountedFor) {
   // With 1.5 rad/s still in flight the joint reaches inner - 0.02 first: only 0.02 is left.
   s = servo(inner - 0.05, inner, params(80.0), 1.5);
   EXPECT_NEAR(s.speed_rad_s, 0.02 / strider::kCycle_s, 1e-12);
-  // With 3 rad/s in flight it will pass the inner limit anyway: no further push (but no brake
-  // either, the target is still ahead).
+  // With 3 rad/s in flight it will be 0.01 past the target when this command takes over: the
+  // servo brakes, gain x (target - predicted).
   s = servo(inner - 0.05, inner, params(80.0), 3.0);
-  EXPECT_EQ(s.speed_rad_s, 0.0);
+  EXPECT_NEAR(s.speed_rad_s, -80.0 * 0.01, 1e-9);
+  // Far from the limits too, the error is the predicted one.
+  EXPECT_NEAR(servo(0.2, 0.5, params(5.0), 2.0).speed_rad_s, 5.0 * (0.5 - 0.2 - strider::kCycle_s * 2.0), 1e-12);
 }
 
 TEST(JointServo, AtOrPastALimitPointsBackInside) {
@@ -145,7 +147,7 @@ int run_hinge(Servo servo, double start, double target, int steps, double& final
 }
 
 TEST(JointServo, ClosedLoopAgainstTheServerHingeNeverHitsTheStop) {
-  for (const double gain : {5.0, 12.5, 20.0, 60.0}) {
+  for (const double gain : {5.0, 12.5, 25.0, 50.0, 60.0}) {
     const JointServoParams p = params(gain);
     double previous = 0.0;
     double end = 0.0;
@@ -158,31 +160,34 @@ TEST(JointServo, ClosedLoopAgainstTheServerHingeNeverHitsTheStop) {
         0.0, deg_to_rad(120.0), 400, end, peak);
     EXPECT_EQ(dropped, 0) << gain;
     EXPECT_LE(peak, kHi - deg_to_rad(0.5) + 1e-12) << gain;
-    if (gain <= 20.0) {
+    if (gain <= 50.0) {
       EXPECT_NEAR(end, kHi - deg_to_rad(0.5), 1e-6) << gain;
     }
   }
 }
 
-TEST(JointServo, LowGainMatchesTheClosedFormOfTheDelayedLoop) {
-  // Far from the limits the servo is plain P control with the two-cycle latency:
-  // e[k+2] = e[k+1] - gain dt e[k]; with gain dt = 0.1 the poles are real (no overshoot).
-  const JointServoParams p = params(5.0);
-  double previous = 0.0;
-  double end = 0.0;
-  double peak = 0.0;
-  std::vector<double> angles;
-  run_hinge(
-      [&](double a, double t) {
-        angles.push_back(a);
-        previous = servo(a, t, p, previous).speed_rad_s;
-        return previous;
-      },
-      0.0, 0.5, 60, end, peak);
-  std::vector<double> e{0.5, 0.5};  // e[0], e[1]: nothing acts before the first command lands
-  while (e.size() < angles.size()) e.push_back(e[e.size() - 1] - 5.0 * strider::kCycle_s * e[e.size() - 2]);
-  for (std::size_t k = 0; k < angles.size(); ++k) EXPECT_NEAR(0.5 - angles[k], e[k], 1e-12) << k;
-  EXPECT_LE(peak, 0.5);
+TEST(JointServo, MatchesTheClosedFormOfTheDelayedLoop) {
+  // Far from the limits, with the two-cycle latency, the predicted angle is the angle one cycle
+  // later, so e[k+2] = (1 - gain dt) e[k+1] with e[0] = e[1] = the initial error: a geometric
+  // approach without overshoot for gain dt <= 1, reaching the target in one command at 1 / dt.
+  for (const double gain : {5.0, 25.0, 50.0}) {
+    const JointServoParams p = params(gain);
+    double previous = 0.0;
+    double end = 0.0;
+    double peak = 0.0;
+    std::vector<double> angles;
+    run_hinge(
+        [&](double a, double t) {
+          angles.push_back(a);
+          previous = servo(a, t, p, previous).speed_rad_s;
+          return previous;
+        },
+        0.0, 0.1, 60, end, peak);  // 0.1 rad: below the maximum speed at every gain
+    std::vector<double> e{0.1, 0.1};  // nothing acts before the first command lands
+    while (e.size() < angles.size()) e.push_back((1.0 - gain * strider::kCycle_s) * e.back());
+    for (std::size_t k = 0; k < angles.size(); ++k) EXPECT_NEAR(0.1 - angles[k], e[k], 1e-12) << gain << " " << k;
+    EXPECT_LE(peak, 0.1 + 1e-12) << gain;
+  }
 }
 
 TEST(JointServo, ANaiveServoGetsStuckOnTheStop) {

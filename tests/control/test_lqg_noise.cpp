@@ -126,6 +126,9 @@ class LqgNoise : public ::testing::TestWithParam<DynamicsModelKind> {};
 
 TEST_P(LqgNoise, TrackingAndEstimationRmsMatchTheDerivedBounds) {
   WalkSettings ws = default_walk_settings(GetParam());
+  // The paper's set-up: measurement noise N(0, 6.25e-4) on every state, a nearly exact model.
+  ws.lqg.measurement_noise_variance = {kNoiseVariance, kNoiseVariance, kNoiseVariance, kNoiseVariance};
+  ws.lqg.process_noise_variance = {1e-8, 1e-6, 1e-8, 1e-6};
   const planning::DynamicsModel model(GetParam(), nao_like_split(), ws.sinusoids.com);
   const Reference ref = forward_walk_reference(model, ws, 40);
   const int n = model.state_dim();

@@ -1,8 +1,9 @@
 // The walking scenarios of the walking-engine issue, in the embedded simulator: walk in place
 // 10 s, forward 3 m, sideways 1 m, turn 90 deg in place. Each asserts no fall and the commanded
-// displacement within the tolerances stated beside it. Built as test_scenario_walking; in ctest
-// only with -DSTRIDER_WALKING_TESTS=ON (label "walking") until the walk achieves them.
+// displacement within the tolerances stated beside it; and the diagonal walk, turning, on each
+// of the three dynamics models (ctest label "walking").
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -19,11 +20,15 @@ struct Outcome {
   bool fell = false;
   double fall_time_s = -1.0;
   double dx_m = 0, dy_m = 0, dyaw_rad = 0, duration_s = 0;
+  double path_m = 0;        // length of the torso's ground path
+  int emergency_cycles = 0;
 };
 
-Outcome walk_for(double seconds, planning::WalkCommand c) {
+Outcome walk_for(double seconds, planning::WalkCommand c,
+                 planning::DynamicsModelKind model = planning::DynamicsModelKind::TwoMass) {
   EmbeddedWorld world(strider::scenario::testing::nao(), 1, false);
-  const RunOptions o = strider::scenario::testing::short_options(1.0);
+  RunOptions o = strider::scenario::testing::short_options(1.0);
+  o.walk.walk.planners.model = model;
   const RunLog log = run_command_sequence(world, o.walk, {{seconds, c, true}, {1.0, {}, true}}, 0.0, 0.0, 0.0);
   Outcome out;
   const auto& rows = log.rows();
@@ -36,8 +41,12 @@ Outcome walk_for(double seconds, planning::WalkCommand c) {
   for (std::size_t i = 1; i < rows.size(); ++i) yaw += angle_difference(rows[i].torso_yaw_rad, rows[i - 1].torso_yaw_rad);
   out.dyaw_rad = yaw;
   out.duration_s = rows.back().time_s;
-  std::printf("fell %d at %.2f s; dx %.3f m, dy %.3f m, dyaw %.1f deg over %.2f s\n", out.fell, out.fall_time_s,
-              out.dx_m, out.dy_m, rad_to_deg(out.dyaw_rad), out.duration_s);
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    out.path_m += std::hypot(rows[i].torso_x_m - rows[i - 1].torso_x_m, rows[i].torso_y_m - rows[i - 1].torso_y_m);
+  for (const CycleRow& r : rows) out.emergency_cycles += r.walk_state == static_cast<int>(walk::WalkState::Emergency);
+  std::printf("fell %d at %.2f s; dx %.3f m, dy %.3f m, dyaw %.1f deg, path %.2f m over %.2f s, %d emergency cycles\n",
+              out.fell, out.fall_time_s, out.dx_m, out.dy_m, rad_to_deg(out.dyaw_rad), out.path_m, out.duration_s,
+              out.emergency_cycles);
   return out;
 }
 
@@ -73,3 +82,27 @@ TEST(Walking, TurnNinetyDegreesInPlace) {
   EXPECT_NEAR(rad_to_deg(o.dyaw_rad), 90.0, 20.0);
   EXPECT_LT(std::hypot(o.dx_m, o.dy_m), 0.25);
 }
+
+// The omni run's hardest segment, X = 0.05 m, Y = 0.04 m and alpha = 10 deg, on each dynamics
+// model: the robot walks a circle (25 deg/s commanded, less through the command lag) without a
+// fall or an emergency stop.
+class WalkingModels : public ::testing::TestWithParam<planning::DynamicsModelKind> {};
+
+TEST_P(WalkingModels, DiagonalWhileTurningTenSeconds) {
+  const Outcome o = walk_for(10.0, {0.05, 0.04, deg_to_rad(10.0)}, GetParam());
+  EXPECT_FALSE(o.fell) << "fell at " << o.fall_time_s << " s";
+  EXPECT_EQ(o.emergency_cycles, 0);
+  EXPECT_NEAR(rad_to_deg(o.dyaw_rad), 250.0, 60.0);  // 25 deg/s for 10 s
+  EXPECT_GT(o.path_m, 1.5);                          // 0.25 m/s forward + 0.1 m/s sideways
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, WalkingModels,
+                         ::testing::Values(planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
+                                           planning::DynamicsModelKind::TwoMass),
+                         [](const auto& info) {
+                           switch (info.param) {
+                             case planning::DynamicsModelKind::Lipm: return std::string("Lipm");
+                             case planning::DynamicsModelKind::LipmVerticalCom: return std::string("LipmVerticalCom");
+                             default: return std::string("TwoMass");
+                           }
+                         });

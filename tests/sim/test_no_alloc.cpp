@@ -46,8 +46,8 @@ TEST(NoAllocation, SteppingAMovingRobotAllocatesNothing) {
   EXPECT_EQ(g_allocations.load() - before, 0);
   // The counter counts (the test would be blind otherwise).
   const long probe = g_allocations.load();
-  auto* p = new int(1);
-  delete p;
+  void* p = ::operator new(sizeof(int));  // a call, not a new-expression: never elided
+  ::operator delete(p);
   EXPECT_EQ(g_allocations.load() - probe, 1);
 }
 

@@ -85,7 +85,7 @@ WalkEngineConfig test_config() {
   WalkEngineConfig c = default_walk_engine_config();
   c.machine.command_time_constant_s = 0.1;
   c.machine.emergency.limits.max_controller_error_m = 1.0;
-  c.servo.gain_per_s = 30.0;
+  c.machine.servo.gain_per_s = 30.0;
   return c;
 }
 
@@ -241,6 +241,27 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
   EXPECT_LT(largest, 0.01);  // < 0.5 m/s anywhere
 }
 
+TEST(WalkEngine, RollingAwayFromTheLandingFootLeavesTheSupportPolygon) {
+  WalkEngineConfig c = test_config();
+  c.machine.emergency.limits.max_com_outside_support_m = 0.01;
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.set_command({0.04, 0.0, 0.0}, true);
+  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
+  // The opposite roll of the test below swings the COM (2.6 cm inside the stance sole's centre,
+  // towards the other foot) out over the stance sole's outer edge: 0.26 sin(roll) passes 2.6 cm
+  // + half the sole's width (4 cm) + a 1 cm margin near 24 deg, before the 30 deg tilt bound.
+  int k = 0;
+  for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
+    plant.set_attitude(-3.0 * kCycle_s * (k + 1), -3.0);
+    plant.apply(engine.tick(plant.perception()));
+  }
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
+  EXPECT_EQ(engine.telemetry().phase.cause, EmergencyCause::ComOutsideSupport);
+  EXPECT_LT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad);
+}
+
 TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   const WalkEngineConfig c = test_config();
   KinematicPlant plant(nao());
@@ -256,10 +277,12 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
     plant.apply(engine.tick(plant.perception()));
   }
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
-  // Rolling the torso swings the estimated COM (about 0.26 m up) sideways by 0.26 sin(roll): it
-  // leaves the support polygon by the 3 cm margin before the tilt reaches 30 deg.
-  EXPECT_EQ(engine.telemetry().phase.cause, EmergencyCause::ComOutsideSupport);
-  EXPECT_LT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad);
+  // Rolling the torso swings the estimated COM (about 0.26 m up) sideways by 0.26 sin(roll),
+  // towards the landing place of the swing foot here, so it stays inside the support polygon
+  // (the hull of both soles) and the tilt bound trips first, on the first cycle past 30 deg.
+  EXPECT_EQ(engine.telemetry().phase.cause, EmergencyCause::TorsoTilt);
+  EXPECT_GT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad);
+  EXPECT_LT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad + 3.0 * kCycle_s + 0.01);
   const double tilt = 3.0 * kCycle_s * k;
   plant.set_attitude(tilt, 0.0);
   const int crouch_cycles = static_cast<int>(std::lround(c.machine.emergency.limits.crouch_time_s / kCycle_s));
@@ -313,7 +336,7 @@ TEST(WalkEngine, StopEndsInIdleAndEveryJointIsCommanded) {
 
 TEST(WalkEngine, RejectsBadServoGainAndComHeightOutsideThePolicyBounds) {
   WalkEngineConfig c = test_config();
-  c.servo.gain_per_s = 0.0;
+  c.machine.servo.gain_per_s = 0.0;
   EXPECT_THROW(WalkEngine(nao(), c), std::invalid_argument);
   c = test_config();
   c.machine.max_com_height_m = c.walk.planners.com_height_m - 0.01;

@@ -1,6 +1,16 @@
 #pragma once
 // Joint servo: target angles -> hinge speed commands (rad/s), the last step before the effector
-// writer. speed = gain x (target - angle), clamped to each joint's maximum speed.
+// writer.
+//
+// Latency: the command answered to the perception at t acts from t + 0.02 to t + 0.04 (it first
+// shows at t + 0.04), while the previous command still moves the joint until t + 0.02. The
+// servo therefore works on the PREDICTED angle, where the joint is when its command takes over,
+//   predicted = angle + kCycle_s x previous speed,
+//   speed     = gain x (target - predicted), clamped to the joint's maximum speed.
+// For a still target the predicted error then shrinks by (1 - gain kCycle_s) per cycle: no
+// overshoot for gain <= 1 / kCycle_s = 50 /s, which reaches the target with one command (a
+// servo on the measured angle alone oscillates above 12.5 /s, since its closed loop
+// e[k+2] = e[k+1] - gain kCycle_s e[k] has complex poles there).
 //
 // What it does at a joint limit. The server clamps the speed to the joint's maximum and gives
 // it to the hinge motor only if the joint is strictly inside its limits: a command that arrives
@@ -9,20 +19,15 @@
 // way to take the command back until something moves the joint. So this servo never drives a
 // joint into a stop by its own commands:
 //   1. the target is clamped to [lower + margin, upper - margin] (the "inner" range);
-//   2. latency: the command answered to the perception at t acts from t + 0.02 to t + 0.04 (it
-//      first shows at t + 0.04), while the previous command still moves the joint until
-//      t + 0.02. The servo predicts where the joint is when its command takes over,
-//      predicted = angle + kCycle_s x previous speed, and caps a speed towards a limit so that
-//      one cycle of it ends inside the inner range:
+//   2. it caps a speed towards a limit so that one cycle of it, starting at the predicted
+//      angle, ends inside the inner range:
 //      speed <= (upper - margin - predicted) / kCycle_s (and symmetrically), never below 0 in
 //      that direction. The joint then stays strictly inside its limits, so the server accepts
 //      the next command too;
 //   3. a joint found at or past a limit (pushed or bounced there) gets a speed pointing back
-//      inside. The server drops it while the joint sits on the stop, but it is the right
+//      inside (its predicted angle is the measured one: the command in flight meets the stop
+//      and is dropped). The server drops it while the joint sits on the stop, but it is the right
 //      command as soon as the joint leaves the stop; the joint is flagged in at_limit.
-// Proportional gains above 1 / (4 kCycle_s) = 12.5 /s overshoot because of the two-cycle latency
-// (the closed loop e[k+2] = e[k+1] - gain kCycle_s e[k] has complex poles); the limit cap holds
-// for any gain.
 // Joints the robot type does not have (the toes of types 0-3) get speed 0.
 //
 // Allocation-free; all arrays are fixed size.

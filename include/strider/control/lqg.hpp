@@ -78,8 +78,12 @@ struct LqgParams {
   std::array<double, kMaxStates> state_weight{1.0, 0.1, 1.0, 0.1};
   std::array<double, kMaxInputs> integral_weight{1.0, 1.0};
   std::array<double, kMaxInputs> input_weight{1.0, 1.0e-4};
-  std::array<double, kMaxStates> process_noise_variance{1e-8, 1e-6, 1e-8, 1e-6};
-  std::array<double, kMaxStates> measurement_noise_variance{6.25e-4, 6.25e-4, 6.25e-4, 6.25e-4};
+  // Noise: the walk measures the COM by FK of the joint angles and the IMU (about 1 mm, 1 cm/s)
+  // and the model misses the robot by about as much per cycle; with the paper's Figure 4 set-up
+  // (V = 6.25e-4, W tiny) the filter trusts the model so far that on the robot its estimate
+  // drifts off the measured COM within a step (tests/control/test_lqg_noise.cpp runs that set-up).
+  std::array<double, kMaxStates> process_noise_variance{1e-6, 1e-4, 1e-6, 1e-4};
+  std::array<double, kMaxStates> measurement_noise_variance{1e-6, 1e-4, 1e-6, 1e-4};
   double cycle_s = kCycle_s;
 };
 

@@ -18,6 +18,10 @@
 // The paper's polar form a = (R, sigma) is R = |(dx, dy)|, sigma = atan2(dy, dx).
 // Limits (FootstepParams), applied in this order:
 //   |X| <= max_step_length_m, |Y| <= max_step_width_m, |alpha| <= max_step_angle_rad;
+//   the soles do not overlap: a step that turns the swing foot by dtheta relative to the support
+//   foot needs the lateral distance |dy| >= W/2 + (W/2) cos(dtheta) + (L/2) |sin(dtheta)| +
+//   sole_clearance_m (L, W the sole's length and width: the rotated sole's half extent across,
+//   whatever dx); SimSpark freezes a robot's joints for 1 s when two of its boxes overlap;
 //   the lateral distance |dy| in [min_foot_distance_m, max_foot_distance_m] on the swing foot's
 //   own side of the support foot (the feet never cross);
 //   the Euclidean distance |(dx, dy)| <= max_foot_distance_m (dx is shortened to fit).
@@ -66,6 +70,11 @@ struct FootstepParams {
   double max_step_angle_rad = 0.35;
   double min_foot_distance_m = 0.08;
   double max_foot_distance_m = 0.20;
+  double sole_clearance_m = 0.01;  // least gap between the soles of a turning step
+  // The sole (the foot's box) as the robot has it; 0 disables the sole-overlap rule. Set by the
+  // walk from the robot model, not a parameter-file key.
+  double sole_length_m = 0.0;
+  double sole_width_m = 0.0;
 };
 
 // The step relative to the support foot, after the limits.

@@ -21,8 +21,8 @@
 //                                                                  between torso z and vertical)
 //   ComOutsideSupport  com_outside_support_m  >  max_com_outside_support_m   (signed distance
 //                      of the estimated COM's ground projection outside the support polygon:
-//                      the stance foot in SingleSupport, the hull of both feet otherwise;
-//                      see support_polygon.hpp)
+//                      the hull of both soles, the swinging one at its landing place in
+//                      SingleSupport; see support_polygon.hpp)
 //   ControllerError    controller_error_m  >  max_controller_error_m   (norm of the LQG's
 //                      estimated COM state minus its reference, x and y)
 // What the robot then does (the walk tick carries it out): it stops stepping (a swing foot is put

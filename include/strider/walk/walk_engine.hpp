@@ -70,12 +70,11 @@ namespace strider::walk {
 struct WalkEngineConfig {
   control::WalkParams walk;             // planners + LQG (params/walk.yaml, the control stage's)
   estimation::EstimatorParams estimator;
-  control::JointServoParams servo;
   WalkMachineParams machine;            // params/walk_machine.yaml
   robot::ArmAngles left_arm_posture;    // the right arm takes the mirror image
 };
 
-// The parameter schemas' defaults (walk, estimator, joint servo, walk machine); arms hanging by
+// The parameter schemas' defaults (walk, estimator, walk machine with its joint servo); arms hanging by
 // the sides.
 WalkEngineConfig default_walk_engine_config();
 

@@ -1,12 +1,14 @@
 #pragma once
 // The walk stage's own parameters (file params/walk_machine.yaml): the state machine's
-// Initialize timer and emergency bounds, the command filter and the residual-policy file. The
+// Initialize timer and emergency bounds, the command filter, the residual-policy file and the
+// joint servo. The
 // step and double-support times belong to the planners (params/walk.yaml) and reach the state
 // machine as plain numbers (PhaseTimings).
 
 #include <string>
 
 #include "strider/common/params.hpp"
+#include "strider/control/joint_servo.hpp"
 #include "strider/walk/state_machine.hpp"
 
 namespace strider::walk {
@@ -30,6 +32,7 @@ struct WalkMachineParams {
   bool lqg_enabled = true;  // false: the planners' references go to IK unchanged (open loop)
   double max_com_correction_m = 0.02;
   double max_lean_correction_rad = 0.087;
+  control::JointServoParams servo;  // the walk's joint servo (gain, limit margin)
 };
 
 void declare_params(params::Block& root, WalkMachineParams& p);

@@ -68,7 +68,7 @@ void declare_params(params::Block& root, PostureParams& p) {
   posture.joints("angles_deg", p.angle_rad,
                  {.unit = params::kDegrees, .def = standing_posture_deg(), .min = -130.0, .max = 130.0,
                   .doc = "Target angle per joint (the servo also keeps each inside its limits)."});
-  posture.block("servo", p.servo, "Joint servo: hinge speed = gain x (target - angle), clamped.");
+  posture.block("servo", p.servo, "Joint servo: hinge speed = gain x (target - predicted angle), clamped.");
 }
 
 }  // namespace strider::agent

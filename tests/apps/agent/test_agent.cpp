@@ -107,6 +107,7 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
   EXPECT_EQ(*init, "(init (unum 3)(teamname StriderTest))(syn)");
 
   const double gain = posture.servo.gain_per_s;
+  std::map<std::string, double> sent;  // the speeds of the last reply, still in flight
   int beams = 0;
   for (std::size_t k = 1; k < 40; ++k) {
     ASSERT_TRUE(server.send(*id, lines[k]));
@@ -125,7 +126,9 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
       EXPECT_NEAR(deg_to_rad(std::stod(m[3].str())), config.start.rot_rad[2], 1e-4);
     }
 
-    // Every hinge of type 0, no toes; speed = gain x (target - recorded angle), clamped.
+    // Every hinge of type 0, no toes; speed = gain x (target - predicted angle), clamped, with
+    // predicted = recorded angle + one cycle of the speed sent last (the posture is far from
+    // every limit).
     const auto angles = recorded_angles_rad(lines[k]);
     const auto speeds = hinge_speeds(reply);
     EXPECT_EQ(speeds.size(), kJointCountNoToes) << reply;
@@ -134,11 +137,11 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
       const auto& n = kJointNames[i];
       ASSERT_TRUE(angles.count(std::string(n.perceptor))) << n.perceptor;
       ASSERT_TRUE(speeds.count(std::string(n.effector))) << n.effector << " in " << reply;
-      const double expected =
-          std::clamp(gain * (posture.angle_rad[i] - angles.at(std::string(n.perceptor))), -kNaoMaxSpeed_rad_s,
-                     kNaoMaxSpeed_rad_s);
-      EXPECT_NEAR(speeds.at(std::string(n.effector)), expected, 1e-5) << n.label << " cycle " << k;
+      const double predicted = angles.at(std::string(n.perceptor)) + kCycle_s * sent[std::string(n.effector)];
+      const double expected = std::clamp(gain * (posture.angle_rad[i] - predicted), -kNaoMaxSpeed_rad_s, kNaoMaxSpeed_rad_s);
+      EXPECT_NEAR(speeds.at(std::string(n.effector)), expected, 1e-4) << n.label << " cycle " << k;
     }
+    for (const auto& [name, speed] : speeds) sent[name] = speed;
   }
   EXPECT_EQ(beams, 1);
 
