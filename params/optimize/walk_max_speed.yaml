@@ -8,7 +8,7 @@
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --out runs/optimize/walk [--method cmaes]
 optimize:
   method: ga
-  fitness: max-speed            # registered by the scenario stage
+  fitness: max-speed            # learn/walk_fitness.hpp (eq. 10 on the embedded simulator)
   seed: 1
   generations: 150              # 40 + 149 x 38 = 5702 candidates (the paper ran 6000 iterations)
   repeats: 3
@@ -30,7 +30,7 @@ optimize:
     bound_penalty: 1000
   parameters:
     walk.single_support_s:       {min: 0.1,    max: 0.4,   start: 0.2}    # T_ss
-    walk.command.step_length_m:  {min: 0.0,    max: 0.1,   start: 0.02}   # x
+    walk.command.step_length_m:  {min: 0.0,    max: 0.2,   start: 0.02}   # x (raises the footstep limit with it)
     walk.command.step_width_m:   {min: -0.03,  max: 0.03,  start: 0.0}    # y
     walk.command.step_angle_deg: {min: -5,     max: 5,     start: 0.0}    # alpha
     walk.swing.height_m:         {min: 0.01,   max: 0.06,  start: 0.03}   # z_sw

@@ -3,7 +3,11 @@
 //
 //   strider-optimize --config params/optimize/rastrigin.yaml [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR]
 //                    [--resume] [--threads N] [--generations N] [--seed N]
+//                    [--params DIR] [--robots FILE] [--robot-type N]
 //
+// The walk fitnesses (max-speed, sideways-speed, turn-rate; learn/walk_fitness.hpp) evaluate
+// candidates on the embedded simulator over DIR/walk.yaml (default: the repository's params/)
+// with the robot of --robots / --robot-type.
 // --start takes each parameter's starting value from a parameter file (key path = its name).
 // Writes DIR/checkpoint.txt (each generation), DIR/best.yaml and DIR/fitness.csv; plot with
 // scripts/plot_fitness.py DIR/fitness.csv.
@@ -11,17 +15,23 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
 #include <iostream>
 #include <string>
 
 #include "strider/learn/fitness.hpp"
 #include "strider/learn/optimizer.hpp"
+#include "strider/learn/walk_fitness.hpp"
+#include "strider/robot/robot_model.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: strider-optimize --config FILE [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR] [--resume]\n"
-    "                        [--threads N] [--generations N] [--seed N]\n";
+    "                        [--threads N] [--generations N] [--seed N] [--params DIR] [--robots FILE]\n"
+    "                        [--robot-type N]\n";
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::trunc);
@@ -34,6 +44,7 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 int main(int argc, char** argv) {
   using namespace strider::learn;
   std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
+  std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0";
   bool resume = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -51,6 +62,9 @@ int main(int argc, char** argv) {
     else if (a == "--threads") value(threads);
     else if (a == "--generations") value(generations);
     else if (a == "--seed") value(seed);
+    else if (a == "--params") value(params_dir);
+    else if (a == "--robots") value(robots);
+    else if (a == "--robot-type") value(robot_type);
     else if (a == "--resume") resume = true;
     else if (a == "--help" || a == "-h") {
       std::cout << kUsage << "fitnesses:";
@@ -67,6 +81,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    register_walk_fitnesses({.params_dir = params_dir, .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type))});
     OptimizeConfig config = load_optimize_config(config_path);
     if (!start_path.empty()) apply_start_file(config, start_path);
     if (!method.empty()) config.method = parse_method(method);
@@ -80,6 +95,20 @@ int main(int argc, char** argv) {
         config, fitness.evaluate, {.checkpoint_path = (dir / "checkpoint.txt").string(), .resume = resume, .progress = &std::cout});
     write_file(dir / "best.yaml", best_parameters_yaml(config, result));
     write_file(dir / "fitness.csv", fitness_csv(result));
+    if (is_walk_fitness(config.fitness)) {
+      // The complete walk parameter file of the best candidate, loadable as it is.
+      std::vector<std::string> names;
+      for (const auto& p : config.parameters) names.push_back(p.name);
+      std::ifstream base_in(std::filesystem::path(params_dir) / "walk.yaml");
+      const std::string base((std::istreambuf_iterator<char>(base_in)), std::istreambuf_iterator<char>());
+      std::ostringstream header;
+      header << "# strider-optimize --config " << config_path << " (method " << method_name(config.method) << ", seed "
+             << config.seed << "): fitness " << config.fitness << " = " << result.best_f << " after "
+             << result.evaluations << " evaluations, over " << (std::filesystem::path(params_dir) / "walk.yaml").string()
+             << "\n";
+      write_file(dir / "walk.yaml", header.str() + overlay_parameters(base, names, result.best_x) + "\n");
+      std::cout << "wrote " << (dir / "walk.yaml").string() << " (the whole walk parameter file)\n";
+    }
     std::cout << "best fitness " << result.best_f << " after " << result.evaluations << " evaluations; wrote "
               << (dir / "best.yaml").string() << " and " << (dir / "fitness.csv").string() << '\n';
   } catch (const std::exception& e) {

@@ -1,0 +1,68 @@
+#pragma once
+// The walk's fitness functions for strider-optimize, on the in-process embedded simulator.
+//
+//   max-speed        eq. (10) of the paper (section 8.2): a 10 s walk with the candidate's own
+//                    walk command (walk.command.*), f = -|dx| + |dy| + 100 if the robot fell,
+//                    dx, dy the torso's displacement along and across its start heading.
+//   sideways-speed   the same walk judged sideways: f = -|dy| + |dx| + 100 if fallen.
+//   turn-rate        the same walk judged by the turn: f = -|dyaw| (rad) + |(dx, dy)| + 100 if
+//                    fallen (a turn on the spot).
+// A candidate is the base parameter file (params_dir/walk.yaml) with the candidate's values put
+// at their key paths (the names of the optimisation file, e.g. walk.swing.height_m; degrees in
+// _deg keys as in the file); params_dir/walk_machine.yaml is used as it is. A candidate the walk
+// rejects at start-up (its schema, or the engine's checks such as |A_z| (2 pi / T)^2 >= g)
+// scores as a fall with no displacement (100).
+// Repeats: the embedded world is deterministic, so each seeded repeat starts from its own pose
+// (heading uniform in +-5 deg, position in a 0.2 m square) with the server's beam noise on; the
+// fitness is their mean (evaluate_candidates).
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "strider/learn/fitness.hpp"
+#include "strider/robot/robot_model.hpp"
+
+namespace strider::learn {
+
+struct WalkFitnessSetup {
+  std::filesystem::path params_dir;  // walk.yaml (the base) and walk_machine.yaml
+  robot::RobotModel robot;
+  double duration_s = 10.0;          // the walk judged (after 1 s standing)
+};
+
+enum class WalkObjective { Forward, Sideways, Turn };
+
+struct WalkOutcome {
+  double forward_m = 0.0;   // along the start heading
+  double lateral_m = 0.0;   // across it (left +)
+  double yaw_rad = 0.0;     // accumulated turn
+  bool fell = false;
+  bool rejected = false;    // the walk refused the parameters
+  double fitness = 0.0;
+};
+
+// The walk parameters of one candidate as YAML text: base_yaml with each name's value replaced;
+// the tuned command is the walk's largest step, so a footstep limit below |command| (length,
+// width, angle) is raised to it. The result is a complete walk.yaml the agent loads as it is.
+// Throws std::invalid_argument naming a key that is not a number in the base file.
+std::string overlay_parameters(std::string_view base_yaml, std::span<const std::string> names,
+                               std::span<const double> values);
+// True if `name` is a number's key path in the base file.
+bool has_numeric_key(std::string_view base_yaml, const std::string& name);
+
+// One evaluation (the seed picks the start pose); thread-safe.
+WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
+                          WalkObjective objective);
+
+// True for the names register_walk_fitnesses adds.
+bool is_walk_fitness(std::string_view name);
+
+// Registers max-speed, sideways-speed and turn-rate (register_fitness). Reads the base file now;
+// throws params::Error or std::runtime_error naming it if it cannot be read.
+void register_walk_fitnesses(const WalkFitnessSetup& setup);
+
+}  // namespace strider::learn

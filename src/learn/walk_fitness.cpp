@@ -1,0 +1,182 @@
+#include "strider/learn/walk_fitness.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <utility>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "strider/common/params.hpp"
+#include "strider/common/units.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/scenario/metrics.hpp"
+#include "strider/scenario/scenario.hpp"
+#include "strider/walk/walk_params.hpp"
+
+namespace strider::learn {
+namespace {
+
+constexpr double kFallPenalty = 100.0;         // eq. (10)
+constexpr double kStartYawSpread_rad = deg_to_rad(5.0);
+constexpr double kStartPositionSpread_m = 0.1;
+
+std::vector<std::string> split_path(const std::string& name) {
+  std::vector<std::string> parts;
+  std::stringstream ss(name);
+  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  return parts;
+}
+
+// The node at a dotted key path (a handle into root's tree), or an undefined node.
+// (yaml-cpp: `node = other` would overwrite the node's value; reset() rebinds the handle.)
+YAML::Node find_scalar(const YAML::Node& root, const std::string& name) {
+  YAML::Node node;
+  node.reset(root);
+  for (const std::string& part : split_path(name)) {
+    if (!node.IsMap() || !node[part]) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node child = node[part];
+    node.reset(child);
+  }
+  return node;
+}
+
+bool is_number(const YAML::Node& node) {
+  if (!node.IsDefined() || !node.IsScalar()) return false;
+  try {
+    (void)node.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read the base walk parameters");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+double objective_value(const WalkOutcome& o, WalkObjective objective) {
+  double f = 0.0;
+  switch (objective) {
+    case WalkObjective::Forward: f = -std::abs(o.forward_m) + std::abs(o.lateral_m); break;   // eq. (10)
+    case WalkObjective::Sideways: f = -std::abs(o.lateral_m) + std::abs(o.forward_m); break;
+    case WalkObjective::Turn: f = -std::abs(o.yaw_rad) + std::hypot(o.forward_m, o.lateral_m); break;
+  }
+  return f + (o.fell ? kFallPenalty : 0.0);
+}
+
+}  // namespace
+
+bool has_numeric_key(std::string_view base_yaml, const std::string& name) {
+  return is_number(find_scalar(YAML::Load(std::string(base_yaml)), name));
+}
+
+std::string overlay_parameters(std::string_view base_yaml, std::span<const std::string> names,
+                               std::span<const double> values) {
+  if (names.size() != values.size()) throw std::invalid_argument("overlay_parameters: names and values differ in length");
+  YAML::Node root = YAML::Load(std::string(base_yaml));
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    YAML::Node node = find_scalar(root, names[i]);
+    if (!is_number(node)) throw std::invalid_argument(names[i] + ": not a number's key path in the base walk parameters");
+    std::ostringstream v;
+    v.precision(17);
+    v << values[i];
+    node = v.str();
+  }
+  // The tuned command is the walk's largest step: the footstep limits open up to it.
+  const std::pair<const char*, const char*> limits[] = {{"walk.command.step_length_m", "walk.footstep.max_step_length_m"},
+                                                        {"walk.command.step_width_m", "walk.footstep.max_step_width_m"},
+                                                        {"walk.command.step_angle_deg", "walk.footstep.max_step_angle_deg"}};
+  for (const auto& [command_key, limit_key] : limits) {
+    YAML::Node command = find_scalar(root, command_key);
+    YAML::Node limit = find_scalar(root, limit_key);
+    if (is_number(command) && is_number(limit) && std::abs(command.as<double>()) > limit.as<double>()) {
+      std::ostringstream v;
+      v.precision(17);
+      v << std::abs(command.as<double>());
+      limit = v.str();
+    }
+  }
+  YAML::Emitter out;
+  out << root;
+  return out.c_str();
+}
+
+WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
+                          WalkObjective objective) {
+  WalkOutcome o;
+  walk::WalkEngineConfig config = walk::default_walk_engine_config();
+  config.machine = params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
+  try {
+    config.walk = params::load_string<control::WalkParams>(overlay_parameters(base_yaml, in.names, in.values), "candidate");
+  } catch (const params::Error&) {
+    o.rejected = true;
+  }
+  std::mt19937_64 rng(in.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double yaw = kStartYawSpread_rad * unit(rng);
+  const double x = kStartPositionSpread_m * unit(rng), y = kStartPositionSpread_m * unit(rng);
+  if (!o.rejected) {
+    scenario::EmbeddedWorld world(setup.robot, in.seed, true);
+    try {
+      const scenario::RunLog log = scenario::run_command_sequence(
+          world, config, {{setup.duration_s, config.walk.planners.default_command, true}}, x, y, yaw);
+      const auto& rows = log.rows();
+      if (!rows.empty()) {
+        const double dx = rows.back().torso_x_m - rows.front().torso_x_m;
+        const double dy = rows.back().torso_y_m - rows.front().torso_y_m;
+        o.forward_m = std::cos(yaw) * dx + std::sin(yaw) * dy;
+        o.lateral_m = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+        for (std::size_t i = 1; i < rows.size(); ++i)
+          o.yaw_rad += scenario::angle_difference(rows[i].torso_yaw_rad, rows[i - 1].torso_yaw_rad);
+        o.fell = scenario::first_fall(rows) < rows.size();
+      }
+    } catch (const std::invalid_argument&) {
+      o.rejected = true;  // the engine's own checks (timings, COM motion, reach)
+    } catch (const std::runtime_error&) {
+      o.rejected = true;  // e.g. control::DareError: no stabilising LQG for these parameters
+    }
+  }
+  if (o.rejected) {
+    o = WalkOutcome{};
+    o.rejected = true;
+    o.fell = true;
+  }
+  o.fitness = objective_value(o, objective);
+  return o;
+}
+
+bool is_walk_fitness(std::string_view name) {
+  return name == "max-speed" || name == "sideways-speed" || name == "turn-rate";
+}
+
+void register_walk_fitnesses(const WalkFitnessSetup& setup) {
+  const auto shared = std::make_shared<const WalkFitnessSetup>(setup);
+  const auto base = std::make_shared<const std::string>(read_text(setup.params_dir / "walk.yaml"));
+  (void)params::load_string<control::WalkParams>(*base, (setup.params_dir / "walk.yaml").string());  // valid as it is
+  (void)params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
+  const std::string help = "number key paths of " + (setup.params_dir / "walk.yaml").string() + " (e.g. walk.swing.height_m)";
+  const auto add = [&](const char* name, const char* doc, WalkObjective objective) {
+    register_fitness({.name = name,
+                      .doc = doc,
+                      .evaluate = [shared, base, objective](const FitnessInput& in) {
+                        return evaluate_walk(*shared, *base, in, objective).fitness;
+                      },
+                      .knows_parameter = [base](const std::string& key) { return has_numeric_key(*base, key); },
+                      .parameter_help = help});
+  };
+  add("max-speed", "eq. (10): -|dx| + |dy| + 100 if fallen, over a 10 s walk with the candidate's command",
+      WalkObjective::Forward);
+  add("sideways-speed", "-|dy| + |dx| + 100 if fallen, over the same walk", WalkObjective::Sideways);
+  add("turn-rate", "-|turn| (rad) + |displacement| + 100 if fallen, over the same walk", WalkObjective::Turn);
+}
+
+}  // namespace strider::learn

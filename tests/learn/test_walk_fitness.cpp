@@ -1,0 +1,115 @@
+// The walk fitnesses of strider-optimize: the parameter overlay (round trip through the walk's
+// schema), the rejected-candidate rule, eq. (10) on a real walk in the embedded simulator, and
+// the shipped optimisation file loading against the registered fitness.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "strider/common/params.hpp"
+#include "strider/common/units.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider/learn/optimize_config.hpp"
+#include "strider/learn/walk_fitness.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::learn {
+namespace {
+
+std::string base_yaml() {
+  std::ifstream in(strider::testing::source_dir() / "params/walk.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const WalkFitnessSetup& setup() {
+  static const WalkFitnessSetup s{strider::testing::source_dir() / "params",
+                                  robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0),
+                                  4.0};
+  return s;
+}
+
+WalkOutcome walk(std::vector<std::string> names, std::vector<double> values, std::uint64_t seed = 7,
+                 WalkObjective objective = WalkObjective::Forward) {
+  return evaluate_walk(setup(), base_yaml(), {.names = names, .values = values, .seed = seed}, objective);
+}
+
+TEST(WalkFitness, OverlayPutsEachValueAtItsKeyAndLeavesTheRest) {
+  const std::vector<std::string> names{"walk.swing.height_m", "walk.torso.inclination_deg", "walk.single_support_s"};
+  const std::vector<double> values{0.045, 7.5, 0.25};
+  const auto p = params::load_string<control::WalkParams>(overlay_parameters(base_yaml(), names, values), "overlay");
+  const auto base = params::load_string<control::WalkParams>(base_yaml(), "base");
+  EXPECT_DOUBLE_EQ(p.planners.swing_height_m, 0.045);
+  EXPECT_DOUBLE_EQ(p.planners.torso_inclination_rad, deg_to_rad(7.5));
+  EXPECT_DOUBLE_EQ(p.planners.single_support_s, 0.25);
+  EXPECT_EQ(p.planners.com_height_m, base.planners.com_height_m);
+  EXPECT_EQ(p.planners.footsteps.max_step_length_m, base.planners.footsteps.max_step_length_m);
+  EXPECT_EQ(p.lqg.state_weight, base.lqg.state_weight);
+}
+
+TEST(WalkFitness, TheTunedCommandIsTheLargestStep) {
+  const std::vector<std::string> names{"walk.command.step_length_m", "walk.command.step_angle_deg"};
+  const auto p = params::load_string<control::WalkParams>(overlay_parameters(base_yaml(), names, std::vector<double>{0.16, -25.0}), "o");
+  EXPECT_DOUBLE_EQ(p.planners.default_command.step_length_m, 0.16);
+  EXPECT_DOUBLE_EQ(p.planners.footsteps.max_step_length_m, 0.16);       // raised from 0.1
+  EXPECT_DOUBLE_EQ(p.planners.footsteps.max_step_angle_rad, deg_to_rad(25.0));
+  const auto q = params::load_string<control::WalkParams>(overlay_parameters(base_yaml(), names, std::vector<double>{0.05, 0.0}), "o");
+  EXPECT_DOUBLE_EQ(q.planners.footsteps.max_step_length_m, 0.1);        // left as it is
+}
+
+TEST(WalkFitness, UnknownOrNonNumericKeysAreRefused) {
+  EXPECT_TRUE(has_numeric_key(base_yaml(), "walk.com.height_m"));
+  EXPECT_FALSE(has_numeric_key(base_yaml(), "walk.com.height"));
+  EXPECT_FALSE(has_numeric_key(base_yaml(), "walk.model"));       // text
+  EXPECT_FALSE(has_numeric_key(base_yaml(), "walk.com"));         // a block
+  const std::vector<std::string> names{"walk.swing.apex_m"};
+  try {
+    (void)overlay_parameters(base_yaml(), names, std::vector<double>{0.1});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("walk.swing.apex_m"), std::string::npos) << e.what();
+  }
+}
+
+TEST(WalkFitness, ACandidateTheWalkRefusesScoresAsAFall) {
+  // A_z = 0.03 m at T_ss = 0.1 s: |A_z| (2 pi / T)^2 far above g, refused at start-up.
+  const WalkOutcome o = walk({"walk.com.amplitude_m", "walk.single_support_s"}, {0.03, 0.1});
+  EXPECT_TRUE(o.rejected);
+  EXPECT_TRUE(o.fell);
+  EXPECT_EQ(o.fitness, 100.0);
+}
+
+TEST(WalkFitness, EquationTenOnAForwardWalk) {
+  // X = 0.05 m per 0.2 s step for 4 s: about 0.8 m forward (less the command lag), no fall.
+  const WalkOutcome o = walk({"walk.command.step_length_m"}, {0.05});
+  ASSERT_FALSE(o.rejected);
+  EXPECT_FALSE(o.fell);
+  EXPECT_GT(o.forward_m, 0.5);
+  EXPECT_LT(o.forward_m, 1.0);
+  EXPECT_LT(std::abs(o.lateral_m), 0.15);
+  EXPECT_DOUBLE_EQ(o.fitness, -std::abs(o.forward_m) + std::abs(o.lateral_m));
+  // The same seed gives the same walk; the sideways objective judges the same walk.
+  const WalkOutcome again = walk({"walk.command.step_length_m"}, {0.05});
+  EXPECT_EQ(again.fitness, o.fitness);
+  const WalkOutcome side = walk({"walk.command.step_length_m"}, {0.05}, 7, WalkObjective::Sideways);
+  EXPECT_DOUBLE_EQ(side.fitness, -std::abs(o.lateral_m) + std::abs(o.forward_m));
+}
+
+TEST(WalkFitness, TheShippedOptimisationFileLoadsAgainstTheRegisteredFitness) {
+  register_walk_fitnesses(setup());
+  const OptimizeConfig c =
+      load_optimize_config((strider::testing::source_dir() / "params/optimize/walk_max_speed.yaml").string());
+  EXPECT_EQ(c.fitness, "max-speed");
+  EXPECT_EQ(c.parameters.size(), 8u);
+  EXPECT_EQ(c.repeats, 3);
+  EXPECT_TRUE(is_walk_fitness("max-speed"));
+  EXPECT_FALSE(is_walk_fitness("sphere"));
+}
+
+}  // namespace
+}  // namespace strider::learn
