@@ -8,6 +8,7 @@
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "strider/learn/random.hpp"
@@ -101,13 +102,21 @@ std::vector<double> evaluate_candidates(const FitnessFunction& fitness, std::spa
     throw std::invalid_argument("evaluate_candidates: candidate array is not a multiple of the dimension");
   const std::size_t count = candidates.size() / dimension;
   const int repeats = std::max(options.repeats, 1);
+  if (options.ranks < 1 || options.rank < 0 || options.rank >= options.ranks || (options.ranks > 1 && !options.combine))
+    throw std::invalid_argument("evaluate_candidates: rank " + std::to_string(options.rank) + " of " +
+                                std::to_string(options.ranks) + (options.combine ? "" : " without a combine step"));
+  const auto ranks = static_cast<std::size_t>(options.ranks);
+  const auto rank = static_cast<std::size_t>(options.rank);
+  // This rank's candidates: rank, rank + ranks, ...
+  const std::size_t mine = count > rank ? (count - rank + ranks - 1) / ranks : 0;
   std::vector<double> result(count, 0.0);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
-    for (std::size_t i = next++; i < count && !failed; i = next++) {
+    for (std::size_t k = next++; k < mine && !failed; k = next++) {
+      const std::size_t i = rank + k * ranks;
       try {
         double sum = 0;  // summed in repeat order: independent of the thread that runs it
         for (int r = 0; r < repeats; ++r) {
@@ -123,7 +132,8 @@ std::vector<double> evaluate_candidates(const FitnessFunction& fitness, std::spa
       }
     }
   };
-  const std::size_t threads = std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options.threads, 1)), 1, count);
+  const std::size_t threads =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options.threads, 1)), 1, std::max<std::size_t>(mine, 1));
   if (threads == 1) {
     worker();
   } else {
@@ -131,6 +141,7 @@ std::vector<double> evaluate_candidates(const FitnessFunction& fitness, std::spa
     for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
   }
   if (error) std::rethrow_exception(error);
+  if (ranks > 1) options.combine(result);
   return result;
 }
 

@@ -183,7 +183,8 @@ RunResult run_optimizer(const OptimizeConfig& config, const FitnessFunction& fit
       }
       return evaluate_candidates(fitness, names, candidates, dim,
                                  {.repeats = config.repeats, .threads = config.threads, .seed = config.seed,
-                                  .generation = static_cast<std::uint64_t>(s.generation)});
+                                  .generation = static_cast<std::uint64_t>(s.generation), .rank = options.rank,
+                                  .ranks = options.ranks, .combine = options.combine});
     };
     const bool first = s.generation == 0;
     if (config.method == Method::Ga) {
@@ -195,7 +196,7 @@ RunResult run_optimizer(const OptimizeConfig& config, const FitnessFunction& fit
     }
     record(s);
     ++s.generation;
-    if (!options.checkpoint_path.empty()) save_checkpoint(options.checkpoint_path, config, s);
+    if (options.write_checkpoint && !options.checkpoint_path.empty()) save_checkpoint(options.checkpoint_path, config, s);
     if (options.progress) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       const double rate = static_cast<double>(s.evaluations - evaluations_at_start) / std::max(elapsed, 1e-9);

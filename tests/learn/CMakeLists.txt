@@ -4,3 +4,10 @@ strider_add_test(learn
 strider_add_test(learn_walk_fitness
   SOURCES test_walk_fitness.cpp
   DEPS strider::learn strider::robot)
+# An MPI run with 2 ranks equals a 1-rank run (only when strider-optimize was built with MPI).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME Optimize.MpiTwoRanksEqualOneRank
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_result.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:strider-optimize>
+                   ${PROJECT_SOURCE_DIR}/params/optimize/rastrigin.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_same_result)
+endif()

@@ -55,11 +55,21 @@ double sphere(std::span<const double> x);
 double rastrigin(std::span<const double> x);
 double rosenbrock(std::span<const double> x);
 
+// Spreading the evaluations over processes (MPI ranks, see strider-optimize): rank r of n
+// evaluates the candidates i with i % n == r, leaves the others at 0, and `combine` sums the
+// vectors of all ranks element-wise in place (e.g. MPI_Allreduce with MPI_SUM), so every rank
+// ends with every fitness. Each candidate is evaluated by exactly one rank, in repeat order, so
+// the result is the same for any number of ranks.
+using CombineFitness = std::function<void(std::span<double> fitness)>;
+
 struct EvaluationOptions {
   int repeats = 1;     // each candidate's fitness is the mean over this many seeded repeats
   int threads = 1;     // std::thread workers; results do not depend on the count
   std::uint64_t seed = 0;
   std::uint64_t generation = 0;
+  int rank = 0;        // this process among `ranks`
+  int ranks = 1;
+  CombineFitness combine;  // required when ranks > 1
 };
 
 // Evaluates every candidate (row-major, `dimension` values each). The seed of repeat r of

@@ -44,7 +44,13 @@ struct OptimizerState {
 struct RunOptions {
   std::string checkpoint_path;        // empty = no checkpoint
   bool resume = false;                // continue from checkpoint_path if it exists
+  bool write_checkpoint = true;       // false: only read it on resume (the other MPI ranks)
   std::ostream* progress = nullptr;   // one line per generation
+  // Several processes (MPI ranks) running the same optimisation: each evaluates its share of
+  // every generation (EvaluationOptions); all hold the same state at every step.
+  int rank = 0;
+  int ranks = 1;
+  CombineFitness combine;
 };
 
 struct RunResult {

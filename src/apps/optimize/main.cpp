@@ -5,6 +5,11 @@
 //                    [--resume] [--threads N] [--generations N] [--seed N]
 //                    [--params DIR] [--robots FILE] [--robot-type N]
 //
+// Across processes or machines: `mpirun -np N strider-optimize ...` (built with MPI when Debian's
+// OpenMPI is installed): every rank runs the same optimisation, evaluates its share of each
+// generation and sums the fitness vectors with MPI_Allreduce, so the result equals a one-rank
+// run with the same seed; rank 0 alone prints progress and writes the files.
+//
 // The walk fitnesses (max-speed, sideways-speed, turn-rate; learn/walk_fitness.hpp) evaluate
 // candidates on the embedded simulator over DIR/walk.yaml (default: the repository's params/)
 // with the robot of --robots / --robot-type.
@@ -16,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <span>
 #include <sstream>
 #include <vector>
 #include <iostream>
@@ -25,6 +31,10 @@
 #include "strider/learn/optimizer.hpp"
 #include "strider/learn/walk_fitness.hpp"
 #include "strider/robot/robot_model.hpp"
+
+#ifdef STRIDER_HAVE_MPI
+#include <mpi.h>
+#endif
 
 namespace {
 
@@ -39,10 +49,39 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
+// The MPI world, or a single process without MPI.
+struct Processes {
+  int rank = 0;
+  int size = 1;
+#ifdef STRIDER_HAVE_MPI
+  Processes(int& argc, char**& argv) {
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  ~Processes() { MPI_Finalize(); }
+  static void sum(std::span<double> v) {
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  }
+  // One rank failing alone would leave the others waiting in MPI_Allreduce.
+  void abort_all(int code) const {
+    if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+  }
+#else
+  Processes(int&, char**&) {}
+  static void sum(std::span<double>) {}
+  void abort_all(int) const {}
+#endif
+  Processes(const Processes&) = delete;
+  Processes& operator=(const Processes&) = delete;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace strider::learn;
+  const Processes processes(argc, argv);
+  const bool lead = processes.rank == 0;
   std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
   std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0";
   bool resume = false;
@@ -91,8 +130,16 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out_dir);
     const std::filesystem::path dir(out_dir);
     const FitnessEntry fitness = find_fitness(config.fitness);
-    const RunResult result = run_optimizer(
-        config, fitness.evaluate, {.checkpoint_path = (dir / "checkpoint.txt").string(), .resume = resume, .progress = &std::cout});
+    const RunResult result = run_optimizer(config, fitness.evaluate,
+                                           {.checkpoint_path = (dir / "checkpoint.txt").string(),
+                                            .resume = resume,
+                                            .write_checkpoint = lead,
+                                            .progress = lead ? &std::cout : nullptr,
+                                            .rank = processes.rank,
+                                            .ranks = processes.size,
+                                            .combine = &Processes::sum});
+    if (!lead) return 0;
+    if (processes.size > 1) std::cout << "evaluated on " << processes.size << " MPI ranks\n";
     write_file(dir / "best.yaml", best_parameters_yaml(config, result));
     write_file(dir / "fitness.csv", fitness_csv(result));
     if (is_walk_fitness(config.fitness)) {
@@ -113,6 +160,7 @@ int main(int argc, char** argv) {
               << (dir / "best.yaml").string() << " and " << (dir / "fitness.csv").string() << '\n';
   } catch (const std::exception& e) {
     std::cerr << "strider-optimize: " << e.what() << '\n';
+    processes.abort_all(1);
     return 1;
   }
   return 0;
