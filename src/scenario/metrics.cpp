@@ -102,6 +102,26 @@ double max_lateral_deviation_m(std::span<const CycleRow> rows, double heading_ra
   return worst;
 }
 
+double rms_difference(std::span<const double> a, std::span<const double> b) {
+  const std::size_t n = std::min(a.size(), b.size());
+  if (n == 0) return 0.0;
+  double ss = 0.0;
+  for (std::size_t i = 0; i < n; ++i) ss += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(ss / static_cast<double>(n));
+}
+
+double largest_survived_impulse(std::span<const PushTrial> trials) {
+  std::vector<PushTrial> sorted(trials.begin(), trials.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const PushTrial& a, const PushTrial& b) { return a.impulse_n_s < b.impulse_n_s; });
+  double best = 0.0;
+  for (const PushTrial& t : sorted) {
+    if (!t.survived) break;
+    best = t.impulse_n_s;
+  }
+  return best;
+}
+
 MeanSd mean_sd(std::span<const double> values) {
   MeanSd m;
   m.n = values.size();

@@ -13,6 +13,11 @@
 #include <thread>
 
 #include "strider/common/units.hpp"
+#include "strider/control/lqg.hpp"
+#include "strider/planning/hip_planner.hpp"
+#include "strider/planning/walk_params.hpp"
+#include "strider/robot/kinematics.hpp"
+#include "strider/robot/two_mass.hpp"
 #include "strider/scenario/metrics.hpp"
 
 namespace strider::scenario {
@@ -252,7 +257,11 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
   const double cap_s = 120.0 * s;
   const double fitness_s = 10.0 * s;
   const int n = o.episodes > 0 ? o.episodes : 3;
-  const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
+  // As fast as the parameters allow: the walk's own command when it has one (a tuned file's,
+  // the GA's x, y, alpha), else the largest step straight ahead.
+  const WalkCommand& own = o.walk.walk.planners.default_command;
+  const WalkCommand full =
+      own.step_length_m > 0.0 ? own : WalkCommand{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
   auto eps = run_episodes<MaxSpeedEpisode>(n, o, "max-speed", [&](int e) {
     MaxSpeedEpisode r;
     {  // to the halfway line (x = 0) from 10 m before it
@@ -465,6 +474,282 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   return res;
 }
 
+// ---------------------------------------------------------------------------------------------
+// controller-noise
+
+constexpr double kPaperNoiseVariance = 6.25e-4;  // paper, Figures 4 and 5: N(0, 6.25e-4)
+// A nearly exact model, as in the paper's simulation (W tiny; tests/control/test_lqg_noise.cpp).
+constexpr std::array<double, planning::kMaxStates> kPaperProcessNoise{1e-8, 1e-6, 1e-8, 1e-6};
+
+// The robot's two-mass split at the zero pose (left sole as the support).
+planning::TwoMassSplit zero_pose_split(const robot::RobotModel& model) {
+  const robot::KinematicModel kin = robot::make_kinematic_model(model);
+  robot::FkResult fk;
+  robot::forward_kinematics(kin, JointArray<double>{}, fk);
+  const robot::TwoMassModel tm = robot::two_mass_model(kin, fk, Side::Left);
+  return {tm.lower_body_mass_kg, tm.torso_mass_kg, tm.torso_length_m, tm.z_c_m, tm.z_to_m};
+}
+
+ScenarioResult run_controller_noise(const WorldFactory& make_world, const RunOptions& o) {
+  const robot::RobotModel model = make_world(episode_seed(o, 0))->model();
+  const planning::WalkPlannerParams& pp = o.walk.walk.planners;
+  const planning::SinusoidParams sin = planning::sinusoid_params(pp);
+  const planning::DynamicsModel dyn(pp.model, zero_pose_split(model), planning::com_motion(pp));
+  const planning::HipModel hm = planning::hip_model(dyn);
+  control::LqgParams lqg_params = o.walk.walk.lqg;
+  for (std::size_t i = 0; i < planning::kMaxStates; ++i) {
+    lqg_params.measurement_noise_variance[i] = kPaperNoiseVariance;
+    lqg_params.process_noise_variance[i] = kPaperProcessNoise[i];
+  }
+  const int n = dyn.state_dim();
+  const int steps = std::max(10, static_cast<int>(std::lround(40 * o.time_scale)));
+  const double period = sin.com.step_period_s;
+  const int per_step = static_cast<int>(std::lround(period / kCycle_s));
+  const double x_full = pp.footsteps.max_step_length_m;
+
+  // References of both axes: a forward walk, X from 0 to full through a lag (0.3 per step).
+  planning::FeetState feet;
+  const double d0 = 0.5 * pp.footsteps.nominal_foot_distance_m;
+  feet.left = planning::FootState{{0.0, d0, 0.0}, planning::FootRole::Support};
+  feet.right = planning::FootState{{0.0, -d0, 0.0}, planning::FootRole::Swing};
+  struct Ref {
+    planning::StateVector x;
+    planning::InputVector u;
+    double t_s;
+  };
+  std::array<std::vector<Ref>, 2> ref;
+  double x0[2] = {0.0, 0.0};
+  double cmd = 0.0;
+  for (int s = 0; s < steps; ++s) {
+    cmd += 0.3 * (x_full - cmd);
+    const planning::FootstepOutput fs = planning::plan_footstep({feet, WalkCommand{cmd, 0.0, 0.0}}, pp.footsteps);
+    const planning::Side swing = feet.swing_side();
+    const double sup[2] = {fs.support.x_m, fs.support.y_m}, tgt[2] = {fs.target.x_m, fs.target.y_m};
+    const planning::Sinusoid lean[2] = {sin.torso_lean_x_rad, sin.torso_lean_y_rad};
+    for (int a = 0; a < 2; ++a) {
+      planning::HipAxisInput in{0.0, x0[a], sup[a], tgt[a], sup[a], lean[a], swing};
+      for (int k = 0; k < per_step; ++k) {
+        in.t_s = k * kCycle_s;
+        const planning::HipAxisOutput h = planning::plan_hip_axis(in, hm);
+        ref[static_cast<std::size_t>(a)].push_back({h.reference, h.reference_input, in.t_s});
+      }
+      in.t_s = period;
+      x0[a] = planning::plan_hip_axis(in, hm).com_m;
+    }
+    feet = fs.next;
+  }
+
+  std::mt19937_64 rng(episode_seed(o, 0));
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const double sigma = std::sqrt(kPaperNoiseVariance);
+  ScenarioResult res;
+  res.name = "controller-noise";
+  Table table;
+  table.name = "noise";
+  table.columns = {"time_s"};
+  const char* axis_names[2] = {"x", "y"};
+  const char* state_names[4] = {"com", "com_velocity", "torso", "torso_velocity"};
+  for (const char* a : axis_names) {
+    for (int i = 0; i < n; ++i)
+      for (const char* kind : {"reference", "measured", "estimated", "true"})
+        table.columns.push_back(std::string(kind) + "_" + state_names[i] + "_" + a);
+    table.columns.push_back(std::string("zmp_reference_") + a);
+    table.columns.push_back(std::string("zmp_commanded_") + a);
+  }
+  const std::size_t cycles = ref[0].size();
+  table.rows.assign(cycles, std::vector<double>(table.columns.size(), 0.0));
+  res.summary.push_back(line("%s model, %d steps, measurement noise N(0, %.3g) on every state", 
+                             std::string(model_name(pp.model)).c_str(), steps, kPaperNoiseVariance));
+  res.summary.push_back("axis state            measured RMS   estimated RMS   tracking RMS  (errors against the true state)");
+  std::size_t col = 1;
+  for (int a = 0; a < 2; ++a) {
+    const auto& r = ref[static_cast<std::size_t>(a)];
+    control::LqgController lqg(dyn, lqg_params);
+    lqg.reset(r[0].x);
+    planning::StateVector x = r[0].x;
+    std::vector<std::vector<double>> meas(static_cast<std::size_t>(n)), est(static_cast<std::size_t>(n)),
+        tru(static_cast<std::size_t>(n)), rfx(static_cast<std::size_t>(n));
+    for (std::size_t k = 0; k < cycles; ++k) {
+      control::LqgInput in;
+      in.t_s = r[k].t_s;
+      in.measured = x;
+      for (int i = 0; i < n; ++i) in.measured(i) += sigma * n01(rng);
+      in.reference = r[k].x;
+      in.reference_input = r[k].u;
+      const control::LqgOutput out = lqg.step(in);
+      auto& row = table.rows[k];
+      row[0] = k * kCycle_s;
+      std::size_t c = col;
+      for (int i = 0; i < n; ++i) {
+        const auto si = static_cast<std::size_t>(i);
+        row[c++] = r[k].x(i);
+        row[c++] = in.measured(i);
+        row[c++] = out.estimate(i);
+        row[c++] = x(i);
+        meas[si].push_back(in.measured(i));
+        est[si].push_back(out.estimate(i));
+        tru[si].push_back(x(i));
+        rfx[si].push_back(r[k].x(i));
+      }
+      row[c++] = r[k].u(0);
+      row[c++] = out.input(0);
+      // The plant: the model itself (the bin's discrete matrices) with its small process noise.
+      const control::LqgBin& bin = lqg.bin(lqg.bin_index(r[k].t_s));
+      planning::StateVector next = bin.a * x + bin.b * out.input;
+      for (int i = 0; i < n; ++i)
+        next(i) += std::sqrt(lqg_params.process_noise_variance[static_cast<std::size_t>(i)]) * n01(rng);
+      x = next;
+    }
+    col += static_cast<std::size_t>(4 * n + 2);
+    for (int i = 0; i < n; ++i) {
+      const auto si = static_cast<std::size_t>(i);
+      const double m = rms_difference(meas[si], tru[si]), e = rms_difference(est[si], tru[si]),
+                   t = rms_difference(tru[si], rfx[si]);
+      const std::string key = std::string(state_names[i]) + "_" + axis_names[a] + "_";
+      const char* unit = i % 2 == 0 ? (i == 0 ? "m" : "rad") : (i == 1 ? "m/s" : "rad/s");
+      res.metrics.push_back({key + "measured_rms", m, unit});
+      res.metrics.push_back({key + "estimated_rms", e, unit});
+      res.metrics.push_back({key + "tracking_rms", t, unit});
+      res.summary.push_back(line("%-4s %-16s %12.3e   %12.3e   %12.3e", axis_names[a], state_names[i], m, e, t));
+    }
+  }
+  res.metrics.push_back({"cycles", static_cast<double>(cycles), ""});
+  res.metrics.push_back({"noise_variance", kPaperNoiseVariance, ""});
+  res.tables.push_back(std::move(table));
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// push
+
+enum class PushFrom { Front, Back, Left, Right };
+constexpr std::array<PushFrom, 4> kPushDirections{PushFrom::Front, PushFrom::Back, PushFrom::Left, PushFrom::Right};
+constexpr std::array<const char*, 4> kPushNames{"front", "back", "left", "right"};
+
+// The impulse of a push from that side on a torso heading yaw_rad (field frame, horizontal):
+// from the front it points backwards, from the left to the robot's right.
+Eigen::Vector3d push_impulse(PushFrom from, double impulse_n_s, double yaw_rad) {
+  const Eigen::Vector3d fwd(std::cos(yaw_rad), std::sin(yaw_rad), 0.0), left(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
+  switch (from) {
+    case PushFrom::Front: return -impulse_n_s * fwd;
+    case PushFrom::Back: return impulse_n_s * fwd;
+    case PushFrom::Left: return -impulse_n_s * left;
+    case PushFrom::Right: return impulse_n_s * left;
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+struct PushEpisode {
+  RunLog log;
+  std::size_t direction = 0;
+  double impulse_n_s = 0.0;
+  bool survived = false;
+  double fall_after_s = 0.0;  // time from the push to the fall (0 if none)
+};
+
+ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
+  const int levels = o.episodes > 0 ? o.episodes : 12;
+  const double before_s = std::max(1.0, 2.0 * o.time_scale);
+  const double after_s = std::max(1.0, 3.0 * o.time_scale);
+  const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
+  const int n = levels * static_cast<int>(kPushDirections.size());
+  auto eps = run_episodes<PushEpisode>(n, o, "push", [&](int e) {
+    PushEpisode r;
+    r.direction = static_cast<std::size_t>(e) % kPushDirections.size();
+    r.impulse_n_s = kPushStep_n_s * (e / static_cast<int>(kPushDirections.size()) + 1);
+    auto world = make_world(episode_seed(o, e));
+    Episode ep(*world, o.walk, e, cycles_for(before_s + after_s));
+    ep.start(0.0, 0.0, 0.0);
+    bool fell = false;
+    while (ep.time_s() < before_s - 1e-9 && !fell) fell = ep.cycle(full, true);
+    double pushed_at = -1.0;
+    if (!fell) {
+      ep.world().push_torso(push_impulse(kPushDirections[r.direction], r.impulse_n_s, ep.truth().yaw_rad()));
+      pushed_at = ep.time_s();
+      while (ep.time_s() < before_s + after_s - 1e-9 && !fell) fell = ep.cycle(full, true);
+    }
+    r.survived = !fell;
+    if (fell && pushed_at >= 0.0) r.fall_after_s = ep.time_s() - pushed_at;
+    r.log = std::move(ep.log());
+    return r;
+  });
+  ScenarioResult res;
+  res.name = "push";
+  res.metrics.push_back({"levels", static_cast<double>(levels), ""});
+  res.metrics.push_back({"impulse_step", kPushStep_n_s, "N s"});
+  int before_falls = 0;
+  for (const auto& r : eps) before_falls += (!r.survived && r.fall_after_s == 0.0) ? 1 : 0;
+  res.summary.push_back(line("forward at %.3f m/s command (X = %.3f m), push after %.1f s, judged %.1f s later; "
+                             "impulses %.2f to %.2f N s", full.step_length_m / step_period(o), full.step_length_m,
+                             before_s, after_s, kPushStep_n_s, kPushStep_n_s * levels));
+  for (std::size_t d = 0; d < kPushDirections.size(); ++d) {
+    std::vector<PushTrial> trials;
+    std::string pattern;
+    for (const auto& r : eps)
+      if (r.direction == d) {
+        trials.push_back({r.impulse_n_s, r.survived});
+        pattern += r.survived ? '+' : 'x';
+      }
+    const double best = largest_survived_impulse(trials);
+    res.metrics.push_back({std::string("largest_survived_") + kPushNames[d], best, "N s"});
+    int survived = 0;
+    for (const auto& t : trials) survived += t.survived ? 1 : 0;
+    res.metrics.push_back({std::string("survived_") + kPushNames[d], static_cast<double>(survived), ""});
+    res.summary.push_back(line("from the %-5s largest impulse survived %.2f N s (%d/%zu survived: %s)", kPushNames[d],
+                               best, survived, trials.size(), pattern.c_str()));
+  }
+  res.metrics.push_back({"falls_before_push", static_cast<double>(before_falls), ""});
+  if (before_falls > 0) res.summary.push_back(line("%d episodes fell before their push", before_falls));
+  // The log: the strongest push survived from the front (else the first episode).
+  std::size_t pick = 0;
+  for (std::size_t i = 0; i < eps.size(); ++i)
+    if (eps[i].direction == 0 && eps[i].survived) pick = i;
+  res.log = std::move(eps[pick].log);
+  return res;
+}
+
+// ---------------------------------------------------------------------------------------------
+// models
+
+ScenarioResult run_models(const WorldFactory& make_world, const RunOptions& o) {
+  ScenarioResult res;
+  res.name = "models";
+  res.summary.push_back("model           params                   reached  falls  time (s)        speed (m/s)     "
+                        "lat. dev (m)  eq. (10) fitness");
+  bool first = true;
+  for (const planning::DynamicsModelKind kind :
+       {planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
+        planning::DynamicsModelKind::TwoMass}) {
+    RunOptions mo = o;
+    std::string source = "common, model switched";
+    mo.walk.walk.planners.model = kind;
+    for (const ModelConfig& m : o.models)
+      if (m.model == kind) {
+        mo.walk = m.walk;
+        mo.walk.walk.planners.model = kind;
+        source = m.source;
+      }
+    ScenarioResult r = run_max_speed(make_world, mo);
+    const std::string k = std::string(model_name(kind)) + "_";
+    for (const char* key : {"reached", "falls", "time_mean", "time_sd", "speed_mean", "speed_sd",
+                            "lateral_deviation_mean", "fitness_mean", "fitness_sd"})
+      for (const Metric& m : r.metrics)
+        if (m.key == key) res.metrics.push_back({k + key, m.value, m.unit});
+    if (first) {
+      res.metrics.push_back({"episodes", r.value("episodes"), ""});
+      res.metrics.push_back({"distance", r.value("distance"), "m"});
+    }
+    res.summary.push_back(line("%-15s %-24.24s %3.0f/%-3.0f %5.0f  %6.2f +- %-5.2f %6.3f +- %-6.3f %8.3f    %8.3f +- %.3f",
+                               std::string(model_name(kind)).c_str(), source.c_str(), r.value("reached"),
+                               r.value("episodes"), r.value("falls"), r.value("time_mean"), r.value("time_sd"),
+                               r.value("speed_mean"), r.value("speed_sd"), r.value("lateral_deviation_mean"),
+                               r.value("fitness_mean"), r.value("fitness_sd")));
+    if (kind == planning::DynamicsModelKind::TwoMass || first) res.log = std::move(r.log);
+    first = false;
+  }
+  return res;
+}
+
 }  // namespace
 
 RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
@@ -489,7 +774,32 @@ double ScenarioResult::value(std::string_view key) const {
   throw std::out_of_range("no metric " + std::string(key) + " in " + name);
 }
 
-std::vector<std::string> scenario_names() { return {"omni", "max-speed", "stability", "straight"}; }
+std::vector<std::string> scenario_names() {
+  return {"omni", "max-speed", "stability", "straight", "controller-noise", "push", "models"};
+}
+
+std::string_view model_name(planning::DynamicsModelKind kind) {
+  switch (kind) {
+    case planning::DynamicsModelKind::Lipm: return "lipm";
+    case planning::DynamicsModelKind::LipmVerticalCom: return "lipm-vertical";
+    case planning::DynamicsModelKind::TwoMass: return "two-mass";
+  }
+  return "unknown";
+}
+
+void write_table_csv(const Table& table, const std::filesystem::path& file) {
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + file.string());
+  for (std::size_t i = 0; i < table.columns.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", table.columns[i].c_str());
+  std::fprintf(f, "\n");
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) std::fprintf(f, "%s%.9g", i ? "," : "", row[i]);
+    std::fprintf(f, "\n");
+  }
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw std::runtime_error("error writing " + file.string());
+}
 
 ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_world, const RunOptions& options) {
   if (!(options.time_scale > 0.0 && options.time_scale <= 1.0))
@@ -498,6 +808,9 @@ ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_worl
   if (name == "max-speed") return run_max_speed(make_world, options);
   if (name == "stability") return run_stability(make_world, options);
   if (name == "straight") return run_straight(make_world, options);
+  if (name == "controller-noise") return run_controller_noise(make_world, options);
+  if (name == "push") return run_push(make_world, options);
+  if (name == "models") return run_models(make_world, options);
   throw std::invalid_argument("unknown scenario " + std::string(name));
 }
 
@@ -520,7 +833,10 @@ void write_metrics_json(const ScenarioResult& result, const std::filesystem::pat
                  i ? "," : "", g.t0_s, g.t1_s, g.x_m, g.y_m, g.alpha_rad, g.cmd_forward_m_s, g.cmd_lateral_m_s,
                  g.cmd_yaw_rate_rad_s, g.forward_m_s, g.lateral_m_s, g.yaw_rate_rad_s, g.covered_s);
   }
-  std::fprintf(f, "\n  ]\n}\n");
+  std::fprintf(f, "\n  ],\n  \"tables\": [");
+  for (std::size_t i = 0; i < result.tables.size(); ++i)
+    std::fprintf(f, "%s\"%s.csv\"", i ? ", " : "", result.tables[i].name.c_str());
+  std::fprintf(f, "]\n}\n");
   const bool bad = std::ferror(f) != 0;
   std::fclose(f);
   if (bad) throw std::runtime_error("error writing " + file.string());

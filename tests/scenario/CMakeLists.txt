@@ -2,3 +2,12 @@ strider_add_test(scenario_metrics SOURCES test_metrics.cpp DEPS strider::scenari
 strider_add_test(scenario_runs SOURCES test_scenarios.cpp DEPS strider::scenario strider::robot)
 # The walking scenarios of the walking engine in the embedded simulator (label "walking").
 strider_add_test(scenario_walking SOURCES test_walking.cpp DEPS strider::scenario strider::robot LABELS walking)
+# The server path: the monitor reader on recorded server messages, and scenarios on strider-sim
+# started as a process.
+if(TARGET strider-sim)
+  strider_add_test(scenario_server SOURCES test_server_world.cpp DEPS strider::scenario strider::sim strider::net)
+  if(TARGET test_scenario_server)
+    target_compile_definitions(test_scenario_server PRIVATE STRIDER_SIM_BIN="$<TARGET_FILE:strider-sim>")
+    add_dependencies(test_scenario_server strider-sim)
+  endif()
+endif()

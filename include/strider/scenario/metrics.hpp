@@ -58,6 +58,19 @@ double ground_distance_m(std::span<const CycleRow> rows);
 // along direction heading_rad.
 double max_lateral_deviation_m(std::span<const CycleRow> rows, double heading_rad);
 
+// Root mean square of a_i - b_i over the common length (0 for no samples).
+double rms_difference(std::span<const double> a, std::span<const double> b);
+
+// One push of the push scenario: its impulse and whether the robot was up at the episode's end.
+struct PushTrial {
+  double impulse_n_s = 0.0;
+  bool survived = false;
+};
+// The largest impulse survived in a growing sequence: the trials are sorted by impulse, and the
+// answer is the impulse of the last survived trial before the first fall (0 if the smallest
+// already falls). Later survivals after a fall do not count.
+double largest_survived_impulse(std::span<const PushTrial> trials);
+
 struct MeanSd {
   double mean = 0.0;
   double sd = 0.0;   // sample standard deviation (n - 1); 0 for fewer than two values

@@ -14,8 +14,24 @@
 //                   return of eq. (11).
 //   straight        12 m held by a proportional heading controller: success rate, mean speed,
 //                   angular displacement of the arm joints and of all joints per metre.
+//   controller-noise
+//                   the paper's Figures 4 and 5: the LQG (estimator, integral action, gains) of
+//                   each axis on the dynamics model itself, tracking the references of a forward
+//                   walk while every measured state carries N(0, 6.25e-4) noise (the paper's
+//                   variance; the walk's own noise parameters are replaced for this run). The
+//                   world only lends the robot's masses (two-mass split at the zero pose).
+//                   RMS of measurement, estimation and tracking errors per state; table
+//                   noise.csv (measured, estimated, true and reference states per cycle).
+//   push            walks forward at full speed; after 2 s a push of impulse J at the torso
+//                   centre from the front, back, left or right; up 3 s later or not. J grows
+//                   in steps of kPushStep_n_s (episodes = levels per direction); the largest
+//                   impulse survived per direction (below the first fall). Embedded world only.
+//   models          max-speed for each of the three dynamics models (the parameters given per
+//                   model in RunOptions::models, else the common ones with the model switched),
+//                   as one table.
 //
-// time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3).
+// time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3);
+// push keeps at least 1 s of walking before and after the push, controller-noise 10 steps.
 
 #include <cstdint>
 #include <filesystem>
@@ -38,6 +54,13 @@ namespace strider::scenario {
 // Makes the world of one episode (one per thread; called from the worker threads).
 using WorldFactory = std::function<std::unique_ptr<ScenarioWorld>(std::uint64_t seed)>;
 
+// The walk parameters of one dynamics model (models scenario).
+struct ModelConfig {
+  planning::DynamicsModelKind model = planning::DynamicsModelKind::TwoMass;
+  walk::WalkEngineConfig walk;
+  std::string source;  // where they came from (printed in the table)
+};
+
 struct RunOptions {
   int episodes = 0;                 // 0: the scenario's default
   std::uint64_t seed = 1;
@@ -45,6 +68,7 @@ struct RunOptions {
   unsigned threads = 2;             // at most; one world per thread
   bool progress = true;             // episodes done, rate, time left on stderr
   walk::WalkEngineConfig walk = walk::default_walk_engine_config();
+  std::vector<ModelConfig> models;  // models scenario: per-model parameters (missing ones: walk)
 };
 
 struct Metric {
@@ -62,12 +86,27 @@ struct SegmentResult {
   double covered_s = 0.0;  // time walked in the segment before a fall (or its length)
 };
 
+// A per-cycle table of a scenario whose data are not a walk log (controller-noise), written as
+// NAME.csv beside run.csv.
+struct Table {
+  std::string name;
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+void write_table_csv(const Table& table, const std::filesystem::path& file);
+
+inline constexpr double kPushStep_n_s = 0.25;  // push: impulse levels J = k * step, k = 1..N
+
+// The name the scenarios use for a dynamics model: lipm, lipm-vertical, two-mass.
+std::string_view model_name(planning::DynamicsModelKind kind);
+
 struct ScenarioResult {
   std::string name;
   std::vector<Metric> metrics;
   std::vector<SegmentResult> segments;  // omni only
   std::vector<std::string> summary;     // human-readable lines
   RunLog log;                           // the first episode's log
+  std::vector<Table> tables;            // extra tables (controller-noise)
   double value(std::string_view key) const;  // throws std::out_of_range if absent
 };
 

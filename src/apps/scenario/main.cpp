@@ -1,14 +1,19 @@
 // strider-scenario: runs one of the paper's experiments (include/strider/scenario/scenario.hpp)
 // and writes the per-cycle CSV, metrics.json and PNG plots into --out.
 //
-//   strider-scenario NAME [--world embedded] [--episodes N] [--seed S] [--params FILE|DIR]
+//   strider-scenario NAME [--world embedded | --server HOST --port P --monitor-port M]
+//                    [--episodes N] [--seed S] [--params FILE|DIR]
 //                    [--model lipm|lipm-vertical|two-mass] [--out DIR] [--time-scale F]
+//
+// On a server (rcssserver3d or strider-sim, in sync mode) each episode is one robot of the
+// game, so episodes run one after another (--threads is ignored).
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include <boost/program_options.hpp>
@@ -18,12 +23,20 @@
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/embedded_world.hpp"
 #include "strider/scenario/scenario.hpp"
+#include "strider/scenario/server_world.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
 using namespace strider;
 
 namespace {
+
+std::optional<planning::DynamicsModelKind> model_kind(const std::string& name) {
+  for (const auto k : {planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
+                       planning::DynamicsModelKind::TwoMass})
+    if (scenario::model_name(k) == name) return k;
+  return std::nullopt;
+}
 
 bool has_matplotlib() {
   return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
@@ -38,11 +51,12 @@ int main(int argc, char** argv) {
   unsigned threads = 2;
   std::uint64_t seed = 1;
   double time_scale = 1.0;
-  bool noise = false, no_plot = false;
-  po::options_description opts("strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight");
+  bool noise = false, no_plot = false, monitor_updates = false;
+  po::options_description opts(
+      "strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight, controller-noise, push, models");
   opts.add_options()("help,h", "this help")
       ("world", po::value(&world_kind)->default_value(world_kind), "embedded (the in-process simulator)")
-      ("server", po::value(&server_host), "a SimSpark server's host (not available yet, see --world)")
+      ("server", po::value(&server_host), "run on a SimSpark server (rcssserver3d or strider-sim, sync mode) at this host")
       ("port", po::value(&port)->default_value(port), "the server's agent port")
       ("monitor-port", po::value(&monitor_port)->default_value(monitor_port), "the server's monitor port")
       ("episodes", po::value(&episodes)->default_value(0), "episodes (0: the scenario's default)")
@@ -55,6 +69,7 @@ int main(int argc, char** argv) {
       ("robots", po::value(&robots)->default_value(robots), "robot description")
       ("robot-type", po::value(&robot_type)->default_value(0), "NAO type 0-4")
       ("noise", po::bool_switch(&noise), "the server's beam and vision noise")
+      ("monitor-updates", po::bool_switch(&monitor_updates), "server: ground truth from the monitor's updates (5 mm) instead of (reqfullstate) every cycle")
       ("no-plot", po::bool_switch(&no_plot), "do not run scripts/plot_run.py")
       ("name", po::value(&name), "scenario");
   po::positional_options_description pos;
@@ -67,15 +82,21 @@ int main(int argc, char** argv) {
       std::cout << opts << "\n";
       return name.empty() && !vm.count("help") ? 2 : 0;
     }
-    if (vm.count("server") || world_kind != "embedded") {
-      std::cerr << "strider-scenario: only --world embedded is implemented in this version\n";
+    const bool on_server = vm.count("server") > 0;
+    if (!on_server && world_kind != "embedded") {
+      std::cerr << "strider-scenario: --world must be embedded (or give --server HOST)\n";
+      return 2;
+    }
+    if (port < 1 || port > 65535 || monitor_port < 1 || monitor_port > 65535) {
+      std::cerr << "strider-scenario: --port " << port << " / --monitor-port " << monitor_port
+                << " outside [1, 65535]\n";
       return 2;
     }
     scenario::RunOptions o;
     o.episodes = episodes;
     o.seed = seed;
     o.time_scale = time_scale;
-    o.threads = threads;
+    o.threads = on_server ? 1u : threads;
     const fs::path p = params.empty() ? fs::path(STRIDER_DEFAULT_PARAMS) : fs::path(params);
     if (fs::is_directory(p)) {
       o.walk = walk::load_walk_engine_config(p);
@@ -83,13 +104,29 @@ int main(int argc, char** argv) {
       o.walk.walk = params::load<control::WalkParams>(p);
     }
     if (!model_name.empty()) {
-      if (model_name == "lipm") o.walk.walk.planners.model = planning::DynamicsModelKind::Lipm;
-      else if (model_name == "lipm-vertical") o.walk.walk.planners.model = planning::DynamicsModelKind::LipmVerticalCom;
-      else if (model_name == "two-mass") o.walk.walk.planners.model = planning::DynamicsModelKind::TwoMass;
-      else throw std::invalid_argument("--model must be lipm, lipm-vertical or two-mass");
+      const auto kind = model_kind(model_name);
+      if (!kind) throw std::invalid_argument("--model must be lipm, lipm-vertical or two-mass");
+      o.walk.walk.planners.model = *kind;
     }
+    // models: a parameter directory may hold walk_<model>.yaml per model (lipm, lipm-vertical,
+    // two-mass); the others use the common parameters with the model switched.
+    if (fs::is_directory(p))
+      for (const auto kind : {planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
+                              planning::DynamicsModelKind::TwoMass}) {
+        const fs::path f = p / ("walk_" + std::string(scenario::model_name(kind)) + ".yaml");
+        if (!fs::exists(f)) continue;
+        scenario::ModelConfig m{kind, o.walk, f.filename().string()};
+        m.walk.walk = params::load<control::WalkParams>(f);
+        o.models.push_back(m);
+      }
     const robot::RobotModel model = robot::load_robot_model(robots, robot_type);
+    scenario::ServerWorldOptions so;
+    so.host = server_host;
+    so.agent_port = static_cast<std::uint16_t>(port);
+    so.monitor_port = static_cast<std::uint16_t>(monitor_port);
+    so.exact_truth = !monitor_updates;
     const scenario::WorldFactory factory = [&](std::uint64_t s) -> std::unique_ptr<scenario::ScenarioWorld> {
+      if (on_server) return std::make_unique<scenario::ServerWorld>(model, so);
       return std::make_unique<scenario::EmbeddedWorld>(model, s, noise);
     };
     const fs::path out = out_dir.empty() ? fs::path("runs/scenario") / name : fs::path(out_dir);
@@ -98,7 +135,9 @@ int main(int argc, char** argv) {
     const fs::path csv = out / "run.csv", json = out / "metrics.json";
     scenario::write_csv(r.log, csv);
     scenario::write_metrics_json(r, json);
-    std::cout << "strider-scenario " << name << " (embedded, seed " << seed << ")\n";
+    for (const auto& t : r.tables) scenario::write_table_csv(t, out / (t.name + ".csv"));
+    const std::string where = on_server ? "server " + server_host + ":" + std::to_string(port) : "embedded";
+    std::cout << "strider-scenario " << name << " (" << where << ", seed " << seed << ")\n";
     for (const auto& l : r.summary) std::cout << "  " << l << "\n";
     std::cout << "log: " << csv.string() << "\nmetrics: " << json.string() << "\n";
     if (!no_plot) {

@@ -1,0 +1,201 @@
+// The scenario stage on a SimSpark server: the monitor's ground truth read from the real
+// server's recorded full state and from strider-sim's monitor writer, and a short scenario on
+// strider-sim (started as a process, sync mode) against the same run on the embedded world.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "../sim/test_server_support.hpp"
+#include "scenario_support.hpp"
+#include "strider/common/units.hpp"
+#include "strider/net/net_error.hpp"
+#include "strider/scenario/metrics.hpp"
+#include "strider/scenario/server_world.hpp"
+#include "strider/sim/monitor.hpp"
+#include "strider/sim/world.hpp"
+
+using namespace strider;
+using namespace strider::scenario;
+using strider::scenario::testing::embedded;
+using strider::scenario::testing::nao;
+using strider::scenario::testing::short_options;
+
+namespace {
+
+std::vector<std::string> capture_lines(const std::string& name) {
+  std::ifstream in(strider::testing::simspark_dir() / "captures" / name);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) lines.push_back(l);
+  return lines;
+}
+
+}  // namespace
+
+// The real server's full state with one robot after init (FACTS.md: unum 1 of the left team at
+// its start slot (-14.2, 9.2), facing +x, standing at 0.3839 m).
+TEST(MonitorTruthReader, ReadsTheRealServersFullState) {
+  const auto lines = capture_lines("monitor_fullstate_and_updates_with_nao.txt");
+  ASSERT_GE(lines.size(), 2u);
+  MonitorTruthReader reader(nao());
+  reader.set_robot(1, protocol::TeamSide::Left);
+  ASSERT_TRUE(reader.read(lines[0]));
+  EXPECT_TRUE(reader.last_was_full_state());
+  ASSERT_TRUE(reader.has_robot());
+  GroundTruth t;
+  reader.fill(t);
+  EXPECT_NEAR(t.world_p_torso_m.x(), -14.2, 1e-4);
+  EXPECT_NEAR(t.world_p_torso_m.y(), 9.2, 1e-4);
+  EXPECT_NEAR(t.world_p_torso_m.z(), 0.38387, 1e-4);
+  EXPECT_NEAR(t.yaw_rad(), 0.0, 1e-3);
+  EXPECT_LT(t.tilt_rad(), 1e-3);
+  ASSERT_TRUE(t.has_com);
+  EXPECT_EQ(t.body_count, nao().body_count());
+  // The COM of the standing NAO lies a little below the torso centre, over the feet.
+  EXPECT_NEAR(t.world_p_com_m.x(), -14.2, 0.03);
+  EXPECT_NEAR(t.world_p_com_m.y(), 9.2, 0.03);
+  EXPECT_GT(t.world_p_com_m.z(), 0.2);
+  EXPECT_LT(t.world_p_com_m.z(), t.world_p_torso_m.z());
+  // The updates that follow are read (same robot, same place).
+  ASSERT_TRUE(reader.read(lines[1]));
+  EXPECT_FALSE(reader.last_was_full_state());
+  EXPECT_TRUE(reader.has_robot());
+  // Another robot is not found.
+  MonitorTruthReader other(nao());
+  other.set_robot(2, protocol::TeamSide::Left);
+  ASSERT_TRUE(other.read(lines[0]));
+  EXPECT_FALSE(other.has_robot());
+  EXPECT_FALSE(other.read("(not a monitor message)"));
+}
+
+// strider-sim's monitor writer on a walking-like pose: every body and the COM come back as the
+// world has them (to the six printed digits).
+TEST(MonitorTruthReader, RoundTripsStriderSimsMonitorWriter) {
+  sim::World world;
+  const sim::RobotIndex r = world.add_robot(nao());
+  world.init_robot(r, protocol::TeamSide::Left, "Strider", 3);
+  world.reset_zero_pose(r, Eigen::Vector3d(1.5, -2.0, 0.39), 0.8);
+  protocol::EffectorCommand c;
+  c.set_speed(JointId::LHipPitch, 1.0);
+  c.set_speed(JointId::RKnee, -1.5);
+  for (int i = 0; i < 30; ++i) {
+    world.set_command(r, c);
+    world.step();
+  }
+  sim::MonitorSnapshot snap;
+  snap.game.team_left.assign("Strider");
+  sim::MonitorRobot m;
+  m.robot_type = 0;
+  m.unum = 3;
+  m.side = protocol::TeamSide::Left;
+  const sim::RobotTruth& truth = world.truth(r);
+  for (const robot::BodyId b : sim::monitor_body_order(0)) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = truth.body[robot::index(b)].world_R_simspark;
+    t.translation() = truth.body[robot::index(b)].world_p_m;
+    m.world_T_body[robot::index(b)] = t;
+  }
+  snap.robots.push_back(m);
+  sim::MonitorWriter writer;
+  std::string text;
+  writer.write(snap, true, text);
+  MonitorTruthReader reader(nao());
+  reader.set_robot(3, protocol::TeamSide::Left);
+  ASSERT_TRUE(reader.read(text));
+  ASSERT_TRUE(reader.has_robot());
+  GroundTruth g;
+  reader.fill(g);
+  const sim::BodyState& torso = truth.body[robot::index(robot::BodyId::Torso)];
+  EXPECT_LT((g.world_p_torso_m - torso.world_p_m).norm(), 1e-5);
+  EXPECT_LT((g.world_R_torso - torso.world_R_body).norm(), 1e-5);
+  ASSERT_TRUE(g.has_com);
+  EXPECT_LT((g.world_p_com_m - truth.world_p_com_m).norm(), 1e-5);
+  for (std::size_t b = 0; b < g.body_count; ++b)
+    EXPECT_LT((g.world_p_body_m[b] - truth.body[b].world_p_m).norm(), 1e-5) << robot::name_of(robot::body_at(b));
+}
+
+namespace {
+
+struct Sim {
+  server_test::Process process{{STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"}};
+  ServerWorldOptions options;
+  Sim() {
+    const auto line = process.read_line(60.0);
+    if (!line) throw std::runtime_error("strider-sim printed nothing");
+    unsigned agent = 0, monitor = 0;
+    if (std::sscanf(line->c_str(), "strider-sim: agent port %u, monitor port %u", &agent, &monitor) != 2)
+      throw std::runtime_error("unexpected first line: " + *line);
+    options.agent_port = static_cast<std::uint16_t>(agent);
+    options.monitor_port = static_cast<std::uint16_t>(monitor);
+  }
+  WorldFactory factory() const {
+    return [o = options](std::uint64_t) -> std::unique_ptr<ScenarioWorld> {
+      return std::make_unique<ServerWorld>(nao(), o);
+    };
+  }
+};
+
+double max_path_difference_m(const RunLog& a, const RunLog& b) {
+  double worst = 0.0;
+  const std::size_t n = std::min(a.size(), b.size());
+  for (std::size_t i = 0; i < n; ++i)
+    worst = std::max(worst, std::hypot(a.rows()[i].torso_x_m - b.rows()[i].torso_x_m,
+                                       a.rows()[i].torso_y_m - b.rows()[i].torso_y_m));
+  return worst;
+}
+
+}  // namespace
+
+// max-speed over 1 m on strider-sim and on the embedded world: the same physics, so the same
+// walk. What differs: the wire's two-decimal perception (0.005 deg joints, 0.005 deg/s gyro) and
+// the placement (trainer moves, one extra cycle). Measured: torso paths within 4 cm over the
+// 3 s run, speeds within 1%. Tolerances: 8 cm, 5%, 0.2 s.
+TEST(ServerWorld, MaxSpeedOnStriderSimAgreesWithTheEmbeddedWorld) {
+  Sim sim;
+  RunOptions o = short_options(0.1);
+  o.episodes = 1;
+  o.threads = 1;
+  const ScenarioResult on_server = run_scenario("max-speed", sim.factory(), o);
+  const ScenarioResult in_process = run_scenario("max-speed", embedded(), o);
+  ASSERT_GT(on_server.log.size(), 50u);
+  for (std::size_t i = 1; i < on_server.log.size(); ++i)
+    ASSERT_NEAR(on_server.log.rows()[i].time_s - on_server.log.rows()[i - 1].time_s, kCycle_s, 1e-6);
+  const double path = max_path_difference_m(on_server.log, in_process.log);
+  std::printf("[ figures  ] server vs embedded: torso path within %.4f m; time %.2f / %.2f s; speed %.4f / %.4f m/s; "
+              "fitness %.4f / %.4f\n",
+              path, on_server.value("time_mean"), in_process.value("time_mean"), on_server.value("speed_mean"),
+              in_process.value("speed_mean"), on_server.value("fitness_mean"), in_process.value("fitness_mean"));
+  EXPECT_EQ(on_server.value("falls"), in_process.value("falls"));
+  EXPECT_EQ(on_server.value("reached"), in_process.value("reached"));
+  EXPECT_LT(path, 0.08);
+  EXPECT_NEAR(on_server.value("speed_mean"), in_process.value("speed_mean"), 0.05 * in_process.value("speed_mean"));
+  EXPECT_NEAR(on_server.value("time_mean"), in_process.value("time_mean"), 0.2);
+  // The ground truth carried the COM (all bodies from the full states).
+  EXPECT_GT(on_server.log.rows().back().com_z_m, 0.15);
+}
+
+TEST(ServerWorld, PlacesTheRobotAndRefusesToPush) {
+  Sim sim;
+  ServerWorld world(nao(), sim.options);
+  world.place(-3.0, 2.0, deg_to_rad(45.0));
+  const GroundTruth& g = world.truth();
+  EXPECT_NEAR(g.world_p_torso_m.x(), -3.0, 0.01);
+  EXPECT_NEAR(g.world_p_torso_m.y(), 2.0, 0.01);
+  EXPECT_NEAR(g.yaw_rad(), deg_to_rad(45.0), 0.01);
+  EXPECT_LT(g.tilt_rad(), 0.01);
+  for (std::size_t j = 0; j < nao().joint_count(); ++j) EXPECT_NEAR(world.perception().joint_angle_rad[j], 0.0, deg_to_rad(0.2));
+  EXPECT_EQ(world.stale_truth_cycles(), 0u);
+  EXPECT_THROW(world.push_torso(Eigen::Vector3d(1.0, 0.0, 0.0)), std::runtime_error);
+}
+
+TEST(ServerWorld, NoServerIsAClearError) {
+  ServerWorldOptions o;
+  o.agent_port = 1;  // nobody listens
+  o.monitor_port = 1;
+  o.timeout_s = 1.0;
+  EXPECT_THROW({ ServerWorld w(nao(), o); }, net::NetError);
+}
