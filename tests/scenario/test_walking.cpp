@@ -25,10 +25,11 @@ struct Outcome {
 };
 
 Outcome walk_for(double seconds, planning::WalkCommand c,
-                 planning::DynamicsModelKind model = planning::DynamicsModelKind::TwoMass) {
+                 planning::DynamicsModelKind model = planning::DynamicsModelKind::TwoMass, double com_amplitude_m = 0.0) {
   EmbeddedWorld world(strider::scenario::testing::nao(), 1, false);
   RunOptions o = strider::scenario::testing::short_options(1.0);
   o.walk.walk.planners.model = model;
+  o.walk.walk.planners.com_amplitude_m = com_amplitude_m;
   const RunLog log = run_command_sequence(world, o.walk, {{seconds, c, true}, {1.0, {}, true}}, 0.0, 0.0, 0.0);
   Outcome out;
   const auto& rows = log.rows();
@@ -84,12 +85,15 @@ TEST(Walking, TurnNinetyDegreesInPlace) {
 }
 
 // The omni run's hardest segment, X = 0.05 m, Y = 0.04 m and alpha = 10 deg, on each dynamics
-// model: the robot walks a circle (25 deg/s commanded, less through the command lag) without a
+// model (the two with vertical COM motion at A_z = 4 mm): the robot walks a circle (25 deg/s commanded, less through the command lag) without a
 // fall or an emergency stop.
 class WalkingModels : public ::testing::TestWithParam<planning::DynamicsModelKind> {};
 
 TEST_P(WalkingModels, DiagonalWhileTurningTenSeconds) {
-  const Outcome o = walk_for(10.0, {0.05, 0.04, deg_to_rad(10.0)}, GetParam());
+  // The vertical COM motion of eq. (3) (the shipped walk has A_z = 0, which makes
+  // lipm_vertical_com the plain LIPM): 4 mm, within |A_z| (2 pi / T)^2 < g.
+  const double a_z = GetParam() == planning::DynamicsModelKind::Lipm ? 0.0 : 0.004;
+  const Outcome o = walk_for(10.0, {0.05, 0.04, deg_to_rad(10.0)}, GetParam(), a_z);
   EXPECT_FALSE(o.fell) << "fell at " << o.fall_time_s << " s";
   EXPECT_EQ(o.emergency_cycles, 0);
   EXPECT_NEAR(rad_to_deg(o.dyaw_rad), 250.0, 60.0);  // 25 deg/s for 10 s
