@@ -137,3 +137,30 @@ TEST(Metrics, AngleDifferenceWraps) {
   EXPECT_NEAR(angle_difference(deg_to_rad(-170), deg_to_rad(170)), deg_to_rad(20), 1e-12);
   EXPECT_NEAR(angle_difference(0.5, 0.2), 0.3, 1e-12);
 }
+
+TEST(Metrics, RmsDifferenceOfKnownSequences) {
+  // a - b = +-3 alternating, then a constant 4: RMS sqrt((9 + 9 + 16 + 16) / 4) = 5 / sqrt(2).
+  const std::vector<double> a{4.0, -2.0, 5.0, 5.0}, b{1.0, 1.0, 1.0, 1.0};
+  EXPECT_NEAR(rms_difference(a, b), 5.0 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(rms_difference(a, a), 0.0);
+  // Only the common length counts; no samples -> 0.
+  const std::vector<double> c{4.0, -2.0};
+  EXPECT_NEAR(rms_difference(c, b), 3.0, 1e-12);
+  EXPECT_EQ(rms_difference({}, b), 0.0);
+  // A sampled sine of amplitude A over whole periods: RMS A / sqrt(2).
+  std::vector<double> s, z;
+  for (int i = 0; i < 400; ++i) {
+    s.push_back(0.3 * std::sin(2 * std::numbers::pi * i / 40.0));
+    z.push_back(0.0);
+  }
+  EXPECT_NEAR(rms_difference(s, z), 0.3 / std::sqrt(2.0), 1e-12);
+}
+
+TEST(Metrics, LargestSurvivedImpulseStopsAtTheFirstFall) {
+  // Given out of order: survived 0.5, 1.0, 1.5; fell at 2.0; survived 2.5 (does not count).
+  const std::vector<PushTrial> t{{2.5, true}, {1.0, true}, {2.0, false}, {0.5, true}, {1.5, true}};
+  EXPECT_EQ(largest_survived_impulse(t), 1.5);
+  EXPECT_EQ(largest_survived_impulse(std::vector<PushTrial>{{0.25, false}, {0.5, true}}), 0.0);
+  EXPECT_EQ(largest_survived_impulse(std::vector<PushTrial>{{0.25, true}, {0.5, true}}), 0.5);
+  EXPECT_EQ(largest_survived_impulse({}), 0.0);
+}

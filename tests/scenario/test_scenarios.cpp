@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -140,4 +141,65 @@ TEST(Scenarios, CsvAndJsonAreWritten) {
   EXPECT_NE(text.find("\"scenario\": \"omni\""), std::string::npos);
   EXPECT_NE(text.find("\"segment1_forward\""), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+// The paper's Figures 4 and 5 set-up on the model: the measurement error is the N(0, 6.25e-4)
+// noise (RMS 0.025, to within the sampling error of 2 x 100+ samples), the estimate beats it,
+// and the controller keeps the true COM near its reference.
+TEST(Scenarios, ControllerNoiseShort) {
+  RunOptions o = short_options(0.25);  // 10 steps
+  const ScenarioResult r = run_scenario("controller-noise", embedded(), o);
+  expect_finite(r);
+  ASSERT_EQ(r.tables.size(), 1u);
+  const Table& t = r.tables.front();
+  EXPECT_EQ(t.rows.size(), static_cast<std::size_t>(r.value("cycles")));
+  EXPECT_EQ(t.rows.front().size(), t.columns.size());
+  EXPECT_EQ(r.value("noise_variance"), 6.25e-4);
+  const bool two_mass = o.walk.walk.planners.model == planning::DynamicsModelKind::TwoMass;
+  std::vector<std::string> states{"com", "com_velocity"};
+  if (two_mass) {
+    states.push_back("torso");
+    states.push_back("torso_velocity");
+  }
+  for (const char* axis : {"x", "y"})
+    for (const auto& s : states) {
+      const std::string k = s + "_" + axis + "_";
+      EXPECT_NEAR(r.value(k + "measured_rms"), 0.025, 0.005) << k;
+      EXPECT_LT(r.value(k + "estimated_rms"), r.value(k + "measured_rms")) << k;
+    }
+  EXPECT_LT(r.value("com_x_estimated_rms"), 0.5 * r.value("com_x_measured_rms"));
+  EXPECT_LT(r.value("com_x_tracking_rms"), 0.02);
+  EXPECT_LT(r.value("com_y_tracking_rms"), 0.02);
+}
+
+TEST(Scenarios, PushShort) {
+  RunOptions o = short_options(0.1);  // 1 s walking, push, 1 s
+  o.episodes = 2;                     // 0.25 and 0.5 N s
+  const ScenarioResult r = run_scenario("push", embedded(), o);
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  EXPECT_EQ(r.value("levels"), 2.0);
+  for (const char* d : {"front", "back", "left", "right"}) {
+    const double best = r.value(std::string("largest_survived_") + d);
+    const double survived = r.value(std::string("survived_") + d);
+    EXPECT_TRUE(best == 0.0 || best == 0.25 || best == 0.5) << d << " " << best;
+    EXPECT_GE(survived, best / kPushStep_n_s) << d;  // every level up to best survived
+    EXPECT_LE(survived, 2.0) << d;
+  }
+}
+
+TEST(Scenarios, ModelsShort) {
+  RunOptions o = short_options(0.05);  // 0.5 m each
+  o.episodes = 1;
+  const ScenarioResult r = run_scenario("models", embedded(), o);
+  expect_finite(r);
+  expect_log_consistent(r.log);
+  for (const char* m : {"lipm", "lipm-vertical", "two-mass"}) {
+    const std::string k = std::string(m) + "_";
+    EXPECT_GE(r.value(k + "time_mean"), 0.0) << m;
+    EXPECT_LT(std::abs(r.value(k + "speed_mean")), 1.5) << m;
+    EXPECT_GE(r.value(k + "falls"), 0.0) << m;
+    EXPECT_LE(r.value(k + "reached"), 1.0) << m;
+  }
+  EXPECT_EQ(r.summary.size(), 4u);  // header + one line per model
 }
