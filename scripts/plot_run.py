@@ -6,7 +6,9 @@
 Writes: path.png (torso path on the field; for omni coloured by command segment, with the
 segment's command and achieved velocity), com_zmp.png (reference and estimated COM and ZMP in the
 walk's plan frame), torso.png (torso height and tilt against time), joints.png (leg joint targets
-and angles).
+and angles). For the tables metrics.json lists (controller-noise's noise.csv): noise_estimator.png
+(the paper's Figure 4: measured, estimated and reference states) and noise_controller.png
+(Figure 5: the true state against its reference, planned and commanded ZMP).
 """
 import argparse
 import csv
@@ -118,6 +120,48 @@ def plot_joints(c, out):
     plt.close(fig)
 
 
+def plot_noise(c, out):
+    t = c["time_s"]
+    states = [s for s in ("com", "com_velocity", "torso", "torso_velocity") if "reference_%s_x" % s in c]
+    units = {"com": "m", "com_velocity": "m/s", "torso": "rad", "torso_velocity": "rad/s"}
+    fig, axes = plt.subplots(len(states), 2, figsize=(12, 2.4 * len(states)), sharex=True, squeeze=False)
+    for i, s in enumerate(states):
+        for j, (a, light, solid) in enumerate((("x", "lightskyblue", "tab:blue"), ("y", "lightsalmon", "tab:red"))):
+            ax = axes[i][j]
+            ax.plot(t, c["measured_%s_%s" % (s, a)], color=light, lw=0.8, label="measured")
+            ax.plot(t, c["estimated_%s_%s" % (s, a)], color=solid, lw=1.4, label="estimated")
+            ax.plot(t, c["reference_%s_%s" % (s, a)], "k--", lw=1.0, label="reference")
+            ax.set_ylabel("%s %s (%s)" % (s.replace("_", " "), a, units[s]), fontsize=8)
+            ax.grid(True)
+    axes[0][0].legend(fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    fig.suptitle("state estimator with measurement noise N(0, 6.25e-4) (paper, Figure 4)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "noise_estimator.png"), dpi=100)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(2, 2, figsize=(12, 6), sharex=True)
+    for j, a in enumerate(("x", "y")):
+        ax = axes[0][j]
+        ax.plot(t, c["true_com_%s" % a], label="COM (true)")
+        ax.plot(t, c["reference_com_%s" % a], "k--", label="COM reference")
+        ax.set_ylabel("COM %s (m)" % a)
+        ax.grid(True)
+        ax = axes[1][j]
+        ax.plot(t, c["zmp_commanded_%s" % a], label="ZMP commanded (LQG)")
+        ax.plot(t, c["zmp_reference_%s" % a], "k--", label="ZMP planned")
+        ax.set_ylabel("ZMP %s (m)" % a)
+        ax.set_xlabel("time (s)")
+        ax.grid(True)
+    axes[0][0].legend(fontsize=8)
+    axes[1][0].legend(fontsize=8)
+    fig.suptitle("controller tracking the references with measurement noise N(0, 6.25e-4) (paper, Figure 5)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "noise_controller.png"), dpi=100)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("csv")
@@ -127,13 +171,20 @@ def main():
     out = a.out or os.path.dirname(os.path.abspath(a.csv))
     os.makedirs(out, exist_ok=True)
     c = read_csv(a.csv)
-    if not c:
-        print("plot_run.py: %s has no rows" % a.csv, file=sys.stderr)
-        return 1
     metrics = None
     if a.metrics and os.path.exists(a.metrics):
         with open(a.metrics) as f:
             metrics = json.load(f)
+    tables = (metrics or {}).get("tables", [])
+    for name in tables:
+        t = read_csv(os.path.join(os.path.dirname(os.path.abspath(a.csv)), name))
+        if name == "noise.csv" and t:
+            plot_noise(t, out)
+    if not c:
+        if tables:
+            return 0
+        print("plot_run.py: %s has no rows" % a.csv, file=sys.stderr)
+        return 1
     plot_path(c, metrics, out)
     plot_com_zmp(c, out)
     plot_torso(c, out)
