@@ -75,6 +75,20 @@ double objective_value(const WalkOutcome& o, WalkObjective objective) {
 
 }  // namespace
 
+std::string read_walk_yaml(const std::filesystem::path& params_dir) { return read_text(params_dir / "walk.yaml"); }
+
+std::string with_walk_model(std::string_view base_yaml, std::string_view model) {
+  YAML::Node root = YAML::Load(std::string(base_yaml));
+  YAML::Node node = find_scalar(root, "walk.model");
+  if (!node.IsDefined() || !node.IsScalar()) throw std::invalid_argument("the base walk parameters have no walk.model");
+  node = std::string(model);
+  YAML::Emitter out;
+  out << root;
+  std::string text = out.c_str();
+  (void)params::load_string<control::WalkParams>(text, "--model " + std::string(model));  // a model the walk knows
+  return text;
+}
+
 bool has_numeric_key(std::string_view base_yaml, const std::string& name) {
   return is_number(find_scalar(YAML::Load(std::string(base_yaml)), name));
 }
@@ -160,7 +174,8 @@ bool is_walk_fitness(std::string_view name) {
 
 void register_walk_fitnesses(const WalkFitnessSetup& setup) {
   const auto shared = std::make_shared<const WalkFitnessSetup>(setup);
-  const auto base = std::make_shared<const std::string>(read_text(setup.params_dir / "walk.yaml"));
+  const auto base = std::make_shared<const std::string>(setup.base_yaml.empty() ? read_walk_yaml(setup.params_dir)
+                                                                                 : setup.base_yaml);
   (void)params::load_string<control::WalkParams>(*base, (setup.params_dir / "walk.yaml").string());  // valid as it is
   (void)params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
   const std::string help = "number key paths of " + (setup.params_dir / "walk.yaml").string() + " (e.g. walk.swing.height_m)";

@@ -32,7 +32,14 @@ struct WalkFitnessSetup {
   std::filesystem::path params_dir;  // walk.yaml (the base) and walk_machine.yaml
   robot::RobotModel robot;
   double duration_s = 10.0;          // the walk judged (after 1 s standing)
+  std::string base_yaml;             // the base walk parameters; empty: params_dir/walk.yaml
 };
+
+// params_dir/walk.yaml as text; throws std::runtime_error naming the file if unreadable.
+std::string read_walk_yaml(const std::filesystem::path& params_dir);
+// base_yaml with walk.model set to `model` (lipm | lipm_vertical_com | two_mass); throws
+// params::Error naming the value and the choices if the walk's schema refuses it.
+std::string with_walk_model(std::string_view base_yaml, std::string_view model);
 
 enum class WalkObjective { Forward, Sideways, Turn };
 

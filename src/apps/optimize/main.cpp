@@ -12,7 +12,7 @@
 //
 // The walk fitnesses (max-speed, sideways-speed, turn-rate; learn/walk_fitness.hpp) evaluate
 // candidates on the embedded simulator over DIR/walk.yaml (default: the repository's params/)
-// with the robot of --robots / --robot-type.
+// with the robot of --robots / --robot-type; --model sets that file's walk.model.
 // --start takes each parameter's starting value from a parameter file (key path = its name).
 // Writes DIR/checkpoint.txt (each generation), DIR/best.yaml and DIR/fitness.csv; plot with
 // scripts/plot_fitness.py DIR/fitness.csv.
@@ -41,7 +41,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider-optimize --config FILE [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR] [--resume]\n"
     "                        [--threads N] [--generations N] [--seed N] [--params DIR] [--robots FILE]\n"
-    "                        [--robot-type N]\n";
+    "                        [--robot-type N] [--model lipm|lipm_vertical_com|two_mass]\n";
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::trunc);
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   const Processes processes(argc, argv);
   const bool lead = processes.rank == 0;
   std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
-  std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0";
+  std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0", model;
   bool resume = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -104,6 +104,7 @@ int main(int argc, char** argv) {
     else if (a == "--params") value(params_dir);
     else if (a == "--robots") value(robots);
     else if (a == "--robot-type") value(robot_type);
+    else if (a == "--model") value(model);
     else if (a == "--resume") resume = true;
     else if (a == "--help" || a == "-h") {
       std::cout << kUsage << "fitnesses:";
@@ -120,7 +121,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    register_walk_fitnesses({.params_dir = params_dir, .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type))});
+    std::string base = read_walk_yaml(params_dir);
+    if (!model.empty()) base = with_walk_model(base, model);
+    register_walk_fitnesses({.params_dir = params_dir,
+                             .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type)),
+                             .base_yaml = base});
     OptimizeConfig config = load_optimize_config(config_path);
     if (!start_path.empty()) apply_start_file(config, start_path);
     if (!method.empty()) config.method = parse_method(method);
@@ -146,13 +151,11 @@ int main(int argc, char** argv) {
       // The complete walk parameter file of the best candidate, loadable as it is.
       std::vector<std::string> names;
       for (const auto& p : config.parameters) names.push_back(p.name);
-      std::ifstream base_in(std::filesystem::path(params_dir) / "walk.yaml");
-      const std::string base((std::istreambuf_iterator<char>(base_in)), std::istreambuf_iterator<char>());
       std::ostringstream header;
       header << "# strider-optimize --config " << config_path << " (method " << method_name(config.method) << ", seed "
              << config.seed << "): fitness " << config.fitness << " = " << result.best_f << " after "
              << result.evaluations << " evaluations, over " << (std::filesystem::path(params_dir) / "walk.yaml").string()
-             << "\n";
+             << (model.empty() ? "" : ", model " + model) << "\n";
       write_file(dir / "walk.yaml", header.str() + overlay_parameters(base, names, result.best_x) + "\n");
       std::cout << "wrote " << (dir / "walk.yaml").string() << " (the whole walk parameter file)\n";
     }
