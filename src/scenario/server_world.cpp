@@ -29,6 +29,8 @@ constexpr double kZeroPoseTorsoHeight_m = 0.39;
 // Held this high while the joints go to 0, so that no foot touches the ground.
 constexpr double kHoldTorsoHeight_m = 0.5;
 constexpr double kZeroPoseGain_1_s = 20.0;  // joint speed per rad of angle while held
+// On loopback a cycle's monitor message follows its perception within a millisecond or two.
+constexpr double kSkippedCycleWait_s = 0.02;
 
 bool is_nd(const sexp::Node& n) { return n.is_list() && n.head() == "nd"; }
 
@@ -315,7 +317,8 @@ void ServerWorld::read_truth() {
   for (;;) {
     std::string_view frame;
     try {
-      frame = l.monitor.receive(options_.monitor_wait_s);
+      // A server that has skipped a cycle once (monitor every 0.04 s) is waited for briefly.
+      frame = l.monitor.receive(stale_ > 0 ? std::min(options_.monitor_wait_s, kSkippedCycleWait_s) : options_.monitor_wait_s);
     } catch (const net::NetError& e) {
       if (e.kind() != net::NetErrorKind::Timeout) throw;
       break;

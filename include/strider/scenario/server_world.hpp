@@ -18,8 +18,8 @@
 // updates are used, whose matrices the server sends only once an element moved by more than
 // 0.005 (so positions lag by up to 5 mm). After each perception the world reads monitor
 // messages until one carries the perception's game time; if none comes within
-// monitor_wait_s (a server that sends every second cycle) the truth of the last one is kept
-// and counted (stale_truth_cycles()).
+// monitor_wait_s (a server that sends every second cycle, as rcssserver3d) the truth of the
+// last one is kept and counted (stale_truth_cycles()), and later cycles wait at most 20 ms.
 //
 // place(): (time 0) (so a game never reaches its 600 s end), (playMode PlayOn), then for
 // kPlaceHold_s the robot is held upright in the air above the point by a trainer
