@@ -36,6 +36,13 @@ endif()
 if(STRIDER_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+# The PPO trainer (strider-train, issue 8) is optional: ON when libtorch (Debian's libtorch-dev)
+# is found; everything else builds without it.
+find_package(Torch QUIET)
+option(STRIDER_TRAIN "Build the PPO trainer (needs libtorch)" ${Torch_FOUND})
+if(STRIDER_TRAIN)
+  find_package(Torch REQUIRED)
+endif()
 
 strider_set_warnings()
 if(STRIDER_SANITIZE)

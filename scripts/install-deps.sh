@@ -7,6 +7,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev
   python3-matplotlib
+  libopenmpi-dev openmpi-bin
+  libtorch-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,7 +12,7 @@ target_compile_definitions(strider_testing INTERFACE
   STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(STRIDER_TEST_DIRS common sexp protocol net robot estimation planning control policy walk sim
-                      scenario learn apps fuzz bench)
+                      scenario learn train apps fuzz bench)
 foreach(dir IN LISTS STRIDER_TEST_DIRS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -48,6 +48,8 @@ void ResidualPolicy::step(const PolicyInput& in, const ComHeightBounds& bounds, 
     forward(*network_, observation_, workspace_, out.action);
   else
     out.action.setZero();
+  out.action += exploration_;
+  action_ = out.action;
 
   out.joint_target_rad = in.joint_target_rad;
   for (std::size_t i = 0; i < kArmResidualCount; ++i)

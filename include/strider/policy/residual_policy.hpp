@@ -67,11 +67,19 @@ class ResidualPolicy {
   void step(const PolicyInput& in, const ComHeightBounds& bounds, PolicyOutput& out);
 
   const Observation& last_observation() const { return observation_; }
+  // The action of the last step (network output + exploration), before the COM bounds.
+  const Action& last_action() const { return action_; }
+
+  // Exploration for a trainer (the agent never sets it): added to the network's action in every
+  // following step (zero: the deterministic policy).
+  void set_exploration(const Action& offset) { exploration_ = offset; }
 
  private:
   std::optional<Mlp> network_;
   MlpWorkspace workspace_;
   Observation observation_ = Observation::Zero();
+  Action exploration_ = Action::Zero();
+  Action action_ = Action::Zero();
 };
 
 }  // namespace strider::policy

@@ -131,6 +131,10 @@ class WalkEngine {
 
   const WalkTelemetry& telemetry() const { return telemetry_; }
   const planning::FeetState& feet() const { return feet_; }
+  // The residual policy the tick runs (a trainer swaps its network and sets its exploration
+  // between ticks).
+  policy::ResidualPolicy& policy() { return policy_; }
+  const policy::ResidualPolicy& policy() const { return policy_; }
 
  private:
   struct AxisReference {

@@ -1,0 +1,69 @@
+#pragma once
+// The trainer's settings (params/train/ppo.yaml), declared once through the parameter schema
+// (common/params.hpp). The defaults are the paper's (section 6): clipped surrogate with
+// clip 0.2, no entropy bonus, 10 epochs over minibatches of 64 samples, Adam with a constant
+// step size of 2.5e-4, 4096 steps per update, GAE with gamma 0.99 and lambda 0.95, an MLP with
+// two hidden layers of 64 (tanh) for the policy and another for the value function.
+//
+// The file has three blocks:
+//   ppo        the algorithm (network shape, optimiser, GAE, clipping)
+//   run        seed, budget, environments and threads, checkpoint interval
+//   stability  the environment: the stability scenario on the embedded simulator (stage, action
+//              scales, episode cap)
+
+#include <cstdint>
+#include <filesystem>
+
+#include "strider/common/params.hpp"
+
+namespace strider::train {
+
+struct PpoParams {
+  int hidden_layers = 2;
+  int hidden_width = 64;
+  double init_log_std = -1.0;      // of the Gaussian, in the network's raw output units
+  double learning_rate = 2.5e-4;   // Adam, constant
+  double adam_epsilon = 1e-5;
+  int epochs = 10;
+  int minibatch_size = 64;
+  int steps_per_update = 4096;     // over all environments
+  double gamma = 0.99;
+  double gae_lambda = 0.95;
+  double clip = 0.2;
+  double entropy_coef = 0.0;
+  double value_coef = 0.5;
+  double max_grad_norm = 0.5;
+  bool normalize_advantages = true;
+  double observation_clip = 10.0;  // normalised observations are clipped to +-this
+};
+
+struct RunParams {
+  int seed = 1;
+  int total_steps = 1'000'000;     // environment steps of the whole run
+  int environments = 8;
+  int threads = 2;                 // rollout threads (environments are split over them)
+  int checkpoint_every_updates = 10;  // environments restart their episodes at each checkpoint
+};
+
+enum class TrainStage : std::uint8_t { Arms, ArmsComHeight };
+
+struct StabilityEnvParams {
+  TrainStage stage = TrainStage::Arms;
+  double arm_residual_scale_rad = 0.1;   // residual = scale * network output
+  double com_height_scale_m = 0.01;      // COM height offset = scale * network output (stage 2)
+  double episode_cap_s = 30.0;
+  int robot_type = 0;
+};
+
+struct TrainConfig {
+  PpoParams ppo;
+  RunParams run;
+  StabilityEnvParams stability;
+};
+
+void declare_params(params::Block& root, TrainConfig& c);
+
+// params::load<TrainConfig>(file): throws params::Error naming the file, key, value and range.
+TrainConfig load_train_config(const std::filesystem::path& file);
+
+}  // namespace strider::train

@@ -1,0 +1,71 @@
+#pragma once
+// The training environment of the paper's section 8.3: the `stability` scenario
+// (scenario/scenario.hpp) stepped one cycle at a time on the in-process embedded simulator,
+// through the walking engine and its residual-policy hook (the agent's own Mlp acts).
+//
+// An episode: the robot is placed at a random point of the 2 m square around the field's
+// centre with a random heading and stands 1 s (not part of the episode); then it walks forward
+// at the full step length; outside the square and not facing its centre (within 15 deg) it
+// turns at a random |alpha| in [30, 60] deg/s, either way, until it faces the centre or is back
+// inside (the scenario's own rules). The episode ends (Terminal) when the torso centre drops
+// below 0.3 m, or (Truncated) at the time cap.
+//
+// Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
+// outputs (8 arm residuals + COM height offset) the hook applied this cycle.
+// Reward, eq. (11): r = max(v . o, 0) + k, v = P_t - P_{t-1} the torso's displacement on the
+// ground over the cycle, o the torso's heading unit vector after it, k = 0.01.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <random>
+
+#include "strider/policy/mlp.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/train/ppo.hpp"
+#include "strider/walk/walk_engine.hpp"
+
+namespace strider::train {
+
+inline constexpr double kEpisodeEndHeight_m = 0.3;  // section 8.3: the episode ends below it
+inline constexpr double kAliveBonus = 0.01;         // eq. (11): k
+
+// eq. (11) for one cycle: displacement (dx, dy) on the ground, heading yaw_rad.
+double stability_reward(double dx_m, double dy_m, double yaw_rad);
+
+// The action scales of a stage (ActionSpec for the trainer): arm slots arm_residual_scale_rad,
+// the COM slot com_height_scale_m in stage 2 and 0 (inactive) in stage 1.
+ActionSpec stability_action_spec(const StabilityEnvParams& p);
+
+class StabilityEnvironment final : public Environment {
+ public:
+  StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
+                       const StabilityEnvParams& params);
+
+  void set_policy(const policy::Mlp& net) override;
+  void reset(std::uint64_t seed) override;
+  StepResult step(const Eigen::VectorXd& exploration, Eigen::Ref<Eigen::VectorXd> observation,
+                  Eigen::Ref<Eigen::VectorXd> action) override;
+  double step_duration_s() const override;
+
+  double time_s() const { return elapsed_s_; }
+
+ private:
+  const robot::RobotModel& model_;
+  walk::WalkEngineConfig config_;
+  StabilityEnvParams params_;
+  scenario::EmbeddedWorld world_;
+  std::optional<policy::Mlp> net_;
+  std::unique_ptr<walk::WalkEngine> engine_;
+  std::mt19937_64 rng_;
+  policy::Action exploration_ = policy::Action::Zero();
+  double elapsed_s_ = 0.0;
+  bool turning_ = false;
+  double alpha_rad_ = 0.0;
+  double full_step_m_ = 0.0;
+  double max_alpha_rad_ = 0.0;
+  double step_period_s_ = 0.0;
+};
+
+}  // namespace strider::train

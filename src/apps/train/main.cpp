@@ -1,0 +1,202 @@
+// strider-train: PPO on the stability scenario (paper, sections 6 and 8.3).
+//
+//   strider-train --config params/train/ppo.yaml --out DIR [--resume] [--steps N]
+//                 [--params DIR] [--robots FILE] [--evaluate EPISODES] [--policy FILE]
+//
+// Training writes into DIR: curve.csv (one row per update) and curve.png (the learning curve,
+// scripts/plot_training.py), checkpoint/ (every run.checkpoint_every_updates updates; --resume
+// continues from it), policy.txt (the deterministic policy in the agent's weights-file format,
+// policy/policy_file.hpp, at every checkpoint and at the end) and command.txt (the command line).
+// One progress line per update on stderr.
+//
+// --evaluate N runs N episodes of the stability environment without exploration, with the zero
+// policy and (with --policy FILE) with that policy, and prints episode length and speed,
+// mean +- SD, for each.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "strider/policy/layout.hpp"
+#include "strider/policy/policy_file.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/train/ppo.hpp"
+#include "strider/train/ppo_config.hpp"
+#include "strider/train/stability_env.hpp"
+#include "strider/walk/walk_engine.hpp"
+
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+using namespace strider;
+
+namespace {
+
+struct Evaluation {
+  double length_mean_s = 0, length_sd_s = 0, speed_mean_m_s = 0, speed_sd_m_s = 0, return_mean = 0;
+  int ended_low = 0;
+};
+
+Evaluation evaluate(const robot::RobotModel& model, const walk::WalkEngineConfig& walk_config,
+                    const train::StabilityEnvParams& env_params, const std::optional<policy::Mlp>& net, int episodes,
+                    unsigned threads, std::uint64_t seed) {
+  std::vector<double> len(static_cast<std::size_t>(episodes)), spd(len.size()), ret(len.size());
+  std::vector<int> low(len.size(), 0);
+  std::atomic<int> next{0};
+  auto work = [&] {
+    train::StabilityEnvironment env(model, walk_config, env_params);
+    if (net) env.set_policy(*net);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+    Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize)), act(zero.size());
+    for (int e = next++; e < episodes; e = next++) {
+      env.reset(seed + static_cast<std::uint64_t>(e));
+      double fwd = 0.0, g = 0.0;
+      train::StepResult r;
+      do {
+        r = env.step(zero, obs, act);
+        fwd += r.forward_m;
+        g += r.reward;
+      } while (r.end == train::StepEnd::Continue);
+      const auto i = static_cast<std::size_t>(e);
+      len[i] = env.time_s();
+      spd[i] = fwd / env.time_s();
+      ret[i] = g;
+      low[i] = r.end == train::StepEnd::Terminal ? 1 : 0;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  auto mean_sd = [](const std::vector<double>& v, double& m, double& sd) {
+    m = 0;
+    for (double x : v) m += x;
+    m /= static_cast<double>(v.size());
+    sd = 0;
+    for (double x : v) sd += (x - m) * (x - m);
+    sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0.0;
+  };
+  Evaluation ev;
+  mean_sd(len, ev.length_mean_s, ev.length_sd_s);
+  mean_sd(spd, ev.speed_mean_m_s, ev.speed_sd_m_s);
+  double sd = 0;
+  mean_sd(ret, ev.return_mean, sd);
+  for (int l : low) ev.ended_low += l;
+  return ev;
+}
+
+void print_evaluation(const char* label, const Evaluation& e, int episodes, double cap_s) {
+  std::printf("%-10s %d episodes (cap %.0f s, %d fell): length %.2f +- %.2f s, speed %.3f +- %.3f m/s, return %.2f\n",
+              label, episodes, cap_s, e.ended_low, e.length_mean_s, e.length_sd_s, e.speed_mean_m_s, e.speed_sd_m_s,
+              e.return_mean);
+}
+
+std::string format_duration(double s) {
+  char buf[32];
+  const long t = std::lround(std::max(s, 0.0));
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_file, out_dir, params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, policy_file;
+  long long steps_override = 0;
+  int evaluate_episodes = 0;
+  po::options_description opts("strider-train: PPO on the stability scenario (paper, sections 6 and 8.3)");
+  opts.add_options()("help,h", "this help")
+      ("config", po::value(&config_file), "trainer settings (params/train/ppo.yaml)")
+      ("out", po::value(&out_dir), "output directory (curve, checkpoint, policy)")
+      ("resume", "continue the run from OUT/checkpoint")
+      ("steps", po::value(&steps_override), "override run.total_steps")
+      ("params", po::value(&params_dir), "walk parameter directory (walk.yaml, walk_machine.yaml)")
+      ("robots", po::value(&robots), "robot model file (config/robots/nao.yaml)")
+      ("evaluate", po::value(&evaluate_episodes), "evaluate N episodes without exploration instead of training")
+      ("policy", po::value(&policy_file), "with --evaluate: the weights file to compare with the zero policy");
+  try {
+    po::variables_map vm;
+    po::store(po::parse_command_line(argc, argv, opts), vm);
+    po::notify(vm);
+    if (vm.count("help") || config_file.empty() || (out_dir.empty() && evaluate_episodes == 0)) {
+      std::cout << opts << "\n";
+      return vm.count("help") ? 0 : 2;
+    }
+    train::TrainConfig config = train::load_train_config(config_file);
+    if (steps_override > 0) config.run.total_steps = static_cast<int>(steps_override);
+    const robot::RobotModel model = robot::load_robot_model(robots, config.stability.robot_type);
+    const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
+
+    if (evaluate_episodes > 0) {
+      const auto threads = static_cast<unsigned>(config.run.threads);
+      const std::uint64_t seed = 1000003ULL * static_cast<std::uint64_t>(config.run.seed);
+      const Evaluation base =
+          evaluate(model, walk_config, config.stability, std::nullopt, evaluate_episodes, threads, seed);
+      print_evaluation("zero", base, evaluate_episodes, config.stability.episode_cap_s);
+      if (!policy_file.empty()) {
+        const Evaluation p = evaluate(model, walk_config, config.stability, policy::load_policy_file(policy_file),
+                                             evaluate_episodes, threads, seed);
+        print_evaluation("policy", p, evaluate_episodes, config.stability.episode_cap_s);
+      }
+      return 0;
+    }
+
+    const fs::path out(out_dir), checkpoint = out / "checkpoint";
+    fs::create_directories(out);
+    {
+      std::ofstream cmd(out / "command.txt", vm.count("resume") ? std::ios::app : std::ios::trunc);
+      for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
+      cmd << '\n';
+    }
+    const train::ActionSpec spec = train::stability_action_spec(config.stability);
+    train::PpoTrainer trainer(config, policy::kObservationSize, spec, [&](std::size_t) {
+      return std::make_unique<train::StabilityEnvironment>(model, walk_config, config.stability);
+    });
+    if (vm.count("resume")) {
+      trainer.load_checkpoint(checkpoint);
+      std::fprintf(stderr, "strider-train: resumed at update %d, %lld steps\n", trainer.updates(), trainer.steps());
+    }
+    auto write_outputs = [&] {
+      std::ofstream(out / "curve.csv") << train::curve_csv(trainer.curve());
+      policy::save_policy_file(out / "policy.txt", trainer.agent_policy());
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    const long long steps0 = trainer.steps();
+    while (!trainer.finished()) {
+      const train::CurveRow& r = trainer.update();
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = static_cast<double>(trainer.steps() - steps0) / std::max(elapsed, 1e-9);
+      const double left = static_cast<double>(config.run.total_steps - trainer.steps()) / std::max(rate, 1e-9);
+      std::fprintf(stderr,
+                   "update %d  steps %lld/%d  %.0f steps/s  episodes %d  mean return %.3f  episode %.2f s  "
+                   "speed %.3f m/s  kl %.4f  std %.3f  time left %s\n",
+                   r.update, r.steps, config.run.total_steps, r.steps_per_s, r.episodes, r.mean_return,
+                   r.mean_length_s, r.mean_speed_m_s, r.approx_kl, r.mean_std, format_duration(left).c_str());
+      std::ofstream(out / "curve.csv") << train::curve_csv(trainer.curve());
+      if (trainer.at_checkpoint()) {
+        trainer.save_checkpoint(checkpoint);
+        write_outputs();
+      }
+    }
+    write_outputs();
+    const std::string plot = std::string("/usr/bin/python3 ") + STRIDER_PLOT_SCRIPT + " " + (out / "curve.csv").string() +
+                             " " + (out / "curve.png").string();
+    if (std::system(plot.c_str()) != 0) std::fprintf(stderr, "strider-train: the plot failed (%s)\n", plot.c_str());
+    std::fprintf(stderr, "strider-train: %lld steps; wrote %s (curve.csv, curve.png, policy.txt, checkpoint/)\n",
+                 trainer.steps(), out.string().c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "strider-train: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,548 @@
+#include "strider/train/ppo.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace strider::train {
+
+namespace {
+
+constexpr std::size_t kRecentEpisodes = 100;
+constexpr double kStatsEpsilon = 1e-8;
+
+torch::TensorOptions f64() { return torch::TensorOptions().dtype(torch::kFloat64); }
+
+// A seed for (run seed, update, environment): splitmix64 of the packed triple.
+std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t update, std::uint64_t env) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ULL + update * 0xBF58476D1CE4E5B9ULL + env * 0x94D049BB133111EBULL + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+std::string real_text(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+void push_recent(std::vector<double>& v, double x) {
+  if (v.size() == kRecentEpisodes) v.erase(v.begin());
+  v.push_back(x);
+}
+
+double mean_of(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+// ---- Networks --------------------------------------------------------------------------------
+
+ActorCriticImpl::ActorCriticImpl(std::size_t observation_size, std::size_t action_size, int hidden_layers,
+                                 int hidden_width, double init_log_std) {
+  // Orthogonal initialisation as in the OpenAI baselines PPO the paper used: gain sqrt(2) for
+  // hidden layers, 0.01 for the policy output (its first mean is ~0, the analytical walk), 1 for
+  // the value output; biases 0.
+  auto make = [this](std::vector<torch::nn::Linear>& out, const std::string& prefix, std::size_t in_size,
+                     std::size_t out_size, int layers, int width, double out_gain) {
+    std::int64_t in = static_cast<std::int64_t>(in_size);
+    for (int i = 0; i <= layers; ++i) {
+      const bool last = i == layers;
+      const std::int64_t o = last ? static_cast<std::int64_t>(out_size) : width;
+      torch::nn::Linear l(torch::nn::LinearOptions(in, o));
+      l->to(torch::kFloat64);
+      {
+        torch::NoGradGuard ng;
+        torch::nn::init::orthogonal_(l->weight, last ? out_gain : std::numbers::sqrt2);
+        l->bias.zero_();
+      }
+      out.push_back(register_module(prefix + std::to_string(i), l));
+      in = o;
+    }
+  };
+  make(pi_, "pi", observation_size, action_size, hidden_layers, hidden_width, 0.01);
+  make(vf_, "vf", observation_size, 1, hidden_layers, hidden_width, 1.0);
+  log_std = register_parameter("log_std",
+                               torch::full({static_cast<std::int64_t>(action_size)}, init_log_std, f64()));
+}
+
+torch::Tensor ActorCriticImpl::mean(const torch::Tensor& obs) {
+  torch::Tensor h = obs;
+  for (std::size_t i = 0; i + 1 < pi_.size(); ++i) h = torch::tanh(pi_[i]->forward(h));
+  return pi_.back()->forward(h);
+}
+
+torch::Tensor ActorCriticImpl::value(const torch::Tensor& obs) {
+  torch::Tensor h = obs;
+  for (std::size_t i = 0; i + 1 < vf_.size(); ++i) h = torch::tanh(vf_[i]->forward(h));
+  return vf_.back()->forward(h).squeeze(1);
+}
+
+torch::Tensor gaussian_log_prob(const torch::Tensor& mean, const torch::Tensor& log_std,
+                                const torch::Tensor& actions, const torch::Tensor& mask) {
+  const double half_log_2pi = 0.5 * std::log(2.0 * std::numbers::pi);
+  const torch::Tensor z = (actions - mean) * torch::exp(-log_std);
+  const torch::Tensor per = -0.5 * z * z - log_std - half_log_2pi;
+  return (per * mask).sum(1);
+}
+
+torch::Tensor clipped_surrogate(const torch::Tensor& ratio, const torch::Tensor& advantages, double clip) {
+  // paper, section 6: L(theta) = E_t[min(r_t A_t, clip(r_t, 1 - eps, 1 + eps) A_t)]
+  return torch::min(ratio * advantages, torch::clamp(ratio, 1.0 - clip, 1.0 + clip) * advantages).mean();
+}
+
+LossTerms ppo_loss(ActorCritic& net, const torch::Tensor& obs, const torch::Tensor& actions,
+                   const torch::Tensor& logp_old, const torch::Tensor& advantages, const torch::Tensor& returns,
+                   const torch::Tensor& mask, const PpoParams& p) {
+  LossTerms t;
+  const torch::Tensor logp = gaussian_log_prob(net->mean(obs), net->log_std, actions, mask);
+  const torch::Tensor ratio = torch::exp(logp - logp_old);
+  t.surrogate = clipped_surrogate(ratio, advantages, p.clip);
+  const torch::Tensor v = net->value(obs);
+  t.value_loss = 0.5 * (v - returns).pow(2).mean();
+  const double half_log_2pi_e = 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e);
+  t.entropy = ((net->log_std + half_log_2pi_e) * mask).sum();
+  t.total = -t.surrogate + p.value_coef * t.value_loss - p.entropy_coef * t.entropy;
+  t.approx_kl = (logp_old - logp).mean();
+  return t;
+}
+
+policy::Mlp to_agent_mlp(const ActorCritic& net, const policy::MlpScaling& scaling) {
+  std::vector<policy::DenseLayer> layers;
+  for (const torch::nn::Linear& l : net->policy_layers()) {
+    const torch::Tensor w = l->weight.detach().to(torch::kFloat64).contiguous();
+    const torch::Tensor b = l->bias.detach().to(torch::kFloat64).contiguous();
+    policy::DenseLayer d;
+    d.weight.resize(w.size(0), w.size(1));
+    const double* wp = w.data_ptr<double>();
+    for (std::int64_t r = 0; r < w.size(0); ++r)
+      for (std::int64_t c = 0; c < w.size(1); ++c) d.weight(r, c) = wp[r * w.size(1) + c];
+    d.bias = Eigen::Map<const Eigen::VectorXd>(b.data_ptr<double>(), b.size(0));
+    layers.push_back(std::move(d));
+  }
+  return policy::Mlp(std::move(layers), policy::Activation::Tanh, scaling);
+}
+
+// ---- Running statistics ----------------------------------------------------------------------
+
+void RunningStats::add(const Eigen::MatrixXd& samples) {
+  const double n = static_cast<double>(samples.cols());
+  if (n == 0) return;
+  const Eigen::VectorXd batch_mean = samples.rowwise().mean();
+  const Eigen::VectorXd batch_m2 = (samples.colwise() - batch_mean).array().square().rowwise().sum();
+  if (count == 0.0) {
+    count = n;
+    mean = batch_mean;
+    m2 = batch_m2;
+    return;
+  }
+  const Eigen::VectorXd delta = batch_mean - mean;
+  const double total = count + n;
+  mean += delta * (n / total);
+  m2 += batch_m2 + delta.array().square().matrix() * (count * n / total);
+  count = total;
+}
+
+Eigen::VectorXd RunningStats::stddev() const {
+  if (count == 0.0) return Eigen::VectorXd::Ones(mean.size());
+  return ((m2 / count).array() + kStatsEpsilon).sqrt().matrix();
+}
+
+// ---- The run ---------------------------------------------------------------------------------
+
+struct PpoTrainer::Env {
+  std::unique_ptr<Environment> env;
+  std::mt19937_64 rng;
+  std::normal_distribution<double> normal{0.0, 1.0};
+  // Episode so far.
+  double ret = 0.0, forward_m = 0.0;
+  long long length = 0;
+  // Rollout buffers (column per step).
+  Eigen::MatrixXd obs_raw, obs, act_raw;
+  std::vector<double> reward;
+  std::vector<StepEnd> end;
+  // Finished episodes of this rollout (return, length s, speed).
+  std::vector<std::array<double, 3>> finished;
+  Eigen::VectorXd exploration, observation, action;
+};
+
+PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, ActionSpec spec,
+                       EnvironmentFactory factory)
+    : config_(config),
+      obs_size_(observation_size),
+      act_size_(static_cast<std::size_t>(spec.scale.size())),
+      spec_(std::move(spec)),
+      factory_(std::move(factory)),
+      net_(observation_size, static_cast<std::size_t>(spec_.scale.size()), config.ppo.hidden_layers,
+           config.ppo.hidden_width, config.ppo.init_log_std),
+      shuffle_rng_(derive_seed(static_cast<std::uint64_t>(config.run.seed), 0xFFFFFFFFULL, 0)),
+      start_(std::chrono::steady_clock::now()) {
+  const RunParams& r = config_.run;
+  if (config_.ppo.steps_per_update % r.environments != 0)
+    throw std::invalid_argument("ppo.steps_per_update (" + std::to_string(config_.ppo.steps_per_update) +
+                                ") must be a multiple of run.environments (" + std::to_string(r.environments) + ")");
+  if (config_.ppo.minibatch_size > config_.ppo.steps_per_update)
+    throw std::invalid_argument("ppo.minibatch_size must not exceed ppo.steps_per_update");
+  if (act_size_ == 0 || (spec_.scale.array() < 0.0).any())
+    throw std::invalid_argument("the action scales must be >= 0, at least one output");
+  torch::set_num_threads(1);
+  horizon_ = static_cast<std::size_t>(config_.ppo.steps_per_update / r.environments);
+  // The whole network is seeded by the run seed: torch's generator is used only here.
+  torch::manual_seed(static_cast<std::uint64_t>(r.seed));
+  net_ = ActorCritic(observation_size, act_size_, config.ppo.hidden_layers, config.ppo.hidden_width,
+                     config.ppo.init_log_std);
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).eps(config_.ppo.adam_epsilon));
+  std::vector<double> m(act_size_);
+  for (std::size_t i = 0; i < act_size_; ++i) m[i] = spec_.scale[static_cast<Eigen::Index>(i)] > 0.0 ? 1.0 : 0.0;
+  mask_ = torch::tensor(m, f64());
+  stats_.mean = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
+  stats_.m2 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
+  for (int i = 0; i < r.environments; ++i) {
+    auto e = std::make_unique<Env>();
+    e->env = factory_(static_cast<std::size_t>(i));
+    const auto h = static_cast<Eigen::Index>(horizon_);
+    e->obs_raw.resize(static_cast<Eigen::Index>(obs_size_), h);
+    e->obs.resize(static_cast<Eigen::Index>(obs_size_), h);
+    e->act_raw.resize(static_cast<Eigen::Index>(act_size_), h);
+    e->reward.resize(horizon_);
+    e->end.resize(horizon_);
+    e->exploration = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(act_size_));
+    e->observation = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
+    e->action = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(act_size_));
+    envs_.push_back(std::move(e));
+  }
+  distribute_policy();
+}
+
+PpoTrainer::~PpoTrainer() = default;
+
+policy::MlpScaling PpoTrainer::scaling() const {
+  policy::MlpScaling s;
+  s.input_mean = stats_.count > 0.0 ? stats_.mean : Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
+  s.input_std = stats_.stddev();
+  s.input_clip = config_.ppo.observation_clip;
+  s.output_scale = spec_.scale;
+  s.output_offset = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(act_size_));
+  s.output_min = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(act_size_), -std::numeric_limits<double>::infinity());
+  s.output_max = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(act_size_), std::numeric_limits<double>::infinity());
+  return s;
+}
+
+policy::Mlp PpoTrainer::agent_policy() const { return to_agent_mlp(net_, scaling()); }
+
+void PpoTrainer::distribute_policy() {
+  const policy::Mlp mlp = agent_policy();
+  for (auto& e : envs_) e->env->set_policy(mlp);
+}
+
+void PpoTrainer::restart_environments() {
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    Env& e = *envs_[i];
+    e.rng.seed(derive_seed(static_cast<std::uint64_t>(config_.run.seed), static_cast<std::uint64_t>(updates_), i));
+    e.normal.reset();
+    e.env->reset(e.rng());
+    e.ret = 0.0;
+    e.forward_m = 0.0;
+    e.length = 0;
+  }
+}
+
+void PpoTrainer::rollout() {
+  const Eigen::VectorXd mean = scaling().input_mean, sd = stats_.stddev();
+  const double clip = config_.ppo.observation_clip;
+  const torch::Tensor sigma_t = net_->log_std.detach().exp().contiguous();
+  const Eigen::VectorXd sigma =
+      Eigen::Map<const Eigen::VectorXd>(sigma_t.data_ptr<double>(), static_cast<Eigen::Index>(act_size_));
+  auto work = [&](std::size_t first, std::size_t stride) {
+    for (std::size_t i = first; i < envs_.size(); i += stride) {
+      Env& e = *envs_[i];
+      e.finished.clear();
+      const double dt = e.env->step_duration_s();
+      for (std::size_t t = 0; t < horizon_; ++t) {
+        const auto col = static_cast<Eigen::Index>(t);
+        for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(act_size_); ++k) {
+          const double eps = e.normal(e.rng);
+          e.exploration[k] = spec_.scale[k] > 0.0 ? spec_.scale[k] * sigma[k] * eps : 0.0;
+        }
+        const StepResult s = e.env->step(e.exploration, e.observation, e.action);
+        e.obs_raw.col(col) = e.observation;
+        e.obs.col(col) = ((e.observation - mean).array() / sd.array()).cwiseMax(-clip).cwiseMin(clip).matrix();
+        for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(act_size_); ++k)
+          e.act_raw(k, col) = spec_.scale[k] > 0.0 ? e.action[k] / spec_.scale[k] : 0.0;
+        e.reward[t] = s.reward;
+        e.end[t] = s.end;
+        e.ret += s.reward;
+        e.forward_m += s.forward_m;
+        ++e.length;
+        if (s.end != StepEnd::Continue) {
+          const double len_s = static_cast<double>(e.length) * dt;
+          e.finished.push_back({e.ret, len_s, e.forward_m / len_s});
+          e.env->reset(e.rng());
+          e.ret = 0.0;
+          e.forward_m = 0.0;
+          e.length = 0;
+        }
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.run.threads), envs_.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
+  work(0, threads);
+  for (auto& th : pool) th.join();
+  for (auto& e : envs_)
+    for (const auto& f : e->finished) {
+      ++episodes_;
+      push_recent(recent_return_, f[0]);
+      push_recent(recent_length_s_, f[1]);
+      push_recent(recent_speed_, f[2]);
+    }
+}
+
+void PpoTrainer::learn(CurveRow& row) {
+  const PpoParams& p = config_.ppo;
+  const auto n = static_cast<std::int64_t>(horizon_ * envs_.size());
+  const auto h = static_cast<std::int64_t>(horizon_);
+  const auto no = static_cast<std::int64_t>(obs_size_), na = static_cast<std::int64_t>(act_size_);
+  torch::Tensor obs = torch::empty({n, no}, f64()), act = torch::empty({n, na}, f64());
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    // Eigen is column-major: column t of (obs x horizon) is row t of a row-major (horizon x obs).
+    const auto first = static_cast<std::int64_t>(i) * h;
+    obs.slice(0, first, first + h).copy_(torch::from_blob(envs_[i]->obs.data(), {h, no}, f64()));
+    act.slice(0, first, first + h).copy_(torch::from_blob(envs_[i]->act_raw.data(), {h, na}, f64()));
+  }
+  torch::Tensor values, logp_old;
+  {
+    torch::NoGradGuard ng;
+    values = net_->value(obs).contiguous();
+    logp_old = gaussian_log_prob(net_->mean(obs), net_->log_std, act, mask_).contiguous();
+  }
+  std::vector<double> adv(static_cast<std::size_t>(n)), ret(static_cast<std::size_t>(n));
+  const double* v = values.data_ptr<double>();
+  for (std::size_t i = 0; i < envs_.size(); ++i) {
+    const std::size_t first = i * horizon_;
+    const std::span<const double> vi(v + first, horizon_);
+    compute_gae(envs_[i]->reward, vi, envs_[i]->end, vi.back(), p.gamma, p.gae_lambda,
+                std::span<double>(adv).subspan(first, horizon_), std::span<double>(ret).subspan(first, horizon_));
+  }
+  const torch::Tensor adv_t = torch::tensor(adv, f64()), ret_t = torch::tensor(ret, f64());
+
+  std::vector<std::int64_t> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  const auto mb = static_cast<std::int64_t>(p.minibatch_size);
+  double surrogate = 0.0, value_loss = 0.0, kl = 0.0;
+  for (int epoch = 0; epoch < p.epochs; ++epoch) {
+    std::shuffle(order.begin(), order.end(), shuffle_rng_);
+    surrogate = value_loss = kl = 0.0;
+    int batches = 0;
+    for (std::int64_t b = 0; b + mb <= n; b += mb) {
+      const torch::Tensor idx = torch::from_blob(order.data() + b, {mb}, torch::kInt64);
+      torch::Tensor a = adv_t.index_select(0, idx);
+      if (p.normalize_advantages) a = (a - a.mean()) / (a.std() + 1e-8);
+      const LossTerms t = ppo_loss(net_, obs.index_select(0, idx), act.index_select(0, idx),
+                                   logp_old.index_select(0, idx), a, ret_t.index_select(0, idx), mask_, p);
+      optimizer_->zero_grad();
+      t.total.backward();  // one backward pass for policy and value together
+      torch::nn::utils::clip_grad_norm_(net_->parameters(), p.max_grad_norm);
+      optimizer_->step();
+      surrogate += t.surrogate.item<double>();
+      value_loss += t.value_loss.item<double>();
+      kl += t.approx_kl.item<double>();
+      ++batches;
+    }
+    surrogate /= batches;
+    value_loss /= batches;
+    kl /= batches;
+  }
+  row.surrogate = surrogate;
+  row.value_loss = value_loss;
+  row.approx_kl = kl;
+  {
+    torch::NoGradGuard ng;
+    row.mean_std = (net_->log_std.exp() * mask_).sum().item<double>() / mask_.sum().item<double>();
+  }
+}
+
+const CurveRow& PpoTrainer::update() {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (at_checkpoint()) restart_environments();
+  rollout();
+  CurveRow row;
+  learn(row);
+  // The statistics take in this rollout only after the update that used it.
+  for (auto& e : envs_) stats_.add(e->obs_raw);
+  distribute_policy();
+  ++updates_;
+  steps_ += static_cast<long long>(horizon_ * envs_.size());
+  const auto t1 = std::chrono::steady_clock::now();
+  row.update = updates_;
+  row.steps = steps_;
+  row.wall_s = wall_before_s_ + std::chrono::duration<double>(t1 - start_).count();
+  row.steps_per_s = static_cast<double>(horizon_ * envs_.size()) / std::chrono::duration<double>(t1 - t0).count();
+  row.episodes = episodes_;
+  row.mean_return = mean_of(recent_return_);
+  row.mean_length_s = mean_of(recent_length_s_);
+  row.mean_speed_m_s = mean_of(recent_speed_);
+  curve_.push_back(row);
+  return curve_.back();
+}
+
+// ---- Checkpoints -----------------------------------------------------------------------------
+
+namespace {
+
+void write_vector(std::ostream& out, const std::string& key, const Eigen::VectorXd& v) {
+  out << key << ' ' << v.size();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out << ' ' << real_text(v[i]);
+  out << '\n';
+}
+
+void write_list(std::ostream& out, const std::string& key, const std::vector<double>& v) {
+  out << key << ' ' << v.size();
+  for (double x : v) out << ' ' << real_text(x);
+  out << '\n';
+}
+
+void expect_key(std::istream& in, const std::string& key, const std::filesystem::path& file) {
+  std::string k;
+  if (!(in >> k) || k != key)
+    throw std::runtime_error(file.string() + ": expected key '" + key + "', found '" + k + "'");
+}
+
+double read_real(std::istream& in, const std::filesystem::path& file) {
+  std::string s;
+  in >> s;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size()) throw std::runtime_error(file.string() + ": bad number '" + s + "'");
+  return v;
+}
+
+Eigen::VectorXd read_vector(std::istream& in, const std::string& key, const std::filesystem::path& file) {
+  expect_key(in, key, file);
+  Eigen::Index n = 0;
+  in >> n;
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = read_real(in, file);
+  return v;
+}
+
+std::vector<double> read_list(std::istream& in, const std::string& key, const std::filesystem::path& file) {
+  const Eigen::VectorXd v = read_vector(in, key, file);
+  return {v.data(), v.data() + v.size()};
+}
+
+}  // namespace
+
+void PpoTrainer::save_checkpoint(const std::filesystem::path& dir) const {
+  if (!at_checkpoint()) throw std::logic_error("save_checkpoint: not at a checkpoint boundary");
+  std::filesystem::create_directories(dir);
+  torch::save(net_, (dir / "network.pt").string());
+  torch::save(*optimizer_, (dir / "optimizer.pt").string());
+  std::ofstream out(dir / "state.txt.tmp");
+  out << "strider_ppo_checkpoint 1\n";
+  out << "updates " << updates_ << "\nsteps " << steps_ << "\nepisodes " << episodes_ << '\n';
+  out << "wall_s " << real_text(curve_.empty() ? 0.0 : curve_.back().wall_s) << '\n';
+  out << "stats_count " << real_text(stats_.count) << '\n';
+  write_vector(out, "stats_mean", stats_.mean);
+  write_vector(out, "stats_m2", stats_.m2);
+  write_list(out, "recent_return", recent_return_);
+  write_list(out, "recent_length_s", recent_length_s_);
+  write_list(out, "recent_speed", recent_speed_);
+  out << "shuffle_rng " << shuffle_rng_ << '\n';
+  out << "curve " << curve_.size() << '\n';
+  for (const CurveRow& r : curve_) {
+    out << r.update << ' ' << r.steps << ' ' << real_text(r.wall_s) << ' ' << real_text(r.steps_per_s) << ' '
+        << r.episodes << ' ' << real_text(r.mean_return) << ' ' << real_text(r.mean_length_s) << ' '
+        << real_text(r.mean_speed_m_s) << ' ' << real_text(r.surrogate) << ' ' << real_text(r.value_loss) << ' '
+        << real_text(r.approx_kl) << ' ' << real_text(r.mean_std) << '\n';
+  }
+  out << "end\n";
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + (dir / "state.txt.tmp").string());
+  std::filesystem::rename(dir / "state.txt.tmp", dir / "state.txt");
+}
+
+void PpoTrainer::load_checkpoint(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "state.txt";
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read the checkpoint " + file.string());
+  expect_key(in, "strider_ppo_checkpoint", file);
+  int version = 0;
+  in >> version;
+  if (version != 1) throw std::runtime_error(file.string() + ": checkpoint version " + std::to_string(version) + ", expected 1");
+  expect_key(in, "updates", file);
+  in >> updates_;
+  expect_key(in, "steps", file);
+  in >> steps_;
+  expect_key(in, "episodes", file);
+  in >> episodes_;
+  expect_key(in, "wall_s", file);
+  wall_before_s_ = read_real(in, file);
+  expect_key(in, "stats_count", file);
+  stats_.count = read_real(in, file);
+  stats_.mean = read_vector(in, "stats_mean", file);
+  stats_.m2 = read_vector(in, "stats_m2", file);
+  if (stats_.mean.size() != static_cast<Eigen::Index>(obs_size_) || stats_.m2.size() != stats_.mean.size())
+    throw std::runtime_error(file.string() + ": observation statistics of size " + std::to_string(stats_.mean.size()) +
+                             ", expected " + std::to_string(obs_size_));
+  recent_return_ = read_list(in, "recent_return", file);
+  recent_length_s_ = read_list(in, "recent_length_s", file);
+  recent_speed_ = read_list(in, "recent_speed", file);
+  expect_key(in, "shuffle_rng", file);
+  in >> shuffle_rng_;
+  expect_key(in, "curve", file);
+  std::size_t rows = 0;
+  in >> rows;
+  curve_.clear();
+  for (std::size_t i = 0; i < rows; ++i) {
+    CurveRow r;
+    in >> r.update >> r.steps;
+    r.wall_s = read_real(in, file);
+    r.steps_per_s = read_real(in, file);
+    in >> r.episodes;
+    r.mean_return = read_real(in, file);
+    r.mean_length_s = read_real(in, file);
+    r.mean_speed_m_s = read_real(in, file);
+    r.surrogate = read_real(in, file);
+    r.value_loss = read_real(in, file);
+    r.approx_kl = read_real(in, file);
+    r.mean_std = read_real(in, file);
+    curve_.push_back(r);
+  }
+  expect_key(in, "end", file);
+  if (!in || !at_checkpoint())
+    throw std::runtime_error(file.string() + ": truncated, or written at update " + std::to_string(updates_) +
+                             " which is not a checkpoint boundary of this configuration");
+  torch::load(net_, (dir / "network.pt").string());
+  torch::load(*optimizer_, (dir / "optimizer.pt").string());
+  start_ = std::chrono::steady_clock::now();
+  distribute_policy();
+}
+
+std::string curve_csv(const std::vector<CurveRow>& curve) {
+  std::ostringstream out;
+  out << "update,steps,wall_s,steps_per_s,episodes,mean_return,mean_length_s,mean_speed_m_s,surrogate,value_loss,"
+         "approx_kl,mean_std\n";
+  for (const CurveRow& r : curve) {
+    out << r.update << ',' << r.steps << ',' << real_text(r.wall_s) << ',' << real_text(r.steps_per_s) << ','
+        << r.episodes << ',' << real_text(r.mean_return) << ',' << real_text(r.mean_length_s) << ','
+        << real_text(r.mean_speed_m_s) << ',' << real_text(r.surrogate) << ',' << real_text(r.value_loss) << ','
+        << real_text(r.approx_kl) << ',' << real_text(r.mean_std) << '\n';
+  }
+  return out.str();
+}
+
+}  // namespace strider::train

@@ -1,0 +1,92 @@
+// PPO end to end on a small control task (the cart-pole of cart_pole.hpp): it learns to balance,
+// and a run resumed from a checkpoint repeats the run that wrote it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "strider/common/params.hpp"
+#include "strider/train/ppo.hpp"
+#include "cart_pole.hpp"
+
+namespace strider::train {
+namespace {
+
+// The paper's settings, but for a small task: 1024 steps per update over 4 environments and a
+// larger step size.
+TrainConfig cart_pole_config() {
+  TrainConfig c = params::defaults<TrainConfig>();
+  c.ppo.steps_per_update = 1024;
+  c.ppo.learning_rate = 1e-3;
+  c.ppo.init_log_std = 0.0;
+  c.run.environments = 4;
+  c.run.threads = 2;
+  c.run.seed = 5;
+  c.run.checkpoint_every_updates = 4;
+  return c;
+}
+
+ActionSpec one_output() { return {Eigen::VectorXd::Ones(1)}; }
+
+EnvironmentFactory cart_poles() {
+  return [](std::size_t) { return std::make_unique<testing::CartPole>(200); };
+}
+
+// Budget: 40 updates (40 960 steps). A policy that does not learn ends after ~20-40 steps with a
+// random push; balancing for the whole 200-step episode gives 200.
+TEST(PpoLearning, BalancesTheCartPoleWithin41kSteps) {
+  TrainConfig c = cart_pole_config();
+  c.run.total_steps = 40 * 1024;
+  PpoTrainer t(c, 4, one_output(), cart_poles());
+  const double first = t.update().mean_return;
+  double best = 0.0;
+  while (!t.finished() && best <= 150.0) best = std::max(best, t.update().mean_return);
+  EXPECT_LT(first, 60.0);
+  EXPECT_GT(best, 150.0) << "mean return of the last 100 episodes never passed 150";
+  std::printf("cart-pole: mean return %.1f after %lld steps (%d updates)\n", best, t.steps(), t.updates());
+}
+
+TEST(PpoLearning, ResumeAfterACheckpointContinuesTheSameRun) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "strider_test_ppo_resume";
+  std::filesystem::remove_all(dir);
+  TrainConfig c = cart_pole_config();
+  c.ppo.steps_per_update = 512;
+  c.run.checkpoint_every_updates = 2;
+  c.run.total_steps = 4 * 512;  // two checkpoint intervals
+  PpoTrainer straight(c, 4, one_output(), cart_poles());
+  while (!straight.finished()) straight.update();
+
+  TrainConfig half = c;
+  half.run.total_steps = 2 * 512;
+  {
+    PpoTrainer first(half, 4, one_output(), cart_poles());
+    while (!first.finished()) first.update();
+    ASSERT_TRUE(first.at_checkpoint());
+    first.save_checkpoint(dir);
+  }
+  PpoTrainer resumed(c, 4, one_output(), cart_poles());
+  resumed.load_checkpoint(dir);
+  EXPECT_EQ(resumed.updates(), 2);
+  while (!resumed.finished()) resumed.update();
+
+  ASSERT_EQ(resumed.curve().size(), straight.curve().size());
+  for (std::size_t i = 0; i < straight.curve().size(); ++i) {
+    const CurveRow &a = straight.curve()[i], &b = resumed.curve()[i];
+    EXPECT_EQ(a.steps, b.steps) << "update " << i;
+    EXPECT_EQ(a.episodes, b.episodes) << "update " << i;
+    EXPECT_EQ(a.mean_return, b.mean_return) << "update " << i;
+    EXPECT_EQ(a.surrogate, b.surrogate) << "update " << i;
+    EXPECT_EQ(a.value_loss, b.value_loss) << "update " << i;
+    EXPECT_EQ(a.mean_std, b.mean_std) << "update " << i;
+  }
+  // And the same policy at the end.
+  const policy::Mlp pa = straight.agent_policy(), pb = resumed.agent_policy();
+  for (std::size_t l = 0; l < pa.layer_count(); ++l)
+    EXPECT_EQ((pa.layers()[l].weight - pb.layers()[l].weight).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ((pa.scaling().input_mean - pb.scaling().input_mean).cwiseAbs().maxCoeff(), 0.0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace strider::train

@@ -1,0 +1,75 @@
+// The stability environment: eq. (11) against the scenario stage's own return, and one short
+// stretch of the scenario on the embedded simulator through the walk's policy hook.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "strider/policy/layout.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/scenario/metrics.hpp"
+#include "strider/train/stability_env.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::train {
+namespace {
+
+TEST(StabilityReward, SumsToTheScenarioReturnOfEq11) {
+  std::vector<scenario::CycleRow> rows(5);
+  const double xs[] = {0.0, 0.01, 0.015, 0.012, 0.03}, ys[] = {0.0, 0.002, 0.01, 0.0, -0.01};
+  const double yaws[] = {0.0, 0.1, 0.5, 2.0, -0.3};
+  double sum = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].torso_x_m = xs[i];
+    rows[i].torso_y_m = ys[i];
+    rows[i].torso_yaw_rad = yaws[i];
+    if (i > 0) sum += stability_reward(xs[i] - xs[i - 1], ys[i] - ys[i - 1], yaws[i]);
+  }
+  EXPECT_NEAR(sum, scenario::ppo_return(rows), 1e-15);
+  // Backwards is floored at 0: only the alive bonus is left.
+  EXPECT_DOUBLE_EQ(stability_reward(-0.02, 0.0, 0.0), kAliveBonus);
+}
+
+TEST(StabilityActionSpec, StageOneLeavesTheComHeightOut) {
+  StabilityEnvParams p;
+  p.stage = TrainStage::Arms;
+  const auto com = static_cast<Eigen::Index>(policy::index(policy::ActionSlot::ComHeightOffset));
+  EXPECT_EQ(stability_action_spec(p).scale[com], 0.0);
+  EXPECT_EQ(stability_action_spec(p).scale[0], p.arm_residual_scale_rad);
+  p.stage = TrainStage::ArmsComHeight;
+  EXPECT_EQ(stability_action_spec(p).scale[com], p.com_height_scale_m);
+}
+
+TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  StabilityEnvParams p;
+  p.episode_cap_s = 0.5;
+  StabilityEnvironment env(model, config, p);
+  // A zero network: the action taken is the exploration alone.
+  policy::Mlp zero = policy::Mlp::zeros(policy::kObservationSize, {64, 64}, policy::kActionSize);
+  env.set_policy(zero);
+  env.reset(3);
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  Eigen::VectorXd expl = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  int steps = 0;
+  StepResult r;
+  do {
+    expl[0] = 0.01 * std::sin(0.3 * steps);
+    r = env.step(expl, obs, act);
+    ++steps;
+    EXPECT_NEAR((act - expl).cwiseAbs().maxCoeff(), 0.0, 1e-15);
+    EXPECT_GE(r.reward, kAliveBonus);
+    EXPECT_NEAR(r.forward_m, r.reward - kAliveBonus, 1e-15);
+    // The observation's accelerometer block: about g on z while the robot is up.
+    EXPECT_GT(obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))],
+              5.0);
+  } while (r.end == StepEnd::Continue);
+  EXPECT_EQ(r.end, StepEnd::Truncated);
+  EXPECT_EQ(steps, 25);  // 0.5 s at 0.02 s
+}
+
+}  // namespace
+}  // namespace strider::train
