@@ -1,9 +1,14 @@
 // The two binaries over TCP, as a user runs them: strider-sim in sync mode on ephemeral ports,
 // strider-agent (unchanged) connecting to it, and the test watching through the monitor port
-// like any monitor written for rcssserver3d. The agent must hold its posture for 10 s of game
-// time: torso above kMinTorsoHeight_m and upright (torso up axis z above kMinUpZ).
+// like any monitor written for rcssserver3d. The agent must stand for 10 s of game time: torso
+// above kMinTorsoHeight_m and upright (torso up axis z above kMinUpZ). And it walks: forward with
+// --walk, sideways when steered over UDP, with the torso's displacement measured by the monitor.
 
 #include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 
 #include <algorithm>
 #include <chrono>
@@ -44,10 +49,12 @@ std::vector<std::string> sim_command() {
   return {STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"};
 }
 
-std::vector<std::string> agent_command(const Ports& ports, int unum) {
-  return {STRIDER_AGENT_BIN, "--sync", "--host", "127.0.0.1", "--port", std::to_string(ports.agent),
-          "--team", "Strider", "--unum", std::to_string(unum), "--type", "0",
-          "--config", (strider::testing::source_dir() / "config/agent.yaml").string()};
+std::vector<std::string> agent_command(const Ports& ports, int unum, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> c{STRIDER_AGENT_BIN, "--sync", "--host", "127.0.0.1", "--port", std::to_string(ports.agent),
+                             "--team", "Strider", "--unum", std::to_string(unum), "--type", "0",
+                             "--config", (strider::testing::source_dir() / "config/agent.yaml").string()};
+  c.insert(c.end(), extra.begin(), extra.end());
+  return c;
 }
 
 // Reads monitor messages until `count` robots are on the field with their numbers.
@@ -85,12 +92,32 @@ double hold(Monitor& monitor, double hold_s, std::size_t robots_expected, const 
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 }
 
+// The torso's position on the field (x, y), from the monitor's scene.
+Eigen::Vector2d torso_xy(const Monitor& monitor) {
+  const auto robots = monitor.robots();
+  if (robots.size() != 1) throw std::runtime_error("expected one robot");
+  return {robots[0].world_T_torso(0, 3), robots[0].world_T_torso(1, 3)};
+}
+
+// One UDP datagram to 127.0.0.1:port (the steering socket).
+void send_udp(std::uint16_t port, const std::string& text) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(port);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const auto n = ::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  ::close(fd);
+  ASSERT_EQ(n, static_cast<ssize_t>(text.size()));
+}
+
 void killsim(Monitor& monitor, Process& sim) {
   monitor.send("(killsim)");
   EXPECT_EQ(sim.wait_exit(20.0), 0);
 }
 
-TEST(SimAndAgentOverTcp, AgentHoldsItsPostureFor10sInSyncMode) {
+TEST(SimAndAgentOverTcp, AgentStandsFor10sInSyncMode) {
   Process sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
@@ -124,6 +151,74 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   EXPECT_TRUE(sim.running());
   killsim(monitor, sim);
   EXPECT_TRUE(first.wait_exit(20.0).has_value());
+}
+
+// --walk 0.05 0 0 (X = 0.05 m per 0.2 s step: 0.25 m/s): the agent stands in BeforeKickOff
+// and walks once the play mode is PlayOn. In the embedded simulator the same walk covers 2.8 m in
+// 12 s (tests/scenario/test_walking.cpp, 0.23 m/s); over 8 s, less the Initialize phase and the
+// command filter's ramp (0.4 s + 0.3 s), that is 1.7 m (measured here: 1.71-1.80 m). The test
+// asks for 1.0-2.2 m straight ahead (|dy| < 0.3 m) without falling: a walk that stops in an
+// emergency after its first steps fails it.
+TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
+  constexpr double kWalk_s = 8.0;
+  Process sim(sim_command());
+  const Ports ports = start_sim(sim);
+  Monitor monitor(ports.monitor);
+  Process agent(agent_command(ports, 1, {"--walk", "0.05", "0", "0"}));
+  wait_for_robots(monitor, 1);
+  // BeforeKickOff (the game clock stands still, so count monitor messages, one per cycle):
+  // beamed; the engine crouches from the spawn posture (straight legs) and settles.
+  for (int i = 0; i < 250; ++i) monitor.next();
+  const Eigen::Vector2d before_xy = torso_xy(monitor);
+  for (int i = 0; i < 50; ++i) monitor.next();
+  EXPECT_LT((torso_xy(monitor) - before_xy).norm(), 0.03) << "it must stand before the kick-off";
+  const Eigen::Vector2d start = torso_xy(monitor);
+  monitor.send("(playMode PlayOn)");
+  const double wall_s = hold(monitor, kWalk_s, 1);
+  const Eigen::Vector2d moved = torso_xy(monitor) - start;
+  std::printf("walked dx %.3f m, dy %.3f m in %.1f s of game time (%.1f s wall)\n", moved.x(), moved.y(), kWalk_s, wall_s);
+  EXPECT_GT(moved.x(), 1.0);
+  EXPECT_LT(moved.x(), 2.2);
+  EXPECT_LT(std::abs(moved.y()), 0.3);
+  agent.signal(SIGTERM);  // finishes the cycle and exits 0
+  EXPECT_EQ(agent.wait_exit(20.0), 0);
+  killsim(monitor, sim);
+}
+
+// Steered over UDP: standing in PlayOn without a command; "walk 0 1 0" (VY = 1: Y = 0.05 m, the
+// largest step width, per two 0.2 s steps, 0.125 m/s to the left) for 4 s, then "stop": the
+// walk finishes its step and stands. Expected: 0.4 m +- 40 % to the left (+y: the robot faces
+// +x), little forward drift, then no more than 3 cm of motion over the last 1.5 s.
+TEST(SimAndAgentOverTcp, AgentSteeredOverUdpWalksSidewaysThenStands) {
+  Process sim(sim_command());
+  const Ports ports = start_sim(sim);
+  Monitor monitor(ports.monitor);
+  Process agent(agent_command(ports, 1, {"--steer-port", "0"}));
+  const auto line = agent.read_line(60.0);
+  ASSERT_TRUE(line.has_value());
+  unsigned steer_port = 0;
+  ASSERT_EQ(std::sscanf(line->c_str(), "strider-agent: steering on udp 127.0.0.1:%u", &steer_port), 1) << *line;
+  wait_for_robots(monitor, 1);
+  monitor.send("(playMode PlayOn)");
+  hold(monitor, 1.0, 1);
+  const Eigen::Vector2d start = torso_xy(monitor);
+  hold(monitor, 0.5, 1);
+  EXPECT_LT((torso_xy(monitor) - start).norm(), 0.03) << "no command yet: it must stand";
+  send_udp(static_cast<std::uint16_t>(steer_port), "walk 0 1 0");
+  hold(monitor, 4.0, 1);
+  send_udp(static_cast<std::uint16_t>(steer_port), "stop");
+  hold(monitor, 1.0, 1);
+  const Eigen::Vector2d stopped = torso_xy(monitor);
+  hold(monitor, 1.5, 1);
+  const Eigen::Vector2d end = torso_xy(monitor);
+  const Eigen::Vector2d moved = end - start;
+  std::printf("steered: dx %.3f m, dy %.3f m; after stop %.3f m\n", moved.x(), moved.y(), (end - stopped).norm());
+  EXPECT_NEAR(moved.y(), 0.4, 0.16);
+  EXPECT_LT(std::abs(moved.x()), 0.15);
+  EXPECT_LT((end - stopped).norm(), 0.03) << "stop: it must stand";
+  agent.signal(SIGINT);
+  EXPECT_EQ(agent.wait_exit(20.0), 0);
+  killsim(monitor, sim);
 }
 
 TEST(SimAndAgentOverTcp, SigtermEndsTheServerCleanly) {

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <string_view>
 
-#include "stand_tick.hpp"
 #include "strider/net/connection.hpp"
+#include "strider/net/net_error.hpp"
 #include "strider/protocol/effector_writer.hpp"
 #include "strider/protocol/perception_decoder.hpp"
 
@@ -28,10 +30,42 @@ void send_command(net::Connection& conn, protocol::EffectorWriter& writer, const
   conn.send(message);
 }
 
+bool interrupted(const SessionLimits& stop) { return stop.interrupt != nullptr && *stop.interrupt != 0; }
+
+// The wait for a perception is cut into slices this long, so that a stop signal (whose handler
+// only sets a flag; the socket's poll resumes after it) ends a wait on a silent server promptly.
+constexpr double kStopCheck_s = 0.1;
+
+// The next frame, or nullopt once a stop signal has come. A server silent for read_timeout_s in
+// all is the connection's read-timeout error, reported for the whole wait.
+std::optional<std::string_view> receive_unless_stopped(net::Connection& conn, double read_timeout_s,
+                                                       const SessionLimits& stop) {
+  double waited_s = 0.0;
+  for (;;) {
+    const double slice_s = std::min(kStopCheck_s, read_timeout_s - waited_s);
+    try {
+      return conn.receive(slice_s);
+    } catch (const net::NetError& e) {
+      if (interrupted(stop)) return std::nullopt;
+      if (e.kind() != net::NetErrorKind::Timeout) throw;
+      waited_s += slice_s;
+      if (waited_s < read_timeout_s - 1e-9) continue;
+      // The slice's message with the whole wait's length ("... (read timeout)[; N bytes ...]").
+      const std::string what = e.what();
+      constexpr std::string_view kTail = " (read timeout)";
+      const std::size_t tail = what.find(kTail);
+      char seconds[32];
+      std::snprintf(seconds, sizeof seconds, "%.3g s", read_timeout_s);
+      throw net::NetError(net::NetErrorKind::Timeout,
+                          "no complete frame from " + conn.peer() + " within " + seconds +
+                              (tail == std::string::npos ? std::string(kTail) : what.substr(tail)));
+    }
+  }
+}
+
 }  // namespace
 
-SessionSummary run_session(const AgentConfig& config, const PostureParams& posture,
-                           const control::JointServoLimits& limits, const SessionLimits& stop) {
+SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop) {
   net::ConnectionOptions options;
   options.connect_timeout_s = config.server.connect_timeout_s;
   options.read_timeout_s = config.server.read_timeout_s;
@@ -42,7 +76,6 @@ SessionSummary run_session(const AgentConfig& config, const PostureParams& postu
   protocol::EffectorWriter writer;
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
-  StandTick tick(posture, limits);
   const bool sync = config.server.mode == SyncMode::Sync;
 
   protocol::EffectorCommand scene;
@@ -62,8 +95,18 @@ SessionSummary run_session(const AgentConfig& config, const PostureParams& postu
   std::optional<PlayMode> beamed_in;  // the beam play mode we already beamed in
   std::optional<double> first_time_s;
 
+  const auto finish = [&summary, &tick, &stop]() {
+    const walk::WalkTelemetry& tm = tick.engine().telemetry();
+    summary.walk_state = tm.phase.state;
+    summary.steps = tm.phase.steps;
+    if (interrupted(stop)) summary.signal = static_cast<int>(*stop.interrupt);
+    return summary;
+  };
+
   for (;;) {
-    const std::string_view frame = conn.receive();
+    const std::optional<std::string_view> received = receive_unless_stopped(conn, config.server.read_timeout_s, stop);
+    if (!received) return finish();
+    const std::string_view frame = *received;
     protocol::EffectorCommand cmd;
     if (const auto err = decoder.decode(frame, perception)) {
       if (summary.decode_failures++ == 0)
@@ -84,7 +127,14 @@ SessionSummary run_session(const AgentConfig& config, const PostureParams& postu
         cmd.init = init;
         init_sent = true;
       } else {
-        cmd = tick.step(perception);
+        const bool was_emergency = tick.engine().telemetry().phase.state == walk::WalkState::Emergency;
+        cmd = tick.step(perception, play_mode);
+        const walk::WalkPhase& phase = tick.engine().telemetry().phase;
+        if (!was_emergency && phase.state == walk::WalkState::Emergency) {
+          ++summary.emergencies;
+          summary.last_emergency_cause = phase.cause;
+          summary.last_emergency_time_s = perception.sim_time_s;
+        }
         if (!beam_allowed(play_mode)) {
           beamed_in.reset();
         } else if (beamed_in != play_mode && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
@@ -95,11 +145,17 @@ SessionSummary run_session(const AgentConfig& config, const PostureParams& postu
       }
     }
     cmd.syn = sync;
-    send_command(conn, writer, cmd);
+    try {
+      send_command(conn, writer, cmd);
+    } catch (const net::NetError&) {
+      if (interrupted(stop)) return finish();
+      throw;
+    }
     ++summary.cycles;
     summary.frames_skipped = conn.frames_skipped();
-    if (stop.cycles && summary.cycles >= *stop.cycles) return summary;
-    if (stop.seconds && first_time_s && perception.sim_time_s - *first_time_s >= *stop.seconds - 1e-9) return summary;
+    if (interrupted(stop)) return finish();
+    if (stop.cycles && summary.cycles >= *stop.cycles) return finish();
+    if (stop.seconds && first_time_s && perception.sim_time_s - *first_time_s >= *stop.seconds - 1e-9) return finish();
   }
 }
 

@@ -1,14 +1,16 @@
 #pragma once
 // strider-agent's session with a server: connect, create the robot (scene), init, then every
-// cycle decode the perception, run the tick, beam in BeforeKickOff, and answer. Everything the
-// cycle needs is allocated before the first perception.
+// cycle decode the perception, run the tick (agent_tick.hpp: steering, walking engine), beam in
+// BeforeKickOff, and answer. Everything the cycle needs is allocated before the first perception.
 
+#include <csignal>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 
 #include "agent_config.hpp"
-#include "strider/control/joint_servo.hpp"
+#include "agent_tick.hpp"
+#include "strider/walk/state_machine.hpp"
 
 namespace strider::agent {
 
@@ -21,6 +23,10 @@ class AgentError : public std::runtime_error {
 struct SessionLimits {
   std::optional<std::int64_t> cycles;  // stop cleanly after this many answered perceptions
   std::optional<double> seconds;       // stop cleanly after this much server time
+  // Set (to the signal's number) by a SIGTERM / SIGINT handler: the session finishes the cycle
+  // in progress and returns. A connection failure after it is set also ends the session
+  // cleanly (the server may be going away too).
+  const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
 struct SessionSummary {
@@ -30,11 +36,17 @@ struct SessionSummary {
   // The last decoded perception, to tell at a glance whether the robot ended up standing:
   double torso_tilt_rad = 0.0;   // angle between the torso's z axis and the measured gravity (ACC)
   double foot_force_z_n = 0.0;   // vertical contact force summed over the feet and toes
+  // The walk at the end: its state, the steps begun and the emergencies entered.
+  walk::WalkState walk_state = walk::WalkState::Idle;
+  std::uint64_t steps = 0;
+  std::uint64_t emergencies = 0;
+  walk::EmergencyCause last_emergency_cause = walk::EmergencyCause::None;
+  double last_emergency_time_s = 0.0;  // server time of its first cycle (when emergencies > 0)
+  std::optional<int> signal;     // the signal that ended the session, if one did
 };
 
 // Runs until a limit is reached (returns) or the connection fails (throws net::NetError) or a
 // message cannot be written (throws AgentError).
-SessionSummary run_session(const AgentConfig& config, const PostureParams& posture,
-                           const control::JointServoLimits& limits, const SessionLimits& stop);
+SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop);
 
 }  // namespace strider::agent

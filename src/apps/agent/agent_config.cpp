@@ -41,34 +41,4 @@ void declare_params(params::Block& root, AgentConfig& c) {
                .doc = "Heading, counter-clockwise from +x."});
 }
 
-namespace {
-
-// A slight crouch (hip + knee + ankle pitch = 0 keeps the torso upright and the feet flat) with
-// the arms hanging at the sides.
-JointArray<double> standing_posture_deg() {
-  JointArray<double> d{};
-  const auto set = [&d](JointId j, double deg) { d[index(j)] = deg; };
-  set(JointId::LShoulderPitch, -90.0);
-  set(JointId::RShoulderPitch, -90.0);
-  set(JointId::LShoulderRoll, 8.0);
-  set(JointId::RShoulderRoll, -8.0);
-  for (const Side s : {Side::Left, Side::Right}) {
-    const auto leg = leg_joints(s);
-    set(leg[2], 20.0);   // hip pitch
-    set(leg[3], -40.0);  // knee
-    set(leg[4], 20.0);   // ankle pitch
-  }
-  return d;
-}
-
-}  // namespace
-
-void declare_params(params::Block& root, PostureParams& p) {
-  params::Block posture = root.block("posture", "The standing posture strider-agent holds until the walk takes over.");
-  posture.joints("angles_deg", p.angle_rad,
-                 {.unit = params::kDegrees, .def = standing_posture_deg(), .min = -130.0, .max = 130.0,
-                  .doc = "Target angle per joint (the servo also keeps each inside its limits)."});
-  posture.block("servo", p.servo, "Joint servo: hinge speed = gain x (target - predicted angle), clamped.");
-}
-
 }  // namespace strider::agent

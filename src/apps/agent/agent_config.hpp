@@ -1,15 +1,13 @@
 #pragma once
-// strider-agent's two parameter files, each declared once through the schema (common/params.hpp):
+// strider-agent's deployment file, declared once through the schema (common/params.hpp):
 //   config/agent.yaml  what a deployment changes: server, team, robot type, timeouts, start poses
-//   params/posture.yaml  the standing posture the placeholder tick holds, and its servo gain
+// The walk's tuning is the walk stage's (params/walk.yaml, params/walk_machine.yaml).
 
 #include <array>
 #include <cstddef>
 #include <string>
 
-#include "strider/common/joints.hpp"
 #include "strider/common/params.hpp"
-#include "strider/control/joint_servo.hpp"
 
 namespace strider::agent {
 
@@ -45,11 +43,5 @@ struct AgentConfig {
   StartPoses start;
 };
 void declare_params(params::Block& root, AgentConfig& c);
-
-struct PostureParams {
-  JointArray<double> angle_rad{};
-  control::JointServoParams servo;
-};
-void declare_params(params::Block& root, PostureParams& p);
 
 }  // namespace strider::agent

@@ -1,23 +1,35 @@
-// strider-agent: a SimSpark agent for the simulated NAO. For now it connects, creates the robot,
-// inits, beams to its start pose and holds a standing posture; the walk replaces the tick later.
+// strider-agent: a SimSpark agent for the simulated NAO. It connects, creates the robot, inits,
+// beams to its start pose in BeforeKickOff and runs the walking engine every cycle: standing
+// until the play mode lets it move, then walking with the --walk command or as steered over UDP
+// (agent_tick.hpp).
 //
-// Exit status: 0 when --cycles / --seconds is reached; 1 when the session fails (connection
+// Exit status: 0 when --cycles / --seconds is reached or on SIGTERM / SIGINT (the cycle in
+// progress is finished and a one-line summary printed); 1 when the session fails (connection
 // refused, dropped or silent; the reason on one line); 2 for a usage or configuration error.
 
 #include <boost/program_options.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "agent.hpp"
 #include "agent_config.hpp"
+#include "agent_tick.hpp"
 #include "strider/common/units.hpp"
+#include "strider/control/dare.hpp"
+#include "strider/control/walk_params.hpp"
 #include "strider/net/net_error.hpp"
+#include "strider/net/udp_command.hpp"
+#include "strider/policy/policy_file.hpp"
 #include "strider/protocol/effector_command.hpp"
 #include "strider/robot/robot_model.hpp"
+#include "strider/walk/walk_params.hpp"
+#include "walk_flag.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -28,22 +40,52 @@ namespace {
 constexpr int kExitSessionFailed = 1;
 constexpr int kExitUsage = 2;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using agent::UsageError;
 
-// Joint limits and max speeds from the robot data.
-control::JointServoLimits servo_limits(const robot::RobotModel& model) {
-  control::JointServoLimits l;
-  l.joint_count = model.joint_count();
-  for (std::size_t i = 0; i < model.joint_count(); ++i) {
-    const robot::Hinge& h = model.hinge(joint_at(i));
-    l.lower_rad[i] = h.lower_rad;
-    l.upper_rad[i] = h.upper_rad;
-    l.max_speed_rad_s[i] = h.max_speed_rad_s;
-  }
-  return l;
+// The signal that asked the agent to stop (SIGTERM or SIGINT), 0 while none has.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGTERM, &sa, nullptr);
+  sigaction(SIGINT, &sa, nullptr);
 }
+
+// "--walk X Y ALPHA_DEG" as one token "--walk=X Y ALPHA_DEG", so that negative numbers are not
+// taken for options: up to three words after --walk, up to the next "--" option (so a quoted
+// "--walk 'X Y A'" is taken as well; the count is checked by parse_walk_flag).
+std::vector<std::string> join_walk_flag(int argc, char** argv) {
+  const std::vector<std::string> args(argv, argv + argc);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != "--walk" || i + 1 == args.size()) {
+      out.push_back(args[i]);
+      continue;
+    }
+    std::string joined = "--walk=";
+    std::size_t k = i + 1;
+    for (; k < args.size() && k <= i + 3 && !args[k].starts_with("--"); ++k) joined += (k > i + 1 ? " " : "") + args[k];
+    out.push_back(joined);
+    i = k - 1;
+  }
+  return out;
+}
+
+// The policy file of walk_machine.policy.file: empty = none; a relative path is taken from the
+// parameter folder's parent (the repository root for the shipped params/).
+std::optional<fs::path> policy_path(const std::string& file, const fs::path& params_dir) {
+  if (file.empty()) return std::nullopt;
+  if (fs::path(file).is_absolute()) return fs::path(file);
+  fs::path dir = fs::absolute(params_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing separator
+  return dir.parent_path() / file;
+}
+
+const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 bool team_name_valid(const std::string& team) {
   if (team.empty() || team.size() > protocol::kTeamNameCapacity) return false;
@@ -53,6 +95,7 @@ bool team_name_valid(const std::string& team) {
 }
 
 int run(int argc, char** argv) {
+  install_stop_handlers();
   po::options_description opts("strider-agent options");
   // clang-format off
   opts.add_options()
@@ -69,12 +112,19 @@ int run(int argc, char** argv) {
     ("cycles", po::value<long long>(), "stop after N cycles (exit 0)")
     ("seconds", po::value<double>(), "stop after S seconds of server time (exit 0)")
     ("read-timeout-s", po::value<double>(), "give up when the server is silent this long")
+    ("walk", po::value<std::string>(), "X Y ALPHA_DEG: walk with this step (m, m, deg per step; limits in "
+                                       "params/walk.yaml walk.footstep) whenever the play mode allows; default: stand")
+    ("steer-port", po::value<int>(), "listen for steering datagrams on this UDP port (0: any free port, printed); "
+                                     "'walk VX VY TURN_RATE [GAME_TIME]' or 'stop', the latest wins over --walk")
+    ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
+                                                                         "(0.0.0.0: every interface)")
     ("describe-params", "print every parameter (key, unit, default, range, meaning) and exit")
-    ("write-default-params", po::value<std::string>(), "write agent.yaml and posture.yaml with every default into DIR and exit");
+    ("write-default-params", po::value<std::string>(), "write agent.yaml, walk.yaml and walk_machine.yaml with every "
+                                                       "default into DIR and exit");
   // clang-format on
   po::variables_map vm;
   try {
-    po::store(po::parse_command_line(argc, argv, opts), vm);
+    po::store(po::command_line_parser(join_walk_flag(argc, argv)).options(opts).run(), vm);
     po::notify(vm);
   } catch (const po::error& e) {
     throw UsageError(std::string(e.what()) + " (see --help)");
@@ -86,14 +136,16 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (vm.count("describe-params")) {
-    std::cout << "# config/agent.yaml\n" << params::describe<agent::AgentConfig>() << "\n# params/posture.yaml\n"
-              << params::describe<agent::PostureParams>();
+    std::cout << "# config/agent.yaml\n" << params::describe<agent::AgentConfig>() << "\n# params/walk.yaml\n"
+              << params::describe<control::WalkParams>() << "\n# params/walk_machine.yaml\n"
+              << params::describe<walk::WalkMachineParams>();
     return 0;
   }
   if (vm.count("write-default-params")) {
     const fs::path dir = vm["write-default-params"].as<std::string>();
     params::write_defaults<agent::AgentConfig>(dir / "agent.yaml");
-    params::write_defaults<agent::PostureParams>(dir / "posture.yaml");
+    params::write_defaults<control::WalkParams>(dir / "walk.yaml");
+    params::write_defaults<walk::WalkMachineParams>(dir / "walk_machine.yaml");
     return 0;
   }
   if (vm.count("sync") && vm.count("realtime")) throw UsageError("--sync and --realtime exclude each other");
@@ -102,7 +154,7 @@ int run(int argc, char** argv) {
   agent::AgentConfig config = params::load<agent::AgentConfig>(config_file);
   const fs::path config_dir = config_file.parent_path().empty() ? fs::path(".") : config_file.parent_path();
   const fs::path params_dir = vm.count("params") ? fs::path(vm["params"].as<std::string>()) : config_dir / ".." / "params";
-  const agent::PostureParams posture = params::load<agent::PostureParams>(params_dir / "posture.yaml");
+  const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
 
   if (vm.count("host")) config.server.host = vm["host"].as<std::string>();
   if (vm.count("port")) config.server.port = vm["port"].as<int>();
@@ -129,16 +181,53 @@ int run(int argc, char** argv) {
     stop.seconds = vm["seconds"].as<double>();
   }
 
+  std::optional<planning::WalkCommand> fixed;
+  if (vm.count("walk")) fixed = agent::parse_walk_flag(vm["walk"].as<std::string>(), walk_config.walk.planners.footsteps);
+  std::optional<net::UdpCommandConfig> steer;
+  if (vm.count("steer-port")) {
+    const int p = vm["steer-port"].as<int>();
+    if (p < 0 || p > 65535) throw UsageError("--steer-port " + std::to_string(p) + " is outside [0, 65535]");
+    steer = net::UdpCommandConfig{vm["steer-bind"].as<std::string>(), static_cast<std::uint16_t>(p)};
+  }
+
   const fs::path robot_file = fs::path(config.robot_file).is_absolute() ? fs::path(config.robot_file)
                                                                          : config_dir / config.robot_file;
   const robot::RobotModel model = robot::load_robot_model(robot_file, config.robot_type);
+  policy::ResidualPolicy policy = policy::ResidualPolicy::from_file(policy_path(walk_config.machine.policy_file, params_dir));
 
-  const agent::SessionSummary s = agent::run_session(config, posture, servo_limits(model), stop);
+  std::optional<net::UdpCommandListener> listener;
+  if (steer) {
+    listener.emplace(*steer);
+    std::printf("strider-agent: steering on udp %s:%u\n", steer->bind_address.c_str(), static_cast<unsigned>(listener->port()));
+    std::fflush(stdout);
+  }
+  agent::AgentTick tick = [&] {
+    try {
+      return agent::AgentTick(model, walk_config, std::move(policy), fixed, listener ? &*listener : nullptr);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());  // inconsistent walk parameters
+    }
+  }();
+
+  stop.interrupt = &g_stop_signal;
+  const agent::SessionSummary s = agent::run_session(config, tick, stop);
+  std::string steering = "off";
+  if (listener)
+    steering = std::to_string(tick.steering().accepted()) + " accepted, " + std::to_string(tick.steering_malformed()) +
+               " malformed, " + std::to_string(tick.steering().stale()) + " stale";
+  std::string emergency;
+  if (s.emergencies > 0)
+    emergency = " (last: " + std::string(walk::cause_name(s.last_emergency_cause)) + " at server time " +
+                std::to_string(s.last_emergency_time_s) + " s)";
+  const std::string why = s.signal ? std::string("stopped by ") + signal_name(*s.signal) + ", " : std::string();
   std::fprintf(stderr,
-               "strider-agent: done after %lld cycles (%lld perceptions failed to decode, %zu skipped); "
-               "last perception: torso tilt %.1f deg, foot force %.1f N\n",
-               static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures), s.frames_skipped,
-               rad_to_deg(s.torso_tilt_rad), s.foot_force_z_n);
+               "strider-agent: %sdone after %lld cycles (%lld perceptions failed to decode, %zu skipped); "
+               "last perception: torso tilt %.1f deg, foot force %.1f N; walk: %s, %llu steps, %llu emergencies%s; "
+               "steering: %s\n",
+               why.c_str(), static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures),
+               s.frames_skipped, rad_to_deg(s.torso_tilt_rad), s.foot_force_z_n,
+               std::string(walk::state_name(s.walk_state)).c_str(), static_cast<unsigned long long>(s.steps),
+               static_cast<unsigned long long>(s.emergencies), emergency.c_str(), steering.c_str());
   return 0;
 }
 
@@ -154,6 +243,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "strider-agent: %s\n", e.what());
     return kExitUsage;
   } catch (const robot::RobotModelError& e) {
+    std::fprintf(stderr, "strider-agent: %s\n", e.what());
+    return kExitUsage;
+  } catch (const policy::PolicyFileError& e) {
+    std::fprintf(stderr, "strider-agent: %s\n", e.what());
+    return kExitUsage;
+  } catch (const control::DareError& e) {
     std::fprintf(stderr, "strider-agent: %s\n", e.what());
     return kExitUsage;
   } catch (const net::NetError& e) {

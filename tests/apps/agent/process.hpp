@@ -56,6 +56,9 @@ class ChildProcess {
 
   bool started() const { return pid_ > 0; }
 
+  // Sends `sig` to the child (by its pid) if it is still running.
+  bool signal(int sig) const { return pid_ > 0 && !status_ && ::kill(pid_, sig) == 0; }
+
   // The exit status, or nullopt if it did not exit within timeout_s (it is then killed).
   std::optional<int> wait(double timeout_s) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);

@@ -1,10 +1,17 @@
 // strider-agent as a process against a scripted server inside the test (net::FrameServer on an
 // ephemeral port) that replays perceptions recorded from the real server and checks what the
-// agent answers: scene, init, beam, then every joint's speed against the servo law computed here
-// by hand from the recorded joint angles, the posture file and the NAO's max speed (the rsg).
-// Plus the agent's failure modes: server closing, silent server, refused connection, bad config.
+// agent answers: scene, init, beam, then every joint's speed within the NAO's max speed (the rsg)
+// and equal to the walking engine's command computed in-process from the same perceptions.
+// Plus the agent's failure modes (server closing, silent server, refused connection, bad config,
+// bad --walk), SIGTERM, and in-process: the play-mode gate, the steering datagrams and the
+// allocation-free cycle.
 
 #include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
 
 #include <chrono>
 #include <cmath>
@@ -13,17 +20,25 @@
 #include <map>
 #include <regex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "../../policy/alloc_counter.hpp"
 #include "agent_config.hpp"
+#include "agent_tick.hpp"
 #include "process.hpp"
-#include "stand_tick.hpp"
 #include "strider/common/units.hpp"
+#include "strider/control/walk_params.hpp"
 #include "strider/net/frame_server.hpp"
+#include "strider/net/udp_command.hpp"
+#include "strider/planning/walk_params.hpp"
 #include "strider/protocol/effector_writer.hpp"
 #include "strider/protocol/perception_decoder.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/walk/walk_engine.hpp"
+#include "strider/walk/walk_params.hpp"
 #include "strider_test_paths.hpp"
+#include "walk_flag.hpp"
 
 namespace {
 
@@ -60,20 +75,42 @@ std::vector<std::string> agent_args(std::uint16_t port, std::vector<std::string>
   return a;
 }
 
+robot::RobotModel nao() { return robot::load_robot_model(source("config/robots/nao.yaml"), 0); }
+
+// The shipped parameters; with `loose` the emergency triggers are off (a recorded standing robot
+// does not follow the walk's targets, so the controller error would stop the walk at once), so
+// that every stage of the walking tick runs in every cycle.
+walk::WalkEngineConfig walk_config(bool loose) {
+  walk::WalkEngineConfig c = walk::load_walk_engine_config(source("params"));
+  if (loose) {
+    c.machine.emergency.limits.max_controller_error_m = 10.0;
+    c.machine.emergency.limits.max_com_outside_support_m = 10.0;
+    c.machine.emergency.limits.max_torso_tilt_rad = 3.0;
+  }
+  return c;
+}
+
+// One datagram to 127.0.0.1:port through a plain POSIX socket.
+void send_udp(std::uint16_t port, const std::string& text) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(port);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const auto n = ::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  ::close(fd);
+  ASSERT_EQ(n, static_cast<ssize_t>(text.size()));
+}
+
+// Loopback delivery is immediate but not synchronous: a moment for the datagrams to land.
+void let_datagrams_land() { std::this_thread::sleep_for(std::chrono::milliseconds(20)); }
+
 // Waits for the agent to connect; returns its id.
 std::optional<net::ClientId> accept_agent(net::FrameServer& server) {
   const auto e = server.poll(kStartTimeout_s);
   if (!e || e->kind != net::ServerEventKind::Connected) return std::nullopt;
   return e->client;
-}
-
-// (HJ (n NAME) (ax DEG)) of one perception, in radians, parsed here without the decoder.
-std::map<std::string, double> recorded_angles_rad(const std::string& perception) {
-  static const std::regex hj(R"(\(HJ \(n ([a-z0-9]+)\) \(ax (-?[0-9.]+)\)\))");
-  std::map<std::string, double> out;
-  for (auto it = std::sregex_iterator(perception.begin(), perception.end(), hj); it != std::sregex_iterator(); ++it)
-    out[(*it)[1].str()] = deg_to_rad(std::stod((*it)[2].str()));
-  return out;
 }
 
 std::map<std::string, double> hinge_speeds(const std::string& message) {
@@ -84,15 +121,22 @@ std::map<std::string, double> hinge_speeds(const std::string& message) {
   return out;
 }
 
-TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
+TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
   const auto lines = capture_lines();
   ASSERT_GE(lines.size(), 40u);
   const auto config = params::load<agent::AgentConfig>(source("config/agent.yaml"));
-  const auto posture = params::load<agent::PostureParams>(source("params/posture.yaml"));
+
+  // The same tick in-process, fed the same perceptions: the process must answer with its command
+  // (the recorded game is in BeforeKickOff, so with --walk the engine still stands).
+  const robot::RobotModel model = nao();
+  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0},
+                             nullptr);
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception perception;
 
   net::FrameServer server;
   const fs::path dir = temp_dir("handshake");
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--sync"}), dir);
+  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--sync", "--walk", "0.05", "0", "0"}), dir);
   ASSERT_TRUE(agent.started());
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
@@ -106,8 +150,6 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
   ASSERT_TRUE(init.has_value());
   EXPECT_EQ(*init, "(init (unum 3)(teamname StriderTest))(syn)");
 
-  const double gain = posture.servo.gain_per_s;
-  std::map<std::string, double> sent;  // the speeds of the last reply, still in flight
   int beams = 0;
   for (std::size_t k = 1; k < 40; ++k) {
     ASSERT_TRUE(server.send(*id, lines[k]));
@@ -126,22 +168,23 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
       EXPECT_NEAR(deg_to_rad(std::stod(m[3].str())), config.start.rot_rad[2], 1e-4);
     }
 
-    // Every hinge of type 0, no toes; speed = gain x (target - predicted angle), clamped, with
-    // predicted = recorded angle + one cycle of the speed sent last (the posture is far from
-    // every limit).
-    const auto angles = recorded_angles_rad(lines[k]);
+    ASSERT_FALSE(decoder.decode(lines[k], perception));
+    ASSERT_EQ(perception.game.play_mode, protocol::PlayMode::BeforeKickOff);
+    const protocol::EffectorCommand& expected = reference.step(perception, perception.game.play_mode);
+    EXPECT_EQ(reference.engine().telemetry().phase.state, walk::WalkState::Idle);
+
+    // Every hinge of type 0, no toes; within the server's clamp; the engine's speed (printed
+    // with five decimals).
     const auto speeds = hinge_speeds(reply);
     EXPECT_EQ(speeds.size(), kJointCountNoToes) << reply;
     EXPECT_EQ(speeds.count("lle7"), 0u);
     for (std::size_t i = 0; i < kJointCountNoToes; ++i) {
       const auto& n = kJointNames[i];
-      ASSERT_TRUE(angles.count(std::string(n.perceptor))) << n.perceptor;
       ASSERT_TRUE(speeds.count(std::string(n.effector))) << n.effector << " in " << reply;
-      const double predicted = angles.at(std::string(n.perceptor)) + kCycle_s * sent[std::string(n.effector)];
-      const double expected = std::clamp(gain * (posture.angle_rad[i] - predicted), -kNaoMaxSpeed_rad_s, kNaoMaxSpeed_rad_s);
-      EXPECT_NEAR(speeds.at(std::string(n.effector)), expected, 1e-4) << n.label << " cycle " << k;
+      const double v = speeds.at(std::string(n.effector));
+      EXPECT_LE(std::abs(v), kNaoMaxSpeed_rad_s + 1e-5) << n.label;
+      EXPECT_NEAR(v, expected.hinge_speed_rad_s[i], 1e-5) << n.label << " cycle " << k;
     }
-    for (const auto& [name, speed] : speeds) sent[name] = speed;
   }
   EXPECT_EQ(beams, 1);
 
@@ -152,6 +195,34 @@ TEST(Agent, HandshakeBeamAndPostureServoAgainstRecordedPerceptions) {
   EXPECT_EQ(*status, 1);
   EXPECT_EQ(agent.err(), "strider-agent: connection to 127.0.0.1:" + std::to_string(server.port()) +
                              " closed by the peer\n");
+}
+
+TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
+  const auto lines = capture_lines();
+  net::FrameServer server;
+  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--sync", "--steer-port", "0"}), temp_dir("sigterm"));
+  const auto id = accept_agent(server);
+  ASSERT_TRUE(id.has_value()) << agent.err();
+  ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
+  for (std::size_t k = 0; k < 4; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    ASSERT_TRUE(server.receive(*id, 5.0).has_value()) << agent.err();
+  }
+  // Between cycles the agent waits for the next perception; the signal ends the wait: it exits
+  // at once (the answered cycle was the last), without the server saying anything more.
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_TRUE(agent.signal(SIGTERM));
+  const auto status = agent.wait(10.0);
+  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0) << agent.err();
+  EXPECT_LT(waited_s, 2.0);
+  const std::string err = agent.err();
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_TRUE(err.starts_with("strider-agent: stopped by SIGTERM, done after 4 cycles")) << err;
+  EXPECT_NE(err.find("walk: Idle, 0 steps, 0 emergencies; steering: 0 accepted, 0 malformed, 0 stale"), std::string::npos)
+      << err;
+  EXPECT_NE(agent.out().find("strider-agent: steering on udp 127.0.0.1:"), std::string::npos) << agent.out();
 }
 
 TEST(Agent, StopsCleanlyAfterTheRequestedCyclesInRealtimeMode) {
@@ -252,6 +323,130 @@ TEST(Agent, ConfigurationErrorNamesFileKeyValueAndRange) {
   EXPECT_EQ(agent.err(), "strider-agent: " + bad.string() + ": agent.server.port = 70000 is outside [1, 65535]\n");
 }
 
+TEST(Agent, WalkFlagOutOfRangeNamesTheFlagValueAndRange) {
+  const fs::path dir = temp_dir("badwalk");
+  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(1, {"--walk", "0.2", "0", "0"}), dir);
+  const auto status = agent.wait(kStartTimeout_s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  EXPECT_EQ(agent.err(), "strider-agent: --walk X = 0.2 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m "
+                         "in params/walk.yaml)\n");
+}
+
+TEST(WalkFlag, TakesTheStepInMetresAndDegreesWithinTheFootstepLimits) {
+  const planning::FootstepParams limits = walk_config(false).walk.planners.footsteps;
+  ASSERT_DOUBLE_EQ(limits.max_step_length_m, 0.1);  // params/walk.yaml, the messages below
+  ASSERT_DOUBLE_EQ(limits.max_step_width_m, 0.05);
+  ASSERT_NEAR(limits.max_step_angle_rad, deg_to_rad(20.0), 1e-12);
+
+  planning::WalkCommand c = agent::parse_walk_flag("0.05 -0.04 -10", limits);
+  EXPECT_DOUBLE_EQ(c.step_length_m, 0.05);
+  EXPECT_DOUBLE_EQ(c.step_width_m, -0.04);
+  EXPECT_NEAR(c.step_angle_rad, -10.0 * 3.14159265358979323846 / 180.0, 1e-15);
+  c = agent::parse_walk_flag("+0.1,0.05,20", limits);  // the limits themselves; commas
+  EXPECT_DOUBLE_EQ(c.step_length_m, 0.1);
+  EXPECT_NEAR(c.step_angle_rad, limits.max_step_angle_rad, 1e-15);
+
+  const auto message = [&limits](const std::string& text) {
+    try {
+      (void)agent::parse_walk_flag(text, limits);
+    } catch (const agent::UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("0 0.051 0"),
+            "--walk Y = 0.051 m is outside [-0.05, 0.05] m (walk.footstep.max_step_width_m in params/walk.yaml)");
+  EXPECT_EQ(message("0 0 -20.5"),
+            "--walk ALPHA_DEG = -20.5 deg is outside [-20, 20] deg (walk.footstep.max_step_angle_deg in params/walk.yaml)");
+  EXPECT_EQ(message("0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0'");
+  EXPECT_EQ(message("0 0 0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0 0 0'");
+  EXPECT_EQ(message("0 0x 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0x 0'");
+  EXPECT_EQ(message("nan 0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got 'nan 0 0'");
+}
+
+TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
+  for (const auto m : {protocol::PlayMode::Unknown, protocol::PlayMode::BeforeKickOff, protocol::PlayMode::GameOver,
+                       protocol::PlayMode::GoalLeft, protocol::PlayMode::GoalRight})
+    EXPECT_FALSE(agent::walk_allowed(m)) << static_cast<int>(m);
+  for (const auto m : {protocol::PlayMode::PlayOn, protocol::PlayMode::KickOffLeft, protocol::PlayMode::KickInRight,
+                       protocol::PlayMode::FreeKickLeft, protocol::PlayMode::GoalKickRight})
+    EXPECT_TRUE(agent::walk_allowed(m)) << static_cast<int>(m);
+
+  // --walk given: Idle through BeforeKickOff, Initialize as soon as PlayOn arrives.
+  const auto lines = capture_lines();
+  const robot::RobotModel model = nao();
+  agent::AgentTick tick(model, walk_config(false), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0}, nullptr);
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception p;
+  for (std::size_t k = 0; k < 30; ++k) {
+    ASSERT_FALSE(decoder.decode(lines[k], p));
+    (void)tick.step(p, protocol::PlayMode::BeforeKickOff);
+    EXPECT_TRUE(tick.request().walk);
+    EXPECT_FALSE(tick.walking_allowed());
+    EXPECT_EQ(tick.engine().telemetry().phase.state, walk::WalkState::Idle) << "cycle " << k;
+  }
+  ASSERT_FALSE(decoder.decode(lines[30], p));
+  (void)tick.step(p, protocol::PlayMode::PlayOn);
+  EXPECT_EQ(tick.engine().telemetry().phase.state, walk::WalkState::Initialize);
+}
+
+TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
+  const auto lines = capture_lines();
+  const robot::RobotModel model = nao();
+  const walk::WalkEngineConfig config = walk_config(true);
+  net::UdpCommandListener listener({"127.0.0.1", 0});
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), planning::WalkCommand{0.02, 0.0, 0.0}, &listener);
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception p;
+  std::size_t k = 0;
+  const auto cycle = [&]() {
+    ASSERT_FALSE(decoder.decode(lines[k++ % lines.size()], p));
+    (void)tick.step(p, protocol::PlayMode::PlayOn);
+  };
+  cycle();
+  EXPECT_TRUE(tick.request().walk);
+  EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.02);  // --walk until a datagram comes
+
+  // X = VX * max_step_length_m, Y = VY * max_step_width_m, alpha = TURN_RATE * 2 * (T_ss + T_ds),
+  // with the numbers of params/walk.yaml: 0.1 m, 0.05 m, 0.2 s + 0 s, 20 deg.
+  send_udp(listener.port(), "walk 0.5 -0.5 0.3");
+  let_datagrams_land();
+  cycle();
+  EXPECT_TRUE(tick.request().walk);
+  EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.05);
+  EXPECT_DOUBLE_EQ(tick.request().command.step_width_m, -0.025);
+  EXPECT_NEAR(tick.request().command.step_angle_rad, 0.3 * 2 * 0.2, 1e-12);
+  send_udp(listener.port(), "walk 0 0 -5");  // -2 rad per two steps: clamped to -20 deg
+  let_datagrams_land();
+  cycle();
+  EXPECT_NEAR(tick.request().command.step_angle_rad, -deg_to_rad(20.0), 1e-12);
+
+  // Malformed ones are counted and ignored, so is one longer than the listener's buffer.
+  send_udp(listener.port(), "walk 2 0 0");
+  send_udp(listener.port(), "run 1 0 0");
+  send_udp(listener.port(), "walk 1 0 0" + std::string(net::kMaxSteeringDatagramBytes, ' '));
+  let_datagrams_land();
+  cycle();
+  EXPECT_EQ(tick.steering_malformed(), 3u);
+  EXPECT_EQ(tick.steering_oversized(), 1u);
+  EXPECT_NEAR(tick.request().command.step_angle_rad, -deg_to_rad(20.0), 1e-12);
+
+  // Out of order by GAME_TIME: stale, ignored.
+  send_udp(listener.port(), "walk 1 0 0 10.0");
+  send_udp(listener.port(), "walk -1 0 0 9.98");
+  let_datagrams_land();
+  cycle();
+  EXPECT_EQ(tick.steering().stale(), 1u);
+  EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.1);
+
+  send_udp(listener.port(), "stop");
+  let_datagrams_land();
+  cycle();
+  EXPECT_FALSE(tick.request().walk);
+  EXPECT_EQ(tick.steering().accepted(), 4u);
+}
+
 TEST(Agent, DescribeParamsDocumentsEveryFile) {
   const fs::path dir = temp_dir("describe");
   ChildProcess agent(STRIDER_AGENT_BIN, {"--describe-params"}, dir);
@@ -260,49 +455,79 @@ TEST(Agent, DescribeParamsDocumentsEveryFile) {
   EXPECT_EQ(*status, 0);
   const std::string out = agent.out();
   EXPECT_NE(out.find("agent.server.read_timeout_s  (real in [0.05, 600.0] s, default 10.0)"), std::string::npos) << out;
-  EXPECT_NE(out.find("posture.angles_deg  (one real per joint label"), std::string::npos);
-  EXPECT_NE(out.find("posture.servo.gain_per_s"), std::string::npos);
+  EXPECT_NE(out.find("# params/walk.yaml"), std::string::npos);
+  EXPECT_NE(out.find("walk.footstep.max_step_length_m"), std::string::npos);
+  EXPECT_NE(out.find("# params/walk_machine.yaml"), std::string::npos);
+  EXPECT_NE(out.find("walk_machine.policy.file"), std::string::npos);
 }
 
 TEST(Agent, ShippedFilesLoadAndDefaultsRoundTrip) {
   const fs::path dir = temp_dir("defaults");
   ChildProcess agent(STRIDER_AGENT_BIN, {"--write-default-params", dir.string()}, dir);
   ASSERT_EQ(agent.wait(kStartTimeout_s).value_or(-1), 0) << agent.err();
-  const auto written = params::load<agent::PostureParams>(dir / "posture.yaml");
-  const auto defaults = params::defaults<agent::PostureParams>();
-  EXPECT_EQ(written.angle_rad, defaults.angle_rad);
-  EXPECT_EQ(written.servo.gain_per_s, defaults.servo.gain_per_s);
   EXPECT_EQ(params::load<agent::AgentConfig>(dir / "agent.yaml").start.x_m, params::defaults<agent::AgentConfig>().start.x_m);
+  EXPECT_EQ(params::load<control::WalkParams>(dir / "walk.yaml").planners.footsteps.max_step_length_m,
+            params::defaults<control::WalkParams>().planners.footsteps.max_step_length_m);
+  EXPECT_EQ(params::load<walk::WalkMachineParams>(dir / "walk_machine.yaml").servo.gain_per_s,
+            params::defaults<walk::WalkMachineParams>().servo.gain_per_s);
   EXPECT_NO_THROW((void)params::load<agent::AgentConfig>(source("config/agent.yaml")));
-  EXPECT_NO_THROW((void)params::load<agent::PostureParams>(source("params/posture.yaml")));
+  EXPECT_NO_THROW((void)walk::load_walk_engine_config(source("params")));
+}
+
+TEST(Agent, BadPolicyFileIsAConfigurationError) {
+  const fs::path dir = temp_dir("badpolicy");
+  fs::create_directories(dir / "params");
+  fs::copy_file(source("params/walk.yaml"), dir / "params/walk.yaml", fs::copy_options::overwrite_existing);
+  std::string text = strider::testing::read_text(source("params/walk_machine.yaml"));
+  const auto pos = text.find("file: \"\"");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 8, "file: \"missing.policy\"");
+  std::ofstream(dir / "params/walk_machine.yaml") << text;
+  ChildProcess agent(STRIDER_AGENT_BIN, {"--config", source("config/agent.yaml").string(), "--params",
+                                         (dir / "params").string(), "--port", "1"}, dir);
+  const auto status = agent.wait(kStartTimeout_s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  const std::string err = agent.err();
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find((dir / "missing.policy").string()), std::string::npos) << err;  // beside params/
 }
 
 TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
+  // The whole cycle with the walk running (PlayOn, emergency triggers off) and the steering
+  // socket polled, datagrams (good, malformed, stop) arriving during the counted cycles.
   const auto lines = capture_lines();
-  const auto posture = params::load<agent::PostureParams>(source("params/posture.yaml"));
-  control::JointServoLimits limits;
-  limits.lower_rad.fill(-2.0);
-  limits.upper_rad.fill(2.0);
-  limits.max_speed_rad_s.fill(kNaoMaxSpeed_rad_s);
-  agent::StandTick tick(posture, limits);
+  const robot::RobotModel model = nao();
+  net::UdpCommandListener listener({"127.0.0.1", 0});
+  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0},
+                        &listener);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;
   std::string_view message;
   for (std::size_t k = 0; k < 20; ++k) {  // warm up: the reader's node storage grows once
     ASSERT_FALSE(decoder.decode(lines[k], perception));
-    ASSERT_FALSE(writer.write(tick.step(perception), message));
+    ASSERT_FALSE(writer.write(tick.step(perception, protocol::PlayMode::PlayOn), message));
   }
+  const std::string datagrams[] = {"walk 0.5 0.2 0.3", "walk 1 nope 0", "walk 0.8 0 -0.2 12.5", "stop", "walk 0 -1 0"};
   std::size_t bytes = 0;
-  const strider::testing::AllocationCounter counter;
+  std::size_t walking_cycles = 0;
+  std::size_t allocations = 0;
   for (std::size_t k = 20; k < lines.size(); ++k) {
+    if (k % 50 == 0) send_udp(listener.port(), datagrams[(k / 50) % std::size(datagrams)]);  // outside the count
+    const strider::testing::AllocationCounter counter;
     if (decoder.decode(lines[k], perception)) continue;
-    protocol::EffectorCommand cmd = tick.step(perception);
+    protocol::EffectorCommand cmd = tick.step(perception, protocol::PlayMode::PlayOn);
     cmd.syn = true;
     if (!writer.write(cmd, message)) bytes += message.size();
+    allocations += counter.count();
+    const walk::WalkState s = tick.engine().telemetry().phase.state;
+    walking_cycles += s == walk::WalkState::SingleSupport || s == walk::WalkState::DoubleSupport;
   }
-  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(allocations, 0u);
   EXPECT_GT(bytes, 0u);
+  EXPECT_GT(walking_cycles, 100u);
+  EXPECT_GE(tick.steering().accepted() + tick.steering_malformed(), 4u);  // the datagrams were polled
 }
 
 }  // namespace

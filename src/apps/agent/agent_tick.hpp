@@ -1,0 +1,82 @@
+#pragma once
+// The agent's tick: Perception (+ the play mode) -> EffectorCommand, one call per 20 ms cycle.
+// It reads top to bottom like the cycle it runs:
+//   drain the steering socket (if any) -> the walk request -> gate it by the play mode
+//   -> the walking engine (estimate, state machine, planners, LQG, IK, policy, servo).
+//
+// The walk request, in this order of precedence:
+//   1. the latest well-formed steering datagram (walk/steering.hpp), once one has arrived:
+//      "walk VX VY TURN_RATE" walks with walk::command_from_steering's (X, Y, alpha) (scaled by
+//      the footstep limits and the step period of params/walk.yaml); "stop" stands;
+//   2. else the fixed command of --walk, if given: walk with it;
+//   3. else stand.
+// Play-mode gate: the robot walks only in play modes that let it move (walk_allowed below);
+// in BeforeKickOff, after a goal, at game over and before the first game state it stands (the
+// engine finishes the step in progress, then stays Idle), and the request is kept for the next
+// play mode that allows it.
+//
+// Allocation: the engine, the inbox and the listener's buffer are built before the first cycle;
+// step() allocates nothing (tests/apps/agent counts operator new).
+
+#include <cstdint>
+#include <optional>
+
+#include "strider/net/udp_command.hpp"
+#include "strider/planning/footstep_planner.hpp"
+#include "strider/policy/residual_policy.hpp"
+#include "strider/protocol/effector_command.hpp"
+#include "strider/protocol/perception.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/walk/steering.hpp"
+#include "strider/walk/walk_engine.hpp"
+
+namespace strider::agent {
+
+// The play modes in which the agent walks: every mode of a running game (PlayOn, kick-offs,
+// kick-ins, corner / goal / free kicks, offside); not BeforeKickOff, GoalLeft / GoalRight
+// (the server repositions the players), GameOver and Unknown (no game state seen yet).
+bool walk_allowed(protocol::PlayMode mode);
+
+// What the caller asks for before the play-mode gate.
+struct WalkRequest {
+  planning::WalkCommand command;
+  bool walk = false;
+};
+
+class AgentTick {
+ public:
+  // `fixed` is the --walk command (nullopt: stand until steered). `steering` may be null (no
+  // socket); it must outlive the tick. Throws what WalkEngine's constructor throws.
+  AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config, policy::ResidualPolicy policy,
+            std::optional<planning::WalkCommand> fixed, net::UdpCommandListener* steering);
+
+  // One cycle. No heap allocation.
+  const protocol::EffectorCommand& step(const protocol::Perception& perception, protocol::PlayMode mode);
+
+  // The request of the last step, before the play-mode gate, and whether it was let through.
+  const WalkRequest& request() const { return request_; }
+  bool walking_allowed() const { return allowed_; }
+
+  const walk::SteeringInbox& steering() const { return inbox_; }
+  // Datagrams longer than net::kMaxSteeringDatagramBytes (ignored; counted with the malformed).
+  std::uint64_t steering_oversized() const { return oversized_; }
+  std::uint64_t steering_malformed() const { return inbox_.malformed() + oversized_; }
+
+  const walk::WalkEngine& engine() const { return engine_; }
+
+ private:
+  void drain_steering();
+  void update_request();
+
+  walk::WalkEngine engine_;
+  planning::FootstepParams footstep_limits_;
+  double step_period_s_ = 0.0;
+  std::optional<planning::WalkCommand> fixed_;
+  net::UdpCommandListener* listener_ = nullptr;
+  walk::SteeringInbox inbox_;
+  std::uint64_t oversized_ = 0;
+  WalkRequest request_;
+  bool allowed_ = false;
+};
+
+}  // namespace strider::agent
