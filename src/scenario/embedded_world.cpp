@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace strider::scenario {
 
@@ -15,17 +16,25 @@ namespace {
 constexpr double kZeroPoseTorsoHeight_m = 0.39;
 }  // namespace
 
-EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise)
-    : world_(sim::WorldOptions{.seed = seed, .beam_noise = noise, .vision_noise = noise}) {
+EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise, PerceptionPath path)
+    : world_(sim::WorldOptions{.seed = seed, .beam_noise = noise, .vision_noise = noise}), path_(path) {
   robot_ = world_.add_robot(model);
   world_.init_robot(robot_, protocol::TeamSide::Left, "Strider", 1);
   world_.set_play_mode(protocol::PlayMode::BeforeKickOff);
   read_truth();
+  read_perception();
+}
+
+void EmbeddedWorld::read_perception() {
+  if (path_ != PerceptionPath::Wire) return;
+  if (decoder_.decode(world_.perception_text(robot_), wire_))
+    throw std::runtime_error("EmbeddedWorld: the simulator's perception text does not decode");
 }
 
 void EmbeddedWorld::place(double x_m, double y_m, double yaw_rad) {
   world_.reset_zero_pose(robot_, Eigen::Vector3d(x_m, y_m, kZeroPoseTorsoHeight_m), yaw_rad);
   read_truth();
+  read_perception();
 }
 
 void EmbeddedWorld::set_play_mode(protocol::PlayMode mode) { world_.set_play_mode(mode); }
@@ -34,9 +43,12 @@ void EmbeddedWorld::step(const protocol::EffectorCommand& command) {
   world_.set_command(robot_, command);
   world_.step();
   read_truth();
+  read_perception();
 }
 
-const protocol::Perception& EmbeddedWorld::perception() const { return world_.perception(robot_); }
+const protocol::Perception& EmbeddedWorld::perception() const {
+  return path_ == PerceptionPath::Wire ? wire_ : world_.perception(robot_);
+}
 
 void EmbeddedWorld::push_torso(const Eigen::Vector3d& world_impulse_n_s) {
   world_.apply_impulse(robot_, robot::BodyId::Torso, world_impulse_n_s);

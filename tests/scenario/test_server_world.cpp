@@ -20,7 +20,6 @@
 
 using namespace strider;
 using namespace strider::scenario;
-using strider::scenario::testing::embedded;
 using strider::scenario::testing::nao;
 using strider::scenario::testing::short_options;
 
@@ -150,17 +149,21 @@ double max_path_difference_m(const RunLog& a, const RunLog& b) {
 
 }  // namespace
 
-// max-speed over 1 m on strider-sim and on the embedded world: the same physics, so the same
-// walk. What differs: the wire's two-decimal perception (0.005 deg joints, 0.005 deg/s gyro) and
-// the placement (trainer moves, one extra cycle). Measured: torso paths within 4 cm over the
-// 3 s run, speeds within 1%. Tolerances: 8 cm, 5%, 0.2 s.
+// max-speed over 1 m on strider-sim and on the embedded world whose agent reads the same
+// two-decimal wire perception: the same physics and the same sensor values, so the same walk.
+// What differs is the placement (trainer moves while the joints go to 0, one extra cycle; 1 mm
+// after the 1 s stand). Measured: torso paths within 4.2 cm over the 3 s run, speeds within 1%.
+// Tolerances: 8 cm, 5%, 0.2 s.
 TEST(ServerWorld, MaxSpeedOnStriderSimAgreesWithTheEmbeddedWorld) {
   Sim sim;
   RunOptions o = short_options(0.1);
   o.episodes = 1;
   o.threads = 1;
   const ScenarioResult on_server = run_scenario("max-speed", sim.factory(), o);
-  const ScenarioResult in_process = run_scenario("max-speed", embedded(), o);
+  const WorldFactory wire = [](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<EmbeddedWorld>(nao(), seed, false, PerceptionPath::Wire);
+  };
+  const ScenarioResult in_process = run_scenario("max-speed", wire, o);
   ASSERT_GT(on_server.log.size(), 50u);
   for (std::size_t i = 1; i < on_server.log.size(); ++i)
     ASSERT_NEAR(on_server.log.rows()[i].time_s - on_server.log.rows()[i - 1].time_s, kCycle_s, 1e-6);
@@ -198,4 +201,27 @@ TEST(ServerWorld, NoServerIsAClearError) {
   o.monitor_port = 1;
   o.timeout_s = 1.0;
   EXPECT_THROW({ ServerWorld w(nao(), o); }, net::NetError);
+}
+
+// The wire path gives the agent the server's two-decimal values of the same state.
+TEST(EmbeddedWorld, WirePerceptionIsTheExactOneRoundedToTheServersDecimals) {
+  EmbeddedWorld exact(nao(), 1, false, PerceptionPath::Exact), wire(nao(), 1, false, PerceptionPath::Wire);
+  protocol::EffectorCommand c;
+  c.set_speed(JointId::LKnee, -1.0);
+  c.set_speed(JointId::RShoulderPitch, 0.7);
+  for (EmbeddedWorld* w : {&exact, &wire}) {
+    w->place(0.0, 0.0, 0.3);
+    w->set_play_mode(protocol::PlayMode::PlayOn);
+    for (int i = 0; i < 20; ++i) w->step(c);
+  }
+  const protocol::Perception &e = exact.perception(), &p = wire.perception();
+  bool any_differs = false;
+  for (std::size_t j = 0; j < nao().joint_count(); ++j) {
+    EXPECT_NEAR(p.joint_angle_rad[j], e.joint_angle_rad[j], deg_to_rad(0.005) + 1e-9) << j;
+    any_differs = any_differs || p.joint_angle_rad[j] != e.joint_angle_rad[j];
+  }
+  EXPECT_TRUE(any_differs);  // it is the rounded text, not the exact value
+  EXPECT_LT((p.gyro_rad_s - e.gyro_rad_s).cwiseAbs().maxCoeff(), deg_to_rad(0.005) + 1e-9);
+  EXPECT_LT((p.accel_m_s2 - e.accel_m_s2).cwiseAbs().maxCoeff(), 0.005 + 1e-9);
+  EXPECT_EQ(exact.truth().world_p_torso_m, wire.truth().world_p_torso_m);  // same physics
 }

@@ -4,15 +4,22 @@
 
 #include <cstdint>
 
+#include "strider/protocol/perception_decoder.hpp"
 #include "strider/scenario/world.hpp"
 #include "strider/sim/world.hpp"
 
 namespace strider::scenario {
 
+// What the agent perceives: the simulator's exact values, or its perception as the server's
+// wire text (two decimals: 0.01 deg joints, 0.01 deg/s gyro, 0.01 m FRP contact point) decoded
+// again, i.e. exactly what an agent gets from a server.
+enum class PerceptionPath { Exact, Wire };
+
 class EmbeddedWorld final : public ScenarioWorld {
  public:
   // seed: the world's noise seed; noise: the server's beam and vision noise on or off.
-  EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise = false);
+  EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise = false,
+                PerceptionPath path = PerceptionPath::Exact);
 
   void place(double x_m, double y_m, double yaw_rad) override;
   void set_play_mode(protocol::PlayMode mode) override;
@@ -26,8 +33,12 @@ class EmbeddedWorld final : public ScenarioWorld {
 
  private:
   void read_truth();
+  void read_perception();
 
   sim::World world_;
+  PerceptionPath path_;
+  protocol::PerceptionDecoder decoder_;
+  protocol::Perception wire_;
   sim::RobotIndex robot_ = 0;
   GroundTruth truth_;
 };

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   unsigned threads = 2;
   std::uint64_t seed = 1;
   double time_scale = 1.0;
-  bool noise = false, no_plot = false, monitor_updates = false;
+  bool noise = false, no_plot = false, monitor_updates = false, wire = false;
   po::options_description opts(
       "strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight, controller-noise, push, models");
   opts.add_options()("help,h", "this help")
@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
       ("robots", po::value(&robots)->default_value(robots), "robot description")
       ("robot-type", po::value(&robot_type)->default_value(0), "NAO type 0-4")
       ("noise", po::bool_switch(&noise), "the server's beam and vision noise")
+      ("wire-perception", po::bool_switch(&wire), "embedded: the agent perceives the server's two-decimal wire text (as on a server)")
       ("monitor-updates", po::bool_switch(&monitor_updates), "server: ground truth from the monitor's updates (5 mm) instead of (reqfullstate) every cycle")
       ("no-plot", po::bool_switch(&no_plot), "do not run scripts/plot_run.py")
       ("name", po::value(&name), "scenario");
@@ -127,7 +128,8 @@ int main(int argc, char** argv) {
     so.exact_truth = !monitor_updates;
     const scenario::WorldFactory factory = [&](std::uint64_t s) -> std::unique_ptr<scenario::ScenarioWorld> {
       if (on_server) return std::make_unique<scenario::ServerWorld>(model, so);
-      return std::make_unique<scenario::EmbeddedWorld>(model, s, noise);
+      return std::make_unique<scenario::EmbeddedWorld>(
+          model, s, noise, wire ? scenario::PerceptionPath::Wire : scenario::PerceptionPath::Exact);
     };
     const fs::path out = out_dir.empty() ? fs::path("runs/scenario") / name : fs::path(out_dir);
     fs::create_directories(out);
