@@ -653,6 +653,8 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   const double after_s = std::max(1.0, 3.0 * o.time_scale);
   const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
   const int n = levels * static_cast<int>(kPushDirections.size());
+  // A world that cannot push (a SimSpark server) says so now, not after the first walk.
+  make_world(episode_seed(o, 0))->push_torso(Eigen::Vector3d::Zero());
   auto eps = run_episodes<PushEpisode>(n, o, "push", [&](int e) {
     PushEpisode r;
     r.direction = static_cast<std::size_t>(e) % kPushDirections.size();
