@@ -225,3 +225,15 @@ TEST(EmbeddedWorld, WirePerceptionIsTheExactOneRoundedToTheServersDecimals) {
   EXPECT_LT((p.accel_m_s2 - e.accel_m_s2).cwiseAbs().maxCoeff(), 0.005 + 1e-9);
   EXPECT_EQ(exact.truth().world_p_torso_m, wire.truth().world_p_torso_m);  // same physics
 }
+
+TEST(ServerWorld, PushScenarioIsRefusedWithAClearError) {
+  Sim sim;
+  RunOptions o = short_options(0.1);
+  o.threads = 1;
+  try {
+    run_scenario("push", sim.factory(), o);
+    ADD_FAILURE() << "push ran on a server";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot push"), std::string::npos) << e.what();
+  }
+}
