@@ -644,6 +644,7 @@ struct PushEpisode {
   std::size_t direction = 0;
   double impulse_n_s = 0.0;
   bool survived = false;
+  bool emergency = false;     // the walk stopped (emergency state) after the push
   double fall_after_s = 0.0;  // time from the push to the fall (0 if none)
 };
 
@@ -672,6 +673,9 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
     }
     r.survived = !fell;
     if (fell && pushed_at >= 0.0) r.fall_after_s = ep.time_s() - pushed_at;
+    for (const CycleRow& row : ep.log().rows())
+      if (pushed_at >= 0.0 && row.time_s > pushed_at && row.walk_state == static_cast<int>(walk::WalkState::Emergency))
+        r.emergency = true;
     r.log = std::move(ep.log());
     return r;
   });
@@ -690,15 +694,18 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
     for (const auto& r : eps)
       if (r.direction == d) {
         trials.push_back({r.impulse_n_s, r.survived});
-        pattern += r.survived ? '+' : 'x';
+        pattern += r.survived ? (r.emergency ? 's' : '+') : 'x';
       }
     const double best = largest_survived_impulse(trials);
     res.metrics.push_back({std::string("largest_survived_") + kPushNames[d], best, "N s"});
-    int survived = 0;
+    int survived = 0, stopped = 0;
     for (const auto& t : trials) survived += t.survived ? 1 : 0;
+    for (const auto& r : eps) stopped += (r.direction == d && r.survived && r.emergency) ? 1 : 0;
     res.metrics.push_back({std::string("survived_") + kPushNames[d], static_cast<double>(survived), ""});
-    res.summary.push_back(line("from the %-5s largest impulse survived %.2f N s (%d/%zu survived: %s)", kPushNames[d],
-                               best, survived, trials.size(), pattern.c_str()));
+    res.metrics.push_back({std::string("survived_with_stop_") + kPushNames[d], static_cast<double>(stopped), ""});
+    res.summary.push_back(line("from the %-5s largest impulse survived %.2f N s (%d/%zu survived, %d of them by an "
+                               "emergency stop: %s)",
+                               kPushNames[d], best, survived, trials.size(), stopped, pattern.c_str()));
   }
   res.metrics.push_back({"falls_before_push", static_cast<double>(before_falls), ""});
   if (before_falls > 0) res.summary.push_back(line("%d episodes fell before their push", before_falls));

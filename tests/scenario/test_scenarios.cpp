@@ -185,6 +185,7 @@ TEST(Scenarios, PushShort) {
     EXPECT_TRUE(best == 0.0 || best == 0.25 || best == 0.5) << d << " " << best;
     EXPECT_GE(survived, best / kPushStep_n_s) << d;  // every level up to best survived
     EXPECT_LE(survived, 2.0) << d;
+    EXPECT_LE(r.value(std::string("survived_with_stop_") + d), survived) << d;
   }
 }
 

@@ -25,7 +25,9 @@
 //   push            walks forward at full speed; after 2 s a push of impulse J at the torso
 //                   centre from the front, back, left or right; up 3 s later or not. J grows
 //                   in steps of kPushStep_n_s (episodes = levels per direction); the largest
-//                   impulse survived per direction (below the first fall). Embedded world only.
+//                   impulse survived per direction (below the first fall), and how many of the
+//                   survived pushes the walk caught by an emergency stop (it stops, stands, walks
+//                   on). Embedded world only.
 //   models          max-speed for each of the three dynamics models (the parameters given per
 //                   model in RunOptions::models, else the common ones with the model switched),
 //                   as one table.
