@@ -15,6 +15,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <boost/program_options.hpp>
 
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
     const fs::path p = params.empty() ? fs::path(STRIDER_DEFAULT_PARAMS) : fs::path(params);
     if (fs::is_directory(p)) {
       o.walk = walk::load_walk_engine_config(p);
-    } else {
+    } else {  // a walk.yaml-like file; the walk machine of the default parameters
+      o.walk = walk::load_walk_engine_config(STRIDER_DEFAULT_PARAMS);
       o.walk.walk = params::load<control::WalkParams>(p);
     }
     if (!model_name.empty()) {
@@ -109,12 +111,16 @@ int main(int argc, char** argv) {
       if (!kind) throw std::invalid_argument("--model must be lipm, lipm-vertical or two-mass");
       o.walk.walk.planners.model = *kind;
     }
-    // models: a parameter directory may hold walk_<model>.yaml per model (lipm, lipm-vertical,
-    // two-mass); the others use the common parameters with the model switched.
+    // models: a parameter directory may hold per-model walk parameters: the GA's
+    // walk_ga_<model>.yaml (model as the parameter files spell it: lipm, lipm_vertical_com,
+    // two_mass), else walk_<model>.yaml (lipm, lipm-vertical, two-mass); the other models use the
+    // common parameters with the model switched.
     if (fs::is_directory(p))
-      for (const auto kind : {planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
-                              planning::DynamicsModelKind::TwoMass}) {
-        const fs::path f = p / ("walk_" + std::string(scenario::model_name(kind)) + ".yaml");
+      for (const auto& [kind, key] : {std::pair{planning::DynamicsModelKind::Lipm, "lipm"},
+                                      std::pair{planning::DynamicsModelKind::LipmVerticalCom, "lipm_vertical_com"},
+                                      std::pair{planning::DynamicsModelKind::TwoMass, "two_mass"}}) {
+        fs::path f = p / ("walk_ga_" + std::string(key) + ".yaml");
+        if (!fs::exists(f)) f = p / ("walk_" + std::string(scenario::model_name(kind)) + ".yaml");
         if (!fs::exists(f)) continue;
         scenario::ModelConfig m{kind, o.walk, f.filename().string()};
         m.walk.walk = params::load<control::WalkParams>(f);
