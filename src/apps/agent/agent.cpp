@@ -92,7 +92,9 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   bool init_sent = false;
   int unum = config.unum;
   PlayMode play_mode = PlayMode::Unknown;
-  std::optional<PlayMode> beamed_in;  // the beam play mode we already beamed in
+  // Whether we already beamed in the current beam play mode (reset when the mode allows no beam).
+  bool beamed = false;
+  PlayMode beamed_in = PlayMode::Unknown;
   std::optional<double> first_time_s;
 
   const auto finish = [&summary, &tick, &stop]() {
@@ -136,10 +138,11 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
           summary.last_emergency_time_s = perception.sim_time_s;
         }
         if (!beam_allowed(play_mode)) {
-          beamed_in.reset();
-        } else if (beamed_in != play_mode && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
+          beamed = false;
+        } else if ((!beamed || beamed_in != play_mode) && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
           const auto k = static_cast<std::size_t>(unum - 1);
           cmd.beam = protocol::BeamRequest{config.start.x_m[k], config.start.y_m[k], config.start.rot_rad[k]};
+          beamed = true;
           beamed_in = play_mode;
         }
       }

@@ -8,3 +8,5 @@ if(TARGET test_agent)
   target_compile_definitions(test_agent PRIVATE STRIDER_AGENT_BIN="$<TARGET_FILE:strider-agent>")
   add_dependencies(test_agent strider-agent)
 endif()
+# The whole agent cycle on recorded perceptions: median and 99th percentile (bench_agent_tick).
+strider_add_benchmark(agent_tick SOURCES bench_agent_tick.cpp DEPS strider::agent_core)
