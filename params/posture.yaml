@@ -29,7 +29,7 @@ posture:
     RToe: 0.0
   # Joint servo: hinge speed = gain x (target - predicted angle), clamped.
   servo:
-    # Servo gain: hinge speed = gain x (target - predicted angle); 50 /s (1 / cycle) reaches a still target in one command. (real in [0.0, 50.0] 1/s, default 25.0)
+    # Servo gain: hinge speed = gain x (target - predicted angle); 50 /s (1 / cycle) reaches a still target in one command. (real in [0.0, 50.0] 1/s, default 40.0)
     gain_per_s: 5.0
     # Targets and predicted angles are kept this far inside each joint limit. (real in [0.0, 10.0] deg, default 0.5)
     limit_margin_deg: 0.5

@@ -9,7 +9,7 @@ namespace strider::control {
 
 void declare_block(params::Block& block, JointServoParams& p) {
   block.real("gain_per_s", p.gain_per_s,
-             {.unit = params::kPerSecond, .def = 25.0, .min = 0.0, .max = 50.0,
+             {.unit = params::kPerSecond, .def = 40.0, .min = 0.0, .max = 50.0,
               .doc = "Servo gain: hinge speed = gain x (target - predicted angle); 50 /s (1 / cycle) reaches a still target in one command."});
   block.real("limit_margin_deg", p.limit_margin_rad,
              {.unit = params::kDegrees, .def = 0.5, .min = 0.0, .max = 10.0,
