@@ -34,7 +34,7 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
-    : model_(model), config_(config), params_(params), world_(model, 0, false) {
+    : model_(model), config_(config), params_(params) {
   full_step_m_ = config_.walk.planners.footsteps.max_step_length_m;
   max_alpha_rad_ = config_.walk.planners.footsteps.max_step_angle_rad;
   step_period_s_ = planning::step_period_s(config_.walk.planners);
@@ -53,12 +53,13 @@ void StabilityEnvironment::reset(std::uint64_t seed) {
   const double x = u(rng_), y = u(rng_), yaw = heading(rng_);
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,
                                                net_ ? policy::ResidualPolicy(*net_) : policy::ResidualPolicy());
-  world_.place(x, y, yaw);
-  world_.set_play_mode(protocol::PlayMode::PlayOn);
+  world_ = std::make_unique<scenario::EmbeddedWorld>(model_, seed, false);
+  world_->place(x, y, yaw);
+  world_->set_play_mode(protocol::PlayMode::PlayOn);
   engine_->set_command({}, false);
   engine_->policy().set_exploration(policy::Action::Zero());
   const int n = static_cast<int>(std::lround(kSettle_s / kCycle_s));
-  for (int i = 0; i < n; ++i) world_.step(engine_->tick(world_.perception()));
+  for (int i = 0; i < n; ++i) world_->step(engine_->tick(world_->perception()));
   elapsed_s_ = 0.0;
   turning_ = false;
   alpha_rad_ = 0.0;
@@ -67,7 +68,7 @@ void StabilityEnvironment::reset(std::uint64_t seed) {
 StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen::Ref<Eigen::VectorXd> observation,
                                       Eigen::Ref<Eigen::VectorXd> action) {
   // The stability scenario's command (scenario.cpp, run_stability).
-  const scenario::GroundTruth& g = world_.truth();
+  const scenario::GroundTruth& g = world_->truth();
   const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
   const bool outside = std::abs(px) > kHalfSquare_m || std::abs(py) > kHalfSquare_m;
   const bool facing = std::abs(scenario::angle_difference(std::atan2(-py, -px), g.yaw_rad())) < kFacing_rad;
@@ -83,11 +84,11 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
 
   exploration_ = exploration;
   engine_->policy().set_exploration(exploration_);
-  world_.step(engine_->tick(world_.perception()));
+  world_->step(engine_->tick(world_->perception()));
   observation = engine_->policy().last_observation();
   action = engine_->policy().last_action();
 
-  const scenario::GroundTruth& now = world_.truth();
+  const scenario::GroundTruth& now = world_->truth();
   const double dx = now.world_p_torso_m.x() - px, dy = now.world_p_torso_m.y() - py;
   StepResult r;
   r.reward = stability_reward(dx, dy, now.yaw_rad());

@@ -50,25 +50,28 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
   // A zero network: the action taken is the exploration alone.
   policy::Mlp zero = policy::Mlp::zeros(policy::kObservationSize, {64, 64}, policy::kActionSize);
   env.set_policy(zero);
-  env.reset(3);
   Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
   Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
   Eigen::VectorXd expl = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
-  int steps = 0;
-  StepResult r;
-  do {
-    expl[0] = 0.01 * std::sin(0.3 * steps);
-    r = env.step(expl, obs, act);
-    ++steps;
-    EXPECT_NEAR((act - expl).cwiseAbs().maxCoeff(), 0.0, 1e-15);
-    EXPECT_GE(r.reward, kAliveBonus);
-    EXPECT_NEAR(r.forward_m, r.reward - kAliveBonus, 1e-15);
-    // The observation's accelerometer block: about g on z while the robot is up.
-    EXPECT_GT(obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))],
-              5.0);
-  } while (r.end == StepEnd::Continue);
-  EXPECT_EQ(r.end, StepEnd::Truncated);
-  EXPECT_EQ(steps, 25);  // 0.5 s at 0.02 s
+  // Two episodes: the second starts as well as the first (a fresh world each).
+  for (std::uint64_t seed : {3u, 4u}) {
+    env.reset(seed);
+    int steps = 0;
+    StepResult r;
+    do {
+      expl[0] = 0.01 * std::sin(0.3 * steps);
+      r = env.step(expl, obs, act);
+      ++steps;
+      EXPECT_NEAR((act - expl).cwiseAbs().maxCoeff(), 0.0, 1e-15);
+      EXPECT_GE(r.reward, kAliveBonus);
+      EXPECT_NEAR(r.forward_m, r.reward - kAliveBonus, 1e-15);
+      // The observation's accelerometer block: about g on z while the robot is up.
+      EXPECT_GT(obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))],
+                5.0);
+    } while (r.end == StepEnd::Continue);
+    EXPECT_EQ(r.end, StepEnd::Truncated) << "seed " << seed;
+    EXPECT_EQ(steps, 25) << "seed " << seed;  // 0.5 s at 0.02 s
+  }
 }
 
 }  // namespace

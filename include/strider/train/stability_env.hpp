@@ -55,7 +55,7 @@ class StabilityEnvironment final : public Environment {
   const robot::RobotModel& model_;
   walk::WalkEngineConfig config_;
   StabilityEnvParams params_;
-  scenario::EmbeddedWorld world_;
+  std::unique_ptr<scenario::EmbeddedWorld> world_;  // a fresh world per episode, as the scenario does
   std::optional<policy::Mlp> net_;
   std::unique_ptr<walk::WalkEngine> engine_;
   std::mt19937_64 rng_;
