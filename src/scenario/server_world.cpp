@@ -29,6 +29,7 @@ constexpr double kZeroPoseTorsoHeight_m = 0.39;
 // Held this high while the joints go to 0, so that no foot touches the ground.
 constexpr double kHoldTorsoHeight_m = 0.5;
 constexpr double kZeroPoseGain_1_s = 20.0;  // joint speed per rad of angle while held
+constexpr double kWakeSpeed_rad_s = 0.01;   // added to every joint for one cycle: 0.2 mrad
 // On loopback a cycle's monitor message follows its perception within a millisecond or two.
 constexpr double kSkippedCycleWait_s = 0.02;
 
@@ -358,8 +359,10 @@ void ServerWorld::place(double x_m, double y_m, double yaw_rad) {
   const int hold = static_cast<int>(std::lround(kPlaceHold_s / kCycle_s));
   for (int i = 0; i < hold; ++i) {
     move_to(kHoldTorsoHeight_m);
+    // A robot at rest is frozen by ODE's auto-disable, and teleports do not wake it (FACTS.md):
+    // the first cycle's speeds are never all zero, which wakes it.
     for (std::size_t j = 0; j < model_.joint_count(); ++j)
-      c.set_speed(joint_at(j), -kZeroPoseGain_1_s * perception_.joint_angle_rad[j]);
+      c.set_speed(joint_at(j), -kZeroPoseGain_1_s * perception_.joint_angle_rad[j] + (i == 0 ? kWakeSpeed_rad_s : 0.0));
     step(c);
   }
   // Joint speeds 0 (they persist on the server), two cycles for the latency, then down.

@@ -119,10 +119,16 @@ TEST(MonitorTruthReader, RoundTripsStriderSimsMonitorWriter) {
 
 namespace {
 
+std::vector<std::string> sim_command(bool every_second_cycle) {
+  std::vector<std::string> c{STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"};
+  if (every_second_cycle) c.push_back("--monitor-every-second-cycle");
+  return c;
+}
+
 struct Sim {
-  server_test::Process process{{STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"}};
+  server_test::Process process;
   ServerWorldOptions options;
-  Sim() {
+  explicit Sim(bool monitor_every_second_cycle = false) : process(sim_command(monitor_every_second_cycle)) {
     const auto line = process.read_line(60.0);
     if (!line) throw std::runtime_error("strider-sim printed nothing");
     unsigned agent = 0, monitor = 0;
@@ -152,8 +158,8 @@ double max_path_difference_m(const RunLog& a, const RunLog& b) {
 // max-speed over 1 m on strider-sim and on the embedded world whose agent reads the same
 // two-decimal wire perception: the same physics and the same sensor values, so the same walk.
 // What differs is the placement (trainer moves while the joints go to 0, one extra cycle; 1 mm
-// after the 1 s stand). Measured: torso paths within 4.2 cm over the 3 s run, speeds within 1%.
-// Tolerances: 8 cm, 5%, 0.2 s.
+// after the 1 s stand). Measured: torso paths within 1.9 cm over the 3 s run, speeds and times
+// within 0.5%. Tolerances: 8 cm, 5%, 0.2 s.
 TEST(ServerWorld, MaxSpeedOnStriderSimAgreesWithTheEmbeddedWorld) {
   Sim sim;
   RunOptions o = short_options(0.1);
@@ -193,6 +199,23 @@ TEST(ServerWorld, PlacesTheRobotAndRefusesToPush) {
   for (std::size_t j = 0; j < nao().joint_count(); ++j) EXPECT_NEAR(world.perception().joint_angle_rad[j], 0.0, deg_to_rad(0.2));
   EXPECT_EQ(world.stale_truth_cycles(), 0u);
   EXPECT_THROW(world.push_torso(Eigen::Vector3d(1.0, 0.0, 0.0)), std::runtime_error);
+}
+
+// A monitor stream every 0.04 s, as rcssserver3d's: every other cycle keeps the last truth
+// (counted), and walking still works. The second placement finds the robot frozen by ODE's
+// auto-disable (it stood still after the first), which place() must wake.
+TEST(ServerWorld, MonitorEverySecondCycle) {
+  Sim sim(true);
+  ServerWorld world(nao(), sim.options);
+  world.place(1.0, -1.0, 0.0);
+  EXPECT_NEAR(world.truth().world_p_torso_m.x(), 1.0, 0.01);
+  EXPECT_NEAR(world.truth().world_p_torso_m.y(), -1.0, 0.01);
+  const RunLog log = run_command_sequence(world, short_options(1.0).walk,
+                                          {{1.0, planning::WalkCommand{0.05, 0.0, 0.0}, true}}, 1.0, -1.0, 0.0);
+  ASSERT_GT(log.size(), 40u);
+  EXPECT_FALSE(log.rows().back().fallen);
+  EXPECT_GT(log.rows().back().torso_x_m, 1.0);  // walked forward
+  EXPECT_GT(world.stale_truth_cycles(), 20u);    // about every second cycle
 }
 
 TEST(ServerWorld, NoServerIsAClearError) {
