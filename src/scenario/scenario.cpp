@@ -639,6 +639,10 @@ Eigen::Vector3d push_impulse(PushFrom from, double impulse_n_s, double yaw_rad) 
   return Eigen::Vector3d::Zero();
 }
 
+// Start 8 m before the halfway line, clear of the ball at the centre spot (5 s at 1 m/s end 3 m
+// before it).
+constexpr double kPushStartX_m = -8.0;
+
 struct PushEpisode {
   RunLog log;
   std::size_t direction = 0;
@@ -653,16 +657,18 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   const double before_s = std::max(1.0, 2.0 * o.time_scale);
   const double after_s = std::max(1.0, 3.0 * o.time_scale);
   const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
-  const int n = levels * static_cast<int>(kPushDirections.size());
+  // levels per direction, then one control episode without a push (impulse 0).
+  const int pushed = levels * static_cast<int>(kPushDirections.size());
+  const int n = pushed + 1;
   // A world that cannot push (a SimSpark server) says so now, not after the first walk.
   make_world(episode_seed(o, 0))->push_torso(Eigen::Vector3d::Zero());
   auto eps = run_episodes<PushEpisode>(n, o, "push", [&](int e) {
     PushEpisode r;
     r.direction = static_cast<std::size_t>(e) % kPushDirections.size();
-    r.impulse_n_s = kPushStep_n_s * (e / static_cast<int>(kPushDirections.size()) + 1);
+    r.impulse_n_s = e < pushed ? kPushStep_n_s * (e / static_cast<int>(kPushDirections.size()) + 1) : 0.0;
     auto world = make_world(episode_seed(o, e));
     Episode ep(*world, o.walk, e, cycles_for(before_s + after_s));
-    ep.start(0.0, 0.0, 0.0);
+    ep.start(kPushStartX_m, 0.0, 0.0);
     bool fell = false;
     while (ep.time_s() < before_s - 1e-9 && !fell) fell = ep.cycle(full, true);
     double pushed_at = -1.0;
@@ -688,6 +694,13 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   res.summary.push_back(line("forward at %.3f m/s command (X = %.3f m), push after %.1f s, judged %.1f s later; "
                              "impulses %.2f to %.2f N s", full.step_length_m / step_period(o), full.step_length_m,
                              before_s, after_s, kPushStep_n_s, kPushStep_n_s * levels));
+  const PushEpisode& control = eps.back();
+  res.metrics.push_back({"control_survived", control.survived ? 1.0 : 0.0, ""});
+  res.summary.push_back(control.survived ? std::string("without a push the walk stays up")
+                                         : line("without a push the walk falls too (%.2f s after the push time): the "
+                                                "thresholds below say nothing about pushes",
+                                                control.fall_after_s));
+  eps.pop_back();
   for (std::size_t d = 0; d < kPushDirections.size(); ++d) {
     std::vector<PushTrial> trials;
     std::string pattern;

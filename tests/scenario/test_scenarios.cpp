@@ -179,6 +179,8 @@ TEST(Scenarios, PushShort) {
   expect_finite(r);
   expect_log_consistent(r.log);
   EXPECT_EQ(r.value("levels"), 2.0);
+  const double control = r.value("control_survived");
+  EXPECT_TRUE(control == 0.0 || control == 1.0);
   for (const char* d : {"front", "back", "left", "right"}) {
     const double best = r.value(std::string("largest_survived_") + d);
     const double survived = r.value(std::string("survived_") + d);

@@ -27,7 +27,8 @@
 //                   in steps of kPushStep_n_s (episodes = levels per direction); the largest
 //                   impulse survived per direction (below the first fall), and how many of the
 //                   survived pushes the walk caught by an emergency stop (it stops, stands, walks
-//                   on). Embedded world only.
+//                   on). One control episode walks without a push (a walk that falls anyway
+//                   makes the thresholds meaningless; the summary says so). Embedded world only.
 //   models          max-speed for each of the three dynamics models (the parameters given per
 //                   model in RunOptions::models, else the common ones with the model switched),
 //                   as one table.
