@@ -1,7 +1,7 @@
 // strider-train: PPO on the stability scenario (paper, sections 6 and 8.3).
 //
 //   strider-train --config params/train/ppo.yaml --out DIR [--resume] [--steps N]
-//                 [--params DIR] [--robots FILE] [--evaluate EPISODES] [--policy FILE]
+//                 [--params DIR] [--walk FILE] [--robots FILE] [--evaluate EPISODES] [--policy FILE]
 //
 // Training writes into DIR: curve.csv (one row per update) and curve.png (the learning curve,
 // scripts/plot_training.py), checkpoint/ (every run.checkpoint_every_updates updates; --resume
@@ -28,6 +28,8 @@
 
 #include <boost/program_options.hpp>
 
+#include "strider/common/params.hpp"
+#include "strider/control/walk_params.hpp"
 #include "strider/policy/layout.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/robot/robot_model.hpp"
@@ -111,7 +113,8 @@ std::string format_duration(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config_file, out_dir, params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, policy_file;
+  std::string config_file, out_dir, params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, policy_file,
+      walk_file;
   long long steps_override = 0;
   int evaluate_episodes = 0;
   po::options_description opts("strider-train: PPO on the stability scenario (paper, sections 6 and 8.3)");
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
       ("resume", "continue the run from OUT/checkpoint")
       ("steps", po::value(&steps_override), "override run.total_steps")
       ("params", po::value(&params_dir), "walk parameter directory (walk.yaml, walk_machine.yaml)")
+      ("walk", po::value(&walk_file), "walk parameters file replacing PARAMS/walk.yaml (e.g. params/walk_ga_two_mass.yaml)")
       ("robots", po::value(&robots), "robot model file (config/robots/nao.yaml)")
       ("evaluate", po::value(&evaluate_episodes), "evaluate N episodes without exploration instead of training")
       ("policy", po::value(&policy_file), "with --evaluate: the weights file to compare with the zero policy");
@@ -135,7 +139,8 @@ int main(int argc, char** argv) {
     train::TrainConfig config = train::load_train_config(config_file);
     if (steps_override > 0) config.run.total_steps = static_cast<int>(steps_override);
     const robot::RobotModel model = robot::load_robot_model(robots, config.stability.robot_type);
-    const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
+    walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
+    if (!walk_file.empty()) walk_config.walk = params::load<control::WalkParams>(walk_file);
 
     if (evaluate_episodes > 0) {
       const auto threads = static_cast<unsigned>(config.run.threads);
