@@ -3,6 +3,8 @@
 # --describe-params` lists every key with its range). Step and double-support times are the
 # planners' (params/walk.yaml).
 walk_machine:
+  startup_s: 1.0               # start-up: a gentle servo and no step for this long after the first tick
+  startup_servo_gain_per_s: 5  # ... the servo's gain meanwhile
   initialize_s: 0.4            # Initialize: shift the COM over the first support foot
   initialize_shift_fraction: 0.5   # ... this part of the way from the feet's midpoint
   emergency:

@@ -260,7 +260,7 @@ void WalkEngine::measure_in_plan_frame() {
 
 MachineInput WalkEngine::machine_input() {
   MachineInput in;
-  in.walk_requested = walk_requested_;
+  in.walk_requested = walk_requested_ && startup_elapsed_s_ >= config_.machine.startup_s;
   const WalkCommand& c = telemetry_.command;
   // Moving or turning to the left: the left foot swings first, so the right one supports.
   const bool leftwards = c.step_width_m > 0.0 || (c.step_width_m == 0.0 && c.step_angle_rad > 0.0);
@@ -491,7 +491,12 @@ void WalkEngine::servo(const protocol::Perception& p) {
   servo_in_.angle_rad = p.joint_angle_rad;
   servo_in_.target_rad = policy_out_.joint_target_rad;
   servo_in_.previous_speed_rad_s = command_.hinge_speed_rad_s;  // last cycle's, still acting
-  const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, config_.machine.servo);
+  control::JointServoParams servo = config_.machine.servo;
+  if (startup_elapsed_s_ < config_.machine.startup_s) {
+    startup_elapsed_s_ += kCycle_s;
+    servo.gain_per_s = std::min(servo.gain_per_s, config_.machine.startup_servo_gain_per_s);
+  }
+  const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, servo);
   for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
 }
 

@@ -5,6 +5,12 @@ namespace strider::walk {
 void declare_params(params::Block& root, WalkMachineParams& p) {
   using namespace strider::params;
   Block m = root.block("walk_machine", "The walk's state machine, command filter and residual policy.");
+  m.real("startup_s", p.startup_s,
+         {.unit = kSeconds, .def = 1.0, .min = 0.0, .max = 5.0,
+          .doc = "Start-up: for this long after the first tick the servo uses startup_servo_gain_per_s and no step is taken (a robot spawned in the zero pose settles into the stance)."});
+  m.real("startup_servo_gain_per_s", p.startup_servo_gain_per_s,
+         {.unit = kPerSecond, .def = 5.0, .min = 0.1, .max = 50.0,
+          .doc = "The joint servo's gain during start-up."});
   m.real("initialize_s", p.initialize_s,
          {.unit = kSeconds, .def = 0.4, .min = 0.02, .max = 3.0,
           .doc = "Initialize state: time to shift the COM over the first support foot."});

@@ -86,6 +86,7 @@ WalkEngineConfig test_config() {
   c.machine.command_time_constant_s = 0.1;
   c.machine.emergency.limits.max_controller_error_m = 1.0;
   c.machine.servo.gain_per_s = 30.0;
+  c.machine.startup_s = 0.0;  // the kinematic plant starts in the stance: no gentle start-up
   return c;
 }
 

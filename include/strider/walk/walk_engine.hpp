@@ -35,6 +35,9 @@
 //                  crouch_depth_m, arms at their posture, the LQG is off (restarted on the next
 //                  step). See state_machine.hpp for the trigger and the way back to Idle.
 // Torso yaw: half the other foot's yaw (between the feet).
+// Start-up: for the first startup_s the servo runs at startup_servo_gain_per_s and the state
+// machine sees no walk request, so a robot spawned or beamed in the zero pose settles into the
+// bent-knee stance instead of being thrown into it at the walk's servo gain.
 //
 // Allocation: everything is built in the constructor (gains, IK constants, workspaces, the
 // command); tick() allocates nothing (a test counts operator new).
@@ -206,6 +209,7 @@ class WalkEngine {
   AxisReference ref_x_, ref_y_;
   planning::SinusoidOutput sinusoids_;
   bool lqg_active_ = false;
+  double startup_elapsed_s_ = 0.0;  // time since the first tick
   JointArray<double> previous_angle_rad_{};
   bool has_previous_angle_ = false;
   policy::PolicyInput policy_in_;

@@ -19,6 +19,8 @@ struct EmergencyParams {
 };
 
 struct WalkMachineParams {
+  double startup_s = 1.0;                  // start-up: the servo is gentle, no step
+  double startup_servo_gain_per_s = 5.0;   // the servo's gain during start-up
   double initialize_s = 0.4;
   double initialize_shift_fraction = 0.5;  // Initialize moves the COM this part of the way from
                                            // the feet's midpoint to the first support foot

@@ -373,20 +373,24 @@ TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
                        protocol::PlayMode::FreeKickLeft, protocol::PlayMode::GoalKickRight})
     EXPECT_TRUE(agent::walk_allowed(m)) << static_cast<int>(m);
 
-  // --walk given: Idle through BeforeKickOff, Initialize as soon as PlayOn arrives.
+  // --walk given: Idle through BeforeKickOff (longer than the walk's start-up), Initialize as
+  // soon as PlayOn arrives.
   const auto lines = capture_lines();
   const robot::RobotModel model = nao();
-  agent::AgentTick tick(model, walk_config(false), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0}, nullptr);
+  const walk::WalkEngineConfig config = walk_config(false);
+  const auto before = static_cast<std::size_t>(std::lround(config.machine.startup_s / kCycle_s)) + 10;
+  ASSERT_LT(before, lines.size());
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0}, nullptr);
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
-  for (std::size_t k = 0; k < 30; ++k) {
+  for (std::size_t k = 0; k < before; ++k) {
     ASSERT_FALSE(decoder.decode(lines[k], p));
     (void)tick.step(p, protocol::PlayMode::BeforeKickOff);
     EXPECT_TRUE(tick.request().walk);
     EXPECT_FALSE(tick.walking_allowed());
     EXPECT_EQ(tick.engine().telemetry().phase.state, walk::WalkState::Idle) << "cycle " << k;
   }
-  ASSERT_FALSE(decoder.decode(lines[30], p));
+  ASSERT_FALSE(decoder.decode(lines[before], p));
   (void)tick.step(p, protocol::PlayMode::PlayOn);
   EXPECT_EQ(tick.engine().telemetry().phase.state, walk::WalkState::Initialize);
 }
