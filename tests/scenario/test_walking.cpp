@@ -103,8 +103,8 @@ TEST_P(WalkingModels, DiagonalWhileTurningTenSeconds) {
 INSTANTIATE_TEST_SUITE_P(AllModels, WalkingModels,
                          ::testing::Values(planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
                                            planning::DynamicsModelKind::TwoMass),
-                         [](const auto& info) {
-                           switch (info.param) {
+                         [](const ::testing::TestParamInfo<planning::DynamicsModelKind>& model) {
+                           switch (model.param) {
                              case planning::DynamicsModelKind::Lipm: return std::string("Lipm");
                              case planning::DynamicsModelKind::LipmVerticalCom: return std::string("LipmVerticalCom");
                              default: return std::string("TwoMass");
