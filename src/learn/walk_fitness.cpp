@@ -1,8 +1,12 @@
 #include "strider/learn/walk_fitness.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <condition_variable>
 #include <fstream>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <utility>
@@ -62,6 +66,48 @@ std::string read_text(const std::filesystem::path& file) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+// The servers of a run: an evaluation takes a free one and gives it back.
+class ServerPool {
+ public:
+  explicit ServerPool(std::vector<scenario::ServerWorldOptions> servers)
+      : servers_(std::move(servers)), busy_(servers_.size(), false) {}
+  std::size_t acquire() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      for (std::size_t i = 0; i < busy_.size(); ++i)
+        if (!busy_[i]) {
+          busy_[i] = true;
+          return i;
+        }
+      freed_.wait(lock);
+    }
+  }
+  void release(std::size_t i) {
+    {
+      const std::lock_guard lock(mutex_);
+      busy_[i] = false;
+    }
+    freed_.notify_one();
+  }
+  const scenario::ServerWorldOptions& options(std::size_t i) const { return servers_[i]; }
+
+ private:
+  std::vector<scenario::ServerWorldOptions> servers_;
+  std::vector<bool> busy_;
+  std::mutex mutex_;
+  std::condition_variable freed_;
+};
+
+// One server for the lifetime of an evaluation.
+struct ServerLease {
+  ServerPool& pool;
+  std::size_t index;
+  explicit ServerLease(ServerPool& p) : pool(p), index(p.acquire()) {}
+  ~ServerLease() { pool.release(index); }
+  ServerLease(const ServerLease&) = delete;
+  ServerLease& operator=(const ServerLease&) = delete;
+};
 
 double objective_value(const WalkOutcome& o, WalkObjective objective) {
   double f = 0.0;
@@ -124,8 +170,11 @@ std::string overlay_parameters(std::string_view base_yaml, std::span<const std::
   return out.c_str();
 }
 
-WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
-                          WalkObjective objective) {
+namespace {
+
+// pool: the servers' pool when setup.servers is not empty.
+WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
+                             WalkObjective objective, ServerPool* pool) {
   WalkOutcome o;
   walk::WalkEngineConfig config = walk::default_walk_engine_config();
   config.machine = params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
@@ -139,7 +188,15 @@ WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_y
   const double yaw = kStartYawSpread_rad * unit(rng);
   const double x = kStartPositionSpread_m * unit(rng), y = kStartPositionSpread_m * unit(rng);
   if (!o.rejected) {
-    scenario::EmbeddedWorld world(setup.robot, in.seed, true);
+    std::unique_ptr<scenario::ScenarioWorld> world_owner;
+    std::optional<ServerLease> lease;
+    if (setup.servers.empty()) {
+      world_owner = std::make_unique<scenario::EmbeddedWorld>(setup.robot, in.seed, true);
+    } else {
+      lease.emplace(*pool);  // a connection failure is the run's error, not the candidate's
+      world_owner = std::make_unique<scenario::ServerWorld>(setup.robot, lease->pool.options(lease->index));
+    }
+    scenario::ScenarioWorld& world = *world_owner;
     try {
       const scenario::RunLog log = scenario::run_command_sequence(
           world, config, {{setup.duration_s, config.walk.planners.default_command, true}}, x, y, yaw);
@@ -168,12 +225,49 @@ WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_y
   return o;
 }
 
+}  // namespace
+
+WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
+                          WalkObjective objective) {
+  ServerPool pool(setup.servers);
+  return evaluate_walk_on(setup, base_yaml, in, objective, &pool);
+}
+
+std::vector<scenario::ServerWorldOptions> parse_server_list(std::string_view list) {
+  std::vector<scenario::ServerWorldOptions> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string_view entry = list.substr(start, end - start);
+    const auto fail = [&] {
+      throw std::invalid_argument("server '" + std::string(entry) + "' is not HOST:AGENT_PORT:MONITOR_PORT");
+    };
+    const std::size_t b = entry.rfind(':');
+    const std::size_t a = b == std::string_view::npos || b == 0 ? std::string_view::npos : entry.rfind(':', b - 1);
+    if (a == std::string_view::npos || a == 0) fail();
+    const auto port = [&](std::string_view s) {
+      unsigned v = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size() || v == 0 || v > 65535) fail();
+      return static_cast<std::uint16_t>(v);
+    };
+    scenario::ServerWorldOptions o;
+    o.host = std::string(entry.substr(0, a));
+    o.agent_port = port(entry.substr(a + 1, b - a - 1));
+    o.monitor_port = port(entry.substr(b + 1));
+    out.push_back(o);
+    start = end + 1;
+  }
+  return out;
+}
+
 bool is_walk_fitness(std::string_view name) {
   return name == "max-speed" || name == "sideways-speed" || name == "turn-rate";
 }
 
 void register_walk_fitnesses(const WalkFitnessSetup& setup) {
   const auto shared = std::make_shared<const WalkFitnessSetup>(setup);
+  const auto pool = std::make_shared<ServerPool>(setup.servers);  // shared by the run's evaluations
   const auto base = std::make_shared<const std::string>(setup.base_yaml.empty() ? read_walk_yaml(setup.params_dir)
                                                                                  : setup.base_yaml);
   (void)params::load_string<control::WalkParams>(*base, (setup.params_dir / "walk.yaml").string());  // valid as it is
@@ -182,8 +276,8 @@ void register_walk_fitnesses(const WalkFitnessSetup& setup) {
   const auto add = [&](const char* name, const char* doc, WalkObjective objective) {
     register_fitness({.name = name,
                       .doc = doc,
-                      .evaluate = [shared, base, objective](const FitnessInput& in) {
-                        return evaluate_walk(*shared, *base, in, objective).fitness;
+                      .evaluate = [shared, base, pool, objective](const FitnessInput& in) {
+                        return evaluate_walk_on(*shared, *base, in, objective, pool.get()).fitness;
                       },
                       .knows_parameter = [base](const std::string& key) { return has_numeric_key(*base, key); },
                       .parameter_help = help});

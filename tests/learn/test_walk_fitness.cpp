@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -16,6 +17,7 @@
 #include "strider/learn/optimize_config.hpp"
 #include "strider/learn/walk_fitness.hpp"
 #include "strider_test_paths.hpp"
+#include "../sim/test_server_support.hpp"
 
 namespace strider::learn {
 namespace {
@@ -109,6 +111,48 @@ TEST(WalkFitness, TheShippedOptimisationFileLoadsAgainstTheRegisteredFitness) {
   EXPECT_EQ(c.repeats, 3);
   EXPECT_TRUE(is_walk_fitness("max-speed"));
   EXPECT_FALSE(is_walk_fitness("sphere"));
+}
+
+TEST(WalkFitness, ServerListsAreParsedOrRefusedByEntry) {
+  const auto servers = parse_server_list("127.0.0.1:3100:3200,sim.local:3101:3201");
+  ASSERT_EQ(servers.size(), 2u);
+  EXPECT_EQ(servers[0].host, "127.0.0.1");
+  EXPECT_EQ(servers[0].agent_port, 3100);
+  EXPECT_EQ(servers[0].monitor_port, 3200);
+  EXPECT_EQ(servers[1].host, "sim.local");
+  EXPECT_EQ(servers[1].monitor_port, 3201);
+  for (const char* bad : {"127.0.0.1:3100", "127.0.0.1:3100:", ":3100:3200", "h:0:3200", "h:3100:70000", "h:31x:3200",
+                          "127.0.0.1:3100:3200,"}) {
+    try {
+      (void)parse_server_list(bad);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("HOST:AGENT_PORT:MONITOR_PORT"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The same candidate on strider-sim (over its agent and monitor ports) and on the embedded world:
+// the same physics, so the same walk to a few centimetres over 4 s (the server's perception is
+// printed with two decimals, and the placement goes through trainer moves).
+TEST(WalkFitness, EvaluatesOnAServerLikeOnTheEmbeddedWorld) {
+  server_test::Process sim({STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"});
+  const auto line = sim.read_line(60.0);
+  ASSERT_TRUE(line.has_value());
+  unsigned agent = 0, monitor = 0;
+  ASSERT_EQ(std::sscanf(line->c_str(), "strider-sim: agent port %u, monitor port %u", &agent, &monitor), 2) << *line;
+  WalkFitnessSetup on_server = setup();
+  on_server.servers = parse_server_list("127.0.0.1:" + std::to_string(agent) + ":" + std::to_string(monitor));
+  const std::vector<std::string> names{"walk.command.step_length_m"};
+  const std::vector<double> values{0.05};
+  const WalkOutcome served = evaluate_walk(on_server, base_yaml(), {.names = names, .values = values, .seed = 7},
+                                           WalkObjective::Forward);
+  const WalkOutcome embedded = walk(names, values);
+  std::printf("server: forward %.3f m, lateral %.3f m; embedded: %.3f m, %.3f m\n", served.forward_m, served.lateral_m,
+              embedded.forward_m, embedded.lateral_m);
+  EXPECT_FALSE(served.fell);
+  EXPECT_NEAR(served.forward_m, embedded.forward_m, 0.1);
+  EXPECT_NEAR(served.lateral_m, embedded.lateral_m, 0.1);
 }
 
 }  // namespace

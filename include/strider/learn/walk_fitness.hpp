@@ -25,6 +25,7 @@
 
 #include "strider/learn/fitness.hpp"
 #include "strider/robot/robot_model.hpp"
+#include "strider/scenario/server_world.hpp"
 
 namespace strider::learn {
 
@@ -33,7 +34,15 @@ struct WalkFitnessSetup {
   robot::RobotModel robot;
   double duration_s = 10.0;          // the walk judged (after 1 s standing)
   std::string base_yaml;             // the base walk parameters; empty: params_dir/walk.yaml
+  // Evaluate on these SimSpark servers (rcssserver3d or strider-sim) instead of in-process
+  // embedded worlds: one evaluation per server at a time, each on a fresh connection (its own
+  // robot); an evaluation waits for a free server. Empty: embedded worlds.
+  std::vector<scenario::ServerWorldOptions> servers;
 };
+
+// "HOST:AGENT_PORT:MONITOR_PORT[,HOST:AGENT_PORT:MONITOR_PORT...]"; throws std::invalid_argument
+// naming the entry that is not of that form.
+std::vector<scenario::ServerWorldOptions> parse_server_list(std::string_view list);
 
 // params_dir/walk.yaml as text; throws std::runtime_error naming the file if unreadable.
 std::string read_walk_yaml(const std::filesystem::path& params_dir);

@@ -12,7 +12,9 @@
 //
 // The walk fitnesses (max-speed, sideways-speed, turn-rate; learn/walk_fitness.hpp) evaluate
 // candidates on the embedded simulator over DIR/walk.yaml (default: the repository's params/)
-// with the robot of --robots / --robot-type; --model sets that file's walk.model.
+// with the robot of --robots / --robot-type; --model sets that file's walk.model. --servers
+// evaluates on SimSpark servers instead (rcssserver3d or strider-sim, sync mode), one
+// evaluation per server at a time (the thread count becomes the server count).
 // --start takes each parameter's starting value from a parameter file (key path = its name).
 // Writes DIR/checkpoint.txt (each generation), DIR/best.yaml and DIR/fitness.csv; plot with
 // scripts/plot_fitness.py DIR/fitness.csv.
@@ -41,7 +43,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: strider-optimize --config FILE [--start PARAMS.yaml] [--method ga|cmaes] [--out DIR] [--resume]\n"
     "                        [--threads N] [--generations N] [--seed N] [--params DIR] [--robots FILE]\n"
-    "                        [--robot-type N] [--model lipm|lipm_vertical_com|two_mass]\n";
+    "                        [--robot-type N] [--model lipm|lipm_vertical_com|two_mass]\n"
+    "                        [--servers HOST:AGENT_PORT:MONITOR_PORT[,...]]\n";
 
 void write_file(const std::filesystem::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::trunc);
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
   const Processes processes(argc, argv);
   const bool lead = processes.rank == 0;
   std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
-  std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0", model;
+  std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0", model, servers;
   bool resume = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -105,6 +108,7 @@ int main(int argc, char** argv) {
     else if (a == "--robots") value(robots);
     else if (a == "--robot-type") value(robot_type);
     else if (a == "--model") value(model);
+    else if (a == "--servers") value(servers);
     else if (a == "--resume") resume = true;
     else if (a == "--help" || a == "-h") {
       std::cout << kUsage << "fitnesses:";
@@ -123,10 +127,13 @@ int main(int argc, char** argv) {
   try {
     std::string base = read_walk_yaml(params_dir);
     if (!model.empty()) base = with_walk_model(base, model);
+    const auto server_list = servers.empty() ? std::vector<strider::scenario::ServerWorldOptions>{} : parse_server_list(servers);
     register_walk_fitnesses({.params_dir = params_dir,
                              .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type)),
-                             .base_yaml = base});
+                             .base_yaml = base,
+                             .servers = server_list});
     OptimizeConfig config = load_optimize_config(config_path);
+    if (!server_list.empty()) config.threads = static_cast<int>(server_list.size());  // one evaluation per server
     if (!start_path.empty()) apply_start_file(config, start_path);
     if (!method.empty()) config.method = parse_method(method);
     if (!threads.empty()) config.threads = std::stoi(threads);
