@@ -69,7 +69,7 @@ struct EvaluationOptions {
   std::uint64_t generation = 0;
   int rank = 0;        // this process among `ranks`
   int ranks = 1;
-  CombineFitness combine;  // required when ranks > 1
+  CombineFitness combine{};  // required when ranks > 1
 };
 
 // Evaluates every candidate (row-major, `dimension` values each). The seed of repeat r of

@@ -50,7 +50,7 @@ struct RunOptions {
   // every generation (EvaluationOptions); all hold the same state at every step.
   int rank = 0;
   int ranks = 1;
-  CombineFitness combine;
+  CombineFitness combine{};
 };
 
 struct RunResult {

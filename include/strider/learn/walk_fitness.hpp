@@ -30,14 +30,14 @@
 namespace strider::learn {
 
 struct WalkFitnessSetup {
-  std::filesystem::path params_dir;  // walk.yaml (the base) and walk_machine.yaml
-  robot::RobotModel robot;
+  std::filesystem::path params_dir{};  // walk.yaml (the base) and walk_machine.yaml
+  robot::RobotModel robot{};
   double duration_s = 10.0;          // the walk judged (after 1 s standing)
-  std::string base_yaml;             // the base walk parameters; empty: params_dir/walk.yaml
+  std::string base_yaml{};           // the base walk parameters; empty: params_dir/walk.yaml
   // Evaluate on these SimSpark servers (rcssserver3d or strider-sim) instead of in-process
   // embedded worlds: one evaluation per server at a time, each on a fresh connection (its own
   // robot); an evaluation waits for a free server. Empty: embedded worlds.
-  std::vector<scenario::ServerWorldOptions> servers;
+  std::vector<scenario::ServerWorldOptions> servers{};
 };
 
 // "HOST:AGENT_PORT:MONITOR_PORT[,HOST:AGENT_PORT:MONITOR_PORT...]"; throws std::invalid_argument
