@@ -1,0 +1,43 @@
+# The walk tuned by the GA for robot type 0, LIPM + vertical COM motion (eq. 2 + eq. 3) (issue: tuning the walk; paper, section 8.2 and Table 4).
+# Produced by:
+#   strider-optimize --config params/optimize/walk_max_speed.yaml --generations 30 --model lipm_vertical_com --out runs/optimize/ga-lipm_vertical_com
+# fitness eq. (10) = -5.430 after 1142 evaluations (3 repeats each), seed 1.
+# Use: strider-scenario max-speed --params params/walk_ga_lipm_vertical_com.yaml (with params/walk_machine.yaml).
+walk:
+  model: lipm_vertical_com
+  single_support_s: 0.10747553407895201
+  double_support_s: 0.0
+  footstep:
+    nominal_foot_distance_m: 0.1
+    max_step_length_m: 0.1
+    max_step_width_m: 0.05
+    max_step_angle_deg: 20.0
+    min_foot_distance_m: 0.08
+    max_foot_distance_m: 0.2
+    sole_clearance_m: 0.01
+  swing:
+    height_m: 0.029640739548410996
+  com:
+    height_m: 0.24
+    amplitude_m: 0.00028346727707999461
+    phase_deg: 0.0
+  torso:
+    inclination_deg: -3.1445790607925312
+    amplitude_deg: 0.76542402095910222
+    phase_deg: 90.0
+    sway_amplitude_deg: 0.0
+    sway_phase_deg: 90.0
+  arms:
+    offset_deg: 0.0
+    amplitude_deg: 0.0
+    phase_deg: 0.0
+  command:
+    step_length_m: 0.077650706273989886
+    step_width_m: -0.0017405857368612192
+    step_angle_deg: -0.96561771221932802
+  lqg:
+    state_weight: [1.0, 0.1, 1.0, 0.1]
+    integral_weight: [1.0, 1.0]
+    input_weight: [1.0, 1e-04]
+    process_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]
+    measurement_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]
