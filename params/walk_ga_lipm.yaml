@@ -1,7 +1,8 @@
 # The walk tuned by the GA for robot type 0, LIPM (eq. 2) (issue: tuning the walk; paper, section 8.2 and Table 4).
 # Produced by:
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --generations 30 --model lipm --out runs/optimize/ga-lipm
-# fitness eq. (10) = -5.381 after 1142 evaluations (3 repeats each), seed 1; max-speed scenario: 0.535 m/s.
+# fitness eq. (10) = -5.381 after 1142 evaluations (3 repeats each), seed 1, before the walk's gentle start-up (walk_machine.startup_s);
+# with it: max-speed scenario 0.527 m/s to the line (4.4 m lateral deviation), eq. (10) over its 10 s walk -2.96.
 # Use: strider-scenario max-speed --params params/walk_ga_lipm.yaml (with params/walk_machine.yaml).
 walk:
   model: lipm

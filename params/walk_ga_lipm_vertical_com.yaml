@@ -1,7 +1,7 @@
 # The walk tuned by the GA for robot type 0, LIPM + vertical COM motion (eq. 2 + eq. 3) (issue: tuning the walk; paper, section 8.2 and Table 4).
 # Produced by:
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --generations 30 --model lipm_vertical_com --out runs/optimize/ga-lipm_vertical_com
-# fitness eq. (10) = -5.430 after 1142 evaluations (3 repeats each), seed 1.
+# fitness eq. (10) = -5.430 after 1142 evaluations (3 repeats each), seed 1; max-speed scenario: 0.560 m/s (0.12 m lateral deviation).
 # Use: strider-scenario max-speed --params params/walk_ga_lipm_vertical_com.yaml (with params/walk_machine.yaml).
 walk:
   model: lipm_vertical_com

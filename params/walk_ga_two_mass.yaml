@@ -1,11 +1,13 @@
 # The walk tuned by the GA for robot type 0, two-mass model (issue: tuning the walk; paper, section 8.2).
-# Produced by (a 30-generation run resumed to 80; a resumed run equals an unbroken one):
+# Produced by two runs (3042 + 572 evaluations, 3 repeats each, seed 1): the first before the walk's gentle start-up
+# (walk_machine.startup_s) existed, the second started from its result with the current walk:
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --generations 80 --out runs/optimize/ga-two_mass
-# fitness eq. (10) = -5.547 after 3042 evaluations (3 repeats each), seed 1; max-speed scenario: 0.573 m/s.
+#   strider-optimize --config params/optimize/walk_max_speed.yaml --start runs/optimize/ga-two_mass/walk.yaml --generations 15 --out runs/optimize/ga-two_mass-2
+# fitness eq. (10) = -5.907; max-speed scenario: 0.629 m/s (10 m in 15.9 s, 0.24 m lateral deviation).
 # Use: strider-scenario max-speed --params params/walk_ga_two_mass.yaml (with params/walk_machine.yaml).
 walk:
   model: two_mass
-  single_support_s: 0.13077622048244933
+  single_support_s: 0.10666196219193735
   double_support_s: 0.0
   footstep:
     nominal_foot_distance_m: 0.1
@@ -16,14 +18,14 @@ walk:
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.01
   swing:
-    height_m: 0.03491230595233101
+    height_m: 0.030770951815108652
   com:
     height_m: 0.24
-    amplitude_m: -0.0020615530082714385
+    amplitude_m: 0.00054692943361857142
     phase_deg: 0.0
   torso:
-    inclination_deg: -0.801292096732655
-    amplitude_deg: -0.83223044280080438
+    inclination_deg: 0.97698868890524526
+    amplitude_deg: -1.0998886901537444
     phase_deg: 90.0
     sway_amplitude_deg: 0.0
     sway_phase_deg: 90.0
@@ -32,9 +34,9 @@ walk:
     amplitude_deg: 0.0
     phase_deg: 0.0
   command:
-    step_length_m: 0.092021849481644311
-    step_width_m: -0.026603295240260956
-    step_angle_deg: -0.2047428520015622
+    step_length_m: 0.082628807249689337
+    step_width_m: -0.029382876134343778
+    step_angle_deg: -0.88161455895795315
   lqg:
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
