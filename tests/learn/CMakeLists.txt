@@ -4,8 +4,10 @@ strider_add_test(learn
 strider_add_test(learn_walk_fitness
   SOURCES test_walk_fitness.cpp
   DEPS strider::learn strider::robot)
-add_dependencies(test_learn_walk_fitness strider-sim)
-target_compile_definitions(test_learn_walk_fitness PRIVATE STRIDER_SIM_BIN="$<TARGET_FILE:strider-sim>")
+if(TARGET test_learn_walk_fitness)  # tests can be off (the fuzz build)
+  add_dependencies(test_learn_walk_fitness strider-sim)
+  target_compile_definitions(test_learn_walk_fitness PRIVATE STRIDER_SIM_BIN="$<TARGET_FILE:strider-sim>")
+endif()
 # An MPI run with 2 ranks equals a 1-rank run (only when strider-optimize was built with MPI).
 find_package(MPI COMPONENTS CXX QUIET)
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
