@@ -49,6 +49,14 @@ YAML::Node find_scalar(const YAML::Node& root, const std::string& name) {
   return node;
 }
 
+// A double as YAML text that reads back to the same value.
+std::string exact_text(double v) {
+  std::ostringstream out;
+  out.precision(17);
+  out << v;
+  return out.str();
+}
+
 bool is_number(const YAML::Node& node) {
   if (!node.IsDefined() || !node.IsScalar()) return false;
   try {
@@ -146,10 +154,7 @@ std::string overlay_parameters(std::string_view base_yaml, std::span<const std::
   for (std::size_t i = 0; i < names.size(); ++i) {
     YAML::Node node = find_scalar(root, names[i]);
     if (!is_number(node)) throw std::invalid_argument(names[i] + ": not a number's key path in the base walk parameters");
-    std::ostringstream v;
-    v.precision(17);
-    v << values[i];
-    node = v.str();
+    node = exact_text(values[i]);
   }
   // The tuned command is the walk's largest step: the footstep limits open up to it.
   const std::pair<const char*, const char*> limits[] = {{"walk.command.step_length_m", "walk.footstep.max_step_length_m"},
@@ -159,10 +164,7 @@ std::string overlay_parameters(std::string_view base_yaml, std::span<const std::
     YAML::Node command = find_scalar(root, command_key);
     YAML::Node limit = find_scalar(root, limit_key);
     if (is_number(command) && is_number(limit) && std::abs(command.as<double>()) > limit.as<double>()) {
-      std::ostringstream v;
-      v.precision(17);
-      v << std::abs(command.as<double>());
-      limit = v.str();
+      limit = exact_text(std::abs(command.as<double>()));
     }
   }
   YAML::Emitter out;
@@ -173,11 +175,13 @@ std::string overlay_parameters(std::string_view base_yaml, std::span<const std::
 namespace {
 
 // pool: the servers' pool when setup.servers is not empty.
-WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
-                             WalkObjective objective, ServerPool* pool) {
+// machine: params_dir/walk_machine.yaml, read once per run.
+WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMachineParams& machine,
+                             std::string_view base_yaml, const FitnessInput& in, WalkObjective objective,
+                             ServerPool* pool) {
   WalkOutcome o;
   walk::WalkEngineConfig config = walk::default_walk_engine_config();
-  config.machine = params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
+  config.machine = machine;
   try {
     config.walk = params::load_string<control::WalkParams>(overlay_parameters(base_yaml, in.names, in.values), "candidate");
   } catch (const params::Error&) {
@@ -230,7 +234,8 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, std::string_view bas
 WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_yaml, const FitnessInput& in,
                           WalkObjective objective) {
   ServerPool pool(setup.servers);
-  return evaluate_walk_on(setup, base_yaml, in, objective, &pool);
+  return evaluate_walk_on(setup, params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml"),
+                          base_yaml, in, objective, &pool);
 }
 
 std::vector<scenario::ServerWorldOptions> parse_server_list(std::string_view list) {
@@ -271,13 +276,14 @@ void register_walk_fitnesses(const WalkFitnessSetup& setup) {
   const auto base = std::make_shared<const std::string>(setup.base_yaml.empty() ? read_walk_yaml(setup.params_dir)
                                                                                  : setup.base_yaml);
   (void)params::load_string<control::WalkParams>(*base, (setup.params_dir / "walk.yaml").string());  // valid as it is
-  (void)params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml");
+  const auto machine =
+      std::make_shared<const walk::WalkMachineParams>(params::load<walk::WalkMachineParams>(setup.params_dir / "walk_machine.yaml"));
   const std::string help = "number key paths of " + (setup.params_dir / "walk.yaml").string() + " (e.g. walk.swing.height_m)";
   const auto add = [&](const char* name, const char* doc, WalkObjective objective) {
     register_fitness({.name = name,
                       .doc = doc,
-                      .evaluate = [shared, base, pool, objective](const FitnessInput& in) {
-                        return evaluate_walk_on(*shared, *base, in, objective, pool.get()).fitness;
+                      .evaluate = [shared, machine, base, pool, objective](const FitnessInput& in) {
+                        return evaluate_walk_on(*shared, *machine, *base, in, objective, pool.get()).fitness;
                       },
                       .knows_parameter = [base](const std::string& key) { return has_numeric_key(*base, key); },
                       .parameter_help = help});
