@@ -1,5 +1,5 @@
 // The per-cycle calls of the planning and control stages do not touch the heap: every global
-// operator new is counted (tests/policy/alloc_counter), and Eigen's own malloc guard
+// operator new is counted (tests/support/allocation_counter), and Eigen's own malloc guard
 // (EIGEN_RUNTIME_NO_MALLOC, active with assertions) is armed around the calls; this binary
 // compiles the planning and control sources itself with that guard defined.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "../planning/model_fixtures.hpp"
 #include "strider/control/lqg.hpp"
 #include "strider/planning/footstep_planner.hpp"

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/joint_servo.hpp"
 

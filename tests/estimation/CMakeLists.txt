@@ -1,7 +1,7 @@
 strider_add_test(estimation_filters
   SOURCES test_attitude_filter.cpp test_lag_filter.cpp test_support_detector.cpp
           test_state_estimator_synthetic.cpp
-  DEPS strider::estimation)
+  DEPS strider::estimation strider::test_allocation_counter)
 
 # The estimator on the real server's recorded perceptions against its exact torso poses.
 strider_add_test(estimation_recorded

@@ -3,26 +3,11 @@
 // no heap allocation per cycle.
 #include <gtest/gtest.h>
 
+#include "allocation_counter.hpp"
 #include "strider/common/units.hpp"
 #include "strider/estimation/state_estimator.hpp"
 
 #include <Eigen/Geometry>
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
-// Counts every global operator new of this test program.
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace strider::estimation {
 namespace {
@@ -137,9 +122,9 @@ TEST(StateEstimator, StepDoesNotAllocate) {
   EstimatorWorkspace ws;
   const EstimatorInput in = scene.input(Eigen::Vector3d(0.1, 0.2, -0.1));
   step(in, params, ws);
-  const long before = g_allocations.load();
+  const strider::testing::AllocationCounter counter;
   for (int k = 0; k < 100; ++k) step(in, params, ws);
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 }  // namespace

@@ -1,8 +1,7 @@
 # net: the framer alone, then client and server against scripted loopback peers.
 strider_add_test(net
   SOURCES test_frame_decoder.cpp test_connection.cpp test_frame_server.cpp test_net_alloc.cpp
-          ../policy/alloc_counter.cpp
-  DEPS strider::net Threads::Threads
+  DEPS strider::net Threads::Threads strider::test_allocation_counter
   TIMEOUT 60)
 # libFuzzer (clang, -DSTRIDER_FUZZ=ON); seeds in tests/fuzz/seeds/framer/. The decoder's source is
 # compiled into the fuzzer itself so that libFuzzer's coverage instrumentation sees it.
@@ -10,6 +9,6 @@ strider_add_fuzzer(framer SOURCES fuzz_framer.cpp ${PROJECT_SOURCE_DIR}/src/net/
                    DEPS strider::common)
 # The steering listener (UDP) with loopback datagrams; its own binary for the allocation counter.
 strider_add_test(udp_command
-  SOURCES test_udp_command.cpp ../policy/alloc_counter.cpp
-  DEPS strider::net Threads::Threads
+  SOURCES test_udp_command.cpp
+  DEPS strider::net Threads::Threads strider::test_allocation_counter
   TIMEOUT 60)

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/net/connection.hpp"
 #include "strider/net/frame_server.hpp"
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/net/udp_command.hpp"
 

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/policy/mlp.hpp"
 
 namespace strider::policy {

@@ -5,7 +5,7 @@
 #include <random>
 #include <set>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/policy/residual_policy.hpp"
 #include "strider_test_paths.hpp"

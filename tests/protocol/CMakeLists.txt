@@ -1,8 +1,7 @@
 set(strider_protocol_test_support ${PROJECT_SOURCE_DIR}/tests/sexp)
 strider_add_test(protocol
   SOURCES test_decoder.cpp test_perception_writer.cpp test_effectors.cpp
-          ${strider_protocol_test_support}/alloc_counter.cpp
-  DEPS strider::protocol)
+  DEPS strider::protocol strider::test_allocation_counter)
 if(TARGET test_protocol)
   target_include_directories(test_protocol PRIVATE ${strider_protocol_test_support})
 endif()
@@ -29,8 +28,8 @@ strider_add_fuzzer(perception SOURCES fuzz_perception.cpp DEPS strider::protocol
 strider_add_fuzzer(sexp SOURCES fuzz_sexp.cpp DEPS strider::sexp)
 
 # Benchmark: bench_decode (Release build; scripts/bench.sh runs it).
-strider_add_benchmark(decode SOURCES bench_decode.cpp ${strider_protocol_test_support}/alloc_counter.cpp
-  DEPS strider::protocol)
+strider_add_benchmark(decode SOURCES bench_decode.cpp
+  DEPS strider::protocol strider::test_allocation_counter)
 if(TARGET bench_decode)
   target_include_directories(bench_decode PRIVATE ${strider_protocol_test_support})
 endif()

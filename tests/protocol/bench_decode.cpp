@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "capture_files.hpp"
 #include "strider/protocol/effector_writer.hpp"
 #include "strider/protocol/perception_decoder.hpp"
@@ -30,9 +30,9 @@ const std::string& perception_with_vision() {
   return text;
 }
 
-void set_allocation_counter(benchmark::State& state, std::size_t before) {
-  state.counters["allocs_per_msg"] = benchmark::Counter(
-      static_cast<double>(strider::testing::allocation_count() - before), benchmark::Counter::kAvgIterations);
+void set_allocation_counter(benchmark::State& state, const strider::testing::AllocationCounter& counter) {
+  state.counters["allocs_per_msg"] =
+      benchmark::Counter(static_cast<double>(counter.count()), benchmark::Counter::kAvgIterations);
 }
 
 void BM_DecodePerception(benchmark::State& state) {
@@ -40,13 +40,13 @@ void BM_DecodePerception(benchmark::State& state) {
   PerceptionDecoder decoder;
   Perception p;
   if (decoder.decode(text, p)) state.SkipWithError("decode failed");
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (auto _ : state) {
     const auto err = decoder.decode(text, p);
     benchmark::DoNotOptimize(err);
     benchmark::DoNotOptimize(p.joint_angle_rad.data());
   }
-  set_allocation_counter(state, before);
+  set_allocation_counter(state, counter);
   state.counters["msg_bytes"] = static_cast<double>(text.size());
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations()) * static_cast<std::int64_t>(text.size()));
 }
@@ -56,12 +56,12 @@ void BM_ParseOnly(benchmark::State& state) {
   const std::string& text = perception_with_vision();
   strider::sexp::Document doc;
   if (doc.parse(text)) state.SkipWithError("parse failed");
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (auto _ : state) {
     const auto err = doc.parse(text);
     benchmark::DoNotOptimize(err);
   }
-  set_allocation_counter(state, before);
+  set_allocation_counter(state, counter);
 }
 BENCHMARK(BM_ParseOnly);
 
@@ -71,13 +71,13 @@ void BM_WritePerception(benchmark::State& state) {
   if (decoder.decode(perception_with_vision(), p)) state.SkipWithError("decode failed");
   PerceptionWriter writer;
   std::string_view out;
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (auto _ : state) {
     const auto err = writer.write(p, out);
     benchmark::DoNotOptimize(err);
     benchmark::DoNotOptimize(out.data());
   }
-  set_allocation_counter(state, before);
+  set_allocation_counter(state, counter);
 }
 BENCHMARK(BM_WritePerception);
 
@@ -87,13 +87,13 @@ void BM_WriteEffectors(benchmark::State& state) {
   cmd.syn = true;
   EffectorWriter writer;
   std::string_view out;
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (auto _ : state) {
     const auto err = writer.write(cmd, out);
     benchmark::DoNotOptimize(err);
     benchmark::DoNotOptimize(out.data());
   }
-  set_allocation_counter(state, before);
+  set_allocation_counter(state, counter);
 }
 BENCHMARK(BM_WriteEffectors);
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "capture_files.hpp"
 #include "strider/common/units.hpp"
 #include "strider/protocol/perception_decoder.hpp"
@@ -493,10 +493,10 @@ TEST(PerceptionDecoder, NoAllocationOnceWarm) {
   PerceptionDecoder decoder;
   Perception p;
   for (const auto& line : lines) ASSERT_TRUE(decoder.decode(line, p).ok());
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   std::size_t decoded = 0;
   for (const auto& line : lines) decoded += decoder.decode(line, p).ok() ? 1 : 0;
-  EXPECT_EQ(strider::testing::allocation_count() - before, 0u);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(decoded, lines.size());
 }
 

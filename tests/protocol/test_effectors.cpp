@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "capture_files.hpp"
 #include "strider/common/units.hpp"
 #include "strider/protocol/effector_reader.hpp"
@@ -274,12 +274,12 @@ TEST(EffectorWriter, DoesNotAllocate) {
   std::string_view out;
   ASSERT_TRUE(writer.write(cmd, out).ok());
   ASSERT_TRUE(reader.read(out, back, counters).ok());  // warm
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (int i = 0; i < 100; ++i) {
     cmd.hinge_speed_rad_s[0] = 0.01 * i;
     if (!writer.write(cmd, out).ok() || !reader.read(out, back, counters).ok()) break;
   }
-  EXPECT_EQ(strider::testing::allocation_count() - before, 0u);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(back.hinge_speed_rad_s[0], 0.99);
 }
 

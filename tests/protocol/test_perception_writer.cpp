@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "capture_files.hpp"
 #include "strider/common/units.hpp"
 #include "strider/protocol/perception_decoder.hpp"
@@ -143,11 +143,11 @@ TEST(PerceptionWriter, DoesNotAllocate) {
   const auto lines = read_lines(strider::testing::simspark_dir() / "captures" / "perception_50_type4_toes.txt");
   std::string_view out;
   for (const auto& line : lines) ASSERT_TRUE(decoder.decode(line, p).ok() && writer.write(p, out).ok());
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (const auto& line : lines) {
     if (!decoder.decode(line, p).ok() || !writer.write(p, out).ok()) break;
   }
-  EXPECT_EQ(strider::testing::allocation_count() - before, 0u);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 }  // namespace

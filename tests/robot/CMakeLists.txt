@@ -9,7 +9,7 @@ strider_add_test(robot_model
 
 strider_add_test(robot_kinematics
   SOURCES test_kinematics.cpp test_kinematics_recorded.cpp
-  DEPS strider::robot)
+  DEPS strider::robot strider::test_allocation_counter)
 
 strider_add_benchmark(robot_kinematics
   SOURCES bench_kinematics.cpp
@@ -17,4 +17,4 @@ strider_add_benchmark(robot_kinematics
 
 strider_add_test(leg_ik
   SOURCES test_leg_ik.cpp
-  DEPS strider::robot)
+  DEPS strider::robot strider::test_allocation_counter)

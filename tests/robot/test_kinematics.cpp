@@ -4,38 +4,17 @@
 #include "strider/robot/kinematics.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/robot/two_mass.hpp"
+#include "allocation_counter.hpp"
 #include "strider_test_paths.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <new>
 #include <random>
-
-// ---- Counting global operator new (this test binary only) ---------------------------------
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace strider::robot {
 namespace {
@@ -250,18 +229,18 @@ TEST_P(Fk, DoesNotAllocate) {
   std::mt19937 rng(3);
   const JointArray<double> q = random_pose(model_, rng);
   forward_kinematics(kin_, q, fk_);  // warm up
-  const long before = g_allocations.load();
+  const strider::testing::AllocationCounter counter;
   for (int i = 0; i < 100; ++i) {
     forward_kinematics(kin_, q, fk_);
     const TwoMassModel t = two_mass_model(kin_, fk_, Side::Left);
     EXPECT_GT(t.torso_mass_kg, 0.0);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
-  // The counter works: a vector allocates.
-  const long probe = g_allocations.load();
+  EXPECT_EQ(counter.count(), 0u);
+  // The counter works: an operator new call is counted.
+  const strider::testing::AllocationCounter probe;
   void* p = ::operator new(16);
   ::operator delete(p);
-  EXPECT_EQ(g_allocations.load() - probe, 1);
+  EXPECT_EQ(probe.count(), 1u);
 }
 
 // ---- Two-mass model (paper eq. (4)) ---------------------------------------------------------

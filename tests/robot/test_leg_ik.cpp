@@ -8,42 +8,21 @@
 #include "strider/robot/leg_ik.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/common/units.hpp"
+#include "allocation_counter.hpp"
 #include "strider_test_paths.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <new>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
-
-// ---- Counting global operator new (this test binary only) ---------------------------------
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace strider::robot {
 namespace {
@@ -361,10 +340,10 @@ TEST(LegIkRecorded, SquatAnglesOfTheRealServerComeBack) {
 
 TEST_P(LegIk, SolveDoesNotAllocate) {
   const BodyPose target = sole(Side::Left, LegAngles{0.0, 0.1, 0.4, -0.8, 0.4, -0.1});
-  const long before = g_allocations.load();
+  const strider::testing::AllocationCounter counter;
   double sink = 0.0;
   for (int k = 0; k < 100; ++k) sink += solve_leg_ik(leg(Side::Left), target.torso_R_body, target.torso_p_body_m).angles_rad[2];
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(std::isfinite(sink));
 }
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "capture_files.hpp"
 #include "strider/sexp/sexp.hpp"
 
@@ -219,20 +219,19 @@ TEST(SexpReader, NoAllocationOnceWarm) {
   ASSERT_FALSE(lines.empty());
   Document doc;
   for (const auto& line : lines) ASSERT_TRUE(doc.parse(line).ok());  // warm up to the largest
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   std::size_t nodes = 0;
   for (const auto& line : lines) {
     const Error err = doc.parse(line);
     nodes += doc.node_count();
     if (!err.ok()) break;
   }
-  const std::size_t after = strider::testing::allocation_count();
-  EXPECT_EQ(after - before, 0u);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_GT(nodes, lines.size());
   // The counter itself works (or the test above could not fail).
-  const std::size_t probe = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter probe;
   auto p = std::make_unique<int>(1);
-  EXPECT_EQ(strider::testing::allocation_count(), probe + 1);
+  EXPECT_EQ(probe.count(), 1u);
   EXPECT_EQ(*p, 1);
 }
 

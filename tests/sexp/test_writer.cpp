@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/sexp/sexp.hpp"
 
 namespace strider::sexp {
@@ -98,13 +98,13 @@ TEST(SexpWriter, RoundTripsThroughTheReader) {
 
 TEST(SexpWriter, DoesNotAllocate) {
   std::array<char, 256> buf{};
-  const std::size_t before = strider::testing::allocation_count();
+  const strider::testing::AllocationCounter counter;
   for (int i = 0; i < 100; ++i) {
     Writer w(buf);
     w.open("lle3").number(0.00861 * i, 5).close().open("syn").close();
     ASSERT_FALSE(w.overflowed());
   }
-  EXPECT_EQ(strider::testing::allocation_count() - before, 0u);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 }  // namespace

@@ -3,23 +3,10 @@
 // and its wire text written.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <new>
 
+#include "allocation_counter.hpp"
 #include "replay_runner.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace strider::sim::testing {
 namespace {
@@ -41,14 +28,14 @@ TEST(NoAllocation, SteppingAMovingRobotAllocatesNothing) {
     (void)w.truth(r);
   };
   for (int c = 0; c < 10; ++c) cycle(c);  // warm-up
-  const long before = g_allocations.load();
+  const strider::testing::AllocationCounter counter;
   for (int c = 10; c < 110; ++c) cycle(c);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(counter.count(), 0u);
   // The counter counts (the test would be blind otherwise).
-  const long probe = g_allocations.load();
+  const strider::testing::AllocationCounter probe;
   void* p = ::operator new(sizeof(int));  // a call, not a new-expression: never elided
   ::operator delete(p);
-  EXPECT_EQ(g_allocations.load() - probe, 1);
+  EXPECT_EQ(probe.count(), 1u);
 }
 
 }  // namespace

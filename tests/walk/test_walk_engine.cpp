@@ -9,7 +9,7 @@
 #include <cmath>
 #include <array>
 
-#include "../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/robot/kinematics.hpp"
 #include "strider/walk/walk_engine.hpp"

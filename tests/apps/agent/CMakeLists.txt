@@ -1,8 +1,8 @@
 # strider-agent: the process against a scripted server (FrameServer) replaying recorded
 # perceptions; the cycle's allocation-freedom in-process (allocation counter).
 strider_add_test(agent
-  SOURCES test_agent.cpp ../../policy/alloc_counter.cpp
-  DEPS strider::agent_core strider::net
+  SOURCES test_agent.cpp
+  DEPS strider::agent_core strider::net strider::test_allocation_counter
   TIMEOUT 120)
 if(TARGET test_agent)
   target_compile_definitions(test_agent PRIVATE STRIDER_AGENT_BIN="$<TARGET_FILE:strider-agent>")

@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "../../policy/alloc_counter.hpp"
+#include "allocation_counter.hpp"
 #include "agent_config.hpp"
 #include "agent_tick.hpp"
 #include "process.hpp"

@@ -1,0 +1,2 @@
+# The shared test helpers' own tests.
+strider_add_test(support_allocation_counter SOURCES test_allocation_counter.cpp DEPS strider::test_allocation_counter)
