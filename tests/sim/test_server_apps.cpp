@@ -6,10 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
 #include <algorithm>
 #include <chrono>
 #include <csignal>
@@ -18,13 +14,16 @@
 #include <functional>
 #include <string>
 
+#include "child_process.hpp"
+#include "loopback_udp.hpp"
 #include "strider_test_paths.hpp"
 #include "test_server_support.hpp"
 
 namespace {
 
 using server_test::Monitor;
-using server_test::Process;
+using strider::testing::ChildProcess;
+using strider::testing::send_loopback_datagram;
 
 constexpr double kMinTorsoHeight_m = 0.28;  // standing: 0.384 m; a fallen NAO's torso: < 0.15 m
 constexpr double kMinUpZ = 0.9;             // torso tilted less than 25.8 deg
@@ -36,7 +35,7 @@ struct Ports {
 };
 
 // Starts strider-sim on ephemeral ports and reads them from its first line.
-Ports start_sim(Process& sim) {
+Ports start_sim(ChildProcess& sim) {
   const auto line = sim.read_line(60.0);
   if (!line) throw std::runtime_error("strider-sim printed nothing");
   unsigned agent = 0;
@@ -100,29 +99,16 @@ Eigen::Vector2d torso_xy(const Monitor& monitor) {
   return {robots[0].world_T_torso(0, 3), robots[0].world_T_torso(1, 3)};
 }
 
-// One UDP datagram to 127.0.0.1:port (the steering socket).
-void send_udp(std::uint16_t port, const std::string& text) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  ASSERT_GE(fd, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(port);
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const auto n = ::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
-  ::close(fd);
-  ASSERT_EQ(n, static_cast<ssize_t>(text.size()));
-}
-
-void killsim(Monitor& monitor, Process& sim) {
+void killsim(Monitor& monitor, ChildProcess& sim) {
   monitor.send("(killsim)");
   EXPECT_EQ(sim.wait_exit(20.0), 0);
 }
 
 TEST(SimAndAgentOverTcp, AgentStandsFor10sInSyncMode) {
-  Process sim(sim_command());
+  ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
-  Process agent(agent_command(ports, 1));
+  ChildProcess agent(agent_command(ports, 1));
   wait_for_robots(monitor, 1);
   monitor.send("(playMode PlayOn)");
   const double wall_s = hold(monitor, kHold_s, 1);
@@ -133,11 +119,11 @@ TEST(SimAndAgentOverTcp, AgentStandsFor10sInSyncMode) {
 }
 
 TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
-  Process sim(sim_command());
+  ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
-  Process first(agent_command(ports, 1));
-  Process second(agent_command(ports, 2));
+  ChildProcess first(agent_command(ports, 1));
+  ChildProcess second(agent_command(ports, 2));
   wait_for_robots(monitor, 2);
   monitor.send("(playMode PlayOn)");
   hold(monitor, 2.0, 2);
@@ -166,10 +152,10 @@ TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
   if (std::getenv("STRIDER_SERVER_STEER_TEST") == nullptr)
     GTEST_SKIP() << "known start-up race on strider-sim; STRIDER_SERVER_STEER_TEST=1 runs it";
   constexpr double kWalk_s = 8.0;
-  Process sim(sim_command());
+  ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
-  Process agent(agent_command(ports, 1, {"--walk", "0.05", "0", "0"}));
+  ChildProcess agent(agent_command(ports, 1, {"--walk", "0.05", "0", "0"}));
   wait_for_robots(monitor, 1);
   // BeforeKickOff (the game clock stands still, so count monitor messages, one per cycle):
   // beamed; the engine crouches from the spawn posture (straight legs) and settles.
@@ -203,10 +189,10 @@ TEST(SimAndAgentOverTcp, AgentSteeredOverUdpWalksSidewaysThenStands) {
   // along x. The steering itself is tested in-process (tests/apps/agent: AgentTick).
   if (std::getenv("STRIDER_SERVER_STEER_TEST") == nullptr)
     GTEST_SKIP() << "known heading race on strider-sim; STRIDER_SERVER_STEER_TEST=1 runs it";
-  Process sim(sim_command());
+  ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
-  Process agent(agent_command(ports, 1, {"--steer-port", "0"}));
+  ChildProcess agent(agent_command(ports, 1, {"--steer-port", "0"}));
   const auto line = agent.read_line(60.0);
   ASSERT_TRUE(line.has_value());
   unsigned steer_port = 0;
@@ -220,7 +206,7 @@ TEST(SimAndAgentOverTcp, AgentSteeredOverUdpWalksSidewaysThenStands) {
   const Eigen::Vector2d start = torso_xy(monitor);
   hold(monitor, 0.5, 1);
   EXPECT_LT((torso_xy(monitor) - start).norm(), 0.03) << "no command yet: it must stand";
-  send_udp(static_cast<std::uint16_t>(steer_port), "walk 0 1 0");
+  send_loopback_datagram(static_cast<std::uint16_t>(steer_port), "walk 0 1 0");
   const double t_walk = monitor.game_time_s();
   while (torso_xy(monitor).y() - start.y() < 0.2 && monitor.game_time_s() < t_walk + 10.0) hold(monitor, 0.1, 1);
   const Eigen::Vector2d moved = torso_xy(monitor) - start;
@@ -228,7 +214,7 @@ TEST(SimAndAgentOverTcp, AgentSteeredOverUdpWalksSidewaysThenStands) {
               monitor.game_time_s() - t_walk);
   EXPECT_GE(moved.y(), 0.2);
   EXPECT_LT(std::abs(moved.x()), 0.15);
-  send_udp(static_cast<std::uint16_t>(steer_port), "stop");
+  send_loopback_datagram(static_cast<std::uint16_t>(steer_port), "stop");
   const double t_stop = monitor.game_time_s();
   double motion_m = 1.0;
   while (motion_m >= 0.03 && monitor.game_time_s() < t_stop + 10.0) {
@@ -244,7 +230,7 @@ TEST(SimAndAgentOverTcp, AgentSteeredOverUdpWalksSidewaysThenStands) {
 }
 
 TEST(SimAndAgentOverTcp, SigtermEndsTheServerCleanly) {
-  Process sim(sim_command());
+  ChildProcess sim(sim_command());
   start_sim(sim);
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait_exit(10.0), 0);

@@ -8,10 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -26,7 +24,8 @@
 #include "allocation_counter.hpp"
 #include "agent_config.hpp"
 #include "agent_tick.hpp"
-#include "process.hpp"
+#include "child_process.hpp"
+#include "loopback_udp.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
 #include "strider/net/frame_server.hpp"
@@ -45,6 +44,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace strider;
 using strider::testing::ChildProcess;
+using strider::testing::send_loopback_datagram;
 
 // The server's hinge speed clamp, from simspark/rsg/hingejoint.rsg: $PI * 351.77 / 180 (type 0).
 constexpr double kNaoMaxSpeed_rad_s = 3.14159265 * 351.77 / 180.0;
@@ -75,6 +75,12 @@ std::vector<std::string> agent_args(std::uint16_t port, std::vector<std::string>
   return a;
 }
 
+// strider-agent started with these arguments, its stdout and stderr into files in dir.
+ChildProcess start_agent(std::vector<std::string> args, const fs::path& dir) {
+  args.insert(args.begin(), STRIDER_AGENT_BIN);
+  return ChildProcess(args, dir);
+}
+
 robot::RobotModel nao() { return robot::load_robot_model(source("config/robots/nao.yaml"), 0); }
 
 // The shipped parameters; with `loose` the emergency triggers are off (a recorded standing robot
@@ -90,18 +96,6 @@ walk::WalkEngineConfig walk_config(bool loose) {
   return c;
 }
 
-// One datagram to 127.0.0.1:port through a plain POSIX socket.
-void send_udp(std::uint16_t port, const std::string& text) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  ASSERT_GE(fd, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(port);
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const auto n = ::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
-  ::close(fd);
-  ASSERT_EQ(n, static_cast<ssize_t>(text.size()));
-}
 
 // Loopback delivery is immediate but not synchronous: a moment for the datagrams to land.
 void let_datagrams_land() { std::this_thread::sleep_for(std::chrono::milliseconds(20)); }
@@ -136,8 +130,7 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
 
   net::FrameServer server;
   const fs::path dir = temp_dir("handshake");
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--sync", "--walk", "0.05", "0", "0"}), dir);
-  ASSERT_TRUE(agent.started());
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync", "--walk", "0.05", "0", "0"}), dir);
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
 
@@ -190,7 +183,7 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
 
   // The server goes away: a one-line reason and a non-zero exit.
   server.close(*id);
-  const auto status = agent.wait(10.0);
+  const auto status = agent.wait_exit(10.0);
   ASSERT_TRUE(status.has_value()) << "agent did not exit";
   EXPECT_EQ(*status, 1);
   EXPECT_EQ(agent.err(), "strider-agent: connection to 127.0.0.1:" + std::to_string(server.port()) +
@@ -200,7 +193,7 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
 TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   const auto lines = capture_lines();
   net::FrameServer server;
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--sync", "--steer-port", "0"}), temp_dir("sigterm"));
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync", "--steer-port", "0"}), temp_dir("sigterm"));
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
   ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
@@ -212,7 +205,7 @@ TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   // at once (the answered cycle was the last), without the server saying anything more.
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_TRUE(agent.signal(SIGTERM));
-  const auto status = agent.wait(10.0);
+  const auto status = agent.wait_exit(10.0);
   const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 0) << agent.err();
@@ -228,8 +221,7 @@ TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
 TEST(Agent, StopsCleanlyAfterTheRequestedCyclesInRealtimeMode) {
   const auto lines = capture_lines();
   net::FrameServer server;
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--realtime", "--cycles", "5"}),
-                     temp_dir("cycles"));
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--realtime", "--cycles", "5"}), temp_dir("cycles"));
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
   ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
@@ -239,7 +231,7 @@ TEST(Agent, StopsCleanlyAfterTheRequestedCyclesInRealtimeMode) {
     ASSERT_TRUE(reply.has_value()) << agent.err();
     EXPECT_EQ(reply->find("(syn)"), std::string_view::npos) << *reply;
   }
-  const auto status = agent.wait(10.0);
+  const auto status = agent.wait_exit(10.0);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 0) << agent.err();
   EXPECT_NE(agent.err().find("done after 5 cycles"), std::string::npos) << agent.err();
@@ -254,7 +246,7 @@ TEST(Agent, ServerPicksTheUnumAndSecondsOfServerTimeEndTheSession) {
   net::FrameServer server;
   auto args = agent_args(server.port(), {"--seconds", "0.1"});
   args[7] = "0";  // --unum 0
-  ChildProcess agent(STRIDER_AGENT_BIN, args, temp_dir("unum0"));
+  ChildProcess agent = start_agent(args, temp_dir("unum0"));
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
   ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
@@ -272,7 +264,7 @@ TEST(Agent, ServerPicksTheUnumAndSecondsOfServerTimeEndTheSession) {
   ASSERT_TRUE(std::regex_search(replies[2], m, beam)) << replies[2];
   EXPECT_NEAR(std::stod(m[1].str()), config.start.x_m[0], 1e-4);
   EXPECT_NEAR(std::stod(m[2].str()), config.start.y_m[0], 1e-4);
-  const auto status = agent.wait(10.0);
+  const auto status = agent.wait_exit(10.0);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 0) << agent.err();
   EXPECT_NE(agent.err().find("done after 6 cycles"), std::string::npos) << agent.err();
@@ -280,12 +272,12 @@ TEST(Agent, ServerPicksTheUnumAndSecondsOfServerTimeEndTheSession) {
 
 TEST(Agent, SilentServerEndsTheAgentAfterTheReadTimeout) {
   net::FrameServer server;
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(server.port(), {"--read-timeout-s", "0.3"}), temp_dir("silent"));
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--read-timeout-s", "0.3"}), temp_dir("silent"));
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
   ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());  // the scene; then say nothing
   const auto t0 = std::chrono::steady_clock::now();
-  const auto status = agent.wait(10.0);
+  const auto status = agent.wait_exit(10.0);
   const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 1);
@@ -300,8 +292,8 @@ TEST(Agent, RefusedConnectionIsOneLineAndNonZero) {
     net::FrameServer probe;  // a port that was free a moment ago, and is closed now
     port = probe.port();
   }
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(port), temp_dir("refused"));
-  const auto status = agent.wait(kStartTimeout_s);
+  ChildProcess agent = start_agent(agent_args(port), temp_dir("refused"));
+  const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 1);
   EXPECT_EQ(agent.err(), "strider-agent: cannot connect to 127.0.0.1:" + std::to_string(port) +
@@ -316,8 +308,8 @@ TEST(Agent, ConfigurationErrorNamesFileKeyValueAndRange) {
   text.replace(pos, 10, "port: 70000");
   const fs::path bad = dir / "agent.yaml";
   std::ofstream(bad) << text;
-  ChildProcess agent(STRIDER_AGENT_BIN, {"--config", bad.string(), "--params", source("params").string()}, dir);
-  const auto status = agent.wait(kStartTimeout_s);
+  ChildProcess agent = start_agent({"--config", bad.string(), "--params", source("params").string()}, dir);
+  const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
   EXPECT_EQ(agent.err(), "strider-agent: " + bad.string() + ": agent.server.port = 70000 is outside [1, 65535]\n");
@@ -325,8 +317,8 @@ TEST(Agent, ConfigurationErrorNamesFileKeyValueAndRange) {
 
 TEST(Agent, WalkFlagOutOfRangeNamesTheFlagValueAndRange) {
   const fs::path dir = temp_dir("badwalk");
-  ChildProcess agent(STRIDER_AGENT_BIN, agent_args(1, {"--walk", "0.2", "0", "0"}), dir);
-  const auto status = agent.wait(kStartTimeout_s);
+  ChildProcess agent = start_agent(agent_args(1, {"--walk", "0.2", "0", "0"}), dir);
+  const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
   EXPECT_EQ(agent.err(), "strider-agent: --walk X = 0.2 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m "
@@ -414,22 +406,22 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
 
   // X = VX * max_step_length_m, Y = VY * max_step_width_m, alpha = TURN_RATE * 2 * (T_ss + T_ds),
   // with the numbers of params/walk.yaml: 0.1 m, 0.05 m, 0.2 s + 0 s, 20 deg.
-  send_udp(listener.port(), "walk 0.5 -0.5 0.3");
+  send_loopback_datagram(listener.port(), "walk 0.5 -0.5 0.3");
   let_datagrams_land();
   cycle();
   EXPECT_TRUE(tick.request().walk);
   EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.05);
   EXPECT_DOUBLE_EQ(tick.request().command.step_width_m, -0.025);
   EXPECT_NEAR(tick.request().command.step_angle_rad, 0.3 * 2 * 0.2, 1e-12);
-  send_udp(listener.port(), "walk 0 0 -5");  // -2 rad per two steps: clamped to -20 deg
+  send_loopback_datagram(listener.port(), "walk 0 0 -5");  // -2 rad per two steps: clamped to -20 deg
   let_datagrams_land();
   cycle();
   EXPECT_NEAR(tick.request().command.step_angle_rad, -deg_to_rad(20.0), 1e-12);
 
   // Malformed ones are counted and ignored, so is one longer than the listener's buffer.
-  send_udp(listener.port(), "walk 2 0 0");
-  send_udp(listener.port(), "run 1 0 0");
-  send_udp(listener.port(), "walk 1 0 0" + std::string(net::kMaxSteeringDatagramBytes, ' '));
+  send_loopback_datagram(listener.port(), "walk 2 0 0");
+  send_loopback_datagram(listener.port(), "run 1 0 0");
+  send_loopback_datagram(listener.port(), "walk 1 0 0" + std::string(net::kMaxSteeringDatagramBytes, ' '));
   let_datagrams_land();
   cycle();
   EXPECT_EQ(tick.steering_malformed(), 3u);
@@ -437,14 +429,14 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   EXPECT_NEAR(tick.request().command.step_angle_rad, -deg_to_rad(20.0), 1e-12);
 
   // Out of order by GAME_TIME: stale, ignored.
-  send_udp(listener.port(), "walk 1 0 0 10.0");
-  send_udp(listener.port(), "walk -1 0 0 9.98");
+  send_loopback_datagram(listener.port(), "walk 1 0 0 10.0");
+  send_loopback_datagram(listener.port(), "walk -1 0 0 9.98");
   let_datagrams_land();
   cycle();
   EXPECT_EQ(tick.steering().stale(), 1u);
   EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.1);
 
-  send_udp(listener.port(), "stop");
+  send_loopback_datagram(listener.port(), "stop");
   let_datagrams_land();
   cycle();
   EXPECT_FALSE(tick.request().walk);
@@ -453,8 +445,8 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
 
 TEST(Agent, DescribeParamsDocumentsEveryFile) {
   const fs::path dir = temp_dir("describe");
-  ChildProcess agent(STRIDER_AGENT_BIN, {"--describe-params"}, dir);
-  const auto status = agent.wait(kStartTimeout_s);
+  ChildProcess agent = start_agent({"--describe-params"}, dir);
+  const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 0);
   const std::string out = agent.out();
@@ -467,8 +459,8 @@ TEST(Agent, DescribeParamsDocumentsEveryFile) {
 
 TEST(Agent, ShippedFilesLoadAndDefaultsRoundTrip) {
   const fs::path dir = temp_dir("defaults");
-  ChildProcess agent(STRIDER_AGENT_BIN, {"--write-default-params", dir.string()}, dir);
-  ASSERT_EQ(agent.wait(kStartTimeout_s).value_or(-1), 0) << agent.err();
+  ChildProcess agent = start_agent({"--write-default-params", dir.string()}, dir);
+  ASSERT_EQ(agent.wait_exit(kStartTimeout_s).value_or(-1), 0) << agent.err();
   EXPECT_EQ(params::load<agent::AgentConfig>(dir / "agent.yaml").start.x_m, params::defaults<agent::AgentConfig>().start.x_m);
   EXPECT_EQ(params::load<control::WalkParams>(dir / "walk.yaml").planners.footsteps.max_step_length_m,
             params::defaults<control::WalkParams>().planners.footsteps.max_step_length_m);
@@ -487,9 +479,9 @@ TEST(Agent, BadPolicyFileIsAConfigurationError) {
   ASSERT_NE(pos, std::string::npos);
   text.replace(pos, 8, "file: \"missing.policy\"");
   std::ofstream(dir / "params/walk_machine.yaml") << text;
-  ChildProcess agent(STRIDER_AGENT_BIN, {"--config", source("config/agent.yaml").string(), "--params",
-                                         (dir / "params").string(), "--port", "1"}, dir);
-  const auto status = agent.wait(kStartTimeout_s);
+  ChildProcess agent = start_agent({"--config", source("config/agent.yaml").string(), "--params",
+                                    (dir / "params").string(), "--port", "1"}, dir);
+  const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
   const std::string err = agent.err();
@@ -518,7 +510,8 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   std::size_t walking_cycles = 0;
   std::size_t allocations = 0;
   for (std::size_t k = 20; k < lines.size(); ++k) {
-    if (k % 50 == 0) send_udp(listener.port(), datagrams[(k / 50) % std::size(datagrams)]);  // outside the count
+    if (k % 50 == 0)  // outside the count
+      send_loopback_datagram(listener.port(), datagrams[(k / 50) % std::size(datagrams)]);
     const strider::testing::AllocationCounter counter;
     if (decoder.decode(lines[k], perception)) continue;
     protocol::EffectorCommand cmd = tick.step(perception, protocol::PlayMode::PlayOn);
