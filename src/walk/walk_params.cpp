@@ -75,4 +75,14 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
             .doc = "Highest COM height the policy may set."});
 }
 
+std::optional<std::filesystem::path> resolve_policy_path(const std::string& file,
+                                                         const std::filesystem::path& params_dir) {
+  namespace fs = std::filesystem;
+  if (file.empty()) return std::nullopt;
+  if (fs::path(file).is_absolute()) return fs::path(file);
+  fs::path dir = fs::absolute(params_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing separator
+  return dir.parent_path() / file;
+}
+
 }  // namespace strider::walk

@@ -5,6 +5,8 @@
 // step and double-support times belong to the planners (params/walk.yaml) and reach the state
 // machine as plain numbers (PhaseTimings).
 
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include "strider/common/params.hpp"
@@ -38,5 +40,11 @@ struct WalkMachineParams {
 };
 
 void declare_params(params::Block& root, WalkMachineParams& p);
+
+// Where the weights file of walk_machine.policy.file (`file`) is: nullopt when it is empty; a
+// relative path is taken from the parameter folder's parent (the repository root for the
+// shipped params/). The agent and the scenarios load the policy from it.
+std::optional<std::filesystem::path> resolve_policy_path(const std::string& file,
+                                                         const std::filesystem::path& params_dir);
 
 }  // namespace strider::walk

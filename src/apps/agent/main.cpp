@@ -75,16 +75,6 @@ std::vector<std::string> join_walk_flag(int argc, char** argv) {
   return out;
 }
 
-// The policy file of walk_machine.policy.file: empty = none; a relative path is taken from the
-// parameter folder's parent (the repository root for the shipped params/).
-std::optional<fs::path> policy_path(const std::string& file, const fs::path& params_dir) {
-  if (file.empty()) return std::nullopt;
-  if (fs::path(file).is_absolute()) return fs::path(file);
-  fs::path dir = fs::absolute(params_dir).lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing separator
-  return dir.parent_path() / file;
-}
-
 const char* signal_name(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 bool team_name_valid(const std::string& team) {
@@ -193,7 +183,7 @@ int run(int argc, char** argv) {
   const fs::path robot_file = fs::path(config.robot_file).is_absolute() ? fs::path(config.robot_file)
                                                                          : config_dir / config.robot_file;
   const robot::RobotModel model = robot::load_robot_model(robot_file, config.robot_type);
-  policy::ResidualPolicy policy = policy::ResidualPolicy::from_file(policy_path(walk_config.machine.policy_file, params_dir));
+  policy::ResidualPolicy policy = policy::ResidualPolicy::from_file(walk::resolve_policy_path(walk_config.machine.policy_file, params_dir));
 
   std::optional<net::UdpCommandListener> listener;
   if (steer) {
