@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace strider::scenario {
 
@@ -82,6 +83,27 @@ double joint_angular_displacement_rad(std::span<const CycleRow> rows, std::span<
     for (JointId j : joints)
       sum += std::abs(rows[i].joint_angle_rad[index(j)] - rows[i - 1].joint_angle_rad[index(j)]);
   return sum;
+}
+
+std::vector<double> section_angular_displacement_rad(std::span<const CycleRow> rows,
+                                                     std::span<const JointId> joints, double section_m,
+                                                     std::size_t sections) {
+  if (!(section_m > 0.0) || sections == 0)
+    throw std::invalid_argument("section_angular_displacement_rad: section_m must be > 0 and sections >= 1");
+  std::vector<double> sum(sections, 0.0);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double d = std::hypot(rows[i].torso_x_m - rows.front().torso_x_m, rows[i].torso_y_m - rows.front().torso_y_m);
+    const auto k = std::min(static_cast<std::size_t>(d / section_m), sections - 1);
+    for (JointId j : joints) sum[k] += std::abs(rows[i].joint_angle_rad[index(j)] - rows[i - 1].joint_angle_rad[index(j)]);
+  }
+  return sum;
+}
+
+double path_length_m(std::span<const CycleRow> rows) {
+  double path = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    path += std::hypot(rows[i].torso_x_m - rows[i - 1].torso_x_m, rows[i].torso_y_m - rows[i - 1].torso_y_m);
+  return path;
 }
 
 double ground_distance_m(std::span<const CycleRow> rows) {

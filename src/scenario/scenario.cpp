@@ -16,9 +16,11 @@
 #include "strider/control/lqg.hpp"
 #include "strider/planning/hip_planner.hpp"
 #include "strider/planning/walk_params.hpp"
+#include "strider/policy/residual_policy.hpp"
 #include "strider/robot/kinematics.hpp"
 #include "strider/robot/two_mass.hpp"
 #include "strider/scenario/metrics.hpp"
+#include "strider/scenario/stability_course.hpp"
 
 namespace strider::scenario {
 
@@ -32,8 +34,12 @@ constexpr double kSettle_s = 1.0;
 // One episode: a world, the walk tick, the log.
 class Episode {
  public:
-  Episode(ScenarioWorld& world, const walk::WalkEngineConfig& config, int episode, std::size_t max_cycles)
-      : world_(world), engine_(world.model(), config), episode_(episode) {
+  // The walk runs its own copy of `network` (nullopt: zero residuals).
+  Episode(ScenarioWorld& world, const walk::WalkEngineConfig& config, const std::optional<policy::Mlp>& network,
+          int episode, std::size_t max_cycles)
+      : world_(world),
+        engine_(world.model(), config, network ? policy::ResidualPolicy(*network) : policy::ResidualPolicy()),
+        episode_(episode) {
     log_.reserve(max_cycles + static_cast<std::size_t>(kSettle_s / kCycle_s) + 2);
   }
 
@@ -161,6 +167,22 @@ std::vector<Result> run_episodes(int n, const RunOptions& options, std::string_v
 
 std::uint64_t episode_seed(const RunOptions& o, int e) { return o.seed * 1000003ULL + static_cast<std::uint64_t>(e); }
 
+// Mean and SD of one field over the episodes (only those with the flag `only` set, if given).
+template <typename E>
+MeanSd mean_sd_of(const std::vector<E>& episodes, double E::*field, bool E::*only = nullptr) {
+  std::vector<double> v;
+  v.reserve(episodes.size());
+  for (const E& e : episodes)
+    if (only == nullptr || e.*only) v.push_back(e.*field);
+  return mean_sd(v);
+}
+
+// How many episodes have the flag set.
+template <typename E>
+int count_of(const std::vector<E>& episodes, bool E::*flag) {
+  return static_cast<int>(std::count_if(episodes.begin(), episodes.end(), [&](const E& e) { return e.*flag; }));
+}
+
 template <typename... Args>
 std::string line(const char* fmt, Args... args) {
   char text[256];
@@ -188,7 +210,7 @@ ScenarioResult run_omni(const WorldFactory& make_world, const RunOptions& o) {
   ScenarioResult res;
   res.name = "omni";
   auto world = make_world(episode_seed(o, 0));
-  Episode ep(*world, o.walk, 0, cycles_for(end_s));
+  Episode ep(*world, o.walk, o.policy, 0, cycles_for(end_s));
   ep.start(0.0, 0.0, 0.0);
   bool fell = false;
   while (ep.time_s() < end_s - 1e-9 && !fell) {
@@ -266,7 +288,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
     MaxSpeedEpisode r;
     {  // to the halfway line (x = 0) from 10 m before it
       auto world = make_world(episode_seed(o, e));
-      Episode ep(*world, o.walk, e, cycles_for(cap_s));
+      Episode ep(*world, o.walk, o.policy, e, cycles_for(cap_s));
       ep.start(-distance_m, 0.0, 0.0);
       const double x0 = ep.truth().world_p_torso_m.x();
       while (ep.time_s() < cap_s && !r.fell && ep.truth().world_p_torso_m.x() < x0 + distance_m)
@@ -279,7 +301,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
     }
     {  // eq. (10) over a 10 s walk
       auto world = make_world(episode_seed(o, e) + 7);
-      Episode ep(*world, o.walk, e, cycles_for(fitness_s));
+      Episode ep(*world, o.walk, o.policy, e, cycles_for(fitness_s));
       ep.start(-distance_m, 0.0, 0.0);
       const Eigen::Vector3d p0 = ep.truth().world_p_torso_m;
       while (ep.time_s() < fitness_s - 1e-9 && !r.fit_fell) r.fit_fell = ep.cycle(full, true);
@@ -330,74 +352,59 @@ inline constexpr double kStabilityEndHeight_m = 0.3;  // the paper's episode end
 
 struct StabilityEpisode {
   RunLog log;
+  CourseStart start;
   double length_s = 0, speed_m_s = 0, ret = 0;
   bool ended_low = false;
 };
 
 ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o) {
-  const double s = o.time_scale;
-  const double cap_s = 60.0 * s;
+  if (!(o.stability_cap_s > 0.0)) throw std::invalid_argument("stability_cap_s must be > 0");
+  const double cap_s = o.stability_cap_s * o.time_scale;
   const int n = o.episodes > 0 ? o.episodes : 4;
-  const double half_m = 1.0;  // the 2 m square around the field's centre
-  const double T = step_period(o);
-  const double max_alpha = o.walk.walk.planners.footsteps.max_step_angle_rad;
-  const double full_x = o.walk.walk.planners.footsteps.max_step_length_m;
+  const StabilityCourseParams course_params = stability_course_params(o.walk.walk.planners);
   auto eps = run_episodes<StabilityEpisode>(n, o, "stability", [&](int e) {
-    std::mt19937_64 rng(episode_seed(o, e));
-    std::uniform_real_distribution<double> u(-half_m, half_m), heading(-std::numbers::pi, std::numbers::pi),
-        rate(deg_to_rad(30.0), deg_to_rad(60.0));
-    std::bernoulli_distribution sign(0.5);
+    StabilityCourse course(course_params);
     StabilityEpisode r;
+    r.start = course.reset(episode_seed(o, e));
     auto world = make_world(episode_seed(o, e));
-    Episode ep(*world, o.walk, e, cycles_for(cap_s));
-    ep.start(u(rng), u(rng), heading(rng));
-    bool turning = false;
-    double alpha = 0.0;
+    Episode ep(*world, o.walk, o.policy, e, cycles_for(cap_s));
+    ep.start(r.start.x_m, r.start.y_m, r.start.yaw_rad);
     while (ep.time_s() < cap_s) {
-      const GroundTruth& g = ep.truth();
-      if (g.world_p_torso_m.z() < kStabilityEndHeight_m && ep.time_s() > 0.0) { r.ended_low = true; break; }
-      const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
-      const bool outside = std::abs(px) > half_m || std::abs(py) > half_m;
-      const double to_centre = std::atan2(-py, -px);
-      const bool facing = std::abs(angle_difference(to_centre, g.yaw_rad())) < deg_to_rad(15.0);
-      if (!turning && outside && !facing) {
-        turning = true;
-        // alpha per two steps for the turn rate (footstep_planner.hpp)
-        alpha = std::clamp(rate(rng) * 2.0 * T, 0.0, max_alpha) * (sign(rng) ? 1.0 : -1.0);
-      }
-      if (turning && (facing || !outside)) turning = false;
-      ep.cycle({full_x, 0.0, turning ? alpha : 0.0}, true);
+      if (ep.truth().world_p_torso_m.z() < kStabilityEndHeight_m && ep.time_s() > 0.0) { r.ended_low = true; break; }
+      ep.cycle(course.command(ep.truth()), true);
     }
     const auto& rows = ep.log().rows();
     r.length_s = ep.time_s();
-    double path = 0.0;
-    for (std::size_t i = 1; i < rows.size(); ++i)
-      path += std::hypot(rows[i].torso_x_m - rows[i - 1].torso_x_m, rows[i].torso_y_m - rows[i - 1].torso_y_m);
-    r.speed_m_s = path / std::max(r.length_s, kCycle_s);
+    r.speed_m_s = path_length_m(rows) / std::max(r.length_s, kCycle_s);
     r.ret = ppo_return(rows);
     r.log = std::move(ep.log());
     return r;
   });
   ScenarioResult res;
   res.name = "stability";
-  std::vector<double> len, spd, ret;
-  int low = 0;
-  for (const auto& r : eps) {
-    len.push_back(r.length_s);
-    spd.push_back(r.speed_m_s);
-    ret.push_back(r.ret);
-    low += r.ended_low ? 1 : 0;
-  }
-  const MeanSd l = mean_sd(len), v = mean_sd(spd), g = mean_sd(ret);
-  res.metrics = {{"episodes", static_cast<double>(n), ""},     {"time_cap", cap_s, "s"},
-                 {"ended_low", static_cast<double>(low), ""},   {"length_mean", l.mean, "s"},
-                 {"length_sd", l.sd, "s"},                      {"speed_mean", v.mean, "m/s"},
-                 {"speed_sd", v.sd, "m/s"},                     {"return_mean", g.mean, ""},
-                 {"return_sd", g.sd, ""}};
-  res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m", n, cap_s, low,
-                             kStabilityEndHeight_m));
+  const MeanSd l = mean_sd_of(eps, &StabilityEpisode::length_s), v = mean_sd_of(eps, &StabilityEpisode::speed_m_s),
+               g = mean_sd_of(eps, &StabilityEpisode::ret);
+  const int low = count_of(eps, &StabilityEpisode::ended_low);
+  res.metrics = {{"episodes", static_cast<double>(n), ""},      {"time_cap", cap_s, "s"},
+                 {"ended_low", static_cast<double>(low), ""},    {"reached_cap", static_cast<double>(n - low), ""},
+                 {"length_mean", l.mean, "s"},                   {"length_sd", l.sd, "s"},
+                 {"speed_mean", v.mean, "m/s"},                  {"speed_sd", v.sd, "m/s"},
+                 {"return_mean", g.mean, ""},                    {"return_sd", g.sd, ""}};
+  res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m, %d reached the cap", n,
+                             cap_s, low, kStabilityEndHeight_m, n - low));
   res.summary.push_back(line("episode length %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, eq. (11) return %.2f +- %.2f",
                              l.mean, l.sd, v.mean, v.sd, g.mean, g.sd));
+  Table table{"episodes",
+              {"episode", "seed", "start_x_m", "start_y_m", "start_yaw_rad", "length_s", "speed_m_s", "return",
+               "ended_low", "reached_cap"},
+              {}};
+  for (std::size_t e = 0; e < eps.size(); ++e) {
+    const StabilityEpisode& r = eps[e];
+    table.rows.push_back({static_cast<double>(e), static_cast<double>(episode_seed(o, static_cast<int>(e))),
+                          r.start.x_m, r.start.y_m, r.start.yaw_rad, r.length_s, r.speed_m_s, r.ret,
+                          r.ended_low ? 1.0 : 0.0, r.ended_low ? 0.0 : 1.0});
+  }
+  res.tables.push_back(std::move(table));
   res.log = std::move(eps.front().log);
   return res;
 }
@@ -405,10 +412,13 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
 // ---------------------------------------------------------------------------------------------
 // straight
 
+constexpr double kSection_m = 1.0;  // the paper's Figure 11: displacement per metre of the path
+
 struct StraightEpisode {
   RunLog log;
   bool success = false;
-  double speed_m_s = 0, arm_per_m = 0, all_per_m = 0;
+  double time_s = 0, distance_m = 0, speed_m_s = 0, arm_per_m = 0, all_per_m = 0;
+  std::vector<double> arm_section_rad, all_section_rad;
 };
 
 constexpr double kHeadingGain = 1.0;  // turn rate (rad/s) per rad of heading error
@@ -421,6 +431,7 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   const double T = step_period(o);
   const double max_alpha = o.walk.walk.planners.footsteps.max_step_angle_rad;
   const double full_x = o.walk.walk.planners.footsteps.max_step_length_m;
+  const auto sections = static_cast<std::size_t>(std::ceil(length_m / kSection_m - 1e-9));
   std::vector<JointId> arms, all;
   for (Side side : {Side::Left, Side::Right})
     for (JointId j : arm_joints(side)) arms.push_back(j);
@@ -428,7 +439,7 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   auto eps = run_episodes<StraightEpisode>(n, o, "straight", [&](int e) {
     StraightEpisode r;
     auto world = make_world(episode_seed(o, e));
-    Episode ep(*world, o.walk, e, cycles_for(cap_s));
+    Episode ep(*world, o.walk, o.policy, e, cycles_for(cap_s));
     const double x_start = -length_m / 2;
     ep.start(x_start, 0.0, 0.0);
     const double goal_x = ep.truth().world_p_torso_m.x() + length_m;
@@ -443,26 +454,29 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
     }
     const auto& rows = ep.log().rows();
     r.success = !fell && ep.truth().world_p_torso_m.x() >= goal_x;
-    const double dist = std::max(ground_distance_m(rows), 1e-3);
-    r.speed_m_s = ground_distance_m(rows) / std::max(ep.time_s(), kCycle_s);
+    r.time_s = ep.time_s();
+    r.distance_m = ground_distance_m(rows);
+    const double dist = std::max(r.distance_m, 1e-3);
+    r.speed_m_s = r.distance_m / std::max(r.time_s, kCycle_s);
     r.arm_per_m = joint_angular_displacement_rad(rows, arms) / dist;
     r.all_per_m = joint_angular_displacement_rad(rows, all) / dist;
+    r.arm_section_rad = section_angular_displacement_rad(rows, arms, kSection_m, sections);
+    r.all_section_rad = section_angular_displacement_rad(rows, all, kSection_m, sections);
     r.log = std::move(ep.log());
     return r;
   });
   ScenarioResult res;
   res.name = "straight";
-  std::vector<double> spd, arm, alls;
-  int ok = 0;
-  for (const auto& r : eps) {
-    ok += r.success ? 1 : 0;
-    spd.push_back(r.speed_m_s);
-    arm.push_back(r.arm_per_m);
-    alls.push_back(r.all_per_m);
-  }
-  const MeanSd v = mean_sd(spd), a = mean_sd(arm), j = mean_sd(alls);
+  const int ok = count_of(eps, &StraightEpisode::success);
+  const MeanSd v = mean_sd_of(eps, &StraightEpisode::speed_m_s), a = mean_sd_of(eps, &StraightEpisode::arm_per_m),
+               j = mean_sd_of(eps, &StraightEpisode::all_per_m);
+  constexpr bool StraightEpisode::*kWon = &StraightEpisode::success;
+  const MeanSd wv = mean_sd_of(eps, &StraightEpisode::speed_m_s, kWon),
+               wa = mean_sd_of(eps, &StraightEpisode::arm_per_m, kWon),
+               wj = mean_sd_of(eps, &StraightEpisode::all_per_m, kWon);
   res.metrics = {{"episodes", static_cast<double>(n), ""},
                  {"length", length_m, "m"},
+                 {"successes", static_cast<double>(ok), ""},
                  {"success_rate", static_cast<double>(ok) / n, ""},
                  {"speed_mean", v.mean, "m/s"},
                  {"speed_sd", v.sd, "m/s"},
@@ -470,6 +484,51 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
                  {"all_displacement_per_m", j.mean, "rad/m"}};
   res.summary.push_back(line("%d/%d walked the %.1f m line; mean speed %.3f +- %.3f m/s", ok, n, length_m, v.mean, v.sd));
   res.summary.push_back(line("angular displacement per metre: arms %.2f rad/m, all joints %.2f rad/m", a.mean, j.mean));
+  Table sect{"sections",
+             {"section", "start_m", "end_m", "successful_episodes", "arm_displacement_mean_rad",
+              "arm_displacement_sd_rad", "all_displacement_mean_rad", "all_displacement_sd_rad"},
+             {}};
+  // The successful episodes' figures (the paper's: Figure 10's speeds, Figure 11's displacement);
+  // only when there are some.
+  if (ok > 0) {
+    res.metrics.push_back({"success_speed_mean", wv.mean, "m/s"});
+    res.metrics.push_back({"success_speed_sd", wv.sd, "m/s"});
+    res.metrics.push_back({"success_arm_displacement_per_m", wa.mean, "rad/m"});
+    res.metrics.push_back({"success_all_displacement_per_m", wj.mean, "rad/m"});
+    res.summary.push_back(line("successful episodes: mean speed %.3f +- %.3f m/s, displacement per metre arms %.2f, "
+                               "all joints %.2f rad/m",
+                               wv.mean, wv.sd, wa.mean, wj.mean));
+    if (ok > 1 && wv.sd == 0.0)
+      res.summary.push_back("the successful episodes are identical: every one starts at the same pose and this world "
+                            "has no randomness that reaches the walk");
+    for (std::size_t k = 0; k < sections; ++k) {
+      std::vector<double> arm_k, all_k;
+      for (const auto& r : eps)
+        if (r.success) {
+          arm_k.push_back(r.arm_section_rad[k]);
+          all_k.push_back(r.all_section_rad[k]);
+        }
+      const MeanSd sa = mean_sd(arm_k), sj = mean_sd(all_k);
+      const std::string key = "section" + std::to_string(k) + "_";
+      res.metrics.push_back({key + "arm_displacement", sa.mean, "rad"});
+      res.metrics.push_back({key + "all_displacement", sj.mean, "rad"});
+      sect.rows.push_back({static_cast<double>(k), k * kSection_m, std::min((k + 1) * kSection_m, length_m),
+                           static_cast<double>(ok), sa.mean, sa.sd, sj.mean, sj.sd});
+    }
+  } else {
+    res.summary.push_back("no successful episode: no per-section displacement");
+  }
+  Table table{"episodes",
+              {"episode", "seed", "success", "time_s", "distance_m", "speed_m_s", "arm_displacement_per_m_rad",
+               "all_displacement_per_m_rad"},
+              {}};
+  for (std::size_t e = 0; e < eps.size(); ++e) {
+    const StraightEpisode& r = eps[e];
+    table.rows.push_back({static_cast<double>(e), static_cast<double>(episode_seed(o, static_cast<int>(e))),
+                          r.success ? 1.0 : 0.0, r.time_s, r.distance_m, r.speed_m_s, r.arm_per_m, r.all_per_m});
+  }
+  res.tables.push_back(std::move(table));
+  res.tables.push_back(std::move(sect));
   res.log = std::move(eps.front().log);
   return res;
 }
@@ -667,7 +726,7 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
     r.direction = static_cast<std::size_t>(e) % kPushDirections.size();
     r.impulse_n_s = e < pushed ? kPushStep_n_s * (e / static_cast<int>(kPushDirections.size()) + 1) : 0.0;
     auto world = make_world(episode_seed(o, e));
-    Episode ep(*world, o.walk, e, cycles_for(before_s + after_s));
+    Episode ep(*world, o.walk, o.policy, e, cycles_for(before_s + after_s));
     ep.start(kPushStartX_m, 0.0, 0.0);
     bool fell = false;
     while (ep.time_s() < before_s - 1e-9 && !fell) fell = ep.cycle(full, true);
@@ -776,10 +835,10 @@ ScenarioResult run_models(const WorldFactory& make_world, const RunOptions& o) {
 
 RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
                             const std::vector<CommandSegment>& segments, double x_m, double y_m,
-                            double yaw_rad) {
+                            double yaw_rad, const std::optional<policy::Mlp>& policy) {
   double total = 0.0;
   for (const auto& s : segments) total += s.duration_s;
-  Episode ep(world, config, 0, cycles_for(total));
+  Episode ep(world, config, policy, 0, cycles_for(total));
   ep.start(x_m, y_m, yaw_rad);
   double end = 0.0;
   for (const auto& s : segments) {
@@ -862,6 +921,141 @@ void write_metrics_json(const ScenarioResult& result, const std::filesystem::pat
   const bool bad = std::ferror(f) != 0;
   std::fclose(f);
   if (bad) throw std::runtime_error("error writing " + file.string());
+}
+
+namespace {
+
+std::optional<double> find_metric(const ScenarioResult& r, std::string_view key) {
+  for (const auto& m : r.metrics)
+    if (m.key == key) return m.value;
+  return std::nullopt;
+}
+
+// "+12.3 %" for policy against baseline; beyond 100 times the baseline (an arm that does not
+// move without the policy) "> x100".
+std::string change(double baseline, double with_policy) {
+  if (baseline == with_policy) return "+0.0 %";
+  if (std::abs(with_policy) > 100.0 * std::abs(baseline)) return "> x100";
+  return line("%+.1f %%", 100.0 * (with_policy / baseline - 1.0));
+}
+
+std::vector<std::string> stability_table(const PolicyComparison& c) {
+  std::vector<std::string> out;
+  const ScenarioResult& b = c.baseline;
+  out.push_back(line("stability: %.0f episodes per arm over the same seeds, time cap %.1f s (the paper has none)",
+                     b.value("episodes"), b.value("time_cap")));
+  out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   reached cap");
+  for (const ScenarioResult* r : {&c.baseline, &c.with_policy}) {
+    const std::string arm = r == &c.baseline ? "baseline (no policy)" : "policy " + c.policy_source;
+    out.push_back(line("%-26.26s %8.0f   %10.2f +- %-10.2f    %7.3f +- %-7.3f     %5.0f", arm.c_str(),
+                       r->value("episodes"), r->value("length_mean"), r->value("length_sd"), r->value("speed_mean"),
+                       r->value("speed_sd"), r->value("reached_cap")));
+  }
+  out.push_back(line("policy vs baseline: episode length %s, speed %s",
+                     change(b.value("length_mean"), c.with_policy.value("length_mean")).c_str(),
+                     change(b.value("speed_mean"), c.with_policy.value("speed_mean")).c_str()));
+  return out;
+}
+
+std::vector<std::string> straight_table(const PolicyComparison& c) {
+  std::vector<std::string> out;
+  const ScenarioResult& b = c.baseline;
+  const ScenarioResult& p = c.with_policy;
+  out.push_back(line("straight: %.1f m, %.0f episodes per arm over the same seeds; speed and displacement over the "
+                     "successful episodes (the paper's Figures 10 and 11)",
+                     b.value("length"), b.value("episodes")));
+  out.push_back("arm                        success   speed mean +- SD (m/s)   arms (rad/m)   all joints (rad/m)");
+  for (const ScenarioResult* r : {&b, &p}) {
+    const std::string arm = r == &b ? "baseline (no policy)" : "policy " + c.policy_source;
+    if (find_metric(*r, "success_speed_mean"))
+      out.push_back(line("%-26.26s %3.0f/%-3.0f    %7.3f +- %-7.3f      %9.3f      %9.3f", arm.c_str(),
+                         r->value("successes"), r->value("episodes"), r->value("success_speed_mean"),
+                         r->value("success_speed_sd"), r->value("success_arm_displacement_per_m"),
+                         r->value("success_all_displacement_per_m")));
+    else
+      out.push_back(line("%-26.26s %3.0f/%-3.0f    (no successful episode)", arm.c_str(), r->value("successes"),
+                         r->value("episodes")));
+  }
+  if (!find_metric(b, "success_speed_mean") || !find_metric(p, "success_speed_mean")) return out;
+  if (b.value("successes") > 1 && b.value("success_speed_sd") == 0.0 && p.value("success_speed_sd") == 0.0)
+    out.push_back("(the successful episodes of each arm are identical: every one starts at the same pose and this "
+                  "world has no randomness that reaches the walk)");
+  out.push_back(line("policy vs baseline: speed %s, arm displacement per metre %s, all joints %s",
+                     change(b.value("success_speed_mean"), p.value("success_speed_mean")).c_str(),
+                     change(b.value("success_arm_displacement_per_m"), p.value("success_arm_displacement_per_m")).c_str(),
+                     change(b.value("success_all_displacement_per_m"), p.value("success_all_displacement_per_m")).c_str()));
+  out.push_back("angular displacement per section (rad, mean over the successful episodes)");
+  out.push_back("section (m)     arms: baseline    policy    change     all joints: baseline    policy    change");
+  const double length = b.value("length");
+  for (std::size_t k = 0;; ++k) {
+    const std::string key = "section" + std::to_string(k) + "_";
+    const auto ba = find_metric(b, key + "arm_displacement"), pa = find_metric(p, key + "arm_displacement");
+    if (!ba || !pa) break;
+    const double bj = b.value(key + "all_displacement"), pj = p.value(key + "all_displacement");
+    out.push_back(line("%5.1f-%-5.1f      %10.3f %9.3f %9s     %16.3f %9.3f %9s", k * kSection_m,
+                       std::min((k + 1) * kSection_m, length), *ba, *pa, change(*ba, *pa).c_str(), bj, pj,
+                       change(bj, pj).c_str()));
+  }
+  return out;
+}
+
+}  // namespace
+
+PolicyComparison compare_policy(std::string_view name, const WorldFactory& make_world, const RunOptions& options,
+                                std::string policy_source) {
+  if (name != "stability" && name != "straight")
+    throw std::invalid_argument("a policy comparison runs stability or straight, not " + std::string(name));
+  if (!options.policy) throw std::invalid_argument("a policy comparison needs a policy (RunOptions::policy)");
+  PolicyComparison c;
+  c.scenario = std::string(name);
+  c.policy_source = std::move(policy_source);
+  RunOptions baseline = options;
+  baseline.policy.reset();
+  c.baseline = run_scenario(name, make_world, baseline);
+  c.with_policy = run_scenario(name, make_world, options);
+  c.summary = name == "stability" ? stability_table(c) : straight_table(c);
+  return c;
+}
+
+void write_result(const ScenarioResult& result, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  write_csv(result.log, dir / "run.csv");
+  write_metrics_json(result, dir / "metrics.json");
+  for (const auto& t : result.tables) write_table_csv(t, dir / (t.name + ".csv"));
+}
+
+void write_comparison(const PolicyComparison& comparison, const std::filesystem::path& dir) {
+  write_result(comparison.baseline, dir / "baseline");
+  write_result(comparison.with_policy, dir / "policy");
+  // Every metric of either arm, the baseline's order first; an arm without it leaves its field empty.
+  std::vector<const Metric*> keys;
+  for (const ScenarioResult* r : {&comparison.baseline, &comparison.with_policy})
+    for (const Metric& m : r->metrics)
+      if (std::none_of(keys.begin(), keys.end(), [&](const Metric* k) { return k->key == m.key; })) keys.push_back(&m);
+  const std::filesystem::path csv = dir / "comparison.csv";
+  std::FILE* f = std::fopen(csv.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + csv.string());
+  std::fprintf(f, "metric,unit,baseline,policy\n");
+  for (const Metric* k : keys) {
+    std::fprintf(f, "%s,%s", k->key.c_str(), k->unit.c_str());
+    for (const ScenarioResult* r : {&comparison.baseline, &comparison.with_policy}) {
+      const auto v = find_metric(*r, k->key);
+      if (v) std::fprintf(f, ",%.17g", *v);
+      else std::fprintf(f, ",");
+    }
+    std::fprintf(f, "\n");
+  }
+  bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw std::runtime_error("error writing " + csv.string());
+  const std::filesystem::path txt = dir / "comparison.txt";
+  f = std::fopen(txt.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error("cannot write " + txt.string());
+  std::fprintf(f, "policy: %s\n", comparison.policy_source.c_str());
+  for (const auto& l : comparison.summary) std::fprintf(f, "%s\n", l.c_str());
+  bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw std::runtime_error("error writing " + txt.string());
 }
 
 }  // namespace strider::scenario

@@ -1,5 +1,12 @@
 strider_add_test(scenario_metrics SOURCES test_metrics.cpp DEPS strider::scenario)
 strider_add_test(scenario_runs SOURCES test_scenarios.cpp DEPS strider::scenario strider::robot)
+# The residual policy in the scenarios: the stability course, a policy's effect on the walk, the
+# baseline-vs-policy comparison and strider-scenario's policy options (runs the binary).
+strider_add_test(scenario_policy SOURCES test_policy.cpp DEPS strider::scenario strider::robot strider::policy)
+if(TARGET test_scenario_policy)
+  target_compile_definitions(test_scenario_policy PRIVATE STRIDER_SCENARIO_BIN="$<TARGET_FILE:strider-scenario>")
+  add_dependencies(test_scenario_policy strider-scenario)
+endif()
 # The walking scenarios of the walking engine in the embedded simulator (label "walking").
 strider_add_test(scenario_walking SOURCES test_walking.cpp DEPS strider::scenario strider::robot LABELS walking)
 # The server path: the monitor reader on recorded server messages, and scenarios on strider-sim

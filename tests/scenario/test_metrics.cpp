@@ -1,6 +1,7 @@
 // Each metric on a synthetic log whose answer is known in closed form.
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,6 +112,53 @@ TEST(Metrics, DistanceAndLateralDeviation) {
   EXPECT_NEAR(max_lateral_deviation_m(rows, 0.0), 4.0, 1e-12);
   // Along the diagonal x = y: the point (2, 0.3) is |0.3 - 2| / sqrt 2 off it, (3, 4) 1 / sqrt 2.
   EXPECT_NEAR(max_lateral_deviation_m(rows, std::numbers::pi / 4), 1.7 / std::sqrt(2.0), 1e-12);
+}
+
+TEST(Metrics, SectionDisplacementSplitsThePathPerMetre) {
+  // 26 rows along a 3-4-5 diagonal, row i >= 1 at d_i = 0.1 i - 0.05 m from row 0 (no row on a
+  // section boundary), the left knee moving back and forth by 0.01 i rad from row i-1 to row i.
+  // Sections of 1 m: rows 1..10 lie in [0, 1), 11..20 in [1, 2), 21..25 in [2, 3).
+  std::vector<CycleRow> rows(26);
+  double q = 0.0;
+  for (int i = 1; i < 26; ++i) {
+    const double d = 0.1 * i - 0.05;
+    q += (i % 2 == 0 ? 1.0 : -1.0) * 0.01 * i;
+    rows[i].torso_x_m = 0.6 * d;
+    rows[i].torso_y_m = -0.8 * d;
+    rows[i].joint_angle_rad[index(JointId::LKnee)] = q;
+    rows[i].joint_angle_rad[index(JointId::RKnee)] = 2.0 * q;
+  }
+  for (auto& r : rows) {
+    r.torso_x_m += 3.0;
+    r.torso_y_m -= 1.0;
+  }
+  const auto sum = [](int from, int to) {
+    double s = 0.0;
+    for (int i = from; i <= to; ++i) s += 0.01 * i;
+    return s;
+  };
+  const std::vector<JointId> knee{JointId::LKnee}, knees{JointId::LKnee, JointId::RKnee};
+  const std::vector<double> three = section_angular_displacement_rad(rows, knee, 1.0, 3);
+  ASSERT_EQ(three.size(), 3u);
+  EXPECT_NEAR(three[0], sum(1, 10), 1e-12);
+  EXPECT_NEAR(three[1], sum(11, 20), 1e-12);
+  EXPECT_NEAR(three[2], sum(21, 25), 1e-12);
+  // Two sections: the last one also takes what lies beyond it. Two joints: their sum.
+  const std::vector<double> two = section_angular_displacement_rad(rows, knees, 1.0, 2);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(two[0], 3.0 * sum(1, 10), 1e-12);
+  EXPECT_NEAR(two[1], 3.0 * sum(11, 25), 1e-12);
+  EXPECT_NEAR(two[0] + two[1], joint_angular_displacement_rad(rows, knees), 1e-12);
+  EXPECT_THROW(section_angular_displacement_rad(rows, knee, 0.0, 2), std::invalid_argument);
+  EXPECT_THROW(section_angular_displacement_rad(rows, knee, 1.0, 0), std::invalid_argument);
+}
+
+TEST(Metrics, PathLengthSumsTheSteps) {
+  std::vector<CycleRow> rows(3);
+  rows[1].torso_x_m = 3; rows[1].torso_y_m = 4;   // 5 m
+  rows[2].torso_x_m = 3; rows[2].torso_y_m = -2;  // 6 m back
+  EXPECT_NEAR(path_length_m(rows), 11.0, 1e-12);
+  EXPECT_NEAR(ground_distance_m(rows), std::hypot(3.0, 2.0), 1e-12);
 }
 
 TEST(Metrics, MeanAndSampleSd) {

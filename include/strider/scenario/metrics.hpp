@@ -51,8 +51,19 @@ double ppo_return(std::span<const CycleRow> rows, double k = kAliveReward);
 // Sum over consecutive rows of |q_t - q_{t-1}| over the given joints (measured angles).
 double joint_angular_displacement_rad(std::span<const CycleRow> rows, std::span<const JointId> joints);
 
+// The same sum per section of the path (paper, Figure 11: per metre of a straight walk): the
+// displacement from row i-1 to row i counts in section floor(d_i / section_m), d_i = the ground
+// distance of row i's torso from the first row's; the last section also takes anything beyond.
+// Returns `sections` sums. Throws std::invalid_argument unless section_m > 0 and sections >= 1.
+std::vector<double> section_angular_displacement_rad(std::span<const CycleRow> rows,
+                                                     std::span<const JointId> joints, double section_m,
+                                                     std::size_t sections);
+
 // Distance on the ground from the first row's torso to the last one's.
 double ground_distance_m(std::span<const CycleRow> rows);
+
+// Length of the torso's path on the ground: the sum of its displacements between rows.
+double path_length_m(std::span<const CycleRow> rows);
 
 // Largest distance on the ground of the torso from the line through the first row's torso
 // along direction heading_rad.

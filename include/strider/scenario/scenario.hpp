@@ -8,12 +8,17 @@
 //                   (to 70 s); step time 0.2 s. Falls, achieved velocity per segment vs command.
 //   max-speed       10 m from the halfway line, straight to it at the largest step length:
 //                   time, mean speed, lateral deviation, falls; eq. (10) over a 10 s walk.
-//   stability       random start in a 2 m square, forward at full speed, turning at a random
-//                   |alpha| in [30, 60] deg/s outside it until facing its centre again; ends when
-//                   the torso is below 0.3 m or at the time cap. Length and speed mean +- SD,
-//                   return of eq. (11).
+//   stability       the course of stability_course.hpp: random start in a 2 m square, forward
+//                   at full speed, turning at a random |alpha| in [30, 60] deg/s outside it until
+//                   facing its centre again; ends when the torso is below 0.3 m or at the time
+//                   cap (RunOptions::stability_cap_s; the paper has none). Length and speed mean
+//                   +- SD, return of eq. (11), how many episodes reached the cap; table
+//                   episodes.csv (one row per episode).
 //   straight        12 m held by a proportional heading controller: success rate, mean speed,
-//                   angular displacement of the arm joints and of all joints per metre.
+//                   angular displacement of the arm joints and of all joints per metre, over all
+//                   episodes and over the successful ones (the paper's Figures 10 and 11), and
+//                   per 1 m section of the path (successful episodes); tables episodes.csv and
+//                   sections.csv.
 //   controller-noise
 //                   the paper's Figures 4 and 5: the LQG (estimator, integral action, gains) of
 //                   each axis on the dynamics model itself, tracking the references of a forward
@@ -35,6 +40,10 @@
 //
 // time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3);
 // push keeps at least 1 s of walking before and after the push, controller-noise 10 steps.
+//
+// The walk runs the residual policy of RunOptions::policy (none: zero residuals, the analytical
+// walk); compare_policy runs stability or straight without and with it over the same seeds (the
+// paper's section 8.3: Table 5, Figures 10 and 11).
 
 #include <cstdint>
 #include <filesystem>
@@ -48,6 +57,7 @@
 #include "strider/planning/footstep_planner.hpp"
 
 #include "strider/planning/dynamics_model.hpp"
+#include "strider/policy/mlp.hpp"
 #include "strider/scenario/run_log.hpp"
 #include "strider/scenario/world.hpp"
 #include "strider/walk/walk_engine.hpp"
@@ -72,6 +82,11 @@ struct RunOptions {
   bool progress = true;             // episodes done, rate, time left on stderr
   walk::WalkEngineConfig walk = walk::default_walk_engine_config();
   std::vector<ModelConfig> models;  // models scenario: per-model parameters (missing ones: walk)
+  // The residual policy's network (a weights file, policy_file.hpp); nullopt: zero residuals.
+  // Every episode runs its own copy. The walk's walk_machine.policy.file is not read here: the
+  // caller loads it (strider-scenario does, or takes --policy).
+  std::optional<policy::Mlp> policy;
+  double stability_cap_s = 60.0;  // stability: episode time cap before time_scale (> 0)
 };
 
 struct Metric {
@@ -121,9 +136,10 @@ struct CommandSegment {
 };
 // Places the robot at (x, y, yaw), stands 1 s, then plays the segments; stops early at a fall.
 // The log's time starts after the stand.
+// The walk runs `policy` (nullopt: zero residuals).
 RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
                             const std::vector<CommandSegment>& segments, double x_m, double y_m,
-                            double yaw_rad);
+                            double yaw_rad, const std::optional<policy::Mlp>& policy = std::nullopt);
 
 std::vector<std::string> scenario_names();
 // Throws std::invalid_argument for an unknown name.
@@ -131,5 +147,25 @@ ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_worl
 
 // Writes metrics.json (name, metrics, segments) into dir.
 void write_metrics_json(const ScenarioResult& result, const std::filesystem::path& file);
+
+// A scenario run twice over the same seeds: the walk without a policy (zero residuals, the
+// baseline) and with options.policy (paper, section 8.3: Table 5 for stability, Figures 10 and
+// 11 for straight). Each arm is exactly run_scenario(name, ...) with policy unset / set.
+struct PolicyComparison {
+  std::string scenario;
+  std::string policy_source;  // how the policy is named in the table (a file name)
+  ScenarioResult baseline;
+  ScenarioResult with_policy;
+  std::vector<std::string> summary;  // the printed table
+};
+// Throws std::invalid_argument unless name is stability or straight and options.policy is set.
+PolicyComparison compare_policy(std::string_view name, const WorldFactory& make_world, const RunOptions& options,
+                                std::string policy_source);
+
+// Writes into dir: comparison.csv (metric, unit, baseline, policy: every metric of the
+// scenario, in its order), comparison.txt (the summary), and baseline/ and policy/ with each
+// arm's run.csv, metrics.json and tables (episodes.csv, sections.csv).
+void write_comparison(const PolicyComparison& comparison, const std::filesystem::path& dir);
+void write_result(const ScenarioResult& result, const std::filesystem::path& dir);  // one arm
 
 }  // namespace strider::scenario

@@ -1,0 +1,73 @@
+#pragma once
+// The course of the stability scenario (paper, section 8.3, the stability optimisation scenario
+// and its figure): the robot starts at a random point of a square of side 2 m around the field's
+// centre with a random heading and walks forward at the full step length; when it is outside the
+// square and does not face the square's centre (within 15 deg) it turns at a random rate
+// |alpha_dot| in [30, 60] deg/s, in either direction, until it faces the centre or is back inside.
+// The stability scenario (scenario.cpp) and the PPO trainer's environment (train/stability_env)
+// run it, so both see the same course.
+//
+// Turn rate to step angle: the footstep planner turns by alpha per two steps
+// (footstep_planner.hpp), so alpha = rate * 2 * step_period_s, clamped to the planner's
+// max_step_angle_rad.
+
+#include <cstdint>
+#include <random>
+
+#include "strider/common/units.hpp"
+#include "strider/planning/footstep_planner.hpp"
+#include "strider/planning/walk_params.hpp"
+#include "strider/scenario/world.hpp"
+
+namespace strider::scenario {
+
+struct StabilityCourseParams {
+  double half_side_m = 1.0;                           // inside: |x|, |y| <= half_side_m (field frame)
+  double facing_tolerance_rad = deg_to_rad(15.0);     // facing: |heading error| < this
+  double min_turn_rate_rad_s = deg_to_rad(30.0);
+  double max_turn_rate_rad_s = deg_to_rad(60.0);
+  double step_length_m = 0.0;       // forward step X (the walk's full step length)
+  double max_step_angle_rad = 0.0;  // the footstep planner's bound on alpha
+  double step_period_s = 0.0;       // single + double support
+};
+
+// The paper's course for a walk: full step length, the planner's alpha bound and step period.
+StabilityCourseParams stability_course_params(const planning::WalkPlannerParams& planners);
+
+// Start pose on the field: torso ground point and heading (0 faces +x).
+struct CourseStart {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+class StabilityCourse {
+ public:
+  explicit StabilityCourse(const StabilityCourseParams& params);
+  explicit StabilityCourse(const planning::WalkPlannerParams& planners)
+      : StabilityCourse(stability_course_params(planners)) {}
+
+  // A new episode: seeds the course's random generator with `seed` and draws, in this order,
+  // x and y uniform in the square and the heading uniform in [-pi, pi). Not turning.
+  CourseStart reset(std::uint64_t seed);
+
+  // The walk command for the next cycle from the ground truth now (torso position and heading).
+  // Starts a turn (drawing |rate| uniform in [min, max] and then its direction, +-1 with equal
+  // probability) when outside the square and not facing its centre; a turn ends once the robot
+  // faces the centre or is inside again. Always walks: X = step_length_m, Y = 0.
+  planning::WalkCommand command(const GroundTruth& truth);
+
+  bool turning() const { return turning_; }
+  double turn_step_angle_rad() const { return alpha_rad_; }  // of the current (or last) turn
+  bool outside(double x_m, double y_m) const;
+  bool facing_centre(double x_m, double y_m, double yaw_rad) const;
+  const StabilityCourseParams& params() const { return params_; }
+
+ private:
+  StabilityCourseParams params_;
+  std::mt19937_64 rng_;
+  bool turning_ = false;
+  double alpha_rad_ = 0.0;
+};
+
+}  // namespace strider::scenario
