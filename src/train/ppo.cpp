@@ -137,10 +137,14 @@ policy::Mlp to_agent_mlp(const ActorCritic& net, const policy::MlpScaling& scali
 // ---- Running statistics ----------------------------------------------------------------------
 
 void RunningStats::add(const Eigen::MatrixXd& samples) {
-  const double n = static_cast<double>(samples.cols());
-  if (n == 0) return;
+  if (samples.cols() == 0) return;
   const Eigen::VectorXd batch_mean = samples.rowwise().mean();
-  const Eigen::VectorXd batch_m2 = (samples.colwise() - batch_mean).array().square().rowwise().sum();
+  add_moments(static_cast<double>(samples.cols()), batch_mean,
+              (samples.colwise() - batch_mean).array().square().rowwise().sum());
+}
+
+void RunningStats::add_moments(double n, const Eigen::VectorXd& batch_mean, const Eigen::VectorXd& batch_m2) {
+  if (n == 0) return;
   if (count == 0.0) {
     count = n;
     mean = batch_mean;
@@ -178,7 +182,7 @@ struct PpoTrainer::Env {
 };
 
 PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, ActionSpec spec,
-                       EnvironmentFactory factory)
+                       EnvironmentFactory factory, RankGroup ranks)
     : config_(config),
       obs_size_(observation_size),
       act_size_(static_cast<std::size_t>(spec.scale.size())),
@@ -186,6 +190,7 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, 
       factory_(std::move(factory)),
       net_(observation_size, static_cast<std::size_t>(spec_.scale.size()), config.ppo.hidden_layers,
            config.ppo.hidden_width, config.ppo.init_log_std),
+      ranks_(std::move(ranks)),
       shuffle_rng_(derive_seed(static_cast<std::uint64_t>(config.run.seed), 0xFFFFFFFFULL, 0)),
       start_(std::chrono::steady_clock::now()) {
   const RunParams& r = config_.run;
@@ -196,6 +201,9 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, 
     throw std::invalid_argument("ppo.minibatch_size must not exceed ppo.steps_per_update");
   if (act_size_ == 0 || (spec_.scale.array() < 0.0).any())
     throw std::invalid_argument("the action scales must be >= 0, at least one output");
+  if (ranks_.size < 1 || ranks_.rank < 0 || ranks_.rank >= ranks_.size || (ranks_.size > 1 && !ranks_.sum))
+    throw std::invalid_argument("inconsistent rank group: rank " + std::to_string(ranks_.rank) + " of " +
+                                std::to_string(ranks_.size));
   torch::set_num_threads(1);
   horizon_ = static_cast<std::size_t>(config_.ppo.steps_per_update / r.environments);
   // The whole network is seeded by the run seed: torch's generator is used only here.
@@ -207,6 +215,9 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, 
   std::vector<double> m(act_size_);
   for (std::size_t i = 0; i < act_size_; ++i) m[i] = spec_.scale[static_cast<Eigen::Index>(i)] > 0.0 ? 1.0 : 0.0;
   mask_ = torch::tensor(m, f64());
+  std::size_t parameters = 0;
+  for (const torch::Tensor& t : net_->parameters()) parameters += static_cast<std::size_t>(t.numel());
+  gradient_buffer_.resize(parameters);
   stats_.mean = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
   stats_.m2 = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(obs_size_));
   for (int i = 0; i < r.environments; ++i) {
@@ -250,7 +261,9 @@ void PpoTrainer::distribute_policy() {
 void PpoTrainer::restart_environments() {
   for (std::size_t i = 0; i < envs_.size(); ++i) {
     Env& e = *envs_[i];
-    e.rng.seed(derive_seed(static_cast<std::uint64_t>(config_.run.seed), static_cast<std::uint64_t>(updates_), i));
+    // Environment i of rank r is environment r * environments + i of the run.
+    const std::size_t global = static_cast<std::size_t>(ranks_.rank) * envs_.size() + i;
+    e.rng.seed(derive_seed(static_cast<std::uint64_t>(config_.run.seed), static_cast<std::uint64_t>(updates_), global));
     e.normal.reset();
     e.env->reset(e.rng());
     e.ret = 0.0;
@@ -355,6 +368,7 @@ void PpoTrainer::learn(CurveRow& row) {
                                    logp_old.index_select(0, idx), a, ret_t.index_select(0, idx), mask_, p);
       optimizer_->zero_grad();
       t.total.backward();  // one backward pass for policy and value together
+      average_gradients();
       torch::nn::utils::clip_grad_norm_(net_->parameters(), p.max_grad_norm);
       optimizer_->step();
       surrogate += t.surrogate.item<double>();
@@ -382,21 +396,99 @@ const CurveRow& PpoTrainer::update() {
   CurveRow row;
   learn(row);
   // The statistics take in this rollout only after the update that used it.
-  for (auto& e : envs_) stats_.add(e->obs_raw);
+  take_in_observations();
+  check_ranks_agree();
   distribute_policy();
   ++updates_;
-  steps_ += static_cast<long long>(horizon_ * envs_.size());
+  steps_ += static_cast<long long>(horizon_ * envs_.size()) * ranks_.size;
   const auto t1 = std::chrono::steady_clock::now();
   row.update = updates_;
   row.steps = steps_;
   row.wall_s = wall_before_s_ + std::chrono::duration<double>(t1 - start_).count();
-  row.steps_per_s = static_cast<double>(horizon_ * envs_.size()) / std::chrono::duration<double>(t1 - t0).count();
-  row.episodes = episodes_;
-  row.mean_return = mean_of(recent_return_);
-  row.mean_length_s = mean_of(recent_length_s_);
-  row.mean_speed_m_s = mean_of(recent_speed_);
+  row.steps_per_s = static_cast<double>(horizon_ * envs_.size()) * ranks_.size /
+                    std::chrono::duration<double>(t1 - t0).count();
+  // The episode figures: the mean over the ranks that have ended an episode of their recent means.
+  std::array<double, 5> figures{recent_return_.empty() ? 0.0 : 1.0, mean_of(recent_return_),
+                                mean_of(recent_length_s_), mean_of(recent_speed_), static_cast<double>(episodes_)};
+  sum_over_ranks(figures);
+  const double with_episodes = std::max(figures[0], 1.0);
+  row.episodes = static_cast<int>(std::lround(figures[4]));
+  row.mean_return = figures[1] / with_episodes;
+  row.mean_length_s = figures[2] / with_episodes;
+  row.mean_speed_m_s = figures[3] / with_episodes;
   curve_.push_back(row);
   return curve_.back();
+}
+
+void PpoTrainer::sum_over_ranks(std::span<double> values) const {
+  if (ranks_.size > 1) ranks_.sum(values);
+}
+
+void PpoTrainer::average_gradients() {
+  if (ranks_.size == 1) return;
+  std::size_t at = 0;
+  for (const torch::Tensor& p : net_->parameters()) {
+    const torch::Tensor g = p.grad().contiguous();
+    const auto n = static_cast<std::size_t>(g.numel());
+    std::copy_n(g.data_ptr<double>(), n, gradient_buffer_.begin() + static_cast<std::ptrdiff_t>(at));
+    at += n;
+  }
+  ranks_.sum(gradient_buffer_);
+  const double inv = 1.0 / ranks_.size;
+  at = 0;
+  torch::NoGradGuard ng;
+  for (torch::Tensor& p : net_->parameters()) {
+    torch::Tensor g = p.mutable_grad();
+    const auto n = static_cast<std::size_t>(g.numel());
+    const torch::Tensor mean = torch::from_blob(gradient_buffer_.data() + at, g.sizes(), f64()) * inv;
+    g.copy_(mean);
+    at += n;
+  }
+}
+
+void PpoTrainer::take_in_observations() {
+  if (ranks_.size == 1) {
+    for (auto& e : envs_) stats_.add(e->obs_raw);
+    return;
+  }
+  // The moments of every rank's rollout (Chan et al.): the sum of the counts and of the sums
+  // gives the mean, then the deviations from it summed give m2.
+  const auto no = static_cast<Eigen::Index>(obs_size_);
+  std::vector<double> first(static_cast<std::size_t>(no) + 1, 0.0);
+  for (auto& e : envs_) {
+    first[0] += static_cast<double>(e->obs_raw.cols());
+    Eigen::Map<Eigen::VectorXd>(first.data() + 1, no) += e->obs_raw.rowwise().sum();
+  }
+  sum_over_ranks(first);
+  const double n = first[0];
+  const Eigen::VectorXd mean = Eigen::Map<const Eigen::VectorXd>(first.data() + 1, no) / n;
+  std::vector<double> second(static_cast<std::size_t>(no), 0.0);
+  for (auto& e : envs_)
+    Eigen::Map<Eigen::VectorXd>(second.data(), no) += (e->obs_raw.colwise() - mean).array().square().rowwise().sum().matrix();
+  sum_over_ranks(second);
+  stats_.add_moments(n, mean, Eigen::Map<const Eigen::VectorXd>(second.data(), no));
+}
+
+void PpoTrainer::check_ranks_agree() const {
+  if (ranks_.size == 1) return;
+  // Every rank holds the same network when the sum over the ranks of a checksum c is size * c.
+  double c = 0.0;
+  {
+    torch::NoGradGuard ng;
+    std::int64_t k = 0;
+    for (const torch::Tensor& p : net_->parameters()) {
+      const torch::Tensor flat = p.detach().reshape({-1});
+      const torch::Tensor w = torch::arange(k + 1, k + 1 + flat.numel(), f64());
+      c += (flat * w).sum().item<double>();
+      k += flat.numel();
+    }
+  }
+  std::array<double, 2> sums{c, c * c};
+  sum_over_ranks(sums);
+  const double size = ranks_.size;
+  if (std::abs(size * sums[1] - sums[0] * sums[0]) > 1e-9 * std::max(1.0, sums[0] * sums[0]))
+    throw std::runtime_error("the ranks' networks differ after update " + std::to_string(updates_ + 1) +
+                             " (rank " + std::to_string(ranks_.rank) + " checksum " + real_text(c) + ")");
 }
 
 // ---- Checkpoints -----------------------------------------------------------------------------
@@ -528,7 +620,37 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& dir) {
                              " which is not a checkpoint boundary of this configuration");
   torch::load(net_, (dir / "network.pt").string());
   torch::load(*optimizer_, (dir / "optimizer.pt").string());
+  if (ranks_.rank != 0) {
+    // The lead rank wrote the checkpoint: its episode figures are the ones kept; the others
+    // count theirs afresh (the rollouts and the network do not depend on them).
+    episodes_ = 0;
+    recent_return_.clear();
+    recent_length_s_.clear();
+    recent_speed_.clear();
+  }
   start_ = std::chrono::steady_clock::now();
+  distribute_policy();
+}
+
+void PpoTrainer::start_from_checkpoint(const std::filesystem::path& dir) {
+  // A trainer restoring the other run's state, of which only the network and the statistics
+  // are kept (its configuration may differ in everything but the network's shape).
+  const std::filesystem::path file = dir / "state.txt";
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read the checkpoint " + file.string());
+  std::string key;
+  while (in >> key && key != "stats_count") {
+  }
+  if (key != "stats_count") throw std::runtime_error(file.string() + ": no observation statistics");
+  stats_.count = read_real(in, file);
+  stats_.mean = read_vector(in, "stats_mean", file);
+  stats_.m2 = read_vector(in, "stats_m2", file);
+  if (stats_.mean.size() != static_cast<Eigen::Index>(obs_size_) || stats_.m2.size() != stats_.mean.size())
+    throw std::runtime_error(file.string() + ": observation statistics of size " + std::to_string(stats_.mean.size()) +
+                             ", expected " + std::to_string(obs_size_));
+  torch::load(net_, (dir / "network.pt").string());
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).eps(config_.ppo.adam_epsilon));
   distribute_policy();
 }
 

@@ -2,5 +2,14 @@ if(NOT STRIDER_TRAIN)
   return()
 endif()
 strider_add_test(train
-  SOURCES test_ppo_core.cpp test_ppo_learning.cpp test_stability_env.cpp
+  SOURCES test_ppo_core.cpp test_ppo_learning.cpp test_ppo_ranks.cpp test_stability_env.cpp
   DEPS strider::train)
+
+# A run of strider-train on 2 MPI ranks on one machine (only when Strider was built with MPI).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET strider-train)
+  add_test(NAME Train.MpiTwoRanks
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_two_ranks.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:strider-train>
+                   ${PROJECT_SOURCE_DIR}/params/train/ppo.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi_two_ranks)
+  set_tests_properties(Train.MpiTwoRanks PROPERTIES TIMEOUT 600)
+endif()

@@ -18,6 +18,13 @@
 // episode from a seed derived from (run seed, update, environment), so a run resumed from a
 // checkpoint repeats the run that wrote it exactly (same seed, same curve).
 //
+// Across processes (issue 8, item 4; `mpirun -np N strider-train`): every rank runs its own
+// environments (their seeds are distinct over the ranks) and the same network from the same
+// seed; each minibatch gradient is averaged over the ranks before the Adam step (as in the
+// baselines PPO the paper used), so every rank takes the same step and the networks stay equal
+// (checked after every update: a rank that drifts stops the run). The observation statistics
+// take in the rollouts of every rank; the curve's episode figures are averaged over the ranks.
+//
 // Actions: the network's raw output a (Gaussian, state-independent log std) is scaled per
 // output by ActionSpec::scale before it acts (the agent's Mlp output_scale). An output with
 // scale 0 is inactive (stage 1 leaves the COM height out): it never acts and is left out of
@@ -30,6 +37,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -141,13 +149,24 @@ struct RunningStats {
   Eigen::VectorXd mean;
   Eigen::VectorXd m2;  // sum of squared deviations
   void add(const Eigen::MatrixXd& samples);  // one sample per column
+  // A batch given by its count, mean and sum of squared deviations.
+  void add_moments(double n, const Eigen::VectorXd& batch_mean, const Eigen::VectorXd& batch_m2);
   Eigen::VectorXd stddev() const;            // sqrt(var + 1e-8); 1 before any sample
+};
+
+// The processes that share one run (ranks/ranks.hpp): this one's rank, their number and the
+// element-wise sum over all of them (empty: a single process).
+struct RankGroup {
+  int rank = 0;
+  int size = 1;
+  std::function<void(std::span<double>)> sum{};
 };
 
 class PpoTrainer {
  public:
   // Throws std::invalid_argument for inconsistent settings (naming them).
-  PpoTrainer(const TrainConfig& config, std::size_t observation_size, ActionSpec spec, EnvironmentFactory factory);
+  PpoTrainer(const TrainConfig& config, std::size_t observation_size, ActionSpec spec, EnvironmentFactory factory,
+             RankGroup ranks = {});
   ~PpoTrainer();
   PpoTrainer(const PpoTrainer&) = delete;
   PpoTrainer& operator=(const PpoTrainer&) = delete;
@@ -168,6 +187,9 @@ class PpoTrainer {
   // boundary (at_checkpoint()); load_checkpoint restores a trainer built with the same config.
   void save_checkpoint(const std::filesystem::path& dir) const;
   void load_checkpoint(const std::filesystem::path& dir);
+  // A new run that starts from another run's network and observation statistics (stage 2 from
+  // stage 1: its COM-height output joins in); counters, curve and optimiser start afresh.
+  void start_from_checkpoint(const std::filesystem::path& dir);
 
  private:
   struct Env;
@@ -176,6 +198,10 @@ class PpoTrainer {
   void distribute_policy();
   void rollout();
   void learn(CurveRow& row);
+  void average_gradients();
+  void take_in_observations();
+  void check_ranks_agree() const;
+  void sum_over_ranks(std::span<double> values) const;
 
   TrainConfig config_;
   std::size_t obs_size_;
@@ -185,6 +211,8 @@ class PpoTrainer {
   ActorCritic net_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
   torch::Tensor mask_;
+  RankGroup ranks_;
+  std::vector<double> gradient_buffer_;
   std::vector<std::unique_ptr<Env>> envs_;
   std::size_t horizon_ = 0;  // steps per environment per update
   RunningStats stats_;

@@ -32,11 +32,8 @@
 #include "strider/learn/fitness.hpp"
 #include "strider/learn/optimizer.hpp"
 #include "strider/learn/walk_fitness.hpp"
+#include "strider/ranks/ranks.hpp"
 #include "strider/robot/robot_model.hpp"
-
-#ifdef STRIDER_HAVE_MPI
-#include <mpi.h>
-#endif
 
 namespace {
 
@@ -52,39 +49,12 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
 }
 
-// The MPI world, or a single process without MPI.
-struct Processes {
-  int rank = 0;
-  int size = 1;
-#ifdef STRIDER_HAVE_MPI
-  Processes(int& argc, char**& argv) {
-    MPI_Init(&argc, &argv);
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
-  }
-  ~Processes() { MPI_Finalize(); }
-  static void sum(std::span<double> v) {
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  }
-  // One rank failing alone would leave the others waiting in MPI_Allreduce.
-  void abort_all(int code) const {
-    if (size > 1) MPI_Abort(MPI_COMM_WORLD, code);
-  }
-#else
-  Processes(int&, char**&) {}
-  static void sum(std::span<double>) {}
-  void abort_all(int) const {}
-#endif
-  Processes(const Processes&) = delete;
-  Processes& operator=(const Processes&) = delete;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace strider::learn;
-  const Processes processes(argc, argv);
-  const bool lead = processes.rank == 0;
+  const strider::ranks::Processes processes(argc, argv);
+  const bool lead = processes.lead();
   std::string config_path, start_path, out_dir = "runs/optimize", method, threads, generations, seed;
   std::string params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, robot_type = "0", model, servers;
   bool resume = false;
@@ -147,11 +117,11 @@ int main(int argc, char** argv) {
                                             .resume = resume,
                                             .write_checkpoint = lead,
                                             .progress = lead ? &std::cout : nullptr,
-                                            .rank = processes.rank,
-                                            .ranks = processes.size,
-                                            .combine = &Processes::sum});
+                                            .rank = processes.rank(),
+                                            .ranks = processes.size(),
+                                            .combine = &strider::ranks::Processes::sum});
     if (!lead) return 0;
-    if (processes.size > 1) std::cout << "evaluated on " << processes.size << " MPI ranks\n";
+    if (processes.size() > 1) std::cout << "evaluated on " << processes.size() << " MPI ranks\n";
     write_file(dir / "best.yaml", best_parameters_yaml(config, result));
     write_file(dir / "fitness.csv", fitness_csv(result));
     if (is_walk_fitness(config.fitness)) {

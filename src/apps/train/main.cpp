@@ -1,7 +1,11 @@
 // strider-train: PPO on the stability scenario (paper, sections 6 and 8.3).
 //
-//   strider-train --config params/train/ppo.yaml --out DIR [--resume] [--steps N]
+//   strider-train --config params/train/ppo.yaml --out DIR [--resume | --from RUN/checkpoint] [--steps N]
 //                 [--params DIR] [--walk FILE] [--robots FILE] [--evaluate EPISODES] [--policy FILE]
+//   mpirun -np N strider-train ...   (every rank collects rollouts; gradients averaged)
+//
+// Stage 2 of the paper (arms and COM height) starts from stage 1's network:
+//   strider-train --config params/train/ppo_stage2.yaml --from runs/train/stage1/checkpoint --out ...
 //
 // Training writes into DIR: curve.csv (one row per update) and curve.png (the learning curve,
 // scripts/plot_training.py), checkpoint/ (every run.checkpoint_every_updates updates; --resume
@@ -32,6 +36,7 @@
 #include "strider/control/walk_params.hpp"
 #include "strider/policy/layout.hpp"
 #include "strider/policy/policy_file.hpp"
+#include "strider/ranks/ranks.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/train/ppo.hpp"
 #include "strider/train/ppo_config.hpp"
@@ -113,7 +118,9 @@ std::string format_duration(double s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string config_file, out_dir, params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, policy_file,
+  const ranks::Processes processes(argc, argv);
+  const bool lead = processes.lead();
+  std::string config_file, from_dir, out_dir, params_dir = STRIDER_DEFAULT_PARAMS, robots = STRIDER_DEFAULT_ROBOTS, policy_file,
       walk_file;
   long long steps_override = 0;
   int evaluate_episodes = 0;
@@ -122,6 +129,7 @@ int main(int argc, char** argv) {
       ("config", po::value(&config_file), "trainer settings (params/train/ppo.yaml)")
       ("out", po::value(&out_dir), "output directory (curve, checkpoint, policy)")
       ("resume", "continue the run from OUT/checkpoint")
+      ("from", po::value(&from_dir), "start a new run from another run's checkpoint directory (stage 2 from stage 1)")
       ("steps", po::value(&steps_override), "override run.total_steps")
       ("params", po::value(&params_dir), "walk parameter directory (walk.yaml, walk_machine.yaml)")
       ("walk", po::value(&walk_file), "walk parameters file replacing PARAMS/walk.yaml (e.g. params/walk_ga_two_mass.yaml)")
@@ -133,9 +141,10 @@ int main(int argc, char** argv) {
     po::store(po::parse_command_line(argc, argv, opts), vm);
     po::notify(vm);
     if (vm.count("help") || config_file.empty() || (out_dir.empty() && evaluate_episodes == 0)) {
-      std::cout << opts << "\n";
+      if (lead) std::cout << opts << "\n";
       return vm.count("help") ? 0 : 2;
     }
+    if (vm.count("resume") && !from_dir.empty()) throw std::invalid_argument("--resume and --from exclude each other");
     train::TrainConfig config = train::load_train_config(config_file);
     if (steps_override > 0) config.run.total_steps = static_cast<int>(steps_override);
     const robot::RobotModel model = robot::load_robot_model(robots, config.stability.robot_type);
@@ -143,6 +152,7 @@ int main(int argc, char** argv) {
     if (!walk_file.empty()) walk_config.walk = params::load<control::WalkParams>(walk_file);
 
     if (evaluate_episodes > 0) {
+      if (!lead) return 0;
       const auto threads = static_cast<unsigned>(config.run.threads);
       const std::uint64_t seed = 1000003ULL * static_cast<std::uint64_t>(config.run.seed);
       const Evaluation base =
@@ -157,19 +167,26 @@ int main(int argc, char** argv) {
     }
 
     const fs::path out(out_dir), checkpoint = out / "checkpoint";
-    fs::create_directories(out);
-    {
+    if (lead) fs::create_directories(out);
+    if (lead) {
       std::ofstream cmd(out / "command.txt", vm.count("resume") ? std::ios::app : std::ios::trunc);
       for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
       cmd << '\n';
     }
     const train::ActionSpec spec = train::stability_action_spec(config.stability);
-    train::PpoTrainer trainer(config, policy::kObservationSize, spec, [&](std::size_t) {
-      return std::make_unique<train::StabilityEnvironment>(model, walk_config, config.stability);
-    });
+    train::PpoTrainer trainer(
+        config, policy::kObservationSize, spec,
+        [&](std::size_t) { return std::make_unique<train::StabilityEnvironment>(model, walk_config, config.stability); },
+        {.rank = processes.rank(), .size = processes.size(), .sum = &ranks::Processes::sum});
+    if (lead && processes.size() > 1)
+      std::fprintf(stderr, "strider-train: %d MPI ranks, %d environments each\n", processes.size(),
+                   config.run.environments);
     if (vm.count("resume")) {
       trainer.load_checkpoint(checkpoint);
-      std::fprintf(stderr, "strider-train: resumed at update %d, %lld steps\n", trainer.updates(), trainer.steps());
+      if (lead) std::fprintf(stderr, "strider-train: resumed at update %d, %lld steps\n", trainer.updates(), trainer.steps());
+    } else if (!from_dir.empty()) {
+      trainer.start_from_checkpoint(from_dir);
+      if (lead) std::fprintf(stderr, "strider-train: starting from the network of %s\n", from_dir.c_str());
     }
     auto write_outputs = [&] {
       std::ofstream(out / "curve.csv") << train::curve_csv(trainer.curve());
@@ -179,6 +196,7 @@ int main(int argc, char** argv) {
     const long long steps0 = trainer.steps();
     while (!trainer.finished()) {
       const train::CurveRow& r = trainer.update();
+      if (!lead) continue;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double rate = static_cast<double>(trainer.steps() - steps0) / std::max(elapsed, 1e-9);
       const double left = static_cast<double>(config.run.total_steps - trainer.steps()) / std::max(rate, 1e-9);
@@ -193,6 +211,7 @@ int main(int argc, char** argv) {
         write_outputs();
       }
     }
+    if (!lead) return 0;
     write_outputs();
     const std::string plot = std::string("/usr/bin/python3 ") + STRIDER_PLOT_SCRIPT + " " + (out / "curve.csv").string() +
                              " " + (out / "curve.png").string();
@@ -202,6 +221,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "strider-train: " << e.what() << "\n";
+    processes.abort_all(1);
     return 1;
   }
 }
