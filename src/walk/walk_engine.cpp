@@ -293,6 +293,8 @@ void WalkEngine::begin_step(const WalkPhase& phase) {
   step_target_ = out.target;
   feet_ = out.next;
   support_pose_ = step_support_;
+  step_offset_from_m_ = applied_com_height_offset_m_;
+  step_offset_to_m_ = com_height_offset_m_;
   // x_0 of eq. (9): the previous step's x_f (its value at t_f, the instant this step starts), or
   // the COM reference where Initialize left it.
   const Eigen::Vector2d start = step_end_valid_ ? odometry_step_end_m_ : odometry_p_com_reference_m_.head<2>();
@@ -313,8 +315,15 @@ void WalkEngine::plan(const WalkPhase& phase) {
 
   const planning::Side swing_side = planning::other(to_planning(phase.support));
   const double t_step = phase.state == WalkState::DoubleSupport ? zmp_params_.single_support_s + phase.time_s : phase.time_s;
-  sinusoids_ = planning::plan_sinusoids({walking ? t_step : 0.0, swing_side, com_height_offset_m_}, sinusoid_params_);
-  nominal_com_height_m_ = sinusoids_.com_height_m.value - com_height_offset_m_;
+  if (walking) {
+    // This cycle's share of the way: the step's last cycle reaches the setpoint.
+    const double f = std::clamp((t_step + kCycle_s) / zmp_params_.single_support_s, 0.0, 1.0);
+    applied_com_height_offset_m_ = step_offset_from_m_ + f * (step_offset_to_m_ - step_offset_from_m_);
+  } else {
+    applied_com_height_offset_m_ = com_height_offset_m_;  // Idle/Initialize: rate-limited below
+  }
+  sinusoids_ = planning::plan_sinusoids({walking ? t_step : 0.0, swing_side, applied_com_height_offset_m_}, sinusoid_params_);
+  nominal_com_height_m_ = sinusoids_.com_height_m.value - applied_com_height_offset_m_;
 
   const Eigen::Vector3d previous_com = [&] {
     const PlanFoot c = to_plan({odometry_p_com_reference_m_.x(), odometry_p_com_reference_m_.y(), 0.0});

@@ -242,6 +242,50 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
   EXPECT_LT(largest, 0.01);  // < 0.5 m/s anywhere
 }
 
+// A network whose only output is a COM height offset (its output bias).
+policy::ResidualPolicy com_offset_policy(double offset_m) {
+  policy::Mlp z = policy::Mlp::zeros(policy::kObservationSize, {8}, policy::kActionSize);
+  std::vector<policy::DenseLayer> layers = z.layers();
+  layers.back().bias[static_cast<Eigen::Index>(policy::index(policy::ActionSlot::ComHeightOffset))] = offset_m;
+  return policy::ResidualPolicy(policy::Mlp(layers, policy::Activation::Tanh, z.scaling()));
+}
+
+TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
+  // Two engines walk the same plant; one gets a policy asking for +1 cm in the middle of a step.
+  // Its planned COM height keeps the step's setpoint to the end of that step, then approaches
+  // the new one linearly over the next single support, then holds it.
+  const WalkEngineConfig c = test_config();
+  constexpr double kOffset_m = 0.01;
+  KinematicPlant plant_a(nao()), plant_b(nao());
+  WalkEngine a(nao(), c), b(nao(), c);
+  const WalkCommand forward{0.04, 0.0, 0.0};
+  a.set_command(forward, true);
+  b.set_command(forward, true);
+  const double t_ss = c.walk.planners.single_support_s;
+  long long changed_at_step = -1;
+  int checked = 0;
+  for (int k = 0; k < 200; ++k) {
+    plant_a.apply(a.tick(plant_a.perception()));
+    plant_b.apply(b.tick(plant_b.perception()));
+    const WalkTelemetry &ta = a.telemetry(), &tb = b.telemetry();
+    ASSERT_EQ(ta.phase.state, tb.phase.state) << "cycle " << k;
+    if (changed_at_step < 0 && ta.phase.state == WalkState::SingleSupport && ta.phase.steps == 3 &&
+        ta.phase.time_s > 0.4 * t_ss) {
+      b.policy() = com_offset_policy(kOffset_m);
+      changed_at_step = static_cast<long long>(ta.phase.steps);
+      continue;
+    }
+    if (changed_at_step < 0 || ta.phase.state != WalkState::SingleSupport) continue;
+    const double dz = tb.plan_p_com_reference_m.z() - ta.plan_p_com_reference_m.z();
+    const long long step = static_cast<long long>(ta.phase.steps) - changed_at_step;  // 0: the step of the change
+    const double ramp = std::min((ta.phase.time_s + kCycle_s) / t_ss, 1.0);
+    const double expected = step == 0 ? 0.0 : step == 1 ? kOffset_m * ramp : kOffset_m;
+    EXPECT_NEAR(dz, expected, 1e-9) << "cycle " << k << ", step " << step << ", t " << ta.phase.time_s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
 TEST(WalkEngine, RollingAwayFromTheLandingFootLeavesTheSupportPolygon) {
   WalkEngineConfig c = test_config();
   c.machine.emergency.limits.max_com_outside_support_m = 0.01;

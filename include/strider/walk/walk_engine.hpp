@@ -205,6 +205,12 @@ class WalkEngine {
   double measured_lean_x_rate_rad_s_ = 0.0, measured_lean_y_rate_rad_s_ = 0.0;
   double nominal_com_height_m_ = 0.0;   // this cycle's planned height before the policy offset
   double com_height_offset_m_ = 0.0;    // the policy's output of the last cycle
+  // While walking the policy's offset is the setpoint of each step (paper, section 8.3: "one
+  // variable to define the setpoint of the COM height at each step"): taken at the step's start
+  // and approached linearly over its single support (reached in its last cycle), from the offset
+  // applied when it began.
+  double step_offset_from_m_ = 0.0, step_offset_to_m_ = 0.0;
+  double applied_com_height_offset_m_ = 0.0;  // in this cycle's plan
   double controller_error_m_ = 0.0;     // the last cycle's LQG COM estimate - reference
   AxisReference ref_x_, ref_y_;
   planning::SinusoidOutput sinusoids_;
