@@ -1,10 +1,6 @@
-set(strider_protocol_test_support ${PROJECT_SOURCE_DIR}/tests/sexp)
 strider_add_test(protocol
   SOURCES test_decoder.cpp test_perception_writer.cpp test_effectors.cpp
   DEPS strider::protocol strider::test_allocation_counter)
-if(TARGET test_protocol)
-  target_include_directories(test_protocol PRIVATE ${strider_protocol_test_support})
-endif()
 
 if(STRIDER_TESTS AND TARGET strider-dump)
   # The dump over a recorded capture (every line decodes, exit 0), and over a file with one
@@ -30,6 +26,3 @@ strider_add_fuzzer(sexp SOURCES fuzz_sexp.cpp DEPS strider::sexp)
 # Benchmark: bench_decode (Release build; scripts/bench.sh runs it).
 strider_add_benchmark(decode SOURCES bench_decode.cpp
   DEPS strider::protocol strider::test_allocation_counter)
-if(TARGET bench_decode)
-  target_include_directories(bench_decode PRIVATE ${strider_protocol_test_support})
-endif()

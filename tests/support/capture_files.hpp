@@ -1,6 +1,7 @@
 #pragma once
 // The recorded perception files of ../shared/simspark (captures/perception_*.txt,
 // captures/joint_moving_*.txt and reference/dynamic/*.perceptions.txt) and a line reader.
+// Header-only, so a test needs only strider::testing.
 
 #include <algorithm>
 #include <filesystem>

@@ -13,11 +13,11 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "agent_tick.hpp"
+#include "capture_files.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/protocol/effector_writer.hpp"
 #include "strider/protocol/perception_decoder.hpp"
@@ -31,11 +31,8 @@ using namespace strider;
 namespace fs = std::filesystem;
 
 std::vector<std::string> capture_lines() {
-  std::ifstream in(strider::testing::simspark_dir() / "captures" / "perception_300_nao_hetero_type0.txt");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(line);
-  return lines;
+  return strider::testing::read_lines(strider::testing::simspark_dir() / "captures" /
+                                      "perception_300_nao_hetero_type0.txt");
 }
 
 void BM_AgentCycle(benchmark::State& state, bool loose) {

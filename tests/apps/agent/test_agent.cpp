@@ -24,6 +24,7 @@
 #include "allocation_counter.hpp"
 #include "agent_config.hpp"
 #include "agent_tick.hpp"
+#include "capture_files.hpp"
 #include "child_process.hpp"
 #include "loopback_udp.hpp"
 #include "strider/common/units.hpp"
@@ -51,11 +52,8 @@ constexpr double kNaoMaxSpeed_rad_s = 3.14159265 * 351.77 / 180.0;
 constexpr double kStartTimeout_s = 20.0;        // agent start-up (sanitizer builds are slow)
 
 std::vector<std::string> capture_lines() {
-  std::ifstream in(strider::testing::simspark_dir() / "captures" / "perception_300_nao_hetero_type0.txt");
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) lines.push_back(line);
-  return lines;
+  return strider::testing::read_lines(strider::testing::simspark_dir() / "captures" /
+                                      "perception_300_nao_hetero_type0.txt");
 }
 
 fs::path source(const std::string& rel) { return strider::testing::source_dir() / rel; }
