@@ -94,7 +94,7 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   r.reward = stability_reward(dx, dy, now.yaw_rad());
   r.forward_m = r.reward - kAliveBonus;
   elapsed_s_ += kCycle_s;
-  if (now.world_p_torso_m.z() < kEpisodeEndHeight_m)
+  if (now.world_p_torso_m.z() < kEpisodeEndHeight_m || engine_->telemetry().phase.state == walk::WalkState::Emergency)
     r.end = StepEnd::Terminal;
   else if (elapsed_s_ >= params_.episode_cap_s - 1e-9)
     r.end = StepEnd::Truncated;

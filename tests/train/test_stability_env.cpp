@@ -9,6 +9,8 @@
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/metrics.hpp"
 #include "strider/train/stability_env.hpp"
+#include "strider/control/walk_params.hpp"
+#include "strider/common/params.hpp"
 #include "strider_test_paths.hpp"
 
 namespace strider::train {
@@ -72,6 +74,34 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
     EXPECT_EQ(r.end, StepEnd::Truncated) << "seed " << seed;
     EXPECT_EQ(steps, 25) << "seed " << seed;  // 0.5 s at 0.02 s
   }
+}
+
+TEST(StabilityEnvironment, AnEpisodeEndsAtAFallOrWhereTheWalkGivesUp) {
+  // The GA's fast walk without a policy: every episode ends, either with the torso below 0.3 m
+  // or at the first cycle of an Emergency; the walk gives up before most falls, with the torso
+  // still high.
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  config.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  StabilityEnvParams p;
+  p.episode_cap_s = 30.0;
+  StabilityEnvironment env(model, config, p);
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  int at_emergency = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    env.reset(seed);
+    StepResult r;
+    do r = env.step(none, obs, act);
+    while (r.end == StepEnd::Continue);
+    ASSERT_EQ(r.end, StepEnd::Terminal) << "seed " << seed << ": no end within " << env.time_s() << " s";
+    const bool emergency = env.walk_state() == walk::WalkState::Emergency;
+    EXPECT_TRUE(emergency || env.torso_height_m() < kEpisodeEndHeight_m) << "seed " << seed;
+    if (emergency && env.torso_height_m() >= kEpisodeEndHeight_m) ++at_emergency;
+  }
+  EXPECT_GE(at_emergency, 1);
 }
 
 }  // namespace

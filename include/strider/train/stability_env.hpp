@@ -8,7 +8,10 @@
 // at the full step length; outside the square and not facing its centre (within 15 deg) it
 // turns at a random |alpha| in [30, 60] deg/s, either way, until it faces the centre or is back
 // inside (the scenario's own rules). The episode ends (Terminal) when the torso centre drops
-// below 0.3 m, or (Truncated) at the time cap.
+// below 0.3 m or when the walk enters its Emergency state, or (Truncated) at the time cap.
+// The Emergency ends it because the walk stops stepping there and crouches until it has
+// settled: a policy rewarded for staying alive learns to trip it and stand (measured: 19 s of
+// a 25 s episode in Emergency after 0.5M steps of stage 2) instead of walking.
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
@@ -50,6 +53,8 @@ class StabilityEnvironment final : public Environment {
   double step_duration_s() const override;
 
   double time_s() const { return elapsed_s_; }
+  walk::WalkState walk_state() const { return engine_->telemetry().phase.state; }
+  double torso_height_m() const { return world_->truth().world_p_torso_m.z(); }
 
  private:
   const robot::RobotModel& model_;
