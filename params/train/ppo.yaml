@@ -1,5 +1,6 @@
-# strider-train: PPO on the stability scenario (paper, sections 6 and 8.3; issue 8).
+# strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 1: the arms.
 # The ppo block holds the paper's settings. Schema and ranges: src/train/ppo_config.cpp.
+# scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
   hidden_width: 64
@@ -19,13 +20,13 @@ ppo:
   observation_clip: 10.0
 run:
   seed: 1
-  total_steps: 20000000
+  total_steps: 983040      # 24 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
 stability:
   stage: arms               # arms (stage 1) | arms_com_height (stage 2)
-  arm_residual_scale_rad: 0.1
+  arm_residual_scale_rad: 0.2
   com_height_scale_m: 0.01
   episode_cap_s: 30.0
   robot_type: 0

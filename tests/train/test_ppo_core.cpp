@@ -163,18 +163,27 @@ TEST(PpoLoss, GradientMatchesFiniteDifferences) {
   EXPECT_GT(checked, 50);
 }
 
-TEST(TrainConfig, ShippedFileHoldsThePapersSettings) {
-  const TrainConfig c = load_train_config(strider::testing::source_dir() / "params/train/ppo.yaml");
-  EXPECT_EQ(c.ppo.hidden_layers, 2);
-  EXPECT_EQ(c.ppo.hidden_width, 64);
-  EXPECT_DOUBLE_EQ(c.ppo.clip, 0.2);
-  EXPECT_DOUBLE_EQ(c.ppo.entropy_coef, 0.0);
-  EXPECT_EQ(c.ppo.epochs, 10);
-  EXPECT_EQ(c.ppo.minibatch_size, 64);
-  EXPECT_DOUBLE_EQ(c.ppo.learning_rate, 2.5e-4);
-  EXPECT_EQ(c.ppo.steps_per_update, 4096);
-  EXPECT_DOUBLE_EQ(c.ppo.gamma, 0.99);
-  EXPECT_DOUBLE_EQ(c.ppo.gae_lambda, 0.95);
+TEST(TrainConfig, ShippedFilesHoldThePapersSettingsAndStageTwoContinuesStageOne) {
+  const TrainConfig one = load_train_config(strider::testing::source_dir() / "params/train/ppo.yaml");
+  const TrainConfig two = load_train_config(strider::testing::source_dir() / "params/train/ppo_stage2.yaml");
+  for (const TrainConfig* c : {&one, &two}) {
+    EXPECT_EQ(c->ppo.hidden_layers, 2);
+    EXPECT_EQ(c->ppo.hidden_width, 64);
+    EXPECT_DOUBLE_EQ(c->ppo.clip, 0.2);
+    EXPECT_DOUBLE_EQ(c->ppo.entropy_coef, 0.0);
+    EXPECT_EQ(c->ppo.epochs, 10);
+    EXPECT_EQ(c->ppo.minibatch_size, 64);
+    EXPECT_DOUBLE_EQ(c->ppo.learning_rate, 2.5e-4);
+    EXPECT_EQ(c->ppo.steps_per_update, 4096);
+    EXPECT_DOUBLE_EQ(c->ppo.gamma, 0.99);
+    EXPECT_DOUBLE_EQ(c->ppo.gae_lambda, 0.95);
+    // --from needs a checkpoint at the end of stage 1.
+    EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.checkpoint_every_updates), 0);
+  }
+  EXPECT_EQ(one.stability.stage, TrainStage::Arms);
+  EXPECT_EQ(two.stability.stage, TrainStage::ArmsComHeight);
+  // Stage 2 reads stage 1's network: the same arm outputs mean the same residuals.
+  EXPECT_EQ(one.stability.arm_residual_scale_rad, two.stability.arm_residual_scale_rad);
 }
 
 TEST(TrainConfig, OutOfRangeValueNamesFileKeyValueAndRange) {

@@ -1,0 +1,32 @@
+# strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 2: arms and COM height,
+# started from stage 1's network (strider-train --from STAGE1/checkpoint).
+# The ppo block holds the paper's settings. Schema and ranges: src/train/ppo_config.cpp.
+ppo:
+  hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
+  hidden_width: 64
+  init_log_std: -1.0        # Gaussian log std at the start (raw output units, state independent)
+  learning_rate: 2.5e-4     # Adam, constant
+  adam_epsilon: 1.0e-5
+  epochs: 10
+  minibatch_size: 64
+  steps_per_update: 4096
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.0         # no entropy bonus
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  normalize_advantages: true
+  observation_clip: 10.0
+run:
+  seed: 1
+  total_steps: 2990080     # 73 checkpoint intervals of 10 updates x 4096 steps
+  environments: 8
+  threads: 2
+  checkpoint_every_updates: 10
+stability:
+  stage: arms_com_height    # arms (stage 1) | arms_com_height (stage 2)
+  arm_residual_scale_rad: 0.2
+  com_height_scale_m: 0.03
+  episode_cap_s: 30.0
+  robot_type: 0
