@@ -51,7 +51,7 @@ def arm_label(arm, policy_name):
 
 def plot_stability(d, comparison, policy_name):
     eps = {a: read_table(os.path.join(d, a, "episodes.csv")) for a in ARMS}
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 5.5))
     for ax, col, mean_key, sd_key, ylabel in (
             (axes[0], "length_s", "length_mean", "length_sd", "episode length (s)"),
             (axes[1], "speed_m_s", "speed_mean", "speed_sd", "mean speed (m/s)")):
@@ -69,7 +69,7 @@ def plot_stability(d, comparison, policy_name):
         ax.set_xticklabels([arm_label(a, policy_name) for a in ARMS], fontsize=8)
         ax.set_ylabel(ylabel)
         ax.grid(True, axis="y", alpha=0.3)
-        ax.legend(fontsize=7, loc="best")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=1)
     n = comparison["episodes"]["baseline"]
     cap = comparison["time_cap"]["baseline"]
     fig.suptitle("stability: %d episodes per arm, same seeds; time cap %.1f s reached by %d (baseline) and %d "

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <numbers>
@@ -354,6 +355,7 @@ struct StabilityEpisode {
   RunLog log;
   CourseStart start;
   double length_s = 0, speed_m_s = 0, ret = 0;
+  double stepping_s = 0, emergency_s = 0;  // time in the walk's single/double support, Emergency
   bool ended_low = false;
 };
 
@@ -377,6 +379,13 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
     r.length_s = ep.time_s();
     r.speed_m_s = path_length_m(rows) / std::max(r.length_s, kCycle_s);
     r.ret = ppo_return(rows);
+    for (const CycleRow& row : rows) {
+      r.stepping_s += row.walk_state == static_cast<int>(walk::WalkState::SingleSupport) ||
+                              row.walk_state == static_cast<int>(walk::WalkState::DoubleSupport)
+                          ? kCycle_s
+                          : 0.0;
+      r.emergency_s += row.walk_state == static_cast<int>(walk::WalkState::Emergency) ? kCycle_s : 0.0;
+    }
     r.log = std::move(ep.log());
     return r;
   });
@@ -385,24 +394,29 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
   const MeanSd l = mean_sd_of(eps, &StabilityEpisode::length_s), v = mean_sd_of(eps, &StabilityEpisode::speed_m_s),
                g = mean_sd_of(eps, &StabilityEpisode::ret);
   const int low = count_of(eps, &StabilityEpisode::ended_low);
+  const MeanSd stepping = mean_sd_of(eps, &StabilityEpisode::stepping_s),
+               emergency = mean_sd_of(eps, &StabilityEpisode::emergency_s);
   res.metrics = {{"episodes", static_cast<double>(n), ""},      {"time_cap", cap_s, "s"},
                  {"ended_low", static_cast<double>(low), ""},    {"reached_cap", static_cast<double>(n - low), ""},
                  {"length_mean", l.mean, "s"},                   {"length_sd", l.sd, "s"},
                  {"speed_mean", v.mean, "m/s"},                  {"speed_sd", v.sd, "m/s"},
-                 {"return_mean", g.mean, ""},                    {"return_sd", g.sd, ""}};
+                 {"return_mean", g.mean, ""},                    {"return_sd", g.sd, ""},
+                 {"stepping_mean", stepping.mean, "s"},          {"emergency_mean", emergency.mean, "s"}};
   res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m, %d reached the cap", n,
                              cap_s, low, kStabilityEndHeight_m, n - low));
   res.summary.push_back(line("episode length %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, eq. (11) return %.2f +- %.2f",
                              l.mean, l.sd, v.mean, v.sd, g.mean, g.sd));
+  res.summary.push_back(line("per episode the walk stepped %.2f s and stood in its emergency state %.2f s on average",
+                             stepping.mean, emergency.mean));
   Table table{"episodes",
               {"episode", "seed", "start_x_m", "start_y_m", "start_yaw_rad", "length_s", "speed_m_s", "return",
-               "ended_low", "reached_cap"},
+               "ended_low", "reached_cap", "stepping_s", "emergency_s"},
               {}};
   for (std::size_t e = 0; e < eps.size(); ++e) {
     const StabilityEpisode& r = eps[e];
     table.rows.push_back({static_cast<double>(e), static_cast<double>(episode_seed(o, static_cast<int>(e))),
                           r.start.x_m, r.start.y_m, r.start.yaw_rad, r.length_s, r.speed_m_s, r.ret,
-                          r.ended_low ? 1.0 : 0.0, r.ended_low ? 0.0 : 1.0});
+                          r.ended_low ? 1.0 : 0.0, r.ended_low ? 0.0 : 1.0, r.stepping_s, r.emergency_s});
   }
   res.tables.push_back(std::move(table));
   res.log = std::move(eps.front().log);
@@ -491,14 +505,21 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   // The successful episodes' figures (the paper's: Figure 10's speeds, Figure 11's displacement);
   // only when there are some.
   if (ok > 0) {
+    double slowest = std::numeric_limits<double>::infinity(), fastest = -slowest;
+    for (const auto& r : eps)
+      if (r.success) {
+        slowest = std::min(slowest, r.speed_m_s);
+        fastest = std::max(fastest, r.speed_m_s);
+      }
     res.metrics.push_back({"success_speed_mean", wv.mean, "m/s"});
     res.metrics.push_back({"success_speed_sd", wv.sd, "m/s"});
+    res.metrics.push_back({"success_speed_range", fastest - slowest, "m/s"});
     res.metrics.push_back({"success_arm_displacement_per_m", wa.mean, "rad/m"});
     res.metrics.push_back({"success_all_displacement_per_m", wj.mean, "rad/m"});
     res.summary.push_back(line("successful episodes: mean speed %.3f +- %.3f m/s, displacement per metre arms %.2f, "
                                "all joints %.2f rad/m",
                                wv.mean, wv.sd, wa.mean, wj.mean));
-    if (ok > 1 && wv.sd == 0.0)
+    if (ok > 1 && fastest == slowest)
       res.summary.push_back("the successful episodes are identical: every one starts at the same pose and this world "
                             "has no randomness that reaches the walk");
     for (std::size_t k = 0; k < sections; ++k) {
@@ -944,12 +965,14 @@ std::vector<std::string> stability_table(const PolicyComparison& c) {
   const ScenarioResult& b = c.baseline;
   out.push_back(line("stability: %.0f episodes per arm over the same seeds, time cap %.1f s (the paper has none)",
                      b.value("episodes"), b.value("time_cap")));
-  out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   reached cap");
+  out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   reached cap"
+                "   stepping / emergency (s, mean)");
   for (const ScenarioResult* r : {&c.baseline, &c.with_policy}) {
     const std::string arm = r == &c.baseline ? "baseline (no policy)" : "policy " + c.policy_source;
-    out.push_back(line("%-26.26s %8.0f   %10.2f +- %-10.2f    %7.3f +- %-7.3f     %5.0f", arm.c_str(),
-                       r->value("episodes"), r->value("length_mean"), r->value("length_sd"), r->value("speed_mean"),
-                       r->value("speed_sd"), r->value("reached_cap")));
+    out.push_back(line("%-26.26s %8.0f   %10.2f +- %-10.2f    %7.3f +- %-7.3f     %5.0f        %7.2f / %.2f",
+                       arm.c_str(), r->value("episodes"), r->value("length_mean"), r->value("length_sd"),
+                       r->value("speed_mean"), r->value("speed_sd"), r->value("reached_cap"),
+                       r->value("stepping_mean"), r->value("emergency_mean")));
   }
   out.push_back(line("policy vs baseline: episode length %s, speed %s",
                      change(b.value("length_mean"), c.with_policy.value("length_mean")).c_str(),
@@ -977,7 +1000,8 @@ std::vector<std::string> straight_table(const PolicyComparison& c) {
                          r->value("episodes")));
   }
   if (!find_metric(b, "success_speed_mean") || !find_metric(p, "success_speed_mean")) return out;
-  if (b.value("successes") > 1 && b.value("success_speed_sd") == 0.0 && p.value("success_speed_sd") == 0.0)
+  if (b.value("successes") > 1 && p.value("successes") > 1 && b.value("success_speed_range") == 0.0 &&
+      p.value("success_speed_range") == 0.0)
     out.push_back("(the successful episodes of each arm are identical: every one starts at the same pose and this "
                   "world has no randomness that reaches the walk)");
   out.push_back(line("policy vs baseline: speed %s, arm displacement per metre %s, all joints %s",

@@ -327,6 +327,10 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
   expect_same_metrics(c.with_policy, with);
   EXPECT_EQ(base.value("time_cap"), 2.0);
   EXPECT_EQ(base.value("reached_cap") + base.value("ended_low"), 2.0);
+  // Time stepping and time in the emergency state are parts of the episode.
+  EXPECT_GE(base.value("stepping_mean"), 0.0);
+  EXPECT_GE(base.value("emergency_mean"), 0.0);
+  EXPECT_LE(base.value("stepping_mean") + base.value("emergency_mean"), base.value("length_mean") + 1e-9);
   ASSERT_GE(c.summary.size(), 4u);
   EXPECT_NE(c.summary[3].find("random.policy"), std::string::npos);
 
