@@ -6,10 +6,12 @@
 // The policy (the agent's Mlp, as in the walk environment) runs inside.
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <random>
 
+#include "strider/common/params.hpp"
 #include "strider/policy/mlp.hpp"
 #include "strider/train/ppo.hpp"
 
@@ -72,5 +74,24 @@ class CartPole final : public Environment {
   std::optional<policy::Mlp> net_;
   policy::MlpWorkspace ws_;
 };
+
+// The paper's settings, but for a small task: 4 environments, a larger step size.
+inline TrainConfig cart_pole_config(int steps_per_update, int environments, int threads) {
+  TrainConfig c = params::defaults<TrainConfig>();
+  c.ppo.steps_per_update = steps_per_update;
+  c.ppo.learning_rate = 1e-3;
+  c.ppo.init_log_std = 0.0;
+  c.run.environments = environments;
+  c.run.threads = threads;
+  c.run.seed = 5;
+  c.run.checkpoint_every_updates = 4;
+  return c;
+}
+
+inline ActionSpec cart_pole_action() { return {Eigen::VectorXd::Ones(1)}; }
+
+inline EnvironmentFactory cart_poles() {
+  return [](std::size_t) { return std::make_unique<CartPole>(200); };
+}
 
 }  // namespace strider::train::testing

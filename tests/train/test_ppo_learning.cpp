@@ -13,25 +13,9 @@
 namespace strider::train {
 namespace {
 
-// The paper's settings, but for a small task: 1024 steps per update over 4 environments and a
-// larger step size.
-TrainConfig cart_pole_config() {
-  TrainConfig c = params::defaults<TrainConfig>();
-  c.ppo.steps_per_update = 1024;
-  c.ppo.learning_rate = 1e-3;
-  c.ppo.init_log_std = 0.0;
-  c.run.environments = 4;
-  c.run.threads = 2;
-  c.run.seed = 5;
-  c.run.checkpoint_every_updates = 4;
-  return c;
-}
-
-ActionSpec one_output() { return {Eigen::VectorXd::Ones(1)}; }
-
-EnvironmentFactory cart_poles() {
-  return [](std::size_t) { return std::make_unique<testing::CartPole>(200); };
-}
+TrainConfig cart_pole_config() { return testing::cart_pole_config(1024, 4, 2); }
+ActionSpec one_output() { return testing::cart_pole_action(); }
+using testing::cart_poles;
 
 // Budget: 40 updates (40 960 steps). A policy that does not learn ends after ~20-40 steps with a
 // random push; balancing for the whole 200-step episode gives 200.

@@ -22,23 +22,9 @@
 namespace strider::train {
 namespace {
 
-TrainConfig cart_pole_config() {
-  TrainConfig c = params::defaults<TrainConfig>();
-  c.ppo.steps_per_update = 512;
-  c.ppo.learning_rate = 1e-3;
-  c.ppo.init_log_std = 0.0;
-  c.run.environments = 2;
-  c.run.threads = 1;
-  c.run.seed = 5;
-  c.run.checkpoint_every_updates = 4;
-  return c;
-}
-
-ActionSpec one_output() { return {Eigen::VectorXd::Ones(1)}; }
-
-EnvironmentFactory cart_poles() {
-  return [](std::size_t) { return std::make_unique<testing::CartPole>(200); };
-}
+TrainConfig cart_pole_config() { return testing::cart_pole_config(512, 2, 1); }
+ActionSpec one_output() { return testing::cart_pole_action(); }
+using testing::cart_poles;
 
 // MPI_Allreduce(SUM) between threads: every rank writes its values, all add them in rank order.
 class ThreadSum {
