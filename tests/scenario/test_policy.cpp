@@ -331,6 +331,18 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
   EXPECT_GE(base.value("stepping_mean"), 0.0);
   EXPECT_GE(base.value("emergency_mean"), 0.0);
   EXPECT_LE(base.value("stepping_mean") + base.value("emergency_mean"), base.value("length_mean") + 1e-9);
+  // The episodes start where the stability course puts them for their seed.
+  for (const Table& t : base.tables)
+    if (t.name == "episodes") {
+      ASSERT_EQ(t.rows.size(), 2u);
+      for (const auto& row : t.rows) {
+        StabilityCourse course(o.walk.walk.planners);
+        const CourseStart start = course.reset(static_cast<std::uint64_t>(row.at(1)));
+        EXPECT_EQ(row.at(2), start.x_m);
+        EXPECT_EQ(row.at(3), start.y_m);
+        EXPECT_EQ(row.at(4), start.yaw_rad);
+      }
+    }
   ASSERT_GE(c.summary.size(), 4u);
   EXPECT_NE(c.summary[3].find("random.policy"), std::string::npos);
 
