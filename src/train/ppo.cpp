@@ -531,6 +531,18 @@ Eigen::VectorXd read_vector(std::istream& in, const std::string& key, const std:
   return v;
 }
 
+// The observation statistics after their key stats_count.
+RunningStats read_stats(std::istream& in, const std::filesystem::path& file, std::size_t size) {
+  RunningStats st;
+  st.count = read_real(in, file);
+  st.mean = read_vector(in, "stats_mean", file);
+  st.m2 = read_vector(in, "stats_m2", file);
+  if (st.mean.size() != static_cast<Eigen::Index>(size) || st.m2.size() != st.mean.size())
+    throw std::runtime_error(file.string() + ": observation statistics of size " + std::to_string(st.mean.size()) +
+                             ", expected " + std::to_string(size));
+  return st;
+}
+
 std::vector<double> read_list(std::istream& in, const std::string& key, const std::filesystem::path& file) {
   const Eigen::VectorXd v = read_vector(in, key, file);
   return {v.data(), v.data() + v.size()};
@@ -584,12 +596,7 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& dir) {
   expect_key(in, "wall_s", file);
   wall_before_s_ = read_real(in, file);
   expect_key(in, "stats_count", file);
-  stats_.count = read_real(in, file);
-  stats_.mean = read_vector(in, "stats_mean", file);
-  stats_.m2 = read_vector(in, "stats_m2", file);
-  if (stats_.mean.size() != static_cast<Eigen::Index>(obs_size_) || stats_.m2.size() != stats_.mean.size())
-    throw std::runtime_error(file.string() + ": observation statistics of size " + std::to_string(stats_.mean.size()) +
-                             ", expected " + std::to_string(obs_size_));
+  stats_ = read_stats(in, file, obs_size_);
   recent_return_ = read_list(in, "recent_return", file);
   recent_length_s_ = read_list(in, "recent_length_s", file);
   recent_speed_ = read_list(in, "recent_speed", file);
@@ -642,12 +649,7 @@ void PpoTrainer::start_from_checkpoint(const std::filesystem::path& dir) {
   while (in >> key && key != "stats_count") {
   }
   if (key != "stats_count") throw std::runtime_error(file.string() + ": no observation statistics");
-  stats_.count = read_real(in, file);
-  stats_.mean = read_vector(in, "stats_mean", file);
-  stats_.m2 = read_vector(in, "stats_m2", file);
-  if (stats_.mean.size() != static_cast<Eigen::Index>(obs_size_) || stats_.m2.size() != stats_.mean.size())
-    throw std::runtime_error(file.string() + ": observation statistics of size " + std::to_string(stats_.mean.size()) +
-                             ", expected " + std::to_string(obs_size_));
+  stats_ = read_stats(in, file, obs_size_);
   torch::load(net_, (dir / "network.pt").string());
   optimizer_ = std::make_unique<torch::optim::Adam>(
       net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).eps(config_.ppo.adam_epsilon));
