@@ -72,9 +72,14 @@ def plot_stability(d, comparison, policy_name):
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=1)
     n = comparison["episodes"]["baseline"]
     cap = comparison["time_cap"]["baseline"]
-    fig.suptitle("stability: %d episodes per arm, same seeds; time cap %.1f s reached by %d (baseline) and %d "
-                 "(policy) episodes (open dots)" % (n, cap, comparison["reached_cap"]["baseline"],
-                                                    comparison["reached_cap"]["policy"]), fontsize=9)
+    title = ("stability: %d episodes per arm, same seeds; time cap %.1f s reached by %d (baseline) and %d "
+             "(policy) episodes (open dots)" % (n, cap, comparison["reached_cap"]["baseline"],
+                                                comparison["reached_cap"]["policy"]))
+    stopped = comparison.get("ended_emergency", {"baseline": 0, "policy": 0})
+    if stopped["baseline"] or stopped["policy"]:
+        title += "\nended where the walk entered its emergency state: %d (baseline), %d (policy)" % (
+            stopped["baseline"], stopped["policy"])
+    fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "stability_comparison.png"), dpi=120)
     plt.close(fig)

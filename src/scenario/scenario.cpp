@@ -357,6 +357,8 @@ struct StabilityEpisode {
   double length_s = 0, speed_m_s = 0, ret = 0;
   double stepping_s = 0, emergency_s = 0;  // time in the walk's single/double support, Emergency
   bool ended_low = false;
+  bool ended_emergency = false;  // RunOptions::stability_end_at_emergency only
+  bool reached_cap() const { return !ended_low && !ended_emergency; }
 };
 
 ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o) {
@@ -374,6 +376,11 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
     while (ep.time_s() < cap_s) {
       if (ep.truth().world_p_torso_m.z() < kStabilityEndHeight_m && ep.time_s() > 0.0) { r.ended_low = true; break; }
       ep.cycle(course.command(ep.truth()), true);
+      if (o.stability_end_at_emergency &&
+          ep.log().rows().back().walk_state == static_cast<int>(walk::WalkState::Emergency)) {
+        r.ended_emergency = true;
+        break;
+      }
     }
     const auto& rows = ep.log().rows();
     r.length_s = ep.time_s();
@@ -394,29 +401,36 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
   const MeanSd l = mean_sd_of(eps, &StabilityEpisode::length_s), v = mean_sd_of(eps, &StabilityEpisode::speed_m_s),
                g = mean_sd_of(eps, &StabilityEpisode::ret);
   const int low = count_of(eps, &StabilityEpisode::ended_low);
+  const int stopped = count_of(eps, &StabilityEpisode::ended_emergency);
+  const int capped = n - low - stopped;
   const MeanSd stepping = mean_sd_of(eps, &StabilityEpisode::stepping_s),
                emergency = mean_sd_of(eps, &StabilityEpisode::emergency_s);
   res.metrics = {{"episodes", static_cast<double>(n), ""},      {"time_cap", cap_s, "s"},
-                 {"ended_low", static_cast<double>(low), ""},    {"reached_cap", static_cast<double>(n - low), ""},
+                 {"ended_low", static_cast<double>(low), ""},    {"ended_emergency", static_cast<double>(stopped), ""},
+                 {"reached_cap", static_cast<double>(capped), ""},
                  {"length_mean", l.mean, "s"},                   {"length_sd", l.sd, "s"},
                  {"speed_mean", v.mean, "m/s"},                  {"speed_sd", v.sd, "m/s"},
                  {"return_mean", g.mean, ""},                    {"return_sd", g.sd, ""},
                  {"stepping_mean", stepping.mean, "s"},          {"emergency_mean", emergency.mean, "s"}};
   res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m, %d reached the cap", n,
-                             cap_s, low, kStabilityEndHeight_m, n - low));
+                             cap_s, low, kStabilityEndHeight_m, capped));
+  if (o.stability_end_at_emergency)
+    res.summary.push_back(line("%d ended where the walk entered its emergency state (as the trainer's episodes do)",
+                               stopped));
   res.summary.push_back(line("episode length %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, eq. (11) return %.2f +- %.2f",
                              l.mean, l.sd, v.mean, v.sd, g.mean, g.sd));
   res.summary.push_back(line("per episode the walk stepped %.2f s and stood in its emergency state %.2f s on average",
                              stepping.mean, emergency.mean));
   Table table{"episodes",
               {"episode", "seed", "start_x_m", "start_y_m", "start_yaw_rad", "length_s", "speed_m_s", "return",
-               "ended_low", "reached_cap", "stepping_s", "emergency_s"},
+               "ended_low", "ended_emergency", "reached_cap", "stepping_s", "emergency_s"},
               {}};
   for (std::size_t e = 0; e < eps.size(); ++e) {
     const StabilityEpisode& r = eps[e];
     table.rows.push_back({static_cast<double>(e), static_cast<double>(episode_seed(o, static_cast<int>(e))),
                           r.start.x_m, r.start.y_m, r.start.yaw_rad, r.length_s, r.speed_m_s, r.ret,
-                          r.ended_low ? 1.0 : 0.0, r.ended_low ? 0.0 : 1.0, r.stepping_s, r.emergency_s});
+                          r.ended_low ? 1.0 : 0.0, r.ended_emergency ? 1.0 : 0.0, r.reached_cap() ? 1.0 : 0.0,
+                          r.stepping_s, r.emergency_s});
   }
   res.tables.push_back(std::move(table));
   res.log = std::move(eps.front().log);
@@ -963,8 +977,10 @@ std::string change(double baseline, double with_policy) {
 std::vector<std::string> stability_table(const PolicyComparison& c) {
   std::vector<std::string> out;
   const ScenarioResult& b = c.baseline;
-  out.push_back(line("stability: %.0f episodes per arm over the same seeds, time cap %.1f s (the paper has none)",
-                     b.value("episodes"), b.value("time_cap")));
+  out.push_back(line("stability: %.0f episodes per arm over the same seeds, time cap %.1f s (the paper has none); an "
+                     "episode ends with the torso below %.1f m%s",
+                     b.value("episodes"), b.value("time_cap"), kStabilityEndHeight_m,
+                     c.ends_at_emergency ? " or where the walk enters its emergency state" : ""));
   out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   reached cap"
                 "   stepping / emergency (s, mean)");
   for (const ScenarioResult* r : {&c.baseline, &c.with_policy}) {
@@ -1032,6 +1048,7 @@ PolicyComparison compare_policy(std::string_view name, const WorldFactory& make_
   if (!options.policy) throw std::invalid_argument("a policy comparison needs a policy (RunOptions::policy)");
   PolicyComparison c;
   c.scenario = std::string(name);
+  c.ends_at_emergency = options.stability_end_at_emergency;
   c.policy_source = std::move(policy_source);
   RunOptions baseline = options;
   baseline.policy.reset();

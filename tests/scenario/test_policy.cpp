@@ -377,6 +377,30 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
   fs::remove_all(dir);
 }
 
+// With stability_end_at_emergency an episode ends at the first cycle the walk is in its
+// Emergency state (the trainer's rule): the first episode then lasts exactly up to the first
+// Emergency row of its log without the option (the runs are the same up to there).
+TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
+  RunOptions o = short_options(0.1);  // cap 6 s
+  o.episodes = 2;
+  const ScenarioResult plain = run_scenario("stability", embedded(), o);
+  const auto& rows = plain.log.rows();
+  const auto first = std::find_if(rows.begin(), rows.end(), [](const CycleRow& r) {
+    return r.walk_state == static_cast<int>(walk::WalkState::Emergency);
+  });
+  ASSERT_NE(first, rows.end()) << "the shipped walk's first stability episode (seed 1) reaches its emergency state";
+  o.stability_end_at_emergency = true;
+  const ScenarioResult ended = run_scenario("stability", embedded(), o);
+  ASSERT_FALSE(ended.log.empty());
+  EXPECT_NEAR(ended.log.rows().back().time_s, first->time_s, 1e-9);
+  EXPECT_EQ(ended.log.size(), static_cast<std::size_t>(first - rows.begin()) + 1);
+  EXPECT_GE(ended.value("ended_emergency"), 1.0);
+  EXPECT_EQ(ended.value("ended_low") + ended.value("ended_emergency") + ended.value("reached_cap"), 2.0);
+  EXPECT_LE(ended.value("emergency_mean"), kCycle_s + 1e-12);
+  EXPECT_EQ(plain.value("ended_emergency"), 0.0);
+  EXPECT_LE(ended.value("length_mean"), plain.value("length_mean"));
+}
+
 // straight's comparison: success and the successful episodes' speed per arm, and the per-metre
 // sections, whose sums are the whole displacement of the episodes.
 TEST(ScenarioPolicy, StraightComparisonHasTheSections) {

@@ -11,9 +11,10 @@
 //   stability       the course of stability_course.hpp: random start in a 2 m square, forward
 //                   at full speed, turning at a random |alpha| in [30, 60] deg/s outside it until
 //                   facing its centre again; ends when the torso is below 0.3 m or at the time
-//                   cap (RunOptions::stability_cap_s; the paper has none). Length and speed mean
-//                   +- SD, return of eq. (11), how many episodes reached the cap; table
-//                   episodes.csv (one row per episode).
+//                   cap (RunOptions::stability_cap_s; the paper has none), optionally also where
+//                   the walk enters its emergency state. Length and speed mean +- SD, return of
+//                   eq. (11), how many episodes reached the cap, time stepping and in the
+//                   emergency state; table episodes.csv (one row per episode).
 //   straight        12 m held by a proportional heading controller: success rate, mean speed,
 //                   angular displacement of the arm joints and of all joints per metre, over all
 //                   episodes and over the successful ones (the paper's Figures 10 and 11), and
@@ -87,6 +88,9 @@ struct RunOptions {
   // caller loads it (strider-scenario does, or takes --policy).
   std::optional<policy::Mlp> policy;
   double stability_cap_s = 60.0;  // stability: episode time cap before time_scale (> 0)
+  // stability: an episode also ends where the walk enters its Emergency state (as the PPO
+  // trainer's episodes do); false: only the paper's end (torso below 0.3 m) or the cap.
+  bool stability_end_at_emergency = false;
 };
 
 struct Metric {
@@ -154,6 +158,7 @@ void write_metrics_json(const ScenarioResult& result, const std::filesystem::pat
 struct PolicyComparison {
   std::string scenario;
   std::string policy_source;  // how the policy is named in the table (a file name)
+  bool ends_at_emergency = false;  // stability: RunOptions::stability_end_at_emergency
   ScenarioResult baseline;
   ScenarioResult with_policy;
   std::vector<std::string> summary;  // the printed table

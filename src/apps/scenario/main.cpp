@@ -5,6 +5,7 @@
 //                    [--episodes N] [--seed S] [--params FILE|DIR]
 //                    [--model lipm|lipm-vertical|two-mass] [--out DIR] [--time-scale F]
 //                    [--policy FILE | --compare-policy FILE] [--stability-cap-s S]
+//                    [--stability-end-at-emergency]
 //
 // The walk runs the residual policy of walk_machine.policy.file in the parameters (as
 // strider-agent does), or --policy FILE. --compare-policy FILE runs stability or straight twice
@@ -76,7 +77,7 @@ int main(int argc, char** argv) {
   unsigned threads = 2;
   std::uint64_t seed = 1;
   double time_scale = 1.0, stability_cap_s = scenario::RunOptions{}.stability_cap_s;
-  bool noise = false, no_plot = false, monitor_updates = false, wire = false;
+  bool noise = false, no_plot = false, monitor_updates = false, wire = false, end_at_emergency = false;
   po::options_description opts(
       "strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight, controller-noise, push, models");
   opts.add_options()("help,h", "this help")
@@ -93,6 +94,7 @@ int main(int argc, char** argv) {
       ("policy", po::value(&policy_file), "residual-policy weights file (default: walk_machine.policy.file of the parameters)")
       ("compare-policy", po::value(&compare_file), "stability / straight: run without a policy and with this weights file over the same seeds; write the comparison table and plots")
       ("stability-cap-s", po::value(&stability_cap_s)->default_value(stability_cap_s), "stability: episode time cap in s (times --time-scale; the paper has none)")
+      ("stability-end-at-emergency", po::bool_switch(&end_at_emergency), "stability: an episode also ends where the walk enters its emergency state (as the trainer's episodes)")
       ("threads", po::value(&threads)->default_value(threads), "worker threads (one world each)")
       ("robots", po::value(&robots)->default_value(robots), "robot description")
       ("robot-type", po::value(&robot_type)->default_value(0), "NAO type 0-4")
@@ -128,6 +130,7 @@ int main(int argc, char** argv) {
     o.threads = on_server ? 1u : threads;
     if (!(stability_cap_s > 0.0)) throw std::invalid_argument("--stability-cap-s must be > 0");
     o.stability_cap_s = stability_cap_s;
+    o.stability_end_at_emergency = end_at_emergency;
     const bool compare = vm.count("compare-policy") > 0;
     if (compare && vm.count("policy")) {
       std::cerr << "strider-scenario: give --policy or --compare-policy, not both\n";
