@@ -2,19 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
-#include "strider/common/units.hpp"
-#include "strider/planning/walk_params.hpp"
 #include "strider/policy/residual_policy.hpp"
-#include "strider/scenario/metrics.hpp"
 
 namespace strider::train {
 
 namespace {
-constexpr double kHalfSquare_m = 1.0;  // the 2 m square around the field's centre
-constexpr double kSettle_s = 1.0;      // standing after placement, before the episode
-constexpr double kFacing_rad = 15.0 * std::numbers::pi / 180.0;
+constexpr double kSettle_s = 1.0;  // standing after placement, before the episode
 }  // namespace
 
 double stability_reward(double dx_m, double dy_m, double yaw_rad) {
@@ -34,11 +28,7 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
-    : model_(model), config_(config), params_(params) {
-  full_step_m_ = config_.walk.planners.footsteps.max_step_length_m;
-  max_alpha_rad_ = config_.walk.planners.footsteps.max_step_angle_rad;
-  step_period_s_ = planning::step_period_s(config_.walk.planners);
-}
+    : model_(model), config_(config), params_(params), course_(config_.walk.planners) {}
 
 void StabilityEnvironment::set_policy(const policy::Mlp& net) {
   net_.emplace(net);
@@ -48,39 +38,24 @@ void StabilityEnvironment::set_policy(const policy::Mlp& net) {
 double StabilityEnvironment::step_duration_s() const { return kCycle_s; }
 
 void StabilityEnvironment::reset(std::uint64_t seed) {
-  rng_.seed(seed);
-  std::uniform_real_distribution<double> u(-kHalfSquare_m, kHalfSquare_m), heading(-std::numbers::pi, std::numbers::pi);
-  const double x = u(rng_), y = u(rng_), yaw = heading(rng_);
+  const scenario::CourseStart start = course_.reset(seed);
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,
                                                net_ ? policy::ResidualPolicy(*net_) : policy::ResidualPolicy());
   world_ = std::make_unique<scenario::EmbeddedWorld>(model_, seed, false);
-  world_->place(x, y, yaw);
+  world_->place(start.x_m, start.y_m, start.yaw_rad);
   world_->set_play_mode(protocol::PlayMode::PlayOn);
   engine_->set_command({}, false);
   engine_->policy().set_exploration(policy::Action::Zero());
   const int n = static_cast<int>(std::lround(kSettle_s / kCycle_s));
   for (int i = 0; i < n; ++i) world_->step(engine_->tick(world_->perception()));
   elapsed_s_ = 0.0;
-  turning_ = false;
-  alpha_rad_ = 0.0;
 }
 
 StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen::Ref<Eigen::VectorXd> observation,
                                       Eigen::Ref<Eigen::VectorXd> action) {
-  // The stability scenario's command (scenario.cpp, run_stability).
   const scenario::GroundTruth& g = world_->truth();
   const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
-  const bool outside = std::abs(px) > kHalfSquare_m || std::abs(py) > kHalfSquare_m;
-  const bool facing = std::abs(scenario::angle_difference(std::atan2(-py, -px), g.yaw_rad())) < kFacing_rad;
-  if (!turning_ && outside && !facing) {
-    std::uniform_real_distribution<double> rate(deg_to_rad(30.0), deg_to_rad(60.0));
-    std::bernoulli_distribution sign(0.5);
-    turning_ = true;
-    // alpha per two steps for the turn rate (footstep_planner.hpp)
-    alpha_rad_ = std::clamp(rate(rng_) * 2.0 * step_period_s_, 0.0, max_alpha_rad_) * (sign(rng_) ? 1.0 : -1.0);
-  }
-  if (turning_ && (facing || !outside)) turning_ = false;
-  engine_->set_command({full_step_m_, 0.0, turning_ ? alpha_rad_ : 0.0}, true);
+  engine_->set_command(course_.command(g), true);
 
   exploration_ = exploration;
   engine_->policy().set_exploration(exploration_);

@@ -3,11 +3,11 @@
 // (scenario/scenario.hpp) stepped one cycle at a time on the in-process embedded simulator,
 // through the walking engine and its residual-policy hook (the agent's own Mlp acts).
 //
-// An episode: the robot is placed at a random point of the 2 m square around the field's
-// centre with a random heading and stands 1 s (not part of the episode); then it walks forward
-// at the full step length; outside the square and not facing its centre (within 15 deg) it
-// turns at a random |alpha| in [30, 60] deg/s, either way, until it faces the centre or is back
-// inside (the scenario's own rules). The episode ends (Terminal) when the torso centre drops
+// An episode: the scenario's own course (scenario/stability_course.hpp): the robot is placed at
+// a random point of the 2 m square around the field's centre with a random heading and stands
+// 1 s (not part of the episode); then it walks forward at the full step length; outside the
+// square and not facing its centre (within 15 deg) it turns at a random |alpha| in
+// [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends (Terminal) when the torso centre drops
 // below 0.3 m or when the walk enters its Emergency state, or (Truncated) at the time cap.
 // The Emergency ends it because the walk stops stepping there and crouches until it has
 // settled: a policy rewarded for staying alive learns to trip it and stand (measured: 19 s of
@@ -21,11 +21,11 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <random>
 
 #include "strider/policy/mlp.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/embedded_world.hpp"
+#include "strider/scenario/stability_course.hpp"
 #include "strider/train/ppo.hpp"
 #include "strider/walk/walk_engine.hpp"
 
@@ -63,14 +63,9 @@ class StabilityEnvironment final : public Environment {
   std::unique_ptr<scenario::EmbeddedWorld> world_;  // a fresh world per episode, as the scenario does
   std::optional<policy::Mlp> net_;
   std::unique_ptr<walk::WalkEngine> engine_;
-  std::mt19937_64 rng_;
+  scenario::StabilityCourse course_;
   policy::Action exploration_ = policy::Action::Zero();
   double elapsed_s_ = 0.0;
-  bool turning_ = false;
-  double alpha_rad_ = 0.0;
-  double full_step_m_ = 0.0;
-  double max_alpha_rad_ = 0.0;
-  double step_period_s_ = 0.0;
 };
 
 }  // namespace strider::train
