@@ -97,6 +97,10 @@ int run(int argc, char** argv) {
     ("type", po::value<int>(), "robot type 0-4 (default: agent.robot_type)")
     ("config", po::value<std::string>()->default_value("config/agent.yaml"), "deployment configuration")
     ("params", po::value<std::string>(), "parameter folder (default: ../params beside the config folder)")
+    ("walk-params", po::value<std::string>(), "a walk.yaml-like file replacing PARAMS/walk.yaml "
+                                              "(e.g. params/walk_ga_two_mass.yaml)")
+    ("policy", po::value<std::string>(), "residual-policy weights replacing walk_machine.policy.file "
+                                         "(e.g. params/policy/stability_two_mass.policy)")
     ("sync", "sync mode: every answer ends with (syn)")
     ("realtime", "real-time mode: no (syn)")
     ("cycles", po::value<long long>(), "stop after N cycles (exit 0)")
@@ -144,7 +148,8 @@ int run(int argc, char** argv) {
   agent::AgentConfig config = params::load<agent::AgentConfig>(config_file);
   const fs::path config_dir = config_file.parent_path().empty() ? fs::path(".") : config_file.parent_path();
   const fs::path params_dir = vm.count("params") ? fs::path(vm["params"].as<std::string>()) : config_dir / ".." / "params";
-  const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
+  walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
+  if (vm.count("walk-params")) walk_config.walk = params::load<control::WalkParams>(vm["walk-params"].as<std::string>());
 
   if (vm.count("host")) config.server.host = vm["host"].as<std::string>();
   if (vm.count("port")) config.server.port = vm["port"].as<int>();
@@ -183,7 +188,9 @@ int run(int argc, char** argv) {
   const fs::path robot_file = fs::path(config.robot_file).is_absolute() ? fs::path(config.robot_file)
                                                                          : config_dir / config.robot_file;
   const robot::RobotModel model = robot::load_robot_model(robot_file, config.robot_type);
-  policy::ResidualPolicy policy = policy::ResidualPolicy::from_file(walk::resolve_policy_path(walk_config.machine.policy_file, params_dir));
+  policy::ResidualPolicy policy = policy::ResidualPolicy::from_file(
+      vm.count("policy") ? std::optional<fs::path>(vm["policy"].as<std::string>())
+                         : walk::resolve_policy_path(walk_config.machine.policy_file, params_dir));
 
   std::optional<net::UdpCommandListener> listener;
   if (steer) {

@@ -487,6 +487,28 @@ TEST(Agent, BadPolicyFileIsAConfigurationError) {
   EXPECT_NE(err.find((dir / "missing.policy").string()), std::string::npos) << err;  // beside params/
 }
 
+TEST(Agent, PolicyAndWalkParamsFlagsReplaceTheParameterFolderFiles) {
+  // --policy: a missing file is a configuration error naming it.
+  const fs::path dir = temp_dir("policyflag");
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  ChildProcess a = start_agent({"--config", source("config/agent.yaml").string(), "--policy",
+                                (dir / "none.policy").string(), "--port", "1"}, dir / "a");
+  ASSERT_EQ(a.wait_exit(kStartTimeout_s), std::optional<int>(2));
+  EXPECT_NE(a.err().find((dir / "none.policy").string()), std::string::npos) << a.err();
+  // --walk-params: its values are checked like walk.yaml's, naming that file and the key.
+  std::string text = strider::testing::read_text(source("params/walk_ga_two_mass.yaml"));
+  const auto pos = text.find("max_step_length_m: 0.1");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 22, "max_step_length_m: 0.9");
+  std::ofstream(dir / "walk.yaml") << text;
+  ChildProcess b = start_agent({"--config", source("config/agent.yaml").string(), "--walk-params",
+                                (dir / "walk.yaml").string(), "--port", "1"}, dir / "b");
+  ASSERT_EQ(b.wait_exit(kStartTimeout_s), std::optional<int>(2));
+  EXPECT_NE(b.err().find((dir / "walk.yaml").string() + ": walk.footstep.max_step_length_m = 0.9"), std::string::npos)
+      << b.err();
+}
+
 TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   // The whole cycle with the walk running (PlayOn, emergency triggers off) and the steering
   // socket polled, datagrams (good, malformed, stop) arriving during the counted cycles.
