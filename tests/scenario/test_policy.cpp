@@ -26,6 +26,8 @@
 #include "strider/policy/layout.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/scenario/stability_course.hpp"
+#include "strider/common/params.hpp"
+#include "strider/control/walk_params.hpp"
 
 using namespace strider;
 using namespace strider::scenario;
@@ -399,6 +401,27 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
   EXPECT_LE(ended.value("emergency_mean"), kCycle_s + 1e-12);
   EXPECT_EQ(plain.value("ended_emergency"), 0.0);
   EXPECT_LE(ended.value("length_mean"), plain.value("length_mean"));
+}
+
+// The policies that ship (params/policy/stability_two_mass_arms.policy and
+// stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
+// on (params/walk_ga_two_mass.yaml), in the stability course over 20 seeds, each episode ending
+// where the walk falls or gives up (as in training): each walks at least 20 % longer than the
+// walk alone, and no slower (measured over 100 seeds: +45 % and +35 %).
+TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
+  RunOptions o = short_options(1.0);
+  o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  o.episodes = 20;
+  o.stability_end_at_emergency = true;
+  for (const char* file : {"stability_two_mass_arms.policy", "stability_two_mass.policy"}) {
+    o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
+    const PolicyComparison c = compare_policy("stability", embedded(), o, file);
+    const double base = c.baseline.value("length_mean"), with = c.with_policy.value("length_mean");
+    std::printf("%s, 20 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base,
+                c.with_policy.value("speed_mean"), c.baseline.value("speed_mean"));
+    EXPECT_GT(with, 1.2 * base) << file;
+    EXPECT_GE(c.with_policy.value("speed_mean"), c.baseline.value("speed_mean")) << file;
+  }
 }
 
 // straight's comparison: success and the successful episodes' speed per arm, and the per-metre
