@@ -5,10 +5,11 @@
 # (params/train/ppo_stage2.yaml). Each stage prints a line per update, resumes from its
 # checkpoint when run again, and writes curve.csv, curve.png and policy.txt into OUT/arms and
 # OUT/arms_com_height. Then both policies are compared with the walk alone in the stability
-# and straight scenarios (OUT/compare-*). Needs libtorch (scripts/install-deps.sh installs it).
+# and straight scenarios (OUT/compare-*). Installs the packages first (libtorch among them).
 #   scripts/train.sh [OUT]        (default runs/train)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+scripts/install-deps.sh
 out=${1:-runs/train}
 walk=params/walk_ga_two_mass.yaml
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DSTRIDER_TESTS=OFF -DSTRIDER_BENCH=OFF -DSTRIDER_TRAIN=ON >/dev/null
