@@ -18,6 +18,7 @@ ppo:
   max_grad_norm: 0.5
   normalize_advantages: true
   observation_clip: 10.0
+  target_kl: 0.0            # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
   total_steps: 983040      # 24 checkpoint intervals of 10 updates x 4096 steps

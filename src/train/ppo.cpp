@@ -379,6 +379,13 @@ void PpoTrainer::learn(CurveRow& row) {
     surrogate /= batches;
     value_loss /= batches;
     kl /= batches;
+    if (p.target_kl > 0.0) {
+      // Early stop: the epoch's mean approximate KL (over every rank, so that all stop together)
+      // past 1.5 x target_kl ends the update.
+      std::array<double, 1> shared{kl};
+      sum_over_ranks(shared);
+      if (shared[0] / ranks_.size > 1.5 * p.target_kl) break;
+    }
   }
   row.surrogate = surrogate;
   row.value_loss = value_loss;

@@ -37,6 +37,10 @@ void declare_params(params::Block& root, TrainConfig& c) {
               {.def = true, .doc = "Standardise the advantages of each minibatch."});
   ppo.real("observation_clip", p.observation_clip,
            {.def = 10.0, .min = 0.1, .max = 1e6, .doc = "Normalised observations are clipped to +-this."});
+  ppo.real("target_kl", p.target_kl,
+           {.def = 0.0, .min = 0.0, .max = 10.0,
+            .doc = "0: every epoch runs (the paper). > 0: an update ends after the epoch whose mean approximate KL "
+                   "divergence passes 1.5 x this."});
 
   params::Block run = root.block("run", "Budget, parallelism and checkpoints.");
   RunParams& r = c.run;

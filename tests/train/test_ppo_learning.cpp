@@ -72,5 +72,33 @@ TEST(PpoLearning, ResumeAfterACheckpointContinuesTheSameRun) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(PpoLearning, TargetKlEndsTheUpdateAfterTheEpochThatPassesIt) {
+  // A target no epoch can stay under: every update stops after its first epoch, exactly as a
+  // run of one epoch per update.
+  TrainConfig one = cart_pole_config();
+  one.ppo.epochs = 1;
+  one.run.total_steps = 2 * 1024;
+  TrainConfig early = one;
+  early.ppo.epochs = 10;
+  early.ppo.target_kl = 1e-12;
+  PpoTrainer a(one, 4, one_output(), cart_poles()), b(early, 4, one_output(), cart_poles());
+  while (!a.finished()) a.update();
+  while (!b.finished()) b.update();
+  const policy::Mlp pa = a.agent_policy(), pb = b.agent_policy();
+  for (std::size_t l = 0; l < pa.layer_count(); ++l)
+    EXPECT_EQ((pa.layers()[l].weight - pb.layers()[l].weight).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(a.curve().back().approx_kl, b.curve().back().approx_kl);
+  // And a target that no epoch reaches changes nothing against the full 10 epochs.
+  TrainConfig ten = early;
+  ten.ppo.target_kl = 0.0;
+  TrainConfig loose = early;
+  loose.ppo.target_kl = 10.0;
+  PpoTrainer c(ten, 4, one_output(), cart_poles()), d(loose, 4, one_output(), cart_poles());
+  while (!c.finished()) c.update();
+  while (!d.finished()) d.update();
+  EXPECT_EQ(c.curve().back().approx_kl, d.curve().back().approx_kl);
+  EXPECT_NE(c.curve().back().approx_kl, a.curve().back().approx_kl);
+}
+
 }  // namespace
 }  // namespace strider::train

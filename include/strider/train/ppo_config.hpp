@@ -35,6 +35,7 @@ struct PpoParams {
   double max_grad_norm = 0.5;
   bool normalize_advantages = true;
   double observation_clip = 10.0;  // normalised observations are clipped to +-this
+  double target_kl = 0.0;          // > 0: an update stops after the epoch whose mean approx KL passes 1.5 x this
 };
 
 struct RunParams {
