@@ -105,9 +105,10 @@ WalkEngineConfig default_walk_engine_config() {
   return c;
 }
 
-WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir) {
+WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir,
+                                         const std::optional<std::filesystem::path>& walk_file) {
   WalkEngineConfig c = default_walk_engine_config();
-  c.walk = params::load<control::WalkParams>(params_dir / "walk.yaml");
+  c.walk = params::load<control::WalkParams>(walk_file ? *walk_file : params_dir / "walk.yaml");
   c.machine = params::load<WalkMachineParams>(params_dir / "walk_machine.yaml");
   return c;
 }

@@ -7,8 +7,9 @@
 // a random point of the 2 m square around the field's centre with a random heading and stands
 // 1 s (not part of the episode); then it walks forward at the full step length; outside the
 // square and not facing its centre (within 15 deg) it turns at a random |alpha| in
-// [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends (Terminal) when the torso centre drops
-// below 0.3 m or when the walk enters its Emergency state, or (Truncated) at the time cap.
+// [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends
+// (Terminal) when the torso centre drops below 0.3 m or when the walk enters its Emergency
+// state, or (Truncated) at the time cap.
 // The Emergency ends it because the walk stops stepping there and crouches until it has
 // settled: a policy rewarded for staying alive learns to trip it and stand (measured: 19 s of
 // a 25 s episode in Emergency after 0.5M steps of stage 2) instead of walking.

@@ -44,6 +44,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include <Eigen/Core>
 
@@ -82,8 +83,10 @@ struct WalkEngineConfig {
 WalkEngineConfig default_walk_engine_config();
 
 // default_walk_engine_config() with params_dir/walk.yaml and params_dir/walk_machine.yaml loaded
-// over it (params::Error names the file and key on any problem).
-WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir);
+// over it (params::Error names the file and key on any problem). A walk_file (a walk.yaml-like
+// file, e.g. params/walk_ga_two_mass.yaml) is read instead of params_dir/walk.yaml.
+WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir,
+                                         const std::optional<std::filesystem::path>& walk_file = std::nullopt);
 
 // A pose on the ground plus height, in the plan frame.
 struct PlanFoot {

@@ -148,8 +148,8 @@ int run(int argc, char** argv) {
   agent::AgentConfig config = params::load<agent::AgentConfig>(config_file);
   const fs::path config_dir = config_file.parent_path().empty() ? fs::path(".") : config_file.parent_path();
   const fs::path params_dir = vm.count("params") ? fs::path(vm["params"].as<std::string>()) : config_dir / ".." / "params";
-  walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
-  if (vm.count("walk-params")) walk_config.walk = params::load<control::WalkParams>(vm["walk-params"].as<std::string>());
+  const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(
+      params_dir, vm.count("walk-params") ? std::optional<fs::path>(vm["walk-params"].as<std::string>()) : std::nullopt);
 
   if (vm.count("host")) config.server.host = vm["host"].as<std::string>();
   if (vm.count("port")) config.server.port = vm["port"].as<int>();

@@ -141,15 +141,12 @@ int main(int argc, char** argv) {
       return 2;
     }
     const fs::path p = params.empty() ? fs::path(STRIDER_DEFAULT_PARAMS) : fs::path(params);
-    if (fs::is_directory(p)) {
-      o.walk = walk::load_walk_engine_config(p);
-    } else {  // a walk.yaml-like file; the walk machine of the default parameters
-      o.walk = walk::load_walk_engine_config(STRIDER_DEFAULT_PARAMS);
-      o.walk.walk = params::load<control::WalkParams>(p);
-    }
+    // A folder, or a walk.yaml-like file with the walk machine of the default parameters.
+    const bool folder = fs::is_directory(p);
+    const fs::path params_dir = folder ? p : fs::path(STRIDER_DEFAULT_PARAMS);
+    o.walk = walk::load_walk_engine_config(params_dir, folder ? std::nullopt : std::optional<fs::path>(p));
     // The residual policy: --compare-policy's file for the comparison's policy arm, else --policy,
     // else walk_machine.policy.file (relative to the parameter folder's parent).
-    const fs::path params_dir = fs::is_directory(p) ? p : fs::path(STRIDER_DEFAULT_PARAMS);
     std::optional<fs::path> policy_path;
     if (compare) policy_path = compare_file;
     else if (vm.count("policy")) policy_path = policy_file;

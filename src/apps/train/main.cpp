@@ -148,8 +148,8 @@ int main(int argc, char** argv) {
     train::TrainConfig config = train::load_train_config(config_file);
     if (steps_override > 0) config.run.total_steps = static_cast<int>(steps_override);
     const robot::RobotModel model = robot::load_robot_model(robots, config.stability.robot_type);
-    walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir);
-    if (!walk_file.empty()) walk_config.walk = params::load<control::WalkParams>(walk_file);
+    const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(
+        params_dir, walk_file.empty() ? std::nullopt : std::optional<fs::path>(walk_file));
 
     if (evaluate_episodes > 0) {
       if (!lead) return 0;
@@ -167,8 +167,8 @@ int main(int argc, char** argv) {
     }
 
     const fs::path out(out_dir), checkpoint = out / "checkpoint";
-    if (lead) fs::create_directories(out);
     if (lead) {
+      fs::create_directories(out);
       std::ofstream cmd(out / "command.txt", vm.count("resume") ? std::ios::app : std::ios::trunc);
       for (int i = 0; i < argc; ++i) cmd << (i ? " " : "") << argv[i];
       cmd << '\n';
