@@ -25,7 +25,7 @@ walk:
     # Largest distance of the swing foot from the support foot. (real in [0.05, 0.5] m, default 0.2)
     max_foot_distance_m: 0.2
     # Least gap between the soles when a step turns the swing foot (the server freezes overlapping feet). (real in [0.0, 0.1] m, default 0.01)
-    sole_clearance_m: 0.01
+    sole_clearance_m: 0.02
   # Swing-leg planner.
   swing:
     # Z_swing: swing foot height at the apex, mid-step. (real in [0.0, 0.12] m, default 0.03)

@@ -15,7 +15,7 @@ walk:
     max_step_angle_deg: 20.0
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
-    sole_clearance_m: 0.01
+    sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.025836515198830456
   com:

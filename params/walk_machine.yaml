@@ -8,6 +8,7 @@ walk_machine:
   initialize_s: 0.4            # Initialize: shift the COM over the first support foot
   initialize_shift_fraction: 0.5   # ... this part of the way from the feet's midpoint
   emergency:
+    enabled: true              # false: no trigger is checked and the walk never enters Emergency
     max_torso_tilt_deg: 30     # trigger: torso tilt from vertical above this
     max_com_outside_support_m: 0.03  # trigger: COM projection this far outside the support polygon
     max_controller_error_m: 0.06     # trigger: |LQG estimated COM - reference| (x, y) above this

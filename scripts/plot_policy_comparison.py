@@ -79,6 +79,10 @@ def plot_stability(d, comparison, policy_name):
     if stopped["baseline"] or stopped["policy"]:
         title += "\nended where the walk entered its emergency state: %d (baseline), %d (policy)" % (
             stopped["baseline"], stopped["policy"])
+    frozen = comparison.get("ended_frozen", {"baseline": 0, "policy": 0})
+    if frozen["baseline"] or frozen["policy"]:
+        title += "\nended at a self-collision freeze: %d (baseline), %d (policy)" % (
+            frozen["baseline"], frozen["policy"])
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "stability_comparison.png"), dpi=120)

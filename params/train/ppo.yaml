@@ -31,3 +31,4 @@ stability:
   com_height_scale_m: 0.01
   episode_cap_s: 30.0
   robot_type: 0
+  walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)

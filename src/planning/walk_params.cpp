@@ -36,7 +36,7 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
          {.unit = kMeters, .def = 0.20, .min = 0.05, .max = 0.5,
           .doc = "Largest distance of the swing foot from the support foot."});
   f.real("sole_clearance_m", fp.sole_clearance_m,
-         {.unit = kMeters, .def = 0.01, .min = 0.0, .max = 0.1,
+         {.unit = kMeters, .def = 0.02, .min = 0.0, .max = 0.1,
           .doc = "Least gap between the soles when a step turns the swing foot (the server freezes overlapping feet)."});
 
   Block s = walk.block("swing", "Swing-leg planner.");

@@ -67,6 +67,9 @@ void EmbeddedWorld::read_truth() {
     truth_.world_p_body_m[i] = t.body[i].world_p_m;
   truth_.world_p_com_m = t.world_p_com_m;
   truth_.has_com = true;
+  truth_.frozen_joints = 0;
+  for (std::size_t j = 0; j < kJointCount; ++j)
+    truth_.frozen_joints += world_.joint_freeze_s(robot_, static_cast<JointId>(j)) > 0.0 ? 1 : 0;
 }
 
 }  // namespace strider::scenario

@@ -110,6 +110,7 @@ class Episode {
     r.com_y_m = gt.world_p_com_m.y();
     r.com_z_m = gt.world_p_com_m.z();
     r.fallen = is_fallen(r.torso_z_m, r.torso_tilt_rad) || (!log_.empty() && log_.rows().back().fallen);
+    r.frozen_joints = gt.frozen_joints;
     log_.push(r);
   }
 
@@ -167,6 +168,15 @@ std::vector<Result> run_episodes(int n, const RunOptions& options, std::string_v
 }
 
 std::uint64_t episode_seed(const RunOptions& o, int e) { return o.seed * 1000003ULL + static_cast<std::uint64_t>(e); }
+
+// RunOptions::log_episode's cycles, taken out of its episode.
+template <typename E>
+RunLog take_logged_episode(std::vector<E>& episodes, const RunOptions& o) {
+  if (o.log_episode < 0 || o.log_episode >= static_cast<int>(episodes.size()))
+    throw std::invalid_argument("log episode " + std::to_string(o.log_episode) + " outside [0, " +
+                                std::to_string(episodes.size()) + ")");
+  return std::move(episodes[static_cast<std::size_t>(o.log_episode)].log);
+}
 
 // Mean and SD of one field over the episodes (only those with the flag `only` set, if given).
 template <typename E>
@@ -342,7 +352,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
                              t.sd, v.mean, v.sd, d.mean));
   res.summary.push_back(line("eq. (10) fitness over %.1f s: %.3f +- %.3f (step length %.3f m)", fitness_s, f.mean,
                              f.sd, full.step_length_m));
-  res.log = std::move(eps.front().log);
+  res.log = take_logged_episode(eps, o);
   return res;
 }
 
@@ -358,7 +368,8 @@ struct StabilityEpisode {
   double stepping_s = 0, emergency_s = 0;  // time in the walk's single/double support, Emergency
   bool ended_low = false;
   bool ended_emergency = false;  // RunOptions::stability_end_at_emergency only
-  bool reached_cap() const { return !ended_low && !ended_emergency; }
+  bool ended_frozen = false;     // the server's self-collision freeze stopped joints
+  bool reached_cap() const { return !ended_low && !ended_emergency && !ended_frozen; }
 };
 
 ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o) {
@@ -379,6 +390,13 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
       if (o.stability_end_at_emergency &&
           ep.log().rows().back().walk_state == static_cast<int>(walk::WalkState::Emergency)) {
         r.ended_emergency = true;
+        break;
+      }
+      // Two overlapping boxes of the robot (in practice the feet of a turning step) stop their
+      // joints for 1 s, again every cycle they still overlap: the robot stands frozen, so the
+      // episode ends here rather than reward standing (the trainer's episodes end alike).
+      if (ep.log().rows().back().frozen_joints > 0) {
+        r.ended_frozen = true;
         break;
       }
     }
@@ -402,7 +420,8 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
                g = mean_sd_of(eps, &StabilityEpisode::ret);
   const int low = count_of(eps, &StabilityEpisode::ended_low);
   const int stopped = count_of(eps, &StabilityEpisode::ended_emergency);
-  const int capped = n - low - stopped;
+  const int frozen = count_of(eps, &StabilityEpisode::ended_frozen);
+  const int capped = n - low - stopped - frozen;
   const MeanSd stepping = mean_sd_of(eps, &StabilityEpisode::stepping_s),
                emergency = mean_sd_of(eps, &StabilityEpisode::emergency_s);
   res.metrics = {{"episodes", static_cast<double>(n), ""},      {"time_cap", cap_s, "s"},
@@ -411,9 +430,11 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
                  {"length_mean", l.mean, "s"},                   {"length_sd", l.sd, "s"},
                  {"speed_mean", v.mean, "m/s"},                  {"speed_sd", v.sd, "m/s"},
                  {"return_mean", g.mean, ""},                    {"return_sd", g.sd, ""},
-                 {"stepping_mean", stepping.mean, "s"},          {"emergency_mean", emergency.mean, "s"}};
-  res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m, %d reached the cap", n,
-                             cap_s, low, kStabilityEndHeight_m, capped));
+                 {"stepping_mean", stepping.mean, "s"},          {"emergency_mean", emergency.mean, "s"},
+                 {"ended_frozen", static_cast<double>(frozen), ""}};
+  res.summary.push_back(line("%d episodes (cap %.1f s): %d ended with the torso below %.1f m, %d with joints under the "
+                             "self-collision freeze, %d reached the cap",
+                             n, cap_s, low, kStabilityEndHeight_m, frozen, capped));
   if (o.stability_end_at_emergency)
     res.summary.push_back(line("%d ended where the walk entered its emergency state (as the trainer's episodes do)",
                                stopped));
@@ -423,17 +444,17 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
                              stepping.mean, emergency.mean));
   Table table{"episodes",
               {"episode", "seed", "start_x_m", "start_y_m", "start_yaw_rad", "length_s", "speed_m_s", "return",
-               "ended_low", "ended_emergency", "reached_cap", "stepping_s", "emergency_s"},
+               "ended_low", "ended_emergency", "ended_frozen", "reached_cap", "stepping_s", "emergency_s"},
               {}};
   for (std::size_t e = 0; e < eps.size(); ++e) {
     const StabilityEpisode& r = eps[e];
     table.rows.push_back({static_cast<double>(e), static_cast<double>(episode_seed(o, static_cast<int>(e))),
                           r.start.x_m, r.start.y_m, r.start.yaw_rad, r.length_s, r.speed_m_s, r.ret,
-                          r.ended_low ? 1.0 : 0.0, r.ended_emergency ? 1.0 : 0.0, r.reached_cap() ? 1.0 : 0.0,
-                          r.stepping_s, r.emergency_s});
+                          r.ended_low ? 1.0 : 0.0, r.ended_emergency ? 1.0 : 0.0, r.ended_frozen ? 1.0 : 0.0,
+                          r.reached_cap() ? 1.0 : 0.0, r.stepping_s, r.emergency_s});
   }
   res.tables.push_back(std::move(table));
-  res.log = std::move(eps.front().log);
+  res.log = take_logged_episode(eps, o);
   return res;
 }
 
@@ -564,7 +585,7 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   }
   res.tables.push_back(std::move(table));
   res.tables.push_back(std::move(sect));
-  res.log = std::move(eps.front().log);
+  res.log = take_logged_episode(eps, o);
   return res;
 }
 
@@ -978,16 +999,16 @@ std::vector<std::string> stability_table(const PolicyComparison& c) {
   std::vector<std::string> out;
   const ScenarioResult& b = c.baseline;
   out.push_back(line("stability: %.0f episodes per arm over the same seeds, time cap %.1f s (the paper has none); an "
-                     "episode ends with the torso below %.1f m%s",
+                     "episode ends with the torso below %.1f m, at a self-collision freeze%s",
                      b.value("episodes"), b.value("time_cap"), kStabilityEndHeight_m,
                      c.ends_at_emergency ? " or where the walk enters its emergency state" : ""));
-  out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   reached cap"
-                "   stepping / emergency (s, mean)");
+  out.push_back("arm                        episodes   ep. length mean +- SD (s)   speed mean +- SD (m/s)   frozen"
+                "   reached cap   stepping / emergency (s, mean)");
   for (const ScenarioResult* r : {&c.baseline, &c.with_policy}) {
     const std::string arm = r == &c.baseline ? "baseline (no policy)" : "policy " + c.policy_source;
-    out.push_back(line("%-26.26s %8.0f   %10.2f +- %-10.2f    %7.3f +- %-7.3f     %5.0f        %7.2f / %.2f",
+    out.push_back(line("%-26.26s %8.0f   %10.2f +- %-10.2f    %7.3f +- %-7.3f   %6.0f   %6.0f        %7.2f / %.2f",
                        arm.c_str(), r->value("episodes"), r->value("length_mean"), r->value("length_sd"),
-                       r->value("speed_mean"), r->value("speed_sd"), r->value("reached_cap"),
+                       r->value("speed_mean"), r->value("speed_sd"), r->value("ended_frozen"), r->value("reached_cap"),
                        r->value("stepping_mean"), r->value("emergency_mean")));
   }
   out.push_back(line("policy vs baseline: episode length %s, speed %s",

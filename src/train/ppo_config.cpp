@@ -67,6 +67,9 @@ void declare_params(params::Block& root, TrainConfig& c) {
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});
+  env.boolean("walk_emergency", e.walk_emergency,
+              {.def = true,
+               .doc = "The walk's Emergency state in the episodes: true, an episode also ends where the walk enters it; false, the trigger is off and only the fall (or the cap) ends an episode."});
 }
 
 TrainConfig load_train_config(const std::filesystem::path& file) { return params::load<TrainConfig>(file); }

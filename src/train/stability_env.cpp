@@ -28,7 +28,9 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
-    : model_(model), config_(config), params_(params), course_(config_.walk.planners) {}
+    : model_(model), config_(config), params_(params), course_(config_.walk.planners) {
+  config_.machine.emergency.limits.enabled = config_.machine.emergency.limits.enabled && params_.walk_emergency;
+}
 
 void StabilityEnvironment::set_policy(const policy::Mlp& net) {
   net_.emplace(net);
@@ -69,7 +71,8 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   r.reward = stability_reward(dx, dy, now.yaw_rad());
   r.forward_m = r.reward - kAliveBonus;
   elapsed_s_ += kCycle_s;
-  if (now.world_p_torso_m.z() < kEpisodeEndHeight_m || engine_->telemetry().phase.state == walk::WalkState::Emergency)
+  if (now.world_p_torso_m.z() < kEpisodeEndHeight_m || now.frozen_joints > 0 ||
+      engine_->telemetry().phase.state == walk::WalkState::Emergency)
     r.end = StepEnd::Terminal;
   else if (elapsed_s_ >= params_.episode_cap_s - 1e-9)
     r.end = StepEnd::Truncated;

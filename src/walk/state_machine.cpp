@@ -40,6 +40,7 @@ std::string_view cause_name(EmergencyCause c) {
 }
 
 EmergencyCause emergency_cause(const SafetySignals& s, const EmergencyLimits& limits) {
+  if (!limits.enabled) return EmergencyCause::None;
   if (s.torso_tilt_rad > limits.max_torso_tilt_rad) return EmergencyCause::TorsoTilt;
   if (s.com_outside_support_m > limits.max_com_outside_support_m) return EmergencyCause::ComOutsideSupport;
   if (s.controller_error_m > limits.max_controller_error_m) return EmergencyCause::ControllerError;

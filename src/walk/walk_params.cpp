@@ -20,6 +20,8 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
 
   Block e = m.block("emergency", "Emergency trigger (any bound exceeded) and recovery (all settle bounds met).");
   EmergencyLimits& l = p.emergency.limits;
+  e.boolean("enabled", l.enabled,
+            {.def = true, .doc = "Check the trigger every cycle; false: the walk never enters Emergency."});
   e.real("max_torso_tilt_deg", l.max_torso_tilt_rad,
          {.unit = kDegrees, .def = 30, .min = 5, .max = 90,
           .doc = "Trigger: estimated torso tilt from vertical above this."});

@@ -328,7 +328,7 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
   expect_same_metrics(c.baseline, base);
   expect_same_metrics(c.with_policy, with);
   EXPECT_EQ(base.value("time_cap"), 2.0);
-  EXPECT_EQ(base.value("reached_cap") + base.value("ended_low"), 2.0);
+  EXPECT_EQ(base.value("reached_cap") + base.value("ended_low") + base.value("ended_frozen"), 2.0);
   // Time stepping and time in the emergency state are parts of the episode.
   EXPECT_GE(base.value("stepping_mean"), 0.0);
   EXPECT_GE(base.value("emergency_mean"), 0.0);
@@ -384,20 +384,23 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
 // Emergency row of its log without the option (the runs are the same up to there).
 TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
   RunOptions o = short_options(0.1);  // cap 6 s
+  o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
   o.episodes = 2;
   const ScenarioResult plain = run_scenario("stability", embedded(), o);
   const auto& rows = plain.log.rows();
   const auto first = std::find_if(rows.begin(), rows.end(), [](const CycleRow& r) {
     return r.walk_state == static_cast<int>(walk::WalkState::Emergency);
   });
-  ASSERT_NE(first, rows.end()) << "the shipped walk's first stability episode (seed 1) reaches its emergency state";
+  ASSERT_NE(first, rows.end()) << "the GA walk's first stability episode (seed 1) reaches its emergency state";
   o.stability_end_at_emergency = true;
   const ScenarioResult ended = run_scenario("stability", embedded(), o);
   ASSERT_FALSE(ended.log.empty());
   EXPECT_NEAR(ended.log.rows().back().time_s, first->time_s, 1e-9);
   EXPECT_EQ(ended.log.size(), static_cast<std::size_t>(first - rows.begin()) + 1);
   EXPECT_GE(ended.value("ended_emergency"), 1.0);
-  EXPECT_EQ(ended.value("ended_low") + ended.value("ended_emergency") + ended.value("reached_cap"), 2.0);
+  EXPECT_EQ(ended.value("ended_low") + ended.value("ended_emergency") + ended.value("ended_frozen") +
+                ended.value("reached_cap"),
+            2.0);
   EXPECT_LE(ended.value("emergency_mean"), kCycle_s + 1e-12);
   EXPECT_EQ(plain.value("ended_emergency"), 0.0);
   EXPECT_LE(ended.value("length_mean"), plain.value("length_mean"));
@@ -405,21 +408,23 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
 
 // The policies that ship (params/policy/stability_two_mass_arms.policy and
 // stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
-// on (params/walk_ga_two_mass.yaml), in the stability course over 20 seeds, each episode ending
-// where the walk falls or gives up (as in training): each walks at least 20 % longer than the
-// walk alone, and no slower (measured over 100 seeds: +45 % and +35 %).
+// on (params/walk_ga_two_mass.yaml), in the stability course over 60 seeds, each episode ending
+// where the walk falls, freezes or gives up (as in training): each walks at least 10 % longer
+// than the walk alone, and no slower (measured over these 60: +25.5 % and +19.7 %; over 500:
+// +17.3 % and +10.2 %). Fewer seeds do not tell: the walk alone lasts 2.9 +- 1.6 s over the
+// first 20.
 TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  o.episodes = 20;
+  o.episodes = 60;
   o.stability_end_at_emergency = true;
   for (const char* file : {"stability_two_mass_arms.policy", "stability_two_mass.policy"}) {
     o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
     const PolicyComparison c = compare_policy("stability", embedded(), o, file);
     const double base = c.baseline.value("length_mean"), with = c.with_policy.value("length_mean");
-    std::printf("%s, 20 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base,
+    std::printf("%s, 60 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base,
                 c.with_policy.value("speed_mean"), c.baseline.value("speed_mean"));
-    EXPECT_GT(with, 1.2 * base) << file;
+    EXPECT_GT(with, 1.1 * base) << file;
     EXPECT_GE(c.with_policy.value("speed_mean"), c.baseline.value("speed_mean")) << file;
   }
 }

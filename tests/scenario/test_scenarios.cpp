@@ -1,6 +1,7 @@
 // Short versions of every scenario on the embedded simulator: each runs, and its metrics are
 // produced and plausible (finite, in physical ranges, consistent with each other and with the
 // log). Whether the walk reaches its commands is test_scenario_walking's question.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "scenario_support.hpp"
+#include "strider/common/params.hpp"
 #include "strider/common/units.hpp"
+#include "strider/control/walk_params.hpp"
 #include "strider/scenario/metrics.hpp"
 
 using namespace strider;
@@ -99,6 +102,43 @@ TEST(Scenarios, StabilityShort) {
   const double cycles = r.value("length_mean") / kCycle_s;
   EXPECT_GE(r.value("return_mean"), 0.0);
   EXPECT_LE(r.value("return_mean"), cycles * (kAliveReward + 1.5 * kCycle_s) + 1e-9);
+}
+
+TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesTheFeet) {
+  // The GA two-mass walk turning at full speed, the walk's emergency trigger off: with no sole
+  // clearance planned its feet meet; the server's rule freezes the legs and the episode ends
+  // there, with the torso still up. With the shipped clearance the same seeds never freeze.
+  RunOptions o = short_options(1.0);
+  o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  o.walk.machine.emergency.limits.enabled = false;
+  o.episodes = 8;
+  o.stability_cap_s = 20.0;
+  const ScenarioResult shipped = run_scenario("stability", embedded(), o);
+  EXPECT_EQ(shipped.value("ended_frozen"), 0.0);
+  EXPECT_GT(o.walk.walk.planners.footsteps.sole_clearance_m, 0.0);
+  o.walk.walk.planners.footsteps.sole_clearance_m = 0.0;
+  const ScenarioResult touching = run_scenario("stability", embedded(), o);
+  ASSERT_GE(touching.value("ended_frozen"), 1.0);
+  EXPECT_EQ(touching.value("ended_frozen") + touching.value("ended_low") + touching.value("reached_cap"), 8.0);
+  // The first episode that ended frozen: its last cycle is its first with frozen joints.
+  const Table& t = touching.tables.front();
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin());
+  };
+  int frozen_episode = -1;
+  for (std::size_t e = 0; e < t.rows.size() && frozen_episode < 0; ++e)
+    if (t.rows[e][column("ended_frozen")] == 1.0) frozen_episode = static_cast<int>(e);
+  ASSERT_GE(frozen_episode, 0);
+  o.log_episode = frozen_episode;
+  const ScenarioResult logged = run_scenario("stability", embedded(), o);
+  const auto& rows = logged.log.rows();
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front().episode, frozen_episode);
+  EXPECT_GT(rows.back().frozen_joints, 0u);
+  EXPECT_GE(rows.back().torso_z_m, 0.3);
+  for (std::size_t i = 0; i + 1 < rows.size(); ++i) ASSERT_EQ(rows[i].frozen_joints, 0u) << "cycle " << i;
+  o.log_episode = 8;
+  EXPECT_THROW(run_scenario("stability", embedded(), o), std::invalid_argument);
 }
 
 TEST(Scenarios, StraightShort) {

@@ -76,32 +76,78 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
   }
 }
 
-TEST(StabilityEnvironment, AnEpisodeEndsAtAFallOrWhereTheWalkGivesUp) {
-  // The GA's fast walk without a policy: every episode ends, either with the torso below 0.3 m
-  // or at the first cycle of an Emergency; the walk gives up before most falls, with the torso
-  // still high.
-  const robot::RobotModel model =
+// Robot type 0 on the GA's fast two-mass walk (params/walk_ga_two_mass.yaml over params/).
+struct GaWalk {
+  robot::RobotModel model =
       robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
-  walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  config.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  StabilityEnvParams p;
-  p.episode_cap_s = 30.0;
-  StabilityEnvironment env(model, config, p);
+  walk::WalkEngineConfig config = [] {
+    walk::WalkEngineConfig c = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+    c.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+    return c;
+  }();
+};
+
+// One episode from `seed` with zero actions, to its end; `each()` runs after every step.
+template <typename Each>
+StepResult run_zero_episode(StabilityEnvironment& env, std::uint64_t seed, Each each) {
   Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
   Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  env.reset(seed);
+  StepResult r;
+  do {
+    r = env.step(none, obs, act);
+    each();
+  } while (r.end == StepEnd::Continue);
+  return r;
+}
+
+TEST(StabilityEnvironment, AnEpisodeEndsAtAFallOrWhereTheWalkGivesUp) {
+  // The GA's fast walk without a policy: every episode ends, with the torso below 0.3 m, at a
+  // self-collision freeze or at the first cycle of an Emergency; the walk gives up before most
+  // falls, with the torso still high.
+  const GaWalk ga;
+  StabilityEnvParams p;
+  p.episode_cap_s = 30.0;
+  StabilityEnvironment env(ga.model, ga.config, p);
   int at_emergency = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    env.reset(seed);
-    StepResult r;
-    do r = env.step(none, obs, act);
-    while (r.end == StepEnd::Continue);
+    const StepResult r = run_zero_episode(env, seed, [] {});
     ASSERT_EQ(r.end, StepEnd::Terminal) << "seed " << seed << ": no end within " << env.time_s() << " s";
     const bool emergency = env.walk_state() == walk::WalkState::Emergency;
-    EXPECT_TRUE(emergency || env.torso_height_m() < kEpisodeEndHeight_m) << "seed " << seed;
+    EXPECT_TRUE(emergency || env.torso_height_m() < kEpisodeEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
     if (emergency && env.torso_height_m() >= kEpisodeEndHeight_m) ++at_emergency;
   }
   EXPECT_GE(at_emergency, 1);
+}
+
+TEST(StabilityEnvironment, WithoutTheWalksEmergencyOnlyTheFallEndsAnEpisode) {
+  // stability.walk_emergency false: the same walk, started on the same seeds, never enters
+  // Emergency; each episode ends with the torso below 0.3 m or at a self-collision freeze (the
+  // feet of a falling robot can meet), and later on average than with the trigger on (the
+  // trigger fires before the fall).
+  const GaWalk ga;
+  StabilityEnvParams p;
+  p.episode_cap_s = 30.0;
+  double with_trigger_s = 0.0, without_s = 0.0;
+  for (bool trigger : {true, false}) {
+    p.walk_emergency = trigger;
+    StabilityEnvironment env(ga.model, ga.config, p);
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      bool entered = false;
+      const StepResult r =
+          run_zero_episode(env, seed, [&] { entered = entered || env.walk_state() == walk::WalkState::Emergency; });
+      ASSERT_EQ(r.end, StepEnd::Terminal) << "seed " << seed;
+      if (trigger) {
+        with_trigger_s += env.time_s();
+        continue;
+      }
+      EXPECT_FALSE(entered) << "seed " << seed;
+      EXPECT_TRUE(env.torso_height_m() < kEpisodeEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
+      without_s += env.time_s();
+    }
+  }
+  EXPECT_GT(without_s, with_trigger_s);
 }
 
 }  // namespace

@@ -173,6 +173,18 @@ TEST(WalkStateMachine, BoundsAreStrict) {
   EXPECT_EQ(emergency_cause({0.6, 0.0, 0.1, 0.1}, l), EmergencyCause::TorsoTilt);  // first wins
 }
 
+TEST(WalkStateMachine, DisabledLimitsNeverTrigger) {
+  EmergencyLimits l = limits();
+  l.enabled = false;
+  EXPECT_EQ(emergency_cause({3.0, 9.0, 0.3, 1.0}, l), EmergencyCause::None);
+  WalkStateMachine m(timings(0.2, 0.0, 0.1), l);
+  MachineInput bad = walking();
+  bad.safety = {3.0, 9.0, 0.3, 1.0};
+  for (int i = 0; i < 50; ++i) EXPECT_NE(m.step(bad, 0.02).state, WalkState::Emergency);
+  EXPECT_EQ(m.phase().state == WalkState::SingleSupport || m.phase().state == WalkState::DoubleSupport, true);
+  EXPECT_GT(m.phase().steps, 3u);
+}
+
 TEST(WalkStateMachine, EmergencyReturnsToIdleOnceSettled) {
   WalkStateMachine m(timings(0.2, 0.0, 0.1), limits());
   run(m, 10, walking());

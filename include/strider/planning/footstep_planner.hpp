@@ -70,7 +70,9 @@ struct FootstepParams {
   double max_step_angle_rad = 0.35;
   double min_foot_distance_m = 0.08;
   double max_foot_distance_m = 0.20;
-  double sole_clearance_m = 0.01;  // least gap between the soles of a turning step
+  double sole_clearance_m = 0.02;  // least planned gap between the soles of a turning step
+                                   // (0.01 let the feet meet in 62 of 100 stability episodes of
+                                   // the GA two-mass walk, 0.02 in none)
   // The sole (the foot's box) as the robot has it; 0 disables the sole-overlap rule. Set by the
   // walk from the robot model, not a parameter-file key.
   double sole_length_m = 0.0;

@@ -37,6 +37,7 @@ struct CycleRow {
   double torso_yaw_rad = 0.0, torso_tilt_rad = 0.0;
   double com_x_m = 0.0, com_y_m = 0.0, com_z_m = 0.0;
   bool fallen = false;
+  std::size_t frozen_joints = 0;  // GroundTruth::frozen_joints (the self-collision freeze)
 };
 
 class RunLog {

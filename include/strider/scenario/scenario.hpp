@@ -91,6 +91,8 @@ struct RunOptions {
   // stability: an episode also ends where the walk enters its Emergency state (as the PPO
   // trainer's episodes do); false: only the paper's end (torso below 0.3 m) or the cap.
   bool stability_end_at_emergency = false;
+  // max-speed, stability, straight: the episode (0-based) whose cycles the result's log holds.
+  int log_episode = 0;
 };
 
 struct Metric {

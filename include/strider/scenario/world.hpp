@@ -25,6 +25,9 @@ struct GroundTruth {
   std::size_t body_count = 0;                                 // 0: only the torso is known
   Eigen::Vector3d world_p_com_m = Eigen::Vector3d::Zero();
   bool has_com = false;
+  // Joints under the server's self-collision freeze this cycle (sim/world.hpp: two overlapping
+  // boxes of the robot stop their joints for 1 s). Known to the embedded world only; 0 elsewhere.
+  std::size_t frozen_joints = 0;
 
   // Heading of the torso's x axis on the ground (0 = +x, counter-clockwise).
   double yaw_rad() const;

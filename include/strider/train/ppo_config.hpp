@@ -54,6 +54,7 @@ struct StabilityEnvParams {
   double com_height_scale_m = 0.01;      // COM height offset = scale * network output (stage 2)
   double episode_cap_s = 30.0;
   int robot_type = 0;
+  bool walk_emergency = true;  // false: the walk's Emergency trigger is off in the episodes
 };
 
 struct TrainConfig {

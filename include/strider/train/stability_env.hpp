@@ -8,17 +8,23 @@
 // 1 s (not part of the episode); then it walks forward at the full step length; outside the
 // square and not facing its centre (within 15 deg) it turns at a random |alpha| in
 // [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends
-// (Terminal) when the torso centre drops below 0.3 m or when the walk enters its Emergency
-// state, or (Truncated) at the time cap.
+// (Terminal) when the torso centre drops below 0.3 m, when the server's self-collision rule
+// freezes joints (in practice the feet of a turning step overlap; the legs then stay frozen for
+// as long as they overlap, and a frozen robot that stands collects the alive bonus: measured, a
+// stage-1 policy stood frozen to the 60 s cap in 4 of 100 episodes) or when the walk enters its
+// Emergency state, or (Truncated) at the time cap.
 // The Emergency ends it because the walk stops stepping there and crouches until it has
 // settled: a policy rewarded for staying alive learns to trip it and stand (measured: 19 s of
-// a 25 s episode in Emergency after 0.5M steps of stage 2) instead of walking.
+// a 25 s episode in Emergency after 0.5M steps of stage 2) instead of walking. With
+// StabilityEnvParams::walk_emergency false the walk's trigger is off instead, and only the fall
+// ends an episode, as in the paper.
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
 // Reward, eq. (11): r = max(v . o, 0) + k, v = P_t - P_{t-1} the torso's displacement on the
 // ground over the cycle, o the torso's heading unit vector after it, k = 0.01.
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -56,6 +62,7 @@ class StabilityEnvironment final : public Environment {
   double time_s() const { return elapsed_s_; }
   walk::WalkState walk_state() const { return engine_->telemetry().phase.state; }
   double torso_height_m() const { return world_->truth().world_p_torso_m.z(); }
+  std::size_t frozen_joints() const { return world_->truth().frozen_joints; }
 
  private:
   const robot::RobotModel& model_;

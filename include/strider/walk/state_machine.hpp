@@ -55,6 +55,8 @@ struct PhaseTimings {
 };
 
 struct EmergencyLimits {
+  bool enabled = true;  // false: the trigger never holds (the stability trainer's walk, where the
+                        // episode ends at the fall instead)
   double max_torso_tilt_rad = 0.5;
   double max_com_outside_support_m = 0.03;
   double max_controller_error_m = 0.06;
@@ -90,7 +92,7 @@ struct WalkPhase {
   EmergencyCause cause = EmergencyCause::None;  // why the current (or last) Emergency began
 };
 
-// The first trigger that holds, or None.
+// The first trigger that holds, or None (always None when the limits are not enabled).
 EmergencyCause emergency_cause(const SafetySignals& s, const EmergencyLimits& limits);
 
 class WalkStateMachine {

@@ -5,7 +5,7 @@
 //                    [--episodes N] [--seed S] [--params FILE|DIR]
 //                    [--model lipm|lipm-vertical|two-mass] [--out DIR] [--time-scale F]
 //                    [--policy FILE | --compare-policy FILE] [--stability-cap-s S]
-//                    [--stability-end-at-emergency]
+//                    [--stability-end-at-emergency] [--no-emergency] [--log-episode K]
 //
 // The walk runs the residual policy of walk_machine.policy.file in the parameters (as
 // strider-agent does), or --policy FILE. --compare-policy FILE runs stability or straight twice
@@ -73,11 +73,12 @@ void plot(const std::string& script, const std::string& args, const fs::path& ou
 int main(int argc, char** argv) {
   std::string name, world_kind = "embedded", params, model_name, out_dir, robots = STRIDER_DEFAULT_ROBOTS;
   std::string server_host, policy_file, compare_file;
-  int episodes = 0, port = 3100, monitor_port = 3200, robot_type = 0;
+  int episodes = 0, port = 3100, monitor_port = 3200, robot_type = 0, log_episode = 0;
   unsigned threads = 2;
   std::uint64_t seed = 1;
   double time_scale = 1.0, stability_cap_s = scenario::RunOptions{}.stability_cap_s;
-  bool noise = false, no_plot = false, monitor_updates = false, wire = false, end_at_emergency = false;
+  bool noise = false, no_plot = false, monitor_updates = false, wire = false, end_at_emergency = false,
+       no_emergency = false;
   po::options_description opts(
       "strider-scenario NAME [options]; NAME: omni, max-speed, stability, straight, controller-noise, push, models");
   opts.add_options()("help,h", "this help")
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
       ("compare-policy", po::value(&compare_file), "stability / straight: run without a policy and with this weights file over the same seeds; write the comparison table and plots")
       ("stability-cap-s", po::value(&stability_cap_s)->default_value(stability_cap_s), "stability: episode time cap in s (times --time-scale; the paper has none)")
       ("stability-end-at-emergency", po::bool_switch(&end_at_emergency), "stability: an episode also ends where the walk enters its emergency state (as the trainer's episodes)")
+      ("log-episode", po::value(&log_episode)->default_value(0), "max-speed, stability, straight: the episode (0-based) whose cycles run.csv holds")
+      ("no-emergency", po::bool_switch(&no_emergency), "the walk's emergency trigger off (walk_machine.emergency.enabled: false), as the trainer's stability.walk_emergency: false")
       ("threads", po::value(&threads)->default_value(threads), "worker threads (one world each)")
       ("robots", po::value(&robots)->default_value(robots), "robot description")
       ("robot-type", po::value(&robot_type)->default_value(0), "NAO type 0-4")
@@ -131,6 +134,7 @@ int main(int argc, char** argv) {
     if (!(stability_cap_s > 0.0)) throw std::invalid_argument("--stability-cap-s must be > 0");
     o.stability_cap_s = stability_cap_s;
     o.stability_end_at_emergency = end_at_emergency;
+    o.log_episode = log_episode;
     const bool compare = vm.count("compare-policy") > 0;
     if (compare && vm.count("policy")) {
       std::cerr << "strider-scenario: give --policy or --compare-policy, not both\n";
@@ -145,6 +149,7 @@ int main(int argc, char** argv) {
     const bool folder = fs::is_directory(p);
     const fs::path params_dir = folder ? p : fs::path(STRIDER_DEFAULT_PARAMS);
     o.walk = walk::load_walk_engine_config(params_dir, folder ? std::nullopt : std::optional<fs::path>(p));
+    if (no_emergency) o.walk.machine.emergency.limits.enabled = false;
     // The residual policy: --compare-policy's file for the comparison's policy arm, else --policy,
     // else walk_machine.policy.file (relative to the parameter folder's parent).
     std::optional<fs::path> policy_path;
