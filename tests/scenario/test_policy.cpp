@@ -418,14 +418,18 @@ TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
   o.episodes = 60;
   o.stability_end_at_emergency = true;
+  // The walk alone once (compare_policy would run it for each file; the arms are the separate
+  // runs, StabilityComparisonArmsAreTheSeparateRuns).
+  const ScenarioResult alone = run_scenario("stability", embedded(), o);
+  const double base = alone.value("length_mean"), base_speed = alone.value("speed_mean");
   for (const char* file : {"stability_two_mass_arms.policy", "stability_two_mass.policy"}) {
     o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
-    const PolicyComparison c = compare_policy("stability", embedded(), o, file);
-    const double base = c.baseline.value("length_mean"), with = c.with_policy.value("length_mean");
-    std::printf("%s, 60 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base,
-                c.with_policy.value("speed_mean"), c.baseline.value("speed_mean"));
+    const ScenarioResult with_policy = run_scenario("stability", embedded(), o);
+    const double with = with_policy.value("length_mean"), speed = with_policy.value("speed_mean");
+    std::printf("%s, 60 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
+                base_speed);
     EXPECT_GT(with, 1.1 * base) << file;
-    EXPECT_GE(c.with_policy.value("speed_mean"), c.baseline.value("speed_mean")) << file;
+    EXPECT_GE(speed, base_speed) << file;
   }
 }
 
