@@ -359,7 +359,6 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
 // ---------------------------------------------------------------------------------------------
 // stability
 
-inline constexpr double kStabilityEndHeight_m = 0.3;  // the paper's episode end
 
 struct StabilityEpisode {
   RunLog log;
@@ -385,17 +384,14 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
     Episode ep(*world, o.walk, o.policy, e, cycles_for(cap_s));
     ep.start(r.start.x_m, r.start.y_m, r.start.yaw_rad);
     while (ep.time_s() < cap_s) {
-      if (ep.truth().world_p_torso_m.z() < kStabilityEndHeight_m && ep.time_s() > 0.0) { r.ended_low = true; break; }
+      if (stability_fell(ep.truth()) && ep.time_s() > 0.0) { r.ended_low = true; break; }
       ep.cycle(course.command(ep.truth()), true);
       if (o.stability_end_at_emergency &&
           ep.log().rows().back().walk_state == static_cast<int>(walk::WalkState::Emergency)) {
         r.ended_emergency = true;
         break;
       }
-      // Two overlapping boxes of the robot (in practice the feet of a turning step) stop their
-      // joints for 1 s, again every cycle they still overlap: the robot stands frozen, so the
-      // episode ends here rather than reward standing (the trainer's episodes end alike).
-      if (ep.log().rows().back().frozen_joints > 0) {
+      if (stability_frozen(ep.truth())) {
         r.ended_frozen = true;
         break;
       }

@@ -71,7 +71,7 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   r.reward = stability_reward(dx, dy, now.yaw_rad());
   r.forward_m = r.reward - kAliveBonus;
   elapsed_s_ += kCycle_s;
-  if (now.world_p_torso_m.z() < kEpisodeEndHeight_m || now.frozen_joints > 0 ||
+  if (scenario::stability_fell(now) || scenario::stability_frozen(now) ||
       engine_->telemetry().phase.state == walk::WalkState::Emergency)
     r.end = StepEnd::Terminal;
   else if (elapsed_s_ >= params_.episode_cap_s - 1e-9)

@@ -34,6 +34,15 @@ struct StabilityCourseParams {
 // The paper's course for a walk: full step length, the planner's alpha bound and step period.
 StabilityCourseParams stability_course_params(const planning::WalkPlannerParams& planners);
 
+// Where a stability episode ends, in the scenario and in the trainer alike: the torso centre
+// below kStabilityEndHeight_m (the paper's end), or joints under the server's self-collision
+// freeze (GroundTruth::frozen_joints; in practice the feet of a turning step overlap, the legs
+// stay frozen as long as they do, and a robot standing frozen would collect eq. (11)'s alive
+// bonus to the cap). Whether the walk's Emergency ends it too is each caller's option.
+inline constexpr double kStabilityEndHeight_m = 0.3;
+inline bool stability_fell(const GroundTruth& t) { return t.world_p_torso_m.z() < kStabilityEndHeight_m; }
+inline bool stability_frozen(const GroundTruth& t) { return t.frozen_joints > 0; }
+
 // Start pose on the field: torso ground point and heading (0 faces +x).
 struct CourseStart {
   double x_m = 0.0;

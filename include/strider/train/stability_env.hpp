@@ -8,10 +8,9 @@
 // 1 s (not part of the episode); then it walks forward at the full step length; outside the
 // square and not facing its centre (within 15 deg) it turns at a random |alpha| in
 // [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends
-// (Terminal) when the torso centre drops below 0.3 m, when the server's self-collision rule
-// freezes joints (in practice the feet of a turning step overlap; the legs then stay frozen for
-// as long as they overlap, and a frozen robot that stands collects the alive bonus: measured, a
-// stage-1 policy stood frozen to the 60 s cap in 4 of 100 episodes) or when the walk enters its
+// (Terminal) where the scenario's would (stability_course.hpp: the torso centre below 0.3 m, or
+// joints under the server's self-collision freeze; measured, a stage-1 policy stood frozen to
+// the 60 s cap in 4 of 100 episodes before the freeze ended them) or when the walk enters its
 // Emergency state, or (Truncated) at the time cap.
 // The Emergency ends it because the walk stops stepping there and crouches until it has
 // settled: a policy rewarded for staying alive learns to trip it and stand (measured: 19 s of
@@ -38,7 +37,7 @@
 
 namespace strider::train {
 
-inline constexpr double kEpisodeEndHeight_m = 0.3;  // section 8.3: the episode ends below it
+inline constexpr double kEpisodeEndHeight_m = scenario::kStabilityEndHeight_m;  // section 8.3
 inline constexpr double kAliveBonus = 0.01;         // eq. (11): k
 
 // eq. (11) for one cycle: displacement (dx, dy) on the ground, heading yaw_rad.
