@@ -91,6 +91,11 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
 
 double step_period_s(const WalkPlannerParams& p) { return p.single_support_s + p.double_support_s; }
 
+WalkCommand forward_command(const WalkPlannerParams& p) {
+  if (p.default_command.step_length_m > 0.0) return p.default_command;
+  return WalkCommand{p.footsteps.max_step_length_m, 0.0, 0.0};
+}
+
 VerticalComMotion com_motion(const WalkPlannerParams& p) {
   return VerticalComMotion{p.com_height_m, p.com_amplitude_m, p.com_phase_rad, step_period_s(p)};
 }

@@ -292,9 +292,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
   const int n = o.episodes > 0 ? o.episodes : 3;
   // As fast as the parameters allow: the walk's own command when it has one (a tuned file's,
   // the GA's x, y, alpha), else the largest step straight ahead.
-  const WalkCommand& own = o.walk.walk.planners.default_command;
-  const WalkCommand full =
-      own.step_length_m > 0.0 ? own : WalkCommand{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
+  const WalkCommand full = planning::forward_command(o.walk.walk.planners);
   auto eps = run_episodes<MaxSpeedEpisode>(n, o, "max-speed", [&](int e) {
     MaxSpeedEpisode r;
     {  // to the halfway line (x = 0) from 10 m before it
@@ -475,7 +473,9 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
   const int n = o.episodes > 0 ? o.episodes : 3;
   const double T = step_period(o);
   const double max_alpha = o.walk.walk.planners.footsteps.max_step_angle_rad;
-  const double full_x = o.walk.walk.planners.footsteps.max_step_length_m;
+  // The walk's forward command (a tuned walk's own X, Y and alpha); the heading controller adds
+  // its turn to alpha.
+  const WalkCommand forward = planning::forward_command(o.walk.walk.planners);
   const auto sections = static_cast<std::size_t>(std::ceil(length_m / kSection_m - 1e-9));
   std::vector<JointId> arms, all;
   for (Side side : {Side::Left, Side::Right})
@@ -494,8 +494,8 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
       // proportional heading controller towards the end of the line (goal_x, 0)
       const double desired = std::atan2(-g.world_p_torso_m.y(), goal_x - g.world_p_torso_m.x());
       const double rate = kHeadingGain * angle_difference(desired, g.yaw_rad());
-      const double alpha = std::clamp(rate * 2.0 * T, -max_alpha, max_alpha);
-      fell = ep.cycle({full_x, 0.0, alpha}, true);
+      const double alpha = std::clamp(forward.step_angle_rad + rate * 2.0 * T, -max_alpha, max_alpha);
+      fell = ep.cycle({forward.step_length_m, forward.step_width_m, alpha}, true);
     }
     const auto& rows = ep.log().rows();
     r.success = !fell && ep.truth().world_p_torso_m.x() >= goal_x;
@@ -767,7 +767,7 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   const int levels = o.episodes > 0 ? o.episodes : 12;
   const double before_s = std::max(1.0, 2.0 * o.time_scale);
   const double after_s = std::max(1.0, 3.0 * o.time_scale);
-  const WalkCommand full{o.walk.walk.planners.footsteps.max_step_length_m, 0.0, 0.0};
+  const WalkCommand full = planning::forward_command(o.walk.walk.planners);
   // levels per direction, then one control episode without a push (impulse 0).
   const int pushed = levels * static_cast<int>(kPushDirections.size());
   const int n = pushed + 1;

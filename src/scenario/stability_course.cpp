@@ -11,7 +11,7 @@ namespace strider::scenario {
 
 StabilityCourseParams stability_course_params(const planning::WalkPlannerParams& planners) {
   StabilityCourseParams p;
-  p.step_length_m = planners.footsteps.max_step_length_m;
+  p.forward = planning::forward_command(planners);
   p.max_step_angle_rad = planners.footsteps.max_step_angle_rad;
   p.step_period_s = planning::step_period_s(planners);
   return p;
@@ -51,13 +51,16 @@ planning::WalkCommand StabilityCourse::command(const GroundTruth& truth) {
   if (!turning_ && out && !facing) {
     std::uniform_real_distribution<double> rate(params_.min_turn_rate_rad_s, params_.max_turn_rate_rad_s);
     std::bernoulli_distribution counter_clockwise(0.5);
-    const double magnitude = std::clamp(rate(rng_) * 2.0 * params_.step_period_s, 0.0, params_.max_step_angle_rad);
+    const double magnitude = rate(rng_) * 2.0 * params_.step_period_s;  // clamped with the forward alpha below
     alpha_rad_ = counter_clockwise(rng_) ? magnitude : -magnitude;
     turning_ = true;
   } else if (turning_ && (facing || !out)) {
     turning_ = false;
   }
-  return {params_.step_length_m, 0.0, turning_ ? alpha_rad_ : 0.0};
+  const planning::WalkCommand& f = params_.forward;
+  if (!turning_) return f;
+  const double bound = params_.max_step_angle_rad;
+  return {f.step_length_m, f.step_width_m, std::clamp(f.step_angle_rad + alpha_rad_, -bound, bound)};
 }
 
 }  // namespace strider::scenario

@@ -37,11 +37,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A course with the shipped walk's planners, and a bound on alpha large enough not to clamp.
+// A course with the shipped walk's planners, a tuned walk's forward command (a sideways Y and a
+// small alpha, as the GA's), and a bound on alpha large enough not to clamp.
 StabilityCourseParams course_params(double max_step_angle_rad = 10.0) {
   StabilityCourseParams p = stability_course_params(short_options(1.0).walk.walk.planners);
+  p.forward = {0.08, -0.03, deg_to_rad(-0.9)};
   p.max_step_angle_rad = max_step_angle_rad;
   return p;
+}
+
+void expect_forward(const planning::WalkCommand& cmd, const StabilityCourseParams& p) {
+  EXPECT_EQ(cmd.step_length_m, p.forward.step_length_m);
+  EXPECT_EQ(cmd.step_width_m, p.forward.step_width_m);
 }
 
 GroundTruth truth_at(double x_m, double y_m, double yaw_rad) {
@@ -167,7 +174,21 @@ TEST(StabilityCourse, StartIsInTheSquareAndRepeatsPerSeed) {
   }
 }
 
-TEST(StabilityCourse, InsideWalksStraightAtFullStep) {
+TEST(StabilityCourse, TheCourseWalksTheWalksOwnCommandOrTheFullStep) {
+  planning::WalkPlannerParams planners = short_options(1.0).walk.walk.planners;
+  planners.default_command = {};
+  const StabilityCourseParams untuned = stability_course_params(planners);
+  EXPECT_EQ(untuned.forward.step_length_m, planners.footsteps.max_step_length_m);
+  EXPECT_EQ(untuned.forward.step_width_m, 0.0);
+  EXPECT_EQ(untuned.forward.step_angle_rad, 0.0);
+  planners.default_command = {0.0826, -0.0294, deg_to_rad(-0.88)};
+  const StabilityCourseParams tuned = stability_course_params(planners);
+  EXPECT_EQ(tuned.forward.step_length_m, 0.0826);
+  EXPECT_EQ(tuned.forward.step_width_m, -0.0294);
+  EXPECT_EQ(tuned.forward.step_angle_rad, deg_to_rad(-0.88));
+}
+
+TEST(StabilityCourse, InsideWalksTheForwardCommand) {
   const StabilityCourseParams p = course_params();
   StabilityCourse c(p);
   c.reset(3);
@@ -175,10 +196,8 @@ TEST(StabilityCourse, InsideWalksStraightAtFullStep) {
   for (const auto& [x, y, yaw] : {std::array{0.0, 0.0, 0.0}, std::array{0.5, -0.7, 2.0},
                                   std::array{0.99, 0.99, deg_to_rad(45.0)}, std::array{-1.0, 0.3, kPi}}) {
     const planning::WalkCommand cmd = c.command(truth_at(x, y, yaw));
-    EXPECT_EQ(cmd.step_length_m, p.step_length_m);
-    EXPECT_GT(cmd.step_length_m, 0.0);
-    EXPECT_EQ(cmd.step_width_m, 0.0);
-    EXPECT_EQ(cmd.step_angle_rad, 0.0) << x << " " << y;
+    expect_forward(cmd, p);
+    EXPECT_EQ(cmd.step_angle_rad, p.forward.step_angle_rad) << x << " " << y;
     EXPECT_FALSE(c.turning());
   }
 }
@@ -192,7 +211,7 @@ TEST(StabilityCourse, OutsideFacingTheCentreWalksStraight) {
        {std::array{1.5, 0.0, 180.0}, std::array{1.2, 1.2, -135.0}, std::array{0.0, -1.4, 90.0}})
     for (const double off_deg : {0.0, 14.0, -14.0}) {
       const planning::WalkCommand cmd = c.command(truth_at(x, y, deg_to_rad(to_centre_deg + off_deg)));
-      EXPECT_EQ(cmd.step_angle_rad, 0.0) << x << " " << y << " " << off_deg;
+      EXPECT_EQ(cmd.step_angle_rad, c.params().forward.step_angle_rad) << x << " " << y << " " << off_deg;
       EXPECT_FALSE(c.turning());
     }
 }
@@ -209,14 +228,17 @@ TEST(StabilityCourse, OutsideNotFacingTurnsAtARandomRateInRange) {
     // Outside to the right (x = 1.3), facing +x: 180 deg off the centre.
     const planning::WalkCommand cmd = c.command(truth_at(1.3, 0.2, 0.0));
     ASSERT_TRUE(c.turning());
-    EXPECT_EQ(cmd.step_length_m, p.step_length_m);
-    const double rate = std::abs(cmd.step_angle_rad) / per_rate;
+    expect_forward(cmd, p);
+    // The turn adds to the forward command's alpha.
+    const double turn = cmd.step_angle_rad - p.forward.step_angle_rad;
+    EXPECT_NEAR(turn, c.turn_step_angle_rad(), 1e-15);
+    const double rate = std::abs(turn) / per_rate;
     EXPECT_GE(rate, deg_to_rad(30.0) - 1e-12);
     EXPECT_LE(rate, deg_to_rad(60.0) + 1e-12);
     lo = std::min(lo, rate);
     hi = std::max(hi, rate);
     sum += rate;
-    (cmd.step_angle_rad > 0 ? left : right) += 1;
+    (turn > 0 ? left : right) += 1;
     // The turn keeps its rate and direction while it lasts (turned 90 deg, still not facing).
     const planning::WalkCommand again = c.command(truth_at(1.35, 0.25, deg_to_rad(90.0)));
     EXPECT_EQ(again.step_angle_rad, cmd.step_angle_rad);
@@ -233,14 +255,15 @@ TEST(StabilityCourse, OutsideNotFacingTurnsAtARandomRateInRange) {
 TEST(StabilityCourse, TurnEndsWhenFacingOrBackInside) {
   StabilityCourse c(course_params());
   c.reset(11);
-  EXPECT_NE(c.command(truth_at(1.3, 0.0, 0.0)).step_angle_rad, 0.0);
+  const double straight = c.params().forward.step_angle_rad;
+  EXPECT_NE(c.command(truth_at(1.3, 0.0, 0.0)).step_angle_rad, straight);
   EXPECT_TRUE(c.turning());
   // Facing the centre (at 180 deg, 10 deg off): straight.
-  EXPECT_EQ(c.command(truth_at(1.3, 0.0, deg_to_rad(170.0))).step_angle_rad, 0.0);
+  EXPECT_EQ(c.command(truth_at(1.3, 0.0, deg_to_rad(170.0))).step_angle_rad, straight);
   EXPECT_FALSE(c.turning());
   // Out and away again: a new turn; back inside while still not facing: straight.
-  EXPECT_NE(c.command(truth_at(1.3, 0.0, 0.0)).step_angle_rad, 0.0);
-  EXPECT_EQ(c.command(truth_at(0.9, 0.0, 0.0)).step_angle_rad, 0.0);
+  EXPECT_NE(c.command(truth_at(1.3, 0.0, 0.0)).step_angle_rad, straight);
+  EXPECT_EQ(c.command(truth_at(0.9, 0.0, 0.0)).step_angle_rad, straight);
   EXPECT_FALSE(c.turning());
 }
 
@@ -250,6 +273,7 @@ TEST(StabilityCourse, TurnIsClampedToThePlannersBound) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     StabilityCourse c(p);
     c.reset(seed);
+    // forward alpha + turn beyond the bound: the sum is clamped, whichever way the turn goes
     EXPECT_NEAR(std::abs(c.command(truth_at(-1.5, 0.0, kPi)).step_angle_rad), deg_to_rad(2.0), 1e-15);
   }
 }

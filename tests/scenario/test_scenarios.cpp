@@ -105,11 +105,13 @@ TEST(Scenarios, StabilityShort) {
 }
 
 TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesTheFeet) {
-  // The GA two-mass walk turning at full speed, the walk's emergency trigger off: with no sole
-  // clearance planned its feet meet; the server's rule freezes the legs and the episode ends
-  // there, with the torso still up. With the shipped clearance the same seeds never freeze.
+  // The GA two-mass walk turning at the full step (0.1 m; without its own command, so no
+  // sideways Y), the walk's emergency trigger off: with no sole clearance planned its feet meet;
+  // the server's rule freezes the legs and the episode ends there, with the torso still up. With
+  // the shipped clearance the same seeds never freeze.
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  o.walk.walk.planners.default_command = {};
   o.walk.machine.emergency.limits.enabled = false;
   o.episodes = 8;
   o.stability_cap_s = 20.0;

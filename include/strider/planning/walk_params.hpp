@@ -37,6 +37,11 @@ struct WalkPlannerParams {
 void declare_block(params::Block& walk, WalkPlannerParams& p);
 
 [[nodiscard]] double step_period_s(const WalkPlannerParams& p);
+// The walk's forward command: its own (default_command) when that has a step length (a tuned
+// file's X, Y and alpha, the GA's straight walk of eq. (10)), else the largest step straight
+// ahead (footsteps.max_step_length_m, 0, 0). The max-speed, straight and stability scenarios walk
+// with it, the last two adding their turns to its alpha.
+[[nodiscard]] WalkCommand forward_command(const WalkPlannerParams& p);
 [[nodiscard]] VerticalComMotion com_motion(const WalkPlannerParams& p);
 [[nodiscard]] SinusoidParams sinusoid_params(const WalkPlannerParams& p);
 [[nodiscard]] ZmpParams zmp_params(const WalkPlannerParams& p);

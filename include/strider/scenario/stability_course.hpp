@@ -1,15 +1,16 @@
 #pragma once
 // The course of the stability scenario (paper, section 8.3, the stability optimisation scenario
 // and its figure): the robot starts at a random point of a square of side 2 m around the field's
-// centre with a random heading and walks forward at the full step length; when it is outside the
+// centre with a random heading and walks forward with the walk's tuned command (the GA's X, Y and
+// alpha, planning::forward_command; a walk without one takes the full step); when it is outside the
 // square and does not face the square's centre (within 15 deg) it turns at a random rate
 // |alpha_dot| in [30, 60] deg/s, in either direction, until it faces the centre or is back inside.
 // The stability scenario (scenario.cpp) and the PPO trainer's environment (train/stability_env)
 // run it, so both see the same course.
 //
 // Turn rate to step angle: the footstep planner turns by alpha per two steps
-// (footstep_planner.hpp), so alpha = rate * 2 * step_period_s, clamped to the planner's
-// max_step_angle_rad.
+// (footstep_planner.hpp), so alpha = rate * 2 * step_period_s; the walk's forward alpha plus
+// this is clamped to the planner's max_step_angle_rad.
 
 #include <cstdint>
 #include <random>
@@ -26,12 +27,14 @@ struct StabilityCourseParams {
   double facing_tolerance_rad = deg_to_rad(15.0);     // facing: |heading error| < this
   double min_turn_rate_rad_s = deg_to_rad(30.0);
   double max_turn_rate_rad_s = deg_to_rad(60.0);
-  double step_length_m = 0.0;       // forward step X (the walk's full step length)
+  planning::WalkCommand forward;    // the walk's forward command (planning::forward_command)
   double max_step_angle_rad = 0.0;  // the footstep planner's bound on alpha
   double step_period_s = 0.0;       // single + double support
 };
 
-// The paper's course for a walk: full step length, the planner's alpha bound and step period.
+// The paper's course for a walk: the walk's forward command ("walking forward with the best
+// parameters found" by the GA: a tuned walk's own X, Y and alpha; else the full step), the
+// planner's alpha bound and the step period.
 StabilityCourseParams stability_course_params(const planning::WalkPlannerParams& planners);
 
 // Where a stability episode ends, in the scenario and in the trainer alike: the torso centre
@@ -63,11 +66,14 @@ class StabilityCourse {
   // The walk command for the next cycle from the ground truth now (torso position and heading).
   // Starts a turn (drawing |rate| uniform in [min, max] and then its direction, +-1 with equal
   // probability) when outside the square and not facing its centre; a turn ends once the robot
-  // faces the centre or is inside again. Always walks: X = step_length_m, Y = 0.
+  // faces the centre or is inside again. Always walks the forward command; a turn adds its
+  // alpha to the command's, clamped to +-max_step_angle_rad.
   planning::WalkCommand command(const GroundTruth& truth);
 
   bool turning() const { return turning_; }
-  double turn_step_angle_rad() const { return alpha_rad_; }  // of the current (or last) turn
+  // The current (or last) turn's own alpha, rate * 2 * step_period_s: before the forward
+  // command's alpha is added and the sum clamped.
+  double turn_step_angle_rad() const { return alpha_rad_; }
   bool outside(double x_m, double y_m) const;
   bool facing_centre(double x_m, double y_m, double yaw_rad) const;
   const StabilityCourseParams& params() const { return params_; }
