@@ -5,7 +5,8 @@
 //
 // An episode: the scenario's own course (scenario/stability_course.hpp): the robot is placed at
 // a random point of the 2 m square around the field's centre with a random heading and stands
-// 1 s (not part of the episode); then it walks forward at the full step length; outside the
+// 1 s (not part of the episode); then it walks the walk's forward command (its tuned X, Y and
+// alpha, planning::forward_command); outside the
 // square and not facing its centre (within 15 deg) it turns at a random |alpha| in
 // [30, 60] deg/s, either way, until it faces the centre or is back inside. The episode ends
 // (Terminal) where the scenario's would (stability_course.hpp: the torso centre below 0.3 m, or
