@@ -107,7 +107,7 @@ int run(int argc, char** argv) {
     ("seconds", po::value<double>(), "stop after S seconds of server time (exit 0)")
     ("read-timeout-s", po::value<double>(), "give up when the server is silent this long")
     ("walk", po::value<std::string>(), "X Y ALPHA_DEG: walk with this step (m, m, deg per step; limits in "
-                                       "params/walk.yaml walk.footstep) whenever the play mode allows; default: stand")
+                                       "walk.footstep of the walk file) whenever the play mode allows; default: stand")
     ("steer-port", po::value<int>(), "listen for steering datagrams on this UDP port (0: any free port, printed); "
                                      "'walk VX VY TURN_RATE [GAME_TIME]' or 'stop', the latest wins over --walk")
     ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
@@ -148,8 +148,9 @@ int run(int argc, char** argv) {
   agent::AgentConfig config = params::load<agent::AgentConfig>(config_file);
   const fs::path config_dir = config_file.parent_path().empty() ? fs::path(".") : config_file.parent_path();
   const fs::path params_dir = vm.count("params") ? fs::path(vm["params"].as<std::string>()) : config_dir / ".." / "params";
+  const fs::path walk_file = vm.count("walk-params") ? fs::path(vm["walk-params"].as<std::string>()) : params_dir / "walk.yaml";
   const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(
-      params_dir, vm.count("walk-params") ? std::optional<fs::path>(vm["walk-params"].as<std::string>()) : std::nullopt);
+      params_dir, vm.count("walk-params") ? std::optional<fs::path>(walk_file) : std::nullopt);
 
   if (vm.count("host")) config.server.host = vm["host"].as<std::string>();
   if (vm.count("port")) config.server.port = vm["port"].as<int>();
@@ -177,7 +178,8 @@ int run(int argc, char** argv) {
   }
 
   std::optional<planning::WalkCommand> fixed;
-  if (vm.count("walk")) fixed = agent::parse_walk_flag(vm["walk"].as<std::string>(), walk_config.walk.planners.footsteps);
+  if (vm.count("walk"))
+    fixed = agent::parse_walk_flag(vm["walk"].as<std::string>(), walk_config.walk.planners.footsteps, walk_file.string());
   std::optional<net::UdpCommandConfig> steer;
   if (vm.count("steer-port")) {
     const int p = vm["steer-port"].as<int>();

@@ -22,16 +22,18 @@ bool is_separator(char c) { return c == ' ' || c == '\t' || c == ','; }
 
 // Checks |value| <= limit (both in the flag's unit; the relative slack absorbs the round trip of
 // a limit through radians, so "--walk 0 0 20" passes a 20 deg limit).
-void check_range(std::string_view field, double value, double limit, std::string_view unit, std::string_view key) {
+void check_range(std::string_view field, double value, double limit, std::string_view unit, std::string_view key,
+                 std::string_view walk_file) {
   if (std::abs(value) <= limit * (1.0 + 1e-12)) return;
   throw UsageError("--walk " + std::string(field) + " = " + number_text(value) + " " + std::string(unit) +
                    " is outside [" + number_text(-limit) + ", " + number_text(limit) + "] " + std::string(unit) +
-                   " (walk.footstep." + std::string(key) + " in params/walk.yaml)");
+                   " (walk.footstep." + std::string(key) + " in " + std::string(walk_file) + ")");
 }
 
 }  // namespace
 
-planning::WalkCommand parse_walk_flag(std::string_view text, const planning::FootstepParams& limits) {
+planning::WalkCommand parse_walk_flag(std::string_view text, const planning::FootstepParams& limits,
+                                      std::string_view walk_file) {
   const auto usage = [&text]() {
     return UsageError("--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '" + std::string(text) + "'");
   };
@@ -51,9 +53,9 @@ planning::WalkCommand parse_walk_flag(std::string_view text, const planning::Foo
     ++count;
   }
   if (count != v.size()) throw usage();
-  check_range("X", v[0], limits.max_step_length_m, "m", "max_step_length_m");
-  check_range("Y", v[1], limits.max_step_width_m, "m", "max_step_width_m");
-  check_range("ALPHA_DEG", v[2], rad_to_deg(limits.max_step_angle_rad), "deg", "max_step_angle_deg");
+  check_range("X", v[0], limits.max_step_length_m, "m", "max_step_length_m", walk_file);
+  check_range("Y", v[1], limits.max_step_width_m, "m", "max_step_width_m", walk_file);
+  check_range("ALPHA_DEG", v[2], rad_to_deg(limits.max_step_angle_rad), "deg", "max_step_angle_deg", walk_file);
   return {v[0], v[1], deg_to_rad(v[2])};
 }
 

@@ -5,7 +5,8 @@
 //   Y          step width in m (left +),     |Y| <= walk.footstep.max_step_width_m
 //   ALPHA_DEG  step angle in deg (counter-clockwise +; the robot turns by it every two steps),
 //              |ALPHA_DEG| <= walk.footstep.max_step_angle_deg
-// (limits from params/walk.yaml). Fields are separated by spaces, tabs or commas.
+// (limits from the walk file: params/walk.yaml or --walk-params). Fields are separated by spaces,
+// tabs or commas.
 
 #include <stdexcept>
 #include <string_view>
@@ -21,7 +22,8 @@ class UsageError : public std::runtime_error {
 };
 
 // Throws UsageError, e.g. "--walk X = 0.2 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m
-// in params/walk.yaml)".
-planning::WalkCommand parse_walk_flag(std::string_view text, const planning::FootstepParams& limits);
+// in params/walk.yaml)", naming `walk_file`, the file the limits came from.
+planning::WalkCommand parse_walk_flag(std::string_view text, const planning::FootstepParams& limits,
+                                      std::string_view walk_file);
 
 }  // namespace strider::agent

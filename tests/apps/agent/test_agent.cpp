@@ -320,7 +320,15 @@ TEST(Agent, WalkFlagOutOfRangeNamesTheFlagValueAndRange) {
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
   EXPECT_EQ(agent.err(), "strider-agent: --walk X = 0.2 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m "
-                         "in params/walk.yaml)\n");
+                         "in " + (source("params") / "walk.yaml").string() + ")\n");
+  // With --walk-params the limits, and the file named, are that file's.
+  const fs::path ga = source("params/walk_ga_two_mass.yaml");
+  ChildProcess other = start_agent(agent_args(1, {"--walk-params", ga.string(), "--walk", "0 0 25"}), dir);
+  const auto other_status = other.wait_exit(kStartTimeout_s);
+  ASSERT_TRUE(other_status.has_value());
+  EXPECT_EQ(*other_status, 2);
+  EXPECT_EQ(other.err(), "strider-agent: --walk ALPHA_DEG = 25 deg is outside [-20, 20] deg "
+                         "(walk.footstep.max_step_angle_deg in " + ga.string() + ")\n");
 }
 
 TEST(WalkFlag, TakesTheStepInMetresAndDegreesWithinTheFootstepLimits) {
@@ -329,17 +337,17 @@ TEST(WalkFlag, TakesTheStepInMetresAndDegreesWithinTheFootstepLimits) {
   ASSERT_DOUBLE_EQ(limits.max_step_width_m, 0.05);
   ASSERT_NEAR(limits.max_step_angle_rad, deg_to_rad(20.0), 1e-12);
 
-  planning::WalkCommand c = agent::parse_walk_flag("0.05 -0.04 -10", limits);
+  planning::WalkCommand c = agent::parse_walk_flag("0.05 -0.04 -10", limits, "params/walk.yaml");
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.05);
   EXPECT_DOUBLE_EQ(c.step_width_m, -0.04);
   EXPECT_NEAR(c.step_angle_rad, -10.0 * 3.14159265358979323846 / 180.0, 1e-15);
-  c = agent::parse_walk_flag("+0.1,0.05,20", limits);  // the limits themselves; commas
+  c = agent::parse_walk_flag("+0.1,0.05,20", limits, "params/walk.yaml");  // the limits themselves; commas
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.1);
   EXPECT_NEAR(c.step_angle_rad, limits.max_step_angle_rad, 1e-15);
 
-  const auto message = [&limits](const std::string& text) {
+  const auto message = [&limits](const std::string& text, const char* walk_file = "params/walk.yaml") {
     try {
-      (void)agent::parse_walk_flag(text, limits);
+      (void)agent::parse_walk_flag(text, limits, walk_file);
     } catch (const agent::UsageError& e) {
       return std::string(e.what());
     }
@@ -349,6 +357,9 @@ TEST(WalkFlag, TakesTheStepInMetresAndDegreesWithinTheFootstepLimits) {
             "--walk Y = 0.051 m is outside [-0.05, 0.05] m (walk.footstep.max_step_width_m in params/walk.yaml)");
   EXPECT_EQ(message("0 0 -20.5"),
             "--walk ALPHA_DEG = -20.5 deg is outside [-20, 20] deg (walk.footstep.max_step_angle_deg in params/walk.yaml)");
+  // The file the limits came from (--walk-params) is the one named.
+  EXPECT_EQ(message("0.11 0 0", "params/walk_ga_two_mass.yaml"),
+            "--walk X = 0.11 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m in params/walk_ga_two_mass.yaml)");
   EXPECT_EQ(message("0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0'");
   EXPECT_EQ(message("0 0 0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0 0 0'");
   EXPECT_EQ(message("0 0x 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0x 0'");
