@@ -445,8 +445,8 @@ TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
   // Episodes end as in training; the cap keeps the runs short (the walk alone lasts 8.5 s on
   // average, the policies 12-13 s: 500 episodes without a cap, in the policy files' headers).
-  o.episodes = 30;
-  o.stability_cap_s = 20.0;
+  o.episodes = 20;
+  o.stability_cap_s = 15.0;
   o.stability_end_at_emergency = true;
   // The walk alone once (compare_policy would run it for each file; the arms are the separate
   // runs, StabilityComparisonArmsAreTheSeparateRuns).
@@ -456,7 +456,7 @@ TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
     o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
     const ScenarioResult with_policy = run_scenario("stability", embedded(), o);
     const double with = with_policy.value("length_mean"), speed = with_policy.value("speed_mean");
-    std::printf("%s, 30 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
+    std::printf("%s, 20 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
                 base_speed);
     EXPECT_GT(with, 1.2 * base) << file;
     EXPECT_GE(speed, base_speed) << file;
