@@ -1,5 +1,7 @@
 #include "strider/planning/walk_params.hpp"
 
+#include <algorithm>
+
 namespace strider::planning {
 
 void declare_block(params::Block& walk, WalkPlannerParams& p) {
@@ -94,6 +96,11 @@ double step_period_s(const WalkPlannerParams& p) { return p.single_support_s + p
 WalkCommand forward_command(const WalkPlannerParams& p) {
   if (p.default_command.step_length_m > 0.0) return p.default_command;
   return WalkCommand{p.footsteps.max_step_length_m, 0.0, 0.0};
+}
+
+WalkCommand with_turn(const WalkCommand& forward, double turn_rad, double max_step_angle_rad) {
+  return {forward.step_length_m, forward.step_width_m,
+          std::clamp(forward.step_angle_rad + turn_rad, -max_step_angle_rad, max_step_angle_rad)};
 }
 
 VerticalComMotion com_motion(const WalkPlannerParams& p) {

@@ -292,7 +292,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
   const int n = o.episodes > 0 ? o.episodes : 3;
   // As fast as the parameters allow: the walk's own command when it has one (a tuned file's,
   // the GA's x, y, alpha), else the largest step straight ahead.
-  const WalkCommand full = planning::forward_command(o.walk.walk.planners);
+  const WalkCommand forward = planning::forward_command(o.walk.walk.planners);
   auto eps = run_episodes<MaxSpeedEpisode>(n, o, "max-speed", [&](int e) {
     MaxSpeedEpisode r;
     {  // to the halfway line (x = 0) from 10 m before it
@@ -301,7 +301,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
       ep.start(-distance_m, 0.0, 0.0);
       const double x0 = ep.truth().world_p_torso_m.x();
       while (ep.time_s() < cap_s && !r.fell && ep.truth().world_p_torso_m.x() < x0 + distance_m)
-        r.fell = ep.cycle(full, true);
+        r.fell = ep.cycle(forward, true);
       r.reached = !r.fell && ep.truth().world_p_torso_m.x() >= x0 + distance_m;
       r.time_s = ep.time_s();
       r.speed_m_s = (ep.truth().world_p_torso_m.x() - x0) / std::max(r.time_s, kCycle_s);
@@ -313,7 +313,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
       Episode ep(*world, o.walk, o.policy, e, cycles_for(fitness_s));
       ep.start(-distance_m, 0.0, 0.0);
       const Eigen::Vector3d p0 = ep.truth().world_p_torso_m;
-      while (ep.time_s() < fitness_s - 1e-9 && !r.fit_fell) r.fit_fell = ep.cycle(full, true);
+      while (ep.time_s() < fitness_s - 1e-9 && !r.fit_fell) r.fit_fell = ep.cycle(forward, true);
       r.fit_dx_m = ep.truth().world_p_torso_m.x() - p0.x();
       r.fit_dy_m = ep.truth().world_p_torso_m.y() - p0.y();
       r.fitness = ga_fitness(r.fit_dx_m, r.fit_dy_m, r.fit_fell);
@@ -349,7 +349,7 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
   res.summary.push_back(line("time %.2f +- %.2f s, mean speed %.3f +- %.3f m/s, lateral deviation %.3f m", t.mean,
                              t.sd, v.mean, v.sd, d.mean));
   res.summary.push_back(line("eq. (10) fitness over %.1f s: %.3f +- %.3f (step length %.3f m)", fitness_s, f.mean,
-                             f.sd, full.step_length_m));
+                             f.sd, forward.step_length_m));
   res.log = take_logged_episode(eps, o);
   return res;
 }
@@ -494,8 +494,7 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
       // proportional heading controller towards the end of the line (goal_x, 0)
       const double desired = std::atan2(-g.world_p_torso_m.y(), goal_x - g.world_p_torso_m.x());
       const double rate = kHeadingGain * angle_difference(desired, g.yaw_rad());
-      const double alpha = std::clamp(forward.step_angle_rad + rate * 2.0 * T, -max_alpha, max_alpha);
-      fell = ep.cycle({forward.step_length_m, forward.step_width_m, alpha}, true);
+      fell = ep.cycle(planning::with_turn(forward, rate * 2.0 * T, max_alpha), true);
     }
     const auto& rows = ep.log().rows();
     r.success = !fell && ep.truth().world_p_torso_m.x() >= goal_x;
@@ -767,7 +766,7 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   const int levels = o.episodes > 0 ? o.episodes : 12;
   const double before_s = std::max(1.0, 2.0 * o.time_scale);
   const double after_s = std::max(1.0, 3.0 * o.time_scale);
-  const WalkCommand full = planning::forward_command(o.walk.walk.planners);
+  const WalkCommand forward = planning::forward_command(o.walk.walk.planners);
   // levels per direction, then one control episode without a push (impulse 0).
   const int pushed = levels * static_cast<int>(kPushDirections.size());
   const int n = pushed + 1;
@@ -781,12 +780,12 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
     Episode ep(*world, o.walk, o.policy, e, cycles_for(before_s + after_s));
     ep.start(kPushStartX_m, 0.0, 0.0);
     bool fell = false;
-    while (ep.time_s() < before_s - 1e-9 && !fell) fell = ep.cycle(full, true);
+    while (ep.time_s() < before_s - 1e-9 && !fell) fell = ep.cycle(forward, true);
     double pushed_at = -1.0;
     if (!fell) {
       ep.world().push_torso(push_impulse(kPushDirections[r.direction], r.impulse_n_s, ep.truth().yaw_rad()));
       pushed_at = ep.time_s();
-      while (ep.time_s() < before_s + after_s - 1e-9 && !fell) fell = ep.cycle(full, true);
+      while (ep.time_s() < before_s + after_s - 1e-9 && !fell) fell = ep.cycle(forward, true);
     }
     r.survived = !fell;
     if (fell && pushed_at >= 0.0) r.fall_after_s = ep.time_s() - pushed_at;
@@ -803,7 +802,7 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
   int before_falls = 0;
   for (const auto& r : eps) before_falls += (!r.survived && r.fall_after_s == 0.0) ? 1 : 0;
   res.summary.push_back(line("forward at %.3f m/s command (X = %.3f m), push after %.1f s, judged %.1f s later; "
-                             "impulses %.2f to %.2f N s", full.step_length_m / step_period(o), full.step_length_m,
+                             "impulses %.2f to %.2f N s", forward.step_length_m / step_period(o), forward.step_length_m,
                              before_s, after_s, kPushStep_n_s, kPushStep_n_s * levels));
   const PushEpisode& control = eps.back();
   res.metrics.push_back({"control_survived", control.survived ? 1.0 : 0.0, ""});

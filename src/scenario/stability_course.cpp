@@ -57,10 +57,7 @@ planning::WalkCommand StabilityCourse::command(const GroundTruth& truth) {
   } else if (turning_ && (facing || !out)) {
     turning_ = false;
   }
-  const planning::WalkCommand& f = params_.forward;
-  if (!turning_) return f;
-  const double bound = params_.max_step_angle_rad;
-  return {f.step_length_m, f.step_width_m, std::clamp(f.step_angle_rad + alpha_rad_, -bound, bound)};
+  return turning_ ? planning::with_turn(params_.forward, alpha_rad_, params_.max_step_angle_rad) : params_.forward;
 }
 
 }  // namespace strider::scenario

@@ -115,8 +115,8 @@ TEST(StabilityEnvironment, AnEpisodeEndsAtAFallOrWhereTheWalkGivesUp) {
     const StepResult r = run_zero_episode(env, seed, [] {});
     ASSERT_EQ(r.end, StepEnd::Terminal) << "seed " << seed << ": no end within " << env.time_s() << " s";
     const bool emergency = env.walk_state() == walk::WalkState::Emergency;
-    EXPECT_TRUE(emergency || env.torso_height_m() < kEpisodeEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
-    if (emergency && env.torso_height_m() >= kEpisodeEndHeight_m) ++at_emergency;
+    EXPECT_TRUE(emergency || env.torso_height_m() < scenario::kStabilityEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
+    if (emergency && env.torso_height_m() >= scenario::kStabilityEndHeight_m) ++at_emergency;
   }
   EXPECT_GE(at_emergency, 1);
 }
@@ -143,7 +143,7 @@ TEST(StabilityEnvironment, WithoutTheWalksEmergencyOnlyTheFallEndsAnEpisode) {
         continue;
       }
       EXPECT_FALSE(entered) << "seed " << seed;
-      EXPECT_TRUE(env.torso_height_m() < kEpisodeEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
+      EXPECT_TRUE(env.torso_height_m() < scenario::kStabilityEndHeight_m || env.frozen_joints() > 0) << "seed " << seed;
       without_s += env.time_s();
     }
   }

@@ -42,6 +42,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p);
 // ahead (footsteps.max_step_length_m, 0, 0). The max-speed, straight and stability scenarios walk
 // with it, the last two adding their turns to its alpha.
 [[nodiscard]] WalkCommand forward_command(const WalkPlannerParams& p);
+// `forward` turning by `turn_rad` more per step angle: alpha = forward's + turn_rad, clamped to
+// +-max_step_angle_rad (the footstep planner's bound).
+[[nodiscard]] WalkCommand with_turn(const WalkCommand& forward, double turn_rad, double max_step_angle_rad);
 [[nodiscard]] VerticalComMotion com_motion(const WalkPlannerParams& p);
 [[nodiscard]] SinusoidParams sinusoid_params(const WalkPlannerParams& p);
 [[nodiscard]] ZmpParams zmp_params(const WalkPlannerParams& p);

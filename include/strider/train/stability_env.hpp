@@ -38,7 +38,6 @@
 
 namespace strider::train {
 
-inline constexpr double kEpisodeEndHeight_m = scenario::kStabilityEndHeight_m;  // section 8.3
 inline constexpr double kAliveBonus = 0.01;         // eq. (11): k
 
 // eq. (11) for one cycle: displacement (dx, dy) on the ground, heading yaw_rad.
