@@ -9,6 +9,10 @@ packages=(
   python3-matplotlib
   libopenmpi-dev openmpi-bin
   libtorch-dev
+  # libtorch's matrix products go through the system BLAS (libblas.so.3); without this the
+  # reference BLAS serves them and a PPO update takes 2.3 times as long (tests/train/bench_train).
+  # Serial: the trainer runs one intra-op thread and its own rollout threads.
+  libopenblas0-serial
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -4,6 +4,7 @@ endif()
 strider_add_test(train
   SOURCES test_ppo_core.cpp test_ppo_learning.cpp test_ppo_ranks.cpp test_stability_env.cpp
   DEPS strider::train)
+strider_add_benchmark(train SOURCES bench_train.cpp DEPS strider::train)
 
 # A run of strider-train on 2 MPI ranks on one machine (only when Strider was built with MPI).
 find_package(MPI COMPONENTS CXX QUIET)
