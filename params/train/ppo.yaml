@@ -1,5 +1,9 @@
 # strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 1: the arms.
-# The ppo block holds the paper's settings. Schema and ranges: src/train/ppo_config.cpp.
+# The ppo block holds the paper's settings but for target_kl (measured over 100 stability episodes
+# ending at the walk's Emergency, seed 1, walk alone 9.25 s: with every epoch run the KL per update
+# grew to 0.2 as the exploration std shrank to 0.09, and the policy got worse after 0.8M steps:
+# 14.9 s at 0.76M, 10.5 s at 1.56M; with target_kl 0.05 it kept learning: 16.2 s at 1.8M,
+# 20.4 s at 4.9M). Schema and ranges: src/train/ppo_config.cpp.
 # scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -18,10 +22,10 @@ ppo:
   max_grad_norm: 0.5
   normalize_advantages: true
   observation_clip: 10.0
-  target_kl: 0.0            # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
+  target_kl: 0.05           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 983040      # 24 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10

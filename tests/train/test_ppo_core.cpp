@@ -182,9 +182,9 @@ TEST(TrainConfig, ShippedFilesHoldThePapersSettingsAndStageTwoContinuesStageOne)
   }
   EXPECT_EQ(one.stability.stage, TrainStage::Arms);
   EXPECT_EQ(two.stability.stage, TrainStage::ArmsComHeight);
-  // Stage 1 runs every epoch (the paper); stage 2, fine-tuning stage 1's network, stops an update
-  // early past its KL bound (the reason is in ppo_stage2.yaml).
-  EXPECT_EQ(one.ppo.target_kl, 0.0);
+  // Both stages stop an update early past their KL bound (the paper runs every epoch; the
+  // measurements that made the change are in the two files).
+  EXPECT_GT(one.ppo.target_kl, 0.0);
   EXPECT_GT(two.ppo.target_kl, 0.0);
   // Stage 2 reads stage 1's network: the same arm outputs mean the same residuals.
   EXPECT_EQ(one.stability.arm_residual_scale_rad, two.stability.arm_residual_scale_rad);
