@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "strider/planning/walk_params.hpp"
+
 namespace strider::scenario {
 
 bool is_fallen(double torso_z_m, double torso_tilt_rad) {
@@ -55,7 +57,7 @@ Velocity commanded_velocity(double x_m, double y_m, double alpha_rad, double ste
   Velocity v;
   v.forward_m_s = x_m / step_period_s;
   v.lateral_m_s = y_m / (2.0 * step_period_s);
-  v.yaw_rate_rad_s = alpha_rad / (2.0 * step_period_s);
+  v.yaw_rate_rad_s = planning::turn_rate_for_step_angle(alpha_rad, step_period_s);
   return v;
 }
 

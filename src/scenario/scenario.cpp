@@ -494,7 +494,7 @@ ScenarioResult run_straight(const WorldFactory& make_world, const RunOptions& o)
       // proportional heading controller towards the end of the line (goal_x, 0)
       const double desired = std::atan2(-g.world_p_torso_m.y(), goal_x - g.world_p_torso_m.x());
       const double rate = kHeadingGain * angle_difference(desired, g.yaw_rad());
-      fell = ep.cycle(planning::with_turn(forward, rate * 2.0 * T, max_alpha), true);
+      fell = ep.cycle(planning::with_turn(forward, planning::step_angle_for_turn_rate(rate, T), max_alpha), true);
     }
     const auto& rows = ep.log().rows();
     r.success = !fell && ep.truth().world_p_torso_m.x() >= goal_x;

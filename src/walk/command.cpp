@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "strider/planning/walk_params.hpp"
+
 namespace strider::walk {
 
 CommandFilter::CommandFilter(double time_constant_s) : time_constant_s_(time_constant_s) {
@@ -27,8 +29,8 @@ WalkCommand command_from_steering(const SteeringMessage& message, const planning
   WalkCommand c;
   c.step_length_m = message.vx_fraction * limits.max_step_length_m;
   c.step_width_m = message.vy_fraction * limits.max_step_width_m;
-  c.step_angle_rad = std::clamp(message.turn_rate_rad_s * 2.0 * step_period_s, -limits.max_step_angle_rad,
-                                limits.max_step_angle_rad);
+  c.step_angle_rad = std::clamp(planning::step_angle_for_turn_rate(message.turn_rate_rad_s, step_period_s),
+                                -limits.max_step_angle_rad, limits.max_step_angle_rad);
   return c;
 }
 

@@ -21,8 +21,8 @@
 namespace strider::train {
 namespace {
 
-// A fixed observation with a per-step wobble, reward 0.01 + the first action, episodes of 200
-// steps: enough variety for the losses to be ordinary numbers, no simulation cost.
+// A fixed observation with a per-step wobble, reward 0.01 plus a small part of the first action,
+// episodes of 200 steps: enough variety for the losses to be ordinary numbers, no simulation cost.
 class EchoEnvironment final : public Environment {
  public:
   void set_policy(const policy::Mlp& net) override {
@@ -53,8 +53,11 @@ class EchoEnvironment final : public Environment {
   int steps_ = 0;
 };
 
+// params/train/ppo.yaml with a step budget no benchmark reaches.
 TrainConfig shipped_config() {
-  return load_train_config(strider::testing::source_dir() / "params/train/ppo.yaml");
+  TrainConfig c = load_train_config(strider::testing::source_dir() / "params/train/ppo.yaml");
+  c.run.total_steps = 1 << 30;
+  return c;
 }
 
 void report(benchmark::State& state, const TrainConfig& c) {
@@ -63,8 +66,7 @@ void report(benchmark::State& state, const TrainConfig& c) {
 }
 
 void BM_PpoLearn(benchmark::State& state) {
-  TrainConfig c = shipped_config();
-  c.run.total_steps = 1 << 30;
+  const TrainConfig c = shipped_config();
   PpoTrainer trainer(c, policy::kObservationSize, stability_action_spec(c.stability),
                      [](std::size_t) { return std::make_unique<EchoEnvironment>(); });
   for (auto _ : state) benchmark::DoNotOptimize(trainer.update().approx_kl);
@@ -73,8 +75,7 @@ void BM_PpoLearn(benchmark::State& state) {
 BENCHMARK(BM_PpoLearn)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 void BM_PpoStabilityUpdate(benchmark::State& state) {
-  TrainConfig c = shipped_config();
-  c.run.total_steps = 1 << 30;
+  const TrainConfig c = shipped_config();
   const robot::RobotModel model =
       robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", c.stability.robot_type);
   const walk::WalkEngineConfig walk = walk::load_walk_engine_config(

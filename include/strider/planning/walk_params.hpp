@@ -37,6 +37,14 @@ struct WalkPlannerParams {
 void declare_block(params::Block& walk, WalkPlannerParams& p);
 
 [[nodiscard]] double step_period_s(const WalkPlannerParams& p);
+// The footstep planner turns by the step angle alpha every two steps (footstep_planner.hpp), so a
+// turn rate omega is alpha = omega * 2 * step period, and back.
+[[nodiscard]] constexpr double step_angle_for_turn_rate(double rate_rad_s, double step_period_s) {
+  return rate_rad_s * 2.0 * step_period_s;
+}
+[[nodiscard]] constexpr double turn_rate_for_step_angle(double alpha_rad, double step_period_s) {
+  return alpha_rad / (2.0 * step_period_s);
+}
 // The walk's forward command: its own (default_command) when that has a step length (a tuned
 // file's X, Y and alpha, the GA's straight walk of eq. (10)), else the largest step straight
 // ahead (footsteps.max_step_length_m, 0, 0). The max-speed, straight and stability scenarios walk
