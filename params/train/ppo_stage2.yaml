@@ -39,3 +39,4 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
+  com_height_init_log_std: -1.0  # the COM output's exploration at the start (stage 1 left it at -1)

@@ -663,6 +663,15 @@ void PpoTrainer::start_from_checkpoint(const std::filesystem::path& dir) {
   distribute_policy();
 }
 
+void PpoTrainer::set_initial_log_std(std::size_t output, double log_std) {
+  if (updates_ != 0) throw std::logic_error("set_initial_log_std: the run has already updated");
+  if (output >= act_size_)
+    throw std::invalid_argument("set_initial_log_std: output " + std::to_string(output) + " of " +
+                                std::to_string(act_size_));
+  torch::NoGradGuard ng;
+  net_->log_std[static_cast<std::int64_t>(output)].fill_(log_std);
+}
+
 std::string curve_csv(const std::vector<CurveRow>& curve) {
   std::ostringstream out;
   out << "update,steps,wall_s,steps_per_s,episodes,mean_return,mean_length_s,mean_speed_m_s,surrogate,value_loss,"

@@ -64,6 +64,10 @@ void declare_params(params::Block& root, TrainConfig& c) {
   env.real("com_height_scale_m", e.com_height_scale_m,
            {.unit = params::kMeters, .def = 0.01, .min = 0.0, .max = 0.1,
             .doc = "COM height offset per unit of network output (stage 2)."});
+  env.real("com_height_init_log_std", e.com_height_init_log_std,
+           {.def = -1.0, .min = -10.0, .max = 2.0,
+            .doc = "Stage 2: the Gaussian log std (raw output units) the COM-height output starts with, "
+                   "also when started from stage 1, which leaves that output untrained."});
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});

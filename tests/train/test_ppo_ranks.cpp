@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <barrier>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <span>
@@ -149,6 +150,20 @@ TEST(PpoStages, StageTwoStartsFromTheStageOneNetworkAndStatistics) {
   second.update();  // and it trains on
   EXPECT_EQ(second.steps(), 512);
   std::filesystem::remove_all(dir);
+}
+
+TEST(PpoStages, ANewRunSetsAnOutputsStartingLogStdBeforeItsFirstUpdate) {
+  TrainConfig c = cart_pole_config();
+  c.run.total_steps = 2 * 512;
+  PpoTrainer t(c, 4, one_output(), cart_poles());
+  EXPECT_EQ(t.network()->log_std[0].item<double>(), c.ppo.init_log_std);
+  t.set_initial_log_std(0, -3.0);
+  EXPECT_EQ(t.network()->log_std[0].item<double>(), -3.0);
+  EXPECT_THROW(t.set_initial_log_std(1, -3.0), std::invalid_argument);  // the cart-pole has one output
+  // And the run trains on from it (one update moves the log std by a few Adam steps at most).
+  const double first_std = t.update().mean_std;
+  EXPECT_NEAR(first_std, std::exp(-3.0), 0.01);
+  EXPECT_THROW(t.set_initial_log_std(0, -1.0), std::logic_error);
 }
 
 }  // namespace

@@ -190,6 +190,10 @@ class PpoTrainer {
   // A new run that starts from another run's network and observation statistics (stage 2 from
   // stage 1: its COM-height output joins in); counters, curve and optimiser start afresh.
   void start_from_checkpoint(const std::filesystem::path& dir);
+  // The Gaussian log std that output starts a new run with (before its first update; throws
+  // after it, or for an output the network does not have). Stage 2 sets the COM-height output's
+  // here: stage 1 never trained it.
+  void set_initial_log_std(std::size_t output, double log_std);
 
  private:
   struct Env;

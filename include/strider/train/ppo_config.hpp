@@ -52,6 +52,7 @@ struct StabilityEnvParams {
   TrainStage stage = TrainStage::Arms;
   double arm_residual_scale_rad = 0.1;   // residual = scale * network output
   double com_height_scale_m = 0.01;      // COM height offset = scale * network output (stage 2)
+  double com_height_init_log_std = -1.0;  // stage 2: the COM output's exploration log std at the start
   double episode_cap_s = 30.0;
   int robot_type = 0;
   bool walk_emergency = true;  // false: the walk's Emergency trigger is off in the episodes

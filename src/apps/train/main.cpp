@@ -188,6 +188,9 @@ int main(int argc, char** argv) {
       trainer.start_from_checkpoint(from_dir);
       if (lead) std::fprintf(stderr, "strider-train: starting from the network of %s\n", from_dir.c_str());
     }
+    if (!vm.count("resume") && config.stability.stage == train::TrainStage::ArmsComHeight)
+      trainer.set_initial_log_std(policy::index(policy::ActionSlot::ComHeightOffset),
+                                  config.stability.com_height_init_log_std);
     auto write_outputs = [&] {
       std::ofstream(out / "curve.csv") << train::curve_csv(trainer.curve());
       policy::save_policy_file(out / "policy.txt", trainer.agent_policy());
