@@ -3,7 +3,8 @@
 # ending at the walk's Emergency, seed 1, walk alone 9.25 s: with every epoch run the KL per update
 # grew to 0.2 as the exploration std shrank to 0.09, and the policy got worse after 0.8M steps:
 # 14.9 s at 0.76M, 10.5 s at 1.56M; with target_kl 0.05 it kept learning: 16.2 s at 1.8M,
-# 20.4 s at 4.9M). Schema and ranges: src/train/ppo_config.cpp.
+# 20.4 s at 4.9M; the whole budget of 9.8M steps gives 28.9 s on those 100 and 29.98 s over 500,
+# +253 % over the walk alone's 8.49 s). Schema and ranges: src/train/ppo_config.cpp.
 # scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -25,7 +26,7 @@ ppo:
   target_kl: 0.05           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 9830400     # 240 checkpoint intervals of 10 updates x 4096 steps (37 min on 2 cores)
   environments: 8
   threads: 2
   checkpoint_every_updates: 10

@@ -3,10 +3,15 @@
 # The ppo block holds the paper's settings but for target_kl, and the COM step is 0.01 m per output
 # unit (measured over 100 stability episodes ending at the walk's Emergency, both at 0.01 m: with
 # every epoch run the KL per update was 0.2-0.4 and 3M steps gave +7.8 % episode length over the
-# walk alone; with target_kl 0.05 and 1M steps, +30 %). From the shipped 4.9M-step stage 1
-# (+133 % over 500 such episodes), these 4.9M steps give +100 %: exploring the COM height cuts
-# the training episodes from 13.4 s to 8.2 s at first, and that is not made up; on the paper's rule
-# (the fall alone ends an episode) stage 2 is level with stage 1 (+169 % against +165 %).
+# walk alone; with target_kl 0.05 and 1M steps, +30 %). Stage 1 leaves the COM output at its
+# starting log std of -1 (0.37 units, 3.7 mm per step): from the 9.8M-step stage 1 (17.6 s training
+# episodes at its end) that exploration cut the training episodes to 8-9 s at once, while the same
+# network without exploration still lasted 27.3 s of stage 1's 28.9 s (100 episodes, seed 1).
+# Started at -2 (1.4 mm) the first training episodes last 14-15 s, at -3 (0.5 mm) 17 s; both then
+# drift to 11-14 s.
+# On the 100 episodes (stage 1: 28.9 s; 37.2 s where only the fall ends an episode), stage 2 at
+# -2 gave 25.4 s / 33.5 s after 2.46M steps and 17.3 s / 30.1 s after 4.9M; at -3, 23.0 / 33.2 s
+# and 17.7 / 22.2 s. Stage 2 trails stage 1 and gets worse with more steps, so it runs 2.46M.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -28,7 +33,7 @@ ppo:
   target_kl: 0.05           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 2457600     # 60 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
@@ -39,4 +44,4 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
-  com_height_init_log_std: -1.0  # the COM output's exploration at the start (stage 1 left it at -1)
+  com_height_init_log_std: -2.0  # the COM output's exploration at the start (stage 1 left it at -1)

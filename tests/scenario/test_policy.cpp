@@ -436,15 +436,15 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
 // The policies that ship (params/policy/stability_two_mass_arms.policy and
 // stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
 // on (params/walk_ga_two_mass.yaml), in the stability course over 20 seeds, each episode ending
-// where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 30 %
-// longer than the walk alone, and no slower (measured in Release: +82 % and +55 %, 12.80 and
-// 10.93 s against 7.04 s; over 500 episodes capped at 60 s, in the files' headers: +133 %
-// and +100 %).
+// where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 50 %
+// longer than the walk alone, and no slower (measured in Release: +98 % and +88 %, 13.91 and
+// 13.27 s against 7.04 s; over 500 episodes capped at 60 s, in the files' headers: +253 %
+// and +167 %).
 TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
   // Episodes end as in training; the cap keeps the runs short (the walk alone lasts 8.5 s on
-  // average, the policies 17-20 s: 500 episodes capped at 60 s, in the policy files' headers).
+  // average, the policies 23-30 s: 500 episodes capped at 60 s, in the policy files' headers).
   o.episodes = 20;
   o.stability_cap_s = 15.0;
   o.stability_end_at_emergency = true;
@@ -458,7 +458,7 @@ TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
     const double with = with_policy.value("length_mean"), speed = with_policy.value("speed_mean");
     std::printf("%s, 20 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
                 base_speed);
-    EXPECT_GT(with, 1.3 * base) << file;
+    EXPECT_GT(with, 1.5 * base) << file;
     EXPECT_GE(speed, base_speed) << file;
   }
 }

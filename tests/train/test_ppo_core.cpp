@@ -186,6 +186,9 @@ TEST(TrainConfig, ShippedFilesHoldThePapersSettingsAndStageTwoContinuesStageOne)
   // measurements that made the change are in the two files).
   EXPECT_GT(one.ppo.target_kl, 0.0);
   EXPECT_GT(two.ppo.target_kl, 0.0);
+  // Stage 2 starts exploring the COM height below the arms' starting std (stage 1 never trained
+  // that output; the measurements are in ppo_stage2.yaml).
+  EXPECT_LT(two.stability.com_height_init_log_std, two.ppo.init_log_std);
   // Stage 2 reads stage 1's network: the same arm outputs mean the same residuals.
   EXPECT_EQ(one.stability.arm_residual_scale_rad, two.stability.arm_residual_scale_rad);
 }

@@ -4,7 +4,8 @@
 //                 [--params DIR] [--walk FILE] [--robots FILE] [--evaluate EPISODES] [--policy FILE]
 //   mpirun -np N strider-train ...   (every rank collects rollouts; gradients averaged)
 //
-// Stage 2 of the paper (arms and COM height) starts from stage 1's network:
+// Stage 2 of the paper (arms and COM height) starts from stage 1's network, the COM-height output
+// (which stage 1 left untrained) exploring from stability.com_height_init_log_std:
 //   strider-train --config params/train/ppo_stage2.yaml --from runs/train/stage1/checkpoint --out ...
 //
 // Training writes into DIR: curve.csv (one row per update) and curve.png (the learning curve,
