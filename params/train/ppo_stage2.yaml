@@ -10,8 +10,9 @@
 # Started at -2 (1.4 mm) the first training episodes last 14-15 s, at -3 (0.5 mm) 17 s; both then
 # drift to 11-14 s.
 # On the 100 episodes (stage 1: 28.9 s; 37.2 s where only the fall ends an episode), stage 2 at
-# -2 gave 25.4 s / 33.5 s after 2.46M steps and 17.3 s / 30.1 s after 4.9M; at -3, 23.0 / 33.2 s
-# and 17.7 / 22.2 s. Stage 2 trails stage 1 and gets worse with more steps, so it runs 2.46M.
+# -2 gave 16.6 s after 1M steps, 25.4 s / 33.5 s after 2.46M and 17.3 s / 30.1 s after 4.9M; at
+# -3, 22.2 s, 23.0 / 33.2 s and 17.7 / 22.2 s. Stage 2 trails stage 1 at every snapshot measured;
+# it runs 2.46M steps, the best of them.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
