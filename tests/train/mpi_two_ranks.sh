@@ -10,8 +10,8 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 # OpenMPI's own start-up allocations are not Strider's: no leak report for them.
 export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
 # A small run of the shipped settings: 2 environments of 64 steps per rank and update, 2 updates.
-sed -e 's/^\( *steps_per_update:\).*/\1 128/' -e 's/^\( *environments:\).*/\1 2/' -e 's/^\( *threads:\).*/\1 1/' \
-    -e 's/^\( *epochs:\).*/\1 2/' -e 's/^\( *checkpoint_every_updates:\).*/\1 1/' "$config" > "$work/ppo.yaml"
+source "$(dirname "$0")/small_train_config.sh"
+small_train_config "$config" "$work/ppo.yaml"
 "$mpiexec" --oversubscribe -np 2 "$train" --config "$work/ppo.yaml" --steps 512 --out "$work/run" 2> "$work/log" ||
   { cat "$work/log"; exit 1; }
 grep -q "2 MPI ranks" "$work/log" || { echo "the run did not use 2 ranks:"; cat "$work/log"; exit 1; }
