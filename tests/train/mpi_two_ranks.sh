@@ -7,8 +7,6 @@ set -euo pipefail
 mpiexec=$1 train=$2 config=$3 work=$4
 rm -rf "$work" && mkdir -p "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-# OpenMPI's own start-up allocations are not Strider's: no leak report for them.
-export ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0
 # A small run of the shipped settings: 2 environments of 64 steps per rank and update, 2 updates.
 source "$(dirname "$0")/small_train_config.sh"
 small_train_config "$config" "$work/ppo.yaml"
