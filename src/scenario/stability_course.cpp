@@ -51,7 +51,8 @@ planning::WalkCommand StabilityCourse::command(const GroundTruth& truth) {
   if (!turning_ && out && !facing) {
     std::uniform_real_distribution<double> rate(params_.min_turn_rate_rad_s, params_.max_turn_rate_rad_s);
     std::bernoulli_distribution counter_clockwise(0.5);
-    const double magnitude = planning::step_angle_for_turn_rate(rate(rng_), params_.step_period_s);  // clamped with the forward alpha below
+    // Clamped with the forward alpha below.
+    const double magnitude = planning::step_angle_for_turn_rate(rate(rng_), params_.step_period_s);
     alpha_rad_ = counter_clockwise(rng_) ? magnitude : -magnitude;
     turning_ = true;
   } else if (turning_ && (facing || !out)) {

@@ -482,7 +482,8 @@ void WalkEngine::solve_targets() {
 
 void WalkEngine::apply_policy(const protocol::Perception& p) {
   policy::PolicyInput& in = policy_in_;
-  in.turn_rate_rad_s = planning::turn_rate_for_step_angle(telemetry_.command.step_angle_rad, zmp_params_.step_period_s());
+  in.turn_rate_rad_s =
+      planning::turn_rate_for_step_angle(telemetry_.command.step_angle_rad, zmp_params_.step_period_s());
   in.torso_gyro_rad_s = p.gyro_rad_s;
   in.torso_accel_m_s2 = p.accel_m_s2;
   in.joint_angle_rad = p.joint_angle_rad;
