@@ -202,6 +202,9 @@ void WalkEngine::set_command(const WalkCommand& command, bool walk) {
 const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& perception) {
   perceive(perception);                                            // Perception -> estimator input (FK, IMU, loads)
   telemetry_.estimate = estimation::step(estimator_in_, config_.estimator, estimator_ws_);  // estimate
+  // Emergency holds the smoothed command at zero: the walk after it starts from standstill, as
+  // the first one did, rather than at the speed it fell at.
+  if (machine_.phase().state == WalkState::Emergency) command_filter_.reset({});
   telemetry_.command = command_filter_.step(command_target_, kCycle_s);                       // walk command, smoothed
   measure_in_plan_frame();                                         // COM and torso lean in the plan frame
   const WalkPhase& phase = machine_.step(machine_input(), kCycle_s);  // state machine
@@ -395,7 +398,19 @@ void WalkEngine::plan(const WalkPhase& phase) {
       other.z_m = (1.0 - s) * emergency_other_start_.z_m;
       const Eigen::Vector2d mid(0.5 * other.x_m, 0.5 * other.y_m);
       com.head<2>() = emergency_com_start_m_.head<2>() + s * (mid - emergency_com_start_m_.head<2>());
-      com.z() = emergency_com_start_m_.z() - s * config_.machine.emergency.crouch_depth_m;
+      // The crouch goes no deeper than the legs reach: once the IK clamps a joint (a deep gait's
+      // front ankle at its limit over a long stance), the COM rises at the Idle rate until the
+      // legs reach it again and then stays there. A clamped crouch holds the torso tilted past
+      // the settle bound, and the walk would never leave Emergency.
+      if (phase.entered) {
+        emergency_depth_m_ = 0.0;
+        emergency_depth_capped_ = false;
+      } else if (!telemetry_.ik_exact) {
+        emergency_depth_capped_ = true;
+        emergency_depth_m_ -= max_dz;
+      }
+      if (!emergency_depth_capped_) emergency_depth_m_ = s * config_.machine.emergency.crouch_depth_m;
+      com.z() = std::min(emergency_com_start_m_.z() - emergency_depth_m_, standing_height_m);
       zmp = com.head<2>();
       break;
     }

@@ -349,6 +349,41 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   EXPECT_TRUE(idle);
   plant.apply(engine.tick(plant.perception()));
   EXPECT_EQ(engine.telemetry().phase.state, WalkState::Initialize);
+  // The walk after the Emergency starts from standstill: its smoothed command is one cycle of
+  // the lag from zero, not the 0.04 m it fell at.
+  const double tau = c.machine.command_time_constant_s;
+  EXPECT_NEAR(engine.telemetry().command.step_length_m, 0.04 * (1.0 - std::exp(-2.0 * kCycle_s / tau)), 1e-12);
+}
+
+TEST(WalkEngine, EmergencyCrouchesNoDeeperThanTheLegsReach) {
+  // A crouch of 0.1 m from the walk's COM height folds the legs past their joint limits.
+  WalkEngineConfig c = test_config();
+  c.machine.emergency.crouch_depth_m = 0.1;
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), c);
+  engine.set_command({0.04, 0.0, 0.0}, true);
+  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
+  const double height_before = engine.telemetry().plan_p_com_reference_m.z();
+  for (int k = 0; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
+    plant.set_attitude(3.0 * kCycle_s * (k + 1), 3.0);
+    plant.apply(engine.tick(plant.perception()));
+  }
+  ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
+  plant.set_attitude(0.0, 0.0);
+  const std::uint64_t clamped_before = engine.telemetry().ik_clamped;
+  double lowest = height_before;
+  for (int i = 0; i < 100; ++i) {
+    plant.apply(engine.tick(plant.perception()));
+    lowest = std::min(lowest, engine.telemetry().plan_p_com_reference_m.z());
+  }
+  // The crouch went down until the IK clamped, then came back up to where the legs reach it.
+  EXPECT_GT(engine.telemetry().ik_clamped, clamped_before);
+  EXPECT_LT(lowest, height_before - 0.02);
+  EXPECT_GT(lowest, height_before - c.machine.emergency.crouch_depth_m + 0.01);
+  EXPECT_TRUE(engine.telemetry().ik_exact);
+  // Upright and still over a reachable crouch: settled, back to Idle, then a new Initialize.
+  EXPECT_NE(engine.telemetry().phase.state, WalkState::Emergency);
 }
 
 TEST(WalkEngine, ZeroPolicyFileChangesNothing) {
