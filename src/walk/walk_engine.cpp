@@ -19,6 +19,8 @@ namespace {
 // Idle/Initialize: the COM height reference moves at most this fast (after an Emergency crouch
 // or a change of the policy's height).
 constexpr double kMaxIdleHeightRate_m_s = 0.05;
+// Steps in place after an Emergency, each swing foot to its place beside the other.
+constexpr int kRecoverySteps = 2;
 // IK passes per cycle: the COM offset of the new posture replaces that of the last one.
 constexpr int kComOffsetPasses = 2;
 
@@ -202,10 +204,14 @@ void WalkEngine::set_command(const WalkCommand& command, bool walk) {
 const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& perception) {
   perceive(perception);                                            // Perception -> estimator input (FK, IMU, loads)
   telemetry_.estimate = estimation::step(estimator_in_, config_.estimator, estimator_ws_);  // estimate
-  // Emergency holds the smoothed command at zero: the walk after it starts from standstill, as
-  // the first one did, rather than at the speed it fell at.
-  if (machine_.phase().state == WalkState::Emergency) command_filter_.reset({});
   telemetry_.command = command_filter_.step(command_target_, kCycle_s);                       // walk command, smoothed
+  if (machine_.phase().state == WalkState::Emergency || recovery_steps_left_ > 0) {
+    // The crouch leaves the feet where the fall caught them, often a step apart: the walk after
+    // an Emergency first steps in place (zero command) to bring them back side by side, then the
+    // smoothed command rises from zero as at the first start, not from the speed it fell at.
+    command_filter_.reset({});
+    telemetry_.command = {};
+  }
   measure_in_plan_frame();                                         // COM and torso lean in the plan frame
   const WalkPhase& phase = machine_.step(machine_input(), kCycle_s);  // state machine
   plan(phase);                                                     // footstep -> ZMP -> swing -> sinusoids -> hip
@@ -288,6 +294,7 @@ MachineInput WalkEngine::machine_input() {
 }
 
 void WalkEngine::begin_step(const WalkPhase& phase) {
+  if (recovery_steps_left_ > 0) --recovery_steps_left_;  // this step plans with the zero command
   const planning::Side support = to_planning(phase.support);
   const planning::Side swing = planning::other(support);
   feet_.foot(support).role = planning::FootRole::Support;
@@ -387,6 +394,7 @@ void WalkEngine::plan(const WalkPhase& phase) {
     }
     case WalkState::Emergency: {
       if (phase.entered) {
+        recovery_steps_left_ = kRecoverySteps;
         emergency_other_start_ = telemetry_.other_foot;
         emergency_com_start_m_ = previous_com;
         // The other foot stays where it is now, not where the interrupted step would have put it.

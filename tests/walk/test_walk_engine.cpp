@@ -349,10 +349,27 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   EXPECT_TRUE(idle);
   plant.apply(engine.tick(plant.perception()));
   EXPECT_EQ(engine.telemetry().phase.state, WalkState::Initialize);
-  // The walk after the Emergency starts from standstill: its smoothed command is one cycle of
-  // the lag from zero, not the 0.04 m it fell at.
+  // The walk after the Emergency first steps in place twice (zero command), then its smoothed
+  // command rises from zero, not from the 0.04 m it fell at.
+  EXPECT_EQ(engine.telemetry().command.step_length_m, 0.0);
+  int steps = 0, ramp_cycles = 0;
+  for (int i = 0; i < 200 && steps < 3; ++i) {
+    plant.apply(engine.tick(plant.perception()));
+    const WalkTelemetry& w = engine.telemetry();
+    if (w.phase.entered && w.phase.state == WalkState::SingleSupport) ++steps;
+    if (steps < 2) EXPECT_EQ(w.command.step_length_m, 0.0) << "step " << steps;
+    if (steps == 2) ++ramp_cycles;  // from the second step on, the lag runs from zero
+  }
+  ASSERT_EQ(steps, 3);
+  // The two steps in place left the feet side by side, the nominal distance apart.
+  const PlanFoot& o = engine.telemetry().other_foot;
+  EXPECT_NEAR(o.x_m, 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(o.y_m), c.walk.planners.footsteps.nominal_foot_distance_m, 1e-9);
+  EXPECT_NEAR(o.yaw_rad, 0.0, 1e-9);
+  // The third step plans with the lag's output after the second step's cycles.
   const double tau = c.machine.command_time_constant_s;
-  EXPECT_NEAR(engine.telemetry().command.step_length_m, 0.04 * (1.0 - std::exp(-2.0 * kCycle_s / tau)), 1e-12);
+  EXPECT_NEAR(engine.telemetry().command.step_length_m, 0.04 * (1.0 - std::exp(-ramp_cycles * kCycle_s / tau)),
+              1e-12);
 }
 
 TEST(WalkEngine, EmergencyCrouchesNoDeeperThanTheLegsReach) {
