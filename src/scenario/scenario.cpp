@@ -759,6 +759,7 @@ struct PushEpisode {
   double impulse_n_s = 0.0;
   bool survived = false;
   bool emergency = false;     // the walk stopped (emergency state) after the push
+  bool walked_on = false;     // ... and stepped again after the stop
   double fall_after_s = 0.0;  // time from the push to the fall (0 if none)
 };
 
@@ -789,9 +790,11 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
     }
     r.survived = !fell;
     if (fell && pushed_at >= 0.0) r.fall_after_s = ep.time_s() - pushed_at;
-    for (const CycleRow& row : ep.log().rows())
-      if (pushed_at >= 0.0 && row.time_s > pushed_at && row.walk_state == static_cast<int>(walk::WalkState::Emergency))
-        r.emergency = true;
+    for (const CycleRow& row : ep.log().rows()) {
+      if (pushed_at < 0.0 || row.time_s <= pushed_at) continue;
+      if (row.walk_state == static_cast<int>(walk::WalkState::Emergency)) r.emergency = true;
+      if (r.emergency && row.walk_state == static_cast<int>(walk::WalkState::SingleSupport)) r.walked_on = true;
+    }
     r.log = std::move(ep.log());
     return r;
   });
@@ -821,14 +824,19 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o) {
       }
     const double best = largest_survived_impulse(trials);
     res.metrics.push_back({std::string("largest_survived_") + kPushNames[d], best, "N s"});
-    int survived = 0, stopped = 0;
+    int survived = 0, stopped = 0, walked_on = 0;
     for (const auto& t : trials) survived += t.survived ? 1 : 0;
-    for (const auto& r : eps) stopped += (r.direction == d && r.survived && r.emergency) ? 1 : 0;
+    for (const auto& r : eps) {
+      if (r.direction != d || !r.survived || !r.emergency) continue;
+      ++stopped;
+      walked_on += r.walked_on ? 1 : 0;
+    }
     res.metrics.push_back({std::string("survived_") + kPushNames[d], static_cast<double>(survived), ""});
     res.metrics.push_back({std::string("survived_with_stop_") + kPushNames[d], static_cast<double>(stopped), ""});
+    res.metrics.push_back({std::string("walked_on_after_stop_") + kPushNames[d], static_cast<double>(walked_on), ""});
     res.summary.push_back(line("from the %-5s largest impulse survived %.2f N s (%d/%zu survived, %d of them by an "
-                               "emergency stop: %s)",
-                               kPushNames[d], best, survived, trials.size(), stopped, pattern.c_str()));
+                               "emergency stop, %d of those walking on within the %.1f s: %s)",
+                               kPushNames[d], best, survived, trials.size(), stopped, walked_on, after_s, pattern.c_str()));
   }
   res.metrics.push_back({"falls_before_push", static_cast<double>(before_falls), ""});
   if (before_falls > 0) res.summary.push_back(line("%d episodes fell before their push", before_falls));

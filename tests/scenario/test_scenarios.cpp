@@ -230,7 +230,26 @@ TEST(Scenarios, PushShort) {
     EXPECT_GE(survived, best / kPushStep_n_s) << d;  // every level up to best survived
     EXPECT_LE(survived, 2.0) << d;
     EXPECT_LE(r.value(std::string("survived_with_stop_") + d), survived) << d;
+    EXPECT_LE(r.value(std::string("walked_on_after_stop_") + d), r.value(std::string("survived_with_stop_") + d)) << d;
   }
+}
+
+// The GA-tuned walk stops in its emergency state for 5 of the pushes it survives here (from the
+// back, left and right); after each stop it walks on. The crouch used to leave the torso tilted
+// past the settle bound where it clamped the front ankle: after 2 of these 5 stops the walk did
+// not step again within the 3 s.
+TEST(Scenarios, PushedWalkWalksOnAfterItsEmergencyStops) {
+  RunOptions o = short_options(1.0);  // 2 s walking, push, 3 s
+  o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  o.episodes = 8;  // 0.25 to 2.0 N s
+  const ScenarioResult r = run_scenario("push", embedded(), o);
+  double stops = 0.0;
+  for (const char* d : {"front", "back", "left", "right"}) {
+    const double stopped = r.value(std::string("survived_with_stop_") + d);
+    EXPECT_EQ(r.value(std::string("walked_on_after_stop_") + d), stopped) << d;
+    stops += stopped;
+  }
+  EXPECT_GE(stops, 1.0);
 }
 
 TEST(Scenarios, ModelsShort) {
