@@ -32,8 +32,12 @@
 //                  COM reference at the step start, x_f midway between the feet), tracked by the LQG.
 //   Emergency      stop stepping: the other foot is lowered to the ground where it is (over the
 //                  crouch time), the COM moves to the middle of the feet and is lowered by
-//                  crouch_depth_m, arms at their posture, the LQG is off (restarted on the next
-//                  step). See state_machine.hpp for the trigger and the way back to Idle.
+//                  crouch_depth_m, or less where the leg IK clamps a joint (the COM then rises
+//                  at the Idle rate until the legs reach it), arms at their posture, the LQG is
+//                  off (restarted on the next step). The walk after it plans its first two
+//                  steps with the zero command (feet back side by side), then the filtered
+//                  command rises from zero. See state_machine.hpp for the trigger and the way
+//                  back to Idle.
 // Torso yaw: half the other foot's yaw (between the feet).
 // Start-up: for the first startup_s the servo runs at startup_servo_gain_per_s and the state
 // machine sees no walk request, so a robot spawned or beamed in the zero pose settles into the
