@@ -286,22 +286,29 @@ TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
   EXPECT_GT(checked, 20);
 }
 
+// Walks 0.04 m steps for 40 cycles (into a single support), then rolls the torso at rate_rad_s
+// until the walk enters Emergency, for at most 30 cycles; returns the cycles rolled.
+int roll_into_emergency(WalkEngine& engine, KinematicPlant& plant, double rate_rad_s) {
+  engine.set_command({0.04, 0.0, 0.0}, true);
+  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
+  EXPECT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
+  int k = 0;
+  for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
+    plant.set_attitude(rate_rad_s * kCycle_s * (k + 1), rate_rad_s);
+    plant.apply(engine.tick(plant.perception()));
+  }
+  return k;
+}
+
 TEST(WalkEngine, RollingAwayFromTheLandingFootLeavesTheSupportPolygon) {
   WalkEngineConfig c = test_config();
   c.machine.emergency.limits.max_com_outside_support_m = 0.01;
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
-  engine.set_command({0.04, 0.0, 0.0}, true);
-  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
-  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
   // The opposite roll of the test below swings the COM (2.6 cm inside the stance sole's centre,
   // towards the other foot) out over the stance sole's outer edge: 0.26 sin(roll) passes 2.6 cm
   // + half the sole's width (4 cm) + a 1 cm margin near 24 deg, before the 30 deg tilt bound.
-  int k = 0;
-  for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
-    plant.set_attitude(-3.0 * kCycle_s * (k + 1), -3.0);
-    plant.apply(engine.tick(plant.perception()));
-  }
+  roll_into_emergency(engine, plant, -3.0);
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
   EXPECT_EQ(engine.telemetry().phase.cause, EmergencyCause::ComOutsideSupport);
   EXPECT_LT(engine.telemetry().safety.torso_tilt_rad, c.machine.emergency.limits.max_torso_tilt_rad);
@@ -311,17 +318,10 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   const WalkEngineConfig c = test_config();
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
-  engine.set_command({0.04, 0.0, 0.0}, true);
-  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
-  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
-  const double height_before = engine.telemetry().plan_p_com_reference_m.z();
   // Tilt the torso beyond the bound (30 deg) at 3 rad/s.
-  int k = 0;
-  for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
-    plant.set_attitude(3.0 * kCycle_s * (k + 1), 3.0);
-    plant.apply(engine.tick(plant.perception()));
-  }
+  const int k = roll_into_emergency(engine, plant, 3.0);
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
+  const double height_before = engine.telemetry().plan_p_com_reference_m.z();  // where the crouch starts
   // Rolling the torso swings the estimated COM (about 0.26 m up) sideways by 0.26 sin(roll),
   // towards the landing place of the swing foot here, so it stays inside the support polygon
   // (the hull of both soles) and the tilt bound trips first, on the first cycle past 30 deg.
@@ -378,15 +378,9 @@ TEST(WalkEngine, EmergencyCrouchesNoDeeperThanTheLegsReach) {
   c.machine.emergency.crouch_depth_m = 0.1;
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
-  engine.set_command({0.04, 0.0, 0.0}, true);
-  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
-  ASSERT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
-  const double height_before = engine.telemetry().plan_p_com_reference_m.z();
-  for (int k = 0; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
-    plant.set_attitude(3.0 * kCycle_s * (k + 1), 3.0);
-    plant.apply(engine.tick(plant.perception()));
-  }
+  roll_into_emergency(engine, plant, 3.0);
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
+  const double height_before = engine.telemetry().plan_p_com_reference_m.z();  // where the crouch starts
   plant.set_attitude(0.0, 0.0);
   const std::uint64_t clamped_before = engine.telemetry().ik_clamped;
   double lowest = height_before;
