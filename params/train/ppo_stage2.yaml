@@ -11,14 +11,14 @@
 # drift to 11-14 s.
 # On the 100 episodes (stage 1: 28.9 s; 37.2 s where only the fall ends an episode), stage 2 at
 # -2 gave 16.6 s after 1M steps, 25.4 s / 33.5 s after 2.46M and 17.3 s / 30.1 s after 4.9M; at
-# -3, 22.2 s, 23.0 / 33.2 s and 17.7 / 22.2 s. Stage 2 trails stage 1 at every snapshot measured;
-# it runs 2.46M steps, the best of them.
+# -3, 22.2 s, 23.0 / 33.2 s and 17.7 / 22.2 s. Stage 2 trailed stage 1 at every snapshot measured
+# there; it runs 2.46M steps, the best of them.
 # (Those snapshots ran at target_kl 0.05; the 2.46M-step policy shipped from them measures 21.68 s
-# on the 100 episodes with strider-scenario today, not 25.4 s.) Its updates are bounded tighter than stage 1's
-# (target_kl 0.02): over 500 episodes of strider-scenario stability (seed 1, ending as in
-# training, cap 60 s) the 2.46M steps gave 25.82 s at 0.02 against 22.69 s at 0.05 (stage 1:
-# 29.98 s); a smaller step size instead (learning_rate 1e-4 at 0.05) gave 21.05 s on the first
-# 100 of them, where 0.05 gave 21.68 s and 0.02 23.91 s.
+# on the 100 episodes with strider-scenario today, not 25.4 s.) Its updates are bounded tighter
+# than stage 1's (target_kl 0.01): over 500 episodes of strider-scenario stability (seed 1, ending
+# as in training, cap 60 s) the 2.46M steps gave 31.87 s at 0.01, 25.82 s at 0.02 and 22.69 s at
+# 0.05 (stage 1: 29.98 s); a smaller step size instead (learning_rate 1e-4 at 0.05) gave 21.05 s
+# on the first 100 of them, where 0.05 gave 21.68 s and 0.02 23.91 s.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -37,7 +37,7 @@ ppo:
   max_grad_norm: 0.5
   normalize_advantages: true
   observation_clip: 10.0
-  target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
+  target_kl: 0.01           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
   total_steps: 2457600     # 60 checkpoint intervals of 10 updates x 4096 steps
