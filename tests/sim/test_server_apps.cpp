@@ -106,11 +106,12 @@ void killsim(Monitor& monitor, ChildProcess& sim) {
 
 TEST(SimAndAgentOverTcp, AgentStandsFor10sInSyncMode) {
   // Known: in some runs the standing robot starts to bob about 0.4 s after the walk's start-up
-  // (gentle servo for 1 s, then the walk's gain), the bobbing grows and the robot falls 2.6-3 s
-  // after the kick-off: 11 of 25 runs when this test read the monitor slowly (printing every
-  // message), 2 of 15 otherwise (Release). With walk_machine.startup_s at 3 s none of 15 dipped
-  // below 0.316 m. It is the start-up race of the walk test below; the walk, in place too, is
-  // tested in-process (tests/scenario/test_walking.cpp).
+  // (gentle servo for 1 s, then the walk's gain) and the bobbing grows. Followed to the end, the
+  // robot fell 2.6-3 s after the kick-off in 11 of 25 runs in which this test read the monitor
+  // slowly (printing every message); read as here, 2 of 15 runs dipped below 0.28 m (Release).
+  // With walk_machine.startup_s at 3 s none of 15 dipped below 0.316 m. It is the start-up race
+  // of the walk test below; the walk, in place too, is tested in-process
+  // (tests/scenario/test_walking.cpp).
   if (std::getenv("STRIDER_SERVER_STEER_TEST") == nullptr)
     GTEST_SKIP() << "known start-up race on strider-sim; STRIDER_SERVER_STEER_TEST=1 runs it";
   ChildProcess sim(sim_command());
