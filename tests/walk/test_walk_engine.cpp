@@ -357,7 +357,9 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
     plant.apply(engine.tick(plant.perception()));
     const WalkTelemetry& w = engine.telemetry();
     if (w.phase.entered && w.phase.state == WalkState::SingleSupport) ++steps;
-    if (steps < 2) EXPECT_EQ(w.command.step_length_m, 0.0) << "step " << steps;
+    if (steps < 2) {
+      EXPECT_EQ(w.command.step_length_m, 0.0) << "step " << steps;
+    }
     if (steps == 2) ++ramp_cycles;  // from the second step on, the lag runs from zero
   }
   ASSERT_EQ(steps, 3);
