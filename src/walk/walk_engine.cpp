@@ -205,10 +205,11 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   perceive(perception);                                            // Perception -> estimator input (FK, IMU, loads)
   telemetry_.estimate = estimation::step(estimator_in_, config_.estimator, estimator_ws_);  // estimate
   telemetry_.command = command_filter_.step(command_target_, kCycle_s);                       // walk command, smoothed
-  if (machine_.phase().state == WalkState::Emergency || recovery_steps_left_ > 0) {
-    // The crouch leaves the feet where the fall caught them, often a step apart: the walk after
-    // an Emergency first steps in place (zero command) to bring them back side by side, then the
-    // smoothed command rises from zero as at the first start, not from the speed it fell at.
+  if (recovery_steps_left_ > 0) {
+    // From the Emergency's entry to the second step after it. The crouch leaves the feet where
+    // the fall caught them, often a step apart: the walk after an Emergency first steps in place
+    // (zero command) to bring them back side by side, then the smoothed command rises from zero
+    // as at the first start, not from the speed it fell at.
     command_filter_.reset({});
     telemetry_.command = {};
   }

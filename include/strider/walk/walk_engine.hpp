@@ -209,7 +209,7 @@ class WalkEngine {
   Eigen::Vector3d emergency_com_start_m_ = Eigen::Vector3d::Zero();
   double emergency_depth_m_ = 0.0;       // how far Emergency has lowered the COM (< 0: raised)
   bool emergency_depth_capped_ = false;  // the IK clamped during this Emergency: no deeper
-  int recovery_steps_left_ = 0;          // steps in place still to come after an Emergency
+  int recovery_steps_left_ = 0;          // steps in place still to come (set on entering Emergency)
   Eigen::Vector3d plan_v_com_measured_m_s_ = Eigen::Vector3d::Zero();
   double measured_lean_x_rad_ = 0.0, measured_lean_y_rad_ = 0.0;
   double measured_lean_x_rate_rad_s_ = 0.0, measured_lean_y_rate_rad_s_ = 0.0;
