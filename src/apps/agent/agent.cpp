@@ -105,26 +105,65 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     return summary;
   };
 
-  for (;;) {
-    const std::optional<std::string_view> received = receive_unless_stopped(conn, config.server.read_timeout_s, stop);
-    if (!received) return finish();
-    const std::string_view frame = *received;
-    protocol::EffectorCommand cmd;
+  // Decodes a frame into `perception` and notes what the session keeps of it; false (counted,
+  // the first one reported) if it does not decode.
+  const auto take = [&](std::string_view frame) {
     if (const auto err = decoder.decode(frame, perception)) {
       if (summary.decode_failures++ == 0)
         std::fprintf(stderr, "strider-agent: a perception did not decode (byte %zu: %.*s); answering without commands\n",
                      err.offset, static_cast<int>(err.message.size()), err.message.data());
-    } else {
-      if (perception.has_game_state) {
-        play_mode = perception.game.play_mode;
-        if (perception.game.unum) unum = *perception.game.unum;
+      return false;
+    }
+    if (perception.has_game_state) {
+      play_mode = perception.game.play_mode;
+      if (perception.game.unum) unum = *perception.game.unum;
+    }
+    if (perception.has_time && !first_time_s) first_time_s = perception.sim_time_s;
+    if (perception.has_accel && perception.accel_m_s2.norm() > 0.0)
+      summary.torso_tilt_rad = std::acos(std::clamp(perception.accel_m_s2.z() / perception.accel_m_s2.norm(), -1.0, 1.0));
+    summary.foot_force_z_n = 0.0;
+    for (const protocol::FootContact& f : perception.foot)
+      if (f.contact) summary.foot_force_z_n += f.force_n.z();
+    return true;
+  };
+
+  // Sync mode: the server counts an agent's first cycles as synced and steps without waiting for
+  // them, so answers to its first perceptions can arrive after it has sent newer ones. An agent
+  // that answered each perception as it came would stay behind for good: the server would step on
+  // the (syn) of the answer before, and every action would land a cycle later than the walk is
+  // tuned for (the in-process worlds run the server's latency exactly), which is where a robot
+  // that stood in some runs bobbed and fell in others. So after the init the agent reads without
+  // answering until the server has been silent for sync_catch_up_s (it waits for us now) and
+  // answers the newest perception: from then on every step waits for the answer to the newest.
+  // Returns whether a perception came (the newest is in `perception`, `decoded` says whether it
+  // decoded).
+  const auto catch_up = [&](bool& decoded) {
+    bool came = false;
+    for (;;) {
+      std::string_view frame;
+      try {
+        frame = conn.receive(config.server.sync_catch_up_s);
+      } catch (const net::NetError& e) {
+        if (e.kind() != net::NetErrorKind::Timeout) throw;
+        return came;
       }
-      if (perception.has_time && !first_time_s) first_time_s = perception.sim_time_s;
-      if (perception.has_accel && perception.accel_m_s2.norm() > 0.0)
-        summary.torso_tilt_rad = std::acos(std::clamp(perception.accel_m_s2.z() / perception.accel_m_s2.norm(), -1.0, 1.0));
-      summary.foot_force_z_n = 0.0;
-      for (const protocol::FootContact& f : perception.foot)
-        if (f.contact) summary.foot_force_z_n += f.force_n.z();
+      if (came) ++summary.sync_passed_over;
+      came = true;
+      decoded = take(frame);
+    }
+  };
+
+  bool pending = false;  // the catch-up left the newest perception to answer
+  bool decoded = false;
+  for (;;) {
+    if (!pending) {
+      const std::optional<std::string_view> received = receive_unless_stopped(conn, config.server.read_timeout_s, stop);
+      if (!received) return finish();
+      decoded = take(*received);
+    }
+    pending = false;
+    protocol::EffectorCommand cmd;
+    if (decoded) {
       if (!init_sent) {
         cmd.init = init;
         init_sent = true;
@@ -150,6 +189,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     cmd.syn = sync;
     try {
       send_command(conn, writer, cmd);
+      if (cmd.init && sync && config.server.sync_catch_up_s > 0.0) pending = catch_up(decoded);
     } catch (const net::NetError&) {
       if (interrupted(stop)) return finish();
       throw;

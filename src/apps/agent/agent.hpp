@@ -33,6 +33,9 @@ struct SessionSummary {
   std::int64_t cycles = 0;            // perceptions answered
   std::int64_t decode_failures = 0;   // perceptions that did not decode (answered without commands)
   std::size_t frames_skipped = 0;     // older perceptions dropped by keep_newest
+  // Sync mode: perceptions read and left unanswered after the init, while the server ran its
+  // first cycles without waiting (server.sync_catch_up_s); only the newest was answered.
+  std::int64_t sync_passed_over = 0;
   // The last decoded perception, to tell at a glance whether the robot ended up standing:
   double torso_tilt_rad = 0.0;   // angle between the torso's z axis and the measured gravity (ACC)
   double foot_force_z_n = 0.0;   // vertical contact force summed over the feet and toes

@@ -23,6 +23,7 @@ struct ServerConfig {
   double read_timeout_s = 0.0;
   double write_timeout_s = 0.0;
   bool keep_newest = false;
+  double sync_catch_up_s = 0.0;  // sync mode: the server silence that ends the catch-up after init; 0: none
 };
 
 // Where each player beams in BeforeKickOff (and after a goal), indexed by unum - 1; the team's

@@ -220,11 +220,13 @@ int run(int argc, char** argv) {
                 std::to_string(s.last_emergency_time_s) + " s)";
   const std::string why = s.signal ? std::string("stopped by ") + signal_name(*s.signal) + ", " : std::string();
   std::fprintf(stderr,
-               "strider-agent: %sdone after %lld cycles (%lld perceptions failed to decode, %zu skipped); "
+               "strider-agent: %sdone after %lld cycles (%lld perceptions failed to decode, %zu skipped, "
+               "%lld passed over in the sync catch-up); "
                "last perception: torso tilt %.1f deg, foot force %.1f N; walk: %s, %llu steps, %llu emergencies%s; "
                "steering: %s\n",
                why.c_str(), static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures),
-               s.frames_skipped, rad_to_deg(s.torso_tilt_rad), s.foot_force_z_n,
+               s.frames_skipped, static_cast<long long>(s.sync_passed_over), rad_to_deg(s.torso_tilt_rad),
+               s.foot_force_z_n,
                std::string(walk::state_name(s.walk_state)).c_str(), static_cast<unsigned long long>(s.steps),
                static_cast<unsigned long long>(s.emergencies), emergency.c_str(), steering.c_str());
   return 0;

@@ -188,6 +188,73 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
                              " closed by the peer\n");
 }
 
+// Sync mode: the server's first cycles do not wait for the agent (FACTS.md: the first 5 count
+// as synced), so several perceptions can come before the first answer. The agent reads them
+// without answering until the server has been silent for server.sync_catch_up_s and answers only
+// the newest, with the engine's first tick on it; then one answer per perception. Answered one
+// by one, late, they would leave the agent a cycle behind the server for the whole session.
+TEST(Agent, SyncModeAnswersOnlyTheNewestOfTheServersFirstPerceptions) {
+  const auto lines = capture_lines();
+  const auto config = params::load<agent::AgentConfig>(source("config/agent.yaml"));
+  ASSERT_GT(config.server.sync_catch_up_s, 0.0);
+  const robot::RobotModel model = nao();
+  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(), std::nullopt, nullptr);
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception perception;
+  const auto expect_engine_command = [&](const std::string& reply, std::size_t line) {
+    ASSERT_FALSE(decoder.decode(lines[line], perception));
+    const protocol::EffectorCommand& expected = reference.step(perception, perception.game.play_mode);
+    const auto speeds = hinge_speeds(reply);
+    ASSERT_EQ(speeds.size(), kJointCountNoToes) << reply;
+    for (std::size_t i = 0; i < kJointCountNoToes; ++i)
+      EXPECT_NEAR(speeds.at(std::string(kJointNames[i].effector)), expected.hinge_speed_rad_s[i], 1e-5)
+          << kJointNames[i].label << " answering line " << line;
+    EXPECT_TRUE(reply.ends_with("(syn)")) << reply;
+  };
+
+  net::FrameServer server;
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync"}), temp_dir("catch_up"));
+  const auto id = accept_agent(server);
+  ASSERT_TRUE(id.has_value()) << agent.err();
+  ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());  // the scene
+  ASSERT_TRUE(server.send(*id, lines[0]));
+  const auto init = server.receive(*id, 5.0);
+  ASSERT_TRUE(init.has_value()) << agent.err();
+  EXPECT_EQ(*init, "(init (unum 3)(teamname StriderTest))(syn)");
+
+  // Three cycles that do not wait, a moment apart (keep_newest alone would answer each one, as
+  // it comes): one answer, to the newest, with the beam.
+  for (std::size_t k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  const auto first = server.receive(*id, 5.0);
+  ASSERT_TRUE(first.has_value()) << agent.err();
+  const std::string first_reply(*first);
+  EXPECT_NE(first_reply.find("(beam "), std::string::npos) << first_reply;
+  expect_engine_command(first_reply, 3);
+  EXPECT_FALSE(server.receive(*id, 2.0 * config.server.sync_catch_up_s).has_value()) << "a second answer";
+
+  // From then on every perception is answered, in step.
+  for (std::size_t k = 4; k <= 6; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    const auto reply = server.receive(*id, 5.0);
+    ASSERT_TRUE(reply.has_value()) << agent.err();
+    expect_engine_command(std::string(*reply), k);
+  }
+  ASSERT_TRUE(agent.signal(SIGTERM));
+  const auto status = agent.wait_exit(10.0);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 0) << agent.err();
+  // 5 cycles: the init, the newest of the three and the three after; the two older ones were
+  // passed over by the catch-up (or, arriving together after all, skipped by keep_newest).
+  static const std::regex counts(R"(done after 5 cycles \(0 perceptions failed to decode, ([0-9]+) skipped, ([0-9]+) passed over in the sync catch-up\))");
+  std::smatch m;
+  const std::string err = agent.err();
+  ASSERT_TRUE(std::regex_search(err, m, counts)) << err;
+  EXPECT_EQ(std::stoi(m[1].str()) + std::stoi(m[2].str()), 2) << err;
+}
+
 TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   const auto lines = capture_lines();
   net::FrameServer server;
