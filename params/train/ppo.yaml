@@ -1,10 +1,14 @@
 # strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 1: the arms.
-# The ppo block holds the paper's settings but for target_kl (measured over 100 stability episodes
-# ending at the walk's Emergency, seed 1, walk alone 9.25 s: with every epoch run the KL per update
-# grew to 0.2 as the exploration std shrank to 0.09, and the policy got worse after 0.8M steps:
-# 14.9 s at 0.76M, 10.5 s at 1.56M; with target_kl 0.05 it kept learning: 16.2 s at 1.8M,
-# 20.4 s at 4.9M; the whole budget of 9.8M steps gives 28.9 s on those 100 and 29.98 s over 500,
-# +253 % over the walk alone's 8.49 s). Schema and ranges: src/train/ppo_config.cpp.
+# The ppo block holds the paper's settings but for target_kl. Measured over 500 episodes of
+# strider-scenario stability (seed 1, ending as in training, cap 60 s; the walk alone 8.49 s):
+# - with every epoch run the KL per update grew to 0.2 as the exploration std shrank to 0.09 and
+#   the policy got worse after 0.8M steps (100 episodes: 14.9 s at 0.76M, 10.5 s at 1.56M);
+# - at target_kl 0.05 the whole budget gave 29.98 s in one run and 15.25 s in a second, whose only
+#   difference was the last observation of the episodes that end at an Emergency (the walk's
+#   Emergency crouch changed in between); that second run had 15.96 s at 4.9M;
+# - at 0.02 (this file) 31.29 s (+269 %); the exploration std ended at 0.29 (0.16 at 0.05), and
+#   the training episodes led both runs at 0.05 from 2.5M steps on.
+# Schema and ranges: src/train/ppo_config.cpp.
 # scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -23,10 +27,10 @@ ppo:
   max_grad_norm: 0.5
   normalize_advantages: true
   observation_clip: 10.0
-  target_kl: 0.05           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
+  target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 9830400     # 240 checkpoint intervals of 10 updates x 4096 steps (37 min on 2 cores)
+  total_steps: 9830400     # 240 checkpoint intervals of 10 updates x 4096 steps (26 min on 2 cores)
   environments: 8
   threads: 2
   checkpoint_every_updates: 10

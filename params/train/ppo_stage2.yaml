@@ -1,24 +1,16 @@
 # strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 2: arms and COM height,
 # started from stage 1's network (strider-train --from STAGE1/checkpoint).
 # The ppo block holds the paper's settings but for target_kl, and the COM step is 0.01 m per output
-# unit (measured over 100 stability episodes ending at the walk's Emergency, both at 0.01 m: with
-# every epoch run the KL per update was 0.2-0.4 and 3M steps gave +7.8 % episode length over the
-# walk alone; with target_kl 0.05 and 1M steps, +30 %). Stage 1 leaves the COM output at its
-# starting log std of -1 (0.37 units, 3.7 mm per step): from the 9.8M-step stage 1 (17.6 s training
-# episodes at its end) that exploration cut the training episodes to 8-9 s at once, while the same
-# network without exploration still lasted 27.3 s of stage 1's 28.9 s (100 episodes, seed 1).
-# Started at -2 (1.4 mm) the first training episodes last 14-15 s, at -3 (0.5 mm) 17 s; both then
-# drift to 11-14 s.
-# On the 100 episodes (stage 1: 28.9 s; 37.2 s where only the fall ends an episode), stage 2 at
-# -2 gave 16.6 s after 1M steps, 25.4 s / 33.5 s after 2.46M and 17.3 s / 30.1 s after 4.9M; at
-# -3, 22.2 s, 23.0 / 33.2 s and 17.7 / 22.2 s. Stage 2 trailed stage 1 at every snapshot measured
-# there; it runs 2.46M steps, the best of them.
-# (Those snapshots ran at target_kl 0.05; the 2.46M-step policy shipped from them measures 21.68 s
-# on the 100 episodes with strider-scenario today, not 25.4 s.) Its updates are bounded tighter
-# than stage 1's (target_kl 0.01): over 500 episodes of strider-scenario stability (seed 1, ending
-# as in training, cap 60 s) the 2.46M steps gave 31.87 s at 0.01, 25.82 s at 0.02 and 22.69 s at
-# 0.05 (stage 1: 29.98 s); a smaller step size instead (learning_rate 1e-4 at 0.05) gave 21.05 s
-# on the first 100 of them, where 0.05 gave 21.68 s and 0.02 23.91 s.
+# unit. Stage 1 leaves the COM output at its starting log std of -1 (0.37 units, 3.7 mm per step),
+# which halved the training episodes at once; stage 2 starts it at -2 (com_height_init_log_std;
+# -3 did no better). Measured over 500 episodes of strider-scenario stability (seed 1, ending as
+# in training, cap 60 s):
+# - from the stage 1 shipped before (29.98 s, at target_kl 0.05), 2.46M steps gave 31.87 s at
+#   target_kl 0.01, 25.82 s at 0.02 and 22.69 s at 0.05 (at 0.05, on 100 episodes, 1M and 4.9M
+#   steps did worse than 2.46M);
+# - from the shipped stage 1 (31.29 s, at 0.02), at 0.01: 25.70 s after 0.98M steps and 23.28 s
+#   after 2.46M (the training episodes peaked near 0.6M and declined as the exploration std grew
+#   from 0.29 to 0.34). Here stage 2 trails its stage 1; it runs 0.98M steps, the better of the two.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -40,7 +32,7 @@ ppo:
   target_kl: 0.01           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 2457600     # 60 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 983040      # 24 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
