@@ -152,7 +152,7 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
 // asks for 1.0-2.2 m straight ahead (|dy| < 0.3 m) without falling: a walk that stops in an
 // emergency after its first steps fails it.
 TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
-  // (Before the sync catch-up 1 of 20 runs fell before the kick-off; with it 0 of 100.)
+  // (Before the sync catch-up 1 of 20 runs failed; with it 0 of 100.)
   constexpr double kWalk_s = 8.0;
   ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);

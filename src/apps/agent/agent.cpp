@@ -131,10 +131,11 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   // them, so answers to its first perceptions can arrive after it has sent newer ones. An agent
   // that answered each perception as it came would stay behind for good: the server would step on
   // the (syn) of the answer before, and every action would land a cycle later than the walk is
-  // tuned for (the in-process worlds run the server's latency exactly), which is where a robot
-  // that stood in some runs bobbed and fell in others. So after the init the agent reads without
-  // answering until the server has been silent for sync_catch_up_s (it waits for us now) and
-  // answers the newest perception: from then on every step waits for the answer to the newest.
+  // tuned for (the in-process worlds run the server's latency exactly); over TCP against
+  // strider-sim the standing robot then bobbed, and in some runs fell. So after the init the
+  // agent reads without answering until the server has been silent for sync_catch_up_s (it waits
+  // for us now) and answers the newest perception: from then on every step waits for the answer
+  // to the newest.
   // Returns whether a perception came (the newest is in `perception`, `decoded` says whether it
   // decoded).
   const auto catch_up = [&](bool& decoded) {
