@@ -17,7 +17,7 @@ agent:
     write_timeout_s: 5.0
     # If several perceptions are waiting, answer only the newest. (boolean, default true)
     keep_newest: true
-    # Sync mode: after the init the agent reads without answering until the server has been silent this long, then answers the newest perception (the server's first cycles do not wait for answers: answered one by one, late, they leave every later action a cycle late). 0: answer every perception. (real in [0.0, 5.0] s, default 0.2)
+    # Sync mode: after the init the agent reads without answering until the server has been silent this long (50 perceptions at most), then answers the newest perception (the server's first cycles do not wait for answers: answered one by one, late, they leave every later action a cycle late). 0: answer every perception. (real in [0.0, 5.0] s, default 0.2)
     sync_catch_up_s: 0.2
   # Team name sent with init (--team). (string, default "Strider")
   team: "Strider"

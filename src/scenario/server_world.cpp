@@ -249,19 +249,14 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
   // it waits for us (no perception for a while), keeping the number it gave the robot.
   std::optional<int> unum;
   std::optional<protocol::TeamSide> side;
-  for (int i = 0; i < 200; ++i) {
-    std::string_view frame;
-    try {
-      frame = l.agent.receive(i == 0 ? options.timeout_s : 0.3);
-    } catch (const net::NetError& e) {
-      if (e.kind() != net::NetErrorKind::Timeout || i == 0) throw;
-      break;
-    }
+  const auto note = [&](std::string_view frame) {
     if (l.decoder.decode(frame, perception_))
       throw std::runtime_error("ServerWorld: cannot decode a perception from " + l.agent.peer());
     if (perception_.game.unum) unum = perception_.game.unum;
     if (perception_.game.team_side) side = perception_.game.team_side;
-  }
+  };
+  note(l.agent.receive(options.timeout_s));
+  l.agent.receive_until_silent(0.3, 199, note);
   if (!unum || !side)
     throw std::runtime_error("ServerWorld: the server at " + l.agent.peer() + " did not give the robot a number");
   unum_ = *unum;

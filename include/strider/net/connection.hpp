@@ -44,6 +44,28 @@ class Connection {
   std::string_view receive();
   std::string_view receive(double timeout_s);
 
+  // Receives frames until none has come for silence_s or max_frames have come, handing each to
+  // on_frame (the view is valid during the call); returns how many came. For a sync-mode
+  // server's first cycles, which it steps without waiting for answers: once it is silent, it
+  // waits for the answer to the last frame. max_frames bounds the wait on a server that never
+  // falls silent (a real-time one).
+  template <class OnFrame>
+  std::size_t receive_until_silent(double silence_s, std::size_t max_frames, OnFrame&& on_frame) {
+    std::size_t n = 0;
+    while (n < max_frames) {
+      std::string_view frame;
+      try {
+        frame = receive(silence_s);
+      } catch (const NetError& e) {
+        if (e.kind() != NetErrorKind::Timeout) throw;
+        break;
+      }
+      ++n;
+      on_frame(frame);
+    }
+    return n;
+  }
+
   // Frames dropped by keep_newest since the connection opened.
   std::size_t frames_skipped() const;
   // "host:port" as given.

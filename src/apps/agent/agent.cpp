@@ -136,24 +136,9 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   // agent reads without answering until the server has been silent for sync_catch_up_s (it waits
   // for us now) and answers the newest perception: from then on every step waits for the answer
   // to the newest.
-  // Returns whether a perception came (the newest is in `perception`, `decoded` says whether it
-  // decoded).
-  const auto catch_up = [&](bool& decoded) {
-    bool came = false;
-    for (;;) {
-      std::string_view frame;
-      try {
-        frame = conn.receive(config.server.sync_catch_up_s);
-      } catch (const net::NetError& e) {
-        if (e.kind() != net::NetErrorKind::Timeout) throw;
-        return came;
-      }
-      if (came) ++summary.sync_passed_over;
-      came = true;
-      decoded = take(frame);
-    }
-  };
-
+  // At most kMaxCatchUpFrames (the server's free cycles are 5): a real-time server, never silent,
+  // does not hold the agent up.
+  constexpr std::size_t kMaxCatchUpFrames = 50;
   bool pending = false;  // the catch-up left the newest perception to answer
   bool decoded = false;
   for (;;) {
@@ -190,7 +175,12 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     cmd.syn = sync;
     try {
       send_command(conn, writer, cmd);
-      if (cmd.init && sync && config.server.sync_catch_up_s > 0.0) pending = catch_up(decoded);
+      if (cmd.init && sync && config.server.sync_catch_up_s > 0.0) {
+        const std::size_t came = conn.receive_until_silent(config.server.sync_catch_up_s, kMaxCatchUpFrames,
+                                                           [&](std::string_view frame) { decoded = take(frame); });
+        pending = came > 0;  // the newest is in `perception`; `decoded` says whether it decoded
+        if (came > 1) summary.sync_passed_over = static_cast<std::int64_t>(came - 1);
+      }
     } catch (const net::NetError&) {
       if (interrupted(stop)) return finish();
       throw;

@@ -24,9 +24,9 @@ void declare_params(params::Block& root, AgentConfig& c) {
   server.real("sync_catch_up_s", c.server.sync_catch_up_s,
               {.unit = params::kSeconds, .def = 0.2, .min = 0.0, .max = 5.0,
                .doc = "Sync mode: after the init the agent reads without answering until the server has been "
-                      "silent this long, then answers the newest perception (the server's first cycles do not "
-                      "wait for answers: answered one by one, late, they leave every later action a cycle "
-                      "late). 0: answer every perception."});
+                      "silent this long (50 perceptions at most), then answers the newest perception (the "
+                      "server's first cycles do not wait for answers: answered one by one, late, they leave "
+                      "every later action a cycle late). 0: answer every perception."});
 
   agent.text("team", c.team, {.def = "Strider", .doc = "Team name sent with init (--team)."});
   agent.integer("unum", c.unum, {.def = 0, .min = 0, .max = 11, .doc = "Player number; 0 lets the server pick (--unum)."});

@@ -255,6 +255,29 @@ TEST(Agent, SyncModeAnswersOnlyTheNewestOfTheServersFirstPerceptions) {
   EXPECT_EQ(std::stoi(m[1].str()) + std::stoi(m[2].str()), 2) << err;
 }
 
+// The catch-up ends after at most 50 perceptions, silent server or not: with --sync against a
+// server that never falls silent (one in real-time mode) the agent still answers.
+TEST(Agent, SyncCatchUpDoesNotWaitForeverOnAServerThatNeverFallsSilent) {
+  const auto lines = capture_lines();
+  ASSERT_GE(lines.size(), 80u);
+  net::FrameServer server;
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync"}), temp_dir("never_silent"));
+  const auto id = accept_agent(server);
+  ASSERT_TRUE(id.has_value()) << agent.err();
+  ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());  // the scene
+  ASSERT_TRUE(server.send(*id, lines[0]));
+  ASSERT_TRUE(server.receive(*id, 5.0).has_value()) << agent.err();  // the init
+  std::optional<std::size_t> answered_after;
+  for (std::size_t k = 1; k < 80 && !answered_after; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    if (server.receive(*id, 0.01).has_value()) answered_after = k;
+  }
+  ASSERT_TRUE(answered_after.has_value()) << agent.err();
+  EXPECT_LE(*answered_after, 52u);
+  agent.signal(SIGTERM);
+  EXPECT_TRUE(agent.wait_exit(10.0).has_value());
+}
+
 TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   const auto lines = capture_lines();
   net::FrameServer server;
