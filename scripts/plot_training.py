@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Learning curve of a strider-train run (the paper's Figure 9): mean return of the last 100
-episodes, their mean length and speed, against environment steps.
+episodes, their mean length and speed, against environment steps; where the run evaluated its
+deterministic policy (run.evaluate_every_updates), those figures as points, the best one ringed.
 
 usage: /usr/bin/python3 scripts/plot_training.py RUN/curve.csv OUT.png [LABEL]
 """
@@ -33,6 +34,15 @@ def main() -> int:
     ax[2].plot(steps, [float(r["mean_speed_m_s"]) for r in rows])
     ax[2].set_ylabel("speed (m/s)")
     ax[2].set_xlabel("million time steps")
+    evaluated = [r for r in rows if r.get("eval_return")]
+    if evaluated:
+        es = [int(r["steps"]) / 1e6 for r in evaluated]
+        best = max(range(len(evaluated)), key=lambda i: float(evaluated[i]["eval_return"]))
+        for a, key in zip(ax, ("eval_return", "eval_length_s", "eval_speed_m_s")):
+            ys = [float(r[key]) for r in evaluated]
+            a.plot(es, ys, "o", ms=3, color="tab:orange", label="mean action (evaluation)")
+            a.plot([es[best]], [ys[best]], "o", ms=9, mfc="none", color="tab:red", label="best")
+        ax[0].legend(loc="upper left")
     for a in ax:
         a.grid(True, alpha=0.3)
     fig.tight_layout()

@@ -4,8 +4,9 @@
 # (params/train/ppo.yaml), then stage 2, arms and COM height, from stage 1's network
 # (params/train/ppo_stage2.yaml). Each stage prints a line per update, resumes from its
 # checkpoint when run again, and writes curve.csv, curve.png and policy.txt into OUT/arms and
-# OUT/arms_com_height. Then both policies are compared with the walk alone in the stability
-# and straight scenarios (OUT/compare-*). Installs the packages first (libtorch among them).
+# OUT/arms_com_height, and best/ (checkpoint and policy.txt), its best evaluation of the mean
+# action; stage 2 starts from stage 1's best/, and best/policy.txt is each stage's result. Then
+# both are compared with the walk alone in the stability and straight scenarios (OUT/compare-*). Installs the packages first (libtorch among them).
 #   scripts/train.sh [OUT]        (default runs/train)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,10 +26,10 @@ run_stage() {  # CONFIG DIR [--from CHECKPOINT]
   fi
 }
 run_stage params/train/ppo.yaml "$out/arms"
-run_stage params/train/ppo_stage2.yaml "$out/arms_com_height" --from "$out/arms/checkpoint"
+run_stage params/train/ppo_stage2.yaml "$out/arms_com_height" --from "$out/arms/best"
 for stage in arms arms_com_height; do
   for scenario in stability straight; do
     "$bin/scenario/strider-scenario" "$scenario" --params "$walk" --episodes 100 \
-      --compare-policy "$out/$stage/policy.txt" --out "$out/compare-$stage-$scenario"
+      --compare-policy "$out/$stage/best/policy.txt" --out "$out/compare-$stage-$scenario"
   done
 done

@@ -34,6 +34,9 @@ run:
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
+  evaluate_every_updates: 40   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
+  evaluate_episodes: 24
+  evaluate_cap_s: 60.0
 stability:
   stage: arms               # arms (stage 1) | arms_com_height (stage 2)
   arm_residual_scale_rad: 0.2

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +47,11 @@ double mean_of(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+std::uint64_t evaluation_seed(int run_seed, int episode) {
+  // Update 2^32 - 2 of derive_seed, which no run reaches (its update count is an int).
+  return derive_seed(static_cast<std::uint64_t>(run_seed), 0xFFFFFFFEULL, static_cast<std::uint64_t>(episode));
+}
 
 // ---- Networks --------------------------------------------------------------------------------
 
@@ -201,6 +207,10 @@ PpoTrainer::PpoTrainer(const TrainConfig& config, std::size_t observation_size, 
     throw std::invalid_argument("ppo.minibatch_size must not exceed ppo.steps_per_update");
   if (act_size_ == 0 || (spec_.scale.array() < 0.0).any())
     throw std::invalid_argument("the action scales must be >= 0, at least one output");
+  if (r.evaluate_every_updates % r.checkpoint_every_updates != 0)
+    throw std::invalid_argument("run.evaluate_every_updates (" + std::to_string(r.evaluate_every_updates) +
+                                ") must be a multiple of run.checkpoint_every_updates (" +
+                                std::to_string(r.checkpoint_every_updates) + ")");
   if (ranks_.size < 1 || ranks_.rank < 0 || ranks_.rank >= ranks_.size || (ranks_.size > 1 && !ranks_.sum))
     throw std::invalid_argument("inconsistent rank group: rank " + std::to_string(ranks_.rank) + " of " +
                                 std::to_string(ranks_.size));
@@ -324,6 +334,66 @@ void PpoTrainer::rollout() {
     }
 }
 
+void PpoTrainer::evaluate(CurveRow& row) {
+  const RunParams& r = config_.run;
+  const int episodes = r.evaluate_episodes;
+  // Episode k runs on rank k mod size, on one environment per thread; its figures go to slot k,
+  // summed over the ranks (each slot is filled by one rank), so the means do not depend on who
+  // ran what.
+  std::vector<double> figures(3 * static_cast<std::size_t>(episodes), 0.0);  // return, length s, speed
+  std::atomic<int> next{ranks_.rank};
+  auto work = [&](std::size_t index) {
+    Environment& env = *envs_[index]->env;
+    const double dt = env.step_duration_s();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(act_size_));
+    Eigen::VectorXd observation(static_cast<Eigen::Index>(obs_size_)), action(zero.size());
+    for (int k = next.fetch_add(ranks_.size); k < episodes; k = next.fetch_add(ranks_.size)) {
+      env.reset(evaluation_seed(r.seed, k));
+      double ret = 0.0, forward_m = 0.0;
+      long long steps = 0;
+      for (;;) {
+        const StepResult s = env.step(zero, observation, action);
+        ret += s.reward;
+        forward_m += s.forward_m;
+        ++steps;
+        if (s.end == StepEnd::Terminal) break;
+        // Past the environment's own cap (Truncated) it steps on to evaluate_cap_s.
+        if (r.evaluate_cap_s > 0.0 ? static_cast<double>(steps) * dt >= r.evaluate_cap_s - 1e-9
+                                   : s.end == StepEnd::Truncated)
+          break;
+      }
+      const double length_s = static_cast<double>(steps) * dt;
+      const auto at = 3 * static_cast<std::size_t>(k);
+      figures[at] = ret;
+      figures[at + 1] = length_s;
+      figures[at + 2] = forward_m / length_s;
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.run.threads), envs_.size());
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+  sum_over_ranks(figures);
+  double ret = 0.0, length_s = 0.0, speed = 0.0;
+  for (int k = 0; k < episodes; ++k) {
+    const auto at = 3 * static_cast<std::size_t>(k);
+    ret += figures[at];
+    length_s += figures[at + 1];
+    speed += figures[at + 2];
+  }
+  row.eval_return = ret / episodes;
+  row.eval_length_s = length_s / episodes;
+  row.eval_speed_m_s = speed / episodes;
+}
+
+bool PpoTrainer::best_so_far() const {
+  if (curve_.empty() || !curve_.back().evaluated()) return false;
+  const double last = curve_.back().eval_return;
+  return std::none_of(curve_.begin(), curve_.end() - 1,
+                      [last](const CurveRow& r) { return r.evaluated() && r.eval_return >= last; });
+}
+
 void PpoTrainer::learn(CurveRow& row) {
   const PpoParams& p = config_.ppo;
   const auto n = static_cast<std::int64_t>(horizon_ * envs_.size());
@@ -411,9 +481,10 @@ const CurveRow& PpoTrainer::update() {
   const auto t1 = std::chrono::steady_clock::now();
   row.update = updates_;
   row.steps = steps_;
-  row.wall_s = wall_before_s_ + std::chrono::duration<double>(t1 - start_).count();
   row.steps_per_s = static_cast<double>(horizon_ * envs_.size()) * ranks_.size /
                     std::chrono::duration<double>(t1 - t0).count();
+  if (config_.run.evaluate_every_updates > 0 && updates_ % config_.run.evaluate_every_updates == 0) evaluate(row);
+  row.wall_s = wall_before_s_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   // The episode figures: the mean over the ranks that have ended an episode of their recent means.
   std::array<double, 5> figures{recent_return_.empty() ? 0.0 : 1.0, mean_of(recent_return_),
                                 mean_of(recent_length_s_), mean_of(recent_speed_), static_cast<double>(episodes_)};
@@ -563,7 +634,7 @@ void PpoTrainer::save_checkpoint(const std::filesystem::path& dir) const {
   torch::save(net_, (dir / "network.pt").string());
   torch::save(*optimizer_, (dir / "optimizer.pt").string());
   std::ofstream out(dir / "state.txt.tmp");
-  out << "strider_ppo_checkpoint 1\n";
+  out << "strider_ppo_checkpoint 2\n";
   out << "updates " << updates_ << "\nsteps " << steps_ << "\nepisodes " << episodes_ << '\n';
   out << "wall_s " << real_text(curve_.empty() ? 0.0 : curve_.back().wall_s) << '\n';
   out << "stats_count " << real_text(stats_.count) << '\n';
@@ -578,7 +649,8 @@ void PpoTrainer::save_checkpoint(const std::filesystem::path& dir) const {
     out << r.update << ' ' << r.steps << ' ' << real_text(r.wall_s) << ' ' << real_text(r.steps_per_s) << ' '
         << r.episodes << ' ' << real_text(r.mean_return) << ' ' << real_text(r.mean_length_s) << ' '
         << real_text(r.mean_speed_m_s) << ' ' << real_text(r.surrogate) << ' ' << real_text(r.value_loss) << ' '
-        << real_text(r.approx_kl) << ' ' << real_text(r.mean_std) << '\n';
+        << real_text(r.approx_kl) << ' ' << real_text(r.mean_std) << ' ' << real_text(r.eval_return) << ' '
+        << real_text(r.eval_length_s) << ' ' << real_text(r.eval_speed_m_s) << '\n';
   }
   out << "end\n";
   out.close();
@@ -593,7 +665,7 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& dir) {
   expect_key(in, "strider_ppo_checkpoint", file);
   int version = 0;
   in >> version;
-  if (version != 1) throw std::runtime_error(file.string() + ": checkpoint version " + std::to_string(version) + ", expected 1");
+  if (version != 2) throw std::runtime_error(file.string() + ": checkpoint version " + std::to_string(version) + ", expected 2");
   expect_key(in, "updates", file);
   in >> updates_;
   expect_key(in, "steps", file);
@@ -626,6 +698,9 @@ void PpoTrainer::load_checkpoint(const std::filesystem::path& dir) {
     r.value_loss = read_real(in, file);
     r.approx_kl = read_real(in, file);
     r.mean_std = read_real(in, file);
+    r.eval_return = read_real(in, file);
+    r.eval_length_s = read_real(in, file);
+    r.eval_speed_m_s = read_real(in, file);
     curve_.push_back(r);
   }
   expect_key(in, "end", file);
@@ -675,12 +750,15 @@ void PpoTrainer::set_initial_log_std(std::size_t output, double log_std) {
 std::string curve_csv(const std::vector<CurveRow>& curve) {
   std::ostringstream out;
   out << "update,steps,wall_s,steps_per_s,episodes,mean_return,mean_length_s,mean_speed_m_s,surrogate,value_loss,"
-         "approx_kl,mean_std\n";
+         "approx_kl,mean_std,eval_return,eval_length_s,eval_speed_m_s\n";
   for (const CurveRow& r : curve) {
     out << r.update << ',' << r.steps << ',' << real_text(r.wall_s) << ',' << real_text(r.steps_per_s) << ','
         << r.episodes << ',' << real_text(r.mean_return) << ',' << real_text(r.mean_length_s) << ','
         << real_text(r.mean_speed_m_s) << ',' << real_text(r.surrogate) << ',' << real_text(r.value_loss) << ','
-        << real_text(r.approx_kl) << ',' << real_text(r.mean_std) << '\n';
+        << real_text(r.approx_kl) << ',' << real_text(r.mean_std);
+    // Empty where the update was not evaluated.
+    for (double v : {r.eval_return, r.eval_length_s, r.eval_speed_m_s}) out << ',' << (std::isnan(v) ? "" : real_text(v));
+    out << '\n';
   }
   return out.str();
 }

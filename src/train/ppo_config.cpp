@@ -53,6 +53,15 @@ void declare_params(params::Block& root, TrainConfig& c) {
   run.integer("checkpoint_every_updates", r.checkpoint_every_updates,
               {.def = 10, .min = 1, .max = 1'000'000,
                .doc = "Updates between checkpoints; every environment starts a new episode after each."});
+  run.integer("evaluate_every_updates", r.evaluate_every_updates,
+              {.def = 0, .min = 0, .max = 1'000'000,
+               .doc = "Updates between evaluations of the deterministic policy (0: none; a multiple of "
+                      "checkpoint_every_updates). The best one is kept (strider-train: OUT/best)."});
+  run.integer("evaluate_episodes", r.evaluate_episodes,
+              {.def = 16, .min = 1, .max = 100'000, .doc = "Episodes of an evaluation, on the same seeds each time."});
+  run.real("evaluate_cap_s", r.evaluate_cap_s,
+           {.unit = params::kSeconds, .def = 0.0, .min = 0.0, .max = 1e5,
+            .doc = "Time cap of an evaluation episode (0: the environment's own, stability.episode_cap_s)."});
 
   params::Block env = root.block("stability", "The stability scenario on the embedded simulator (section 8.3).");
   StabilityEnvParams& e = c.stability;

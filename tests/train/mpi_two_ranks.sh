@@ -17,6 +17,9 @@ last=$(tail -n 1 "$work/run/curve.csv")
 [ "$(cut -d, -f1 <<< "$last")" = 2 ] && [ "$(cut -d, -f2 <<< "$last")" = 512 ] ||
   { echo "expected 2 updates of 2 x 128 steps per rank, curve: $last"; exit 1; }
 test -s "$work/run/policy.txt" && test -s "$work/run/checkpoint/state.txt"
+# The evaluation after update 2 (3 episodes, split over the ranks) is in the curve and kept.
+[ -n "$(cut -d, -f13 <<< "$last")" ] && test -s "$work/run/best/policy.txt" ||
+  { echo "no evaluation at update 2 (curve: $last)"; cat "$work/log"; exit 1; }
 "$mpiexec" --oversubscribe -np 2 "$train" --config "$work/ppo.yaml" --steps 768 --out "$work/run" --resume 2> "$work/log2" ||
   { cat "$work/log2"; exit 1; }
 grep -q "resumed at update 2, 512 steps" "$work/log2" || { cat "$work/log2"; exit 1; }

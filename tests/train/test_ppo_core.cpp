@@ -179,6 +179,10 @@ TEST(TrainConfig, ShippedFilesHoldThePapersSettingsAndStageTwoContinuesStageOne)
     EXPECT_DOUBLE_EQ(c->ppo.gae_lambda, 0.95);
     // --from needs a checkpoint at the end of stage 1.
     EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.checkpoint_every_updates), 0);
+    // Evaluated (the best is what scripts/train.sh ships), on checkpoint boundaries, the last update too.
+    EXPECT_GT(c->run.evaluate_every_updates, 0);
+    EXPECT_EQ(c->run.evaluate_every_updates % c->run.checkpoint_every_updates, 0);
+    EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.evaluate_every_updates), 0);
   }
   EXPECT_EQ(one.stability.stage, TrainStage::Arms);
   EXPECT_EQ(two.stability.stage, TrainStage::ArmsComHeight);

@@ -102,6 +102,45 @@ TEST(PpoRanks, AMirroredRankTakesTheStepsOfOneProcess) {
   EXPECT_EQ(mirrored.curve().back().episodes, 2 * alone.curve().back().episodes);
 }
 
+// Evaluation episode k runs on rank k mod 2: both ranks report the figures of all the episodes,
+// those of the common policy on every evaluation seed (recomputed here in one cart-pole).
+TEST(PpoRanks, TwoRanksShareTheEvaluationEpisodes) {
+  TrainConfig c = cart_pole_config();
+  c.run.total_steps = 2 * 512 * 2;
+  c.run.checkpoint_every_updates = 1;
+  c.run.evaluate_every_updates = 2;
+  c.run.evaluate_episodes = 5;
+  ThreadSum bus(2);
+  std::array<std::unique_ptr<PpoTrainer>, 2> t;
+  for (int r = 0; r < 2; ++r)
+    t[static_cast<std::size_t>(r)] = std::make_unique<PpoTrainer>(
+        c, 4, one_output(), cart_poles(),
+        RankGroup{.rank = r, .size = 2, .sum = [&bus, r](std::span<double> v) { bus.sum(r, v); }});
+  auto run = [&](int r) {
+    while (!t[static_cast<std::size_t>(r)]->finished()) t[static_cast<std::size_t>(r)]->update();
+  };
+  std::thread other(run, 1);
+  run(0);
+  other.join();
+  const CurveRow &a = t[0]->curve().back(), &b = t[1]->curve().back();
+  ASSERT_TRUE(a.evaluated() && b.evaluated());
+  EXPECT_EQ(a.eval_return, b.eval_return);
+  testing::CartPole env(200);
+  env.set_policy(t[0]->agent_policy());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(1);
+  Eigen::VectorXd obs(4), act(1);
+  double ret = 0.0;
+  for (int k = 0; k < c.run.evaluate_episodes; ++k) {
+    env.reset(evaluation_seed(c.run.seed, k));
+    StepEnd end = StepEnd::Continue;
+    while (end == StepEnd::Continue) {
+      end = env.step(zero, obs, act).end;
+      ret += 1.0;
+    }
+  }
+  EXPECT_DOUBLE_EQ(a.eval_return, ret / c.run.evaluate_episodes);
+}
+
 TEST(PpoRanks, ARankThatDriftsStopsTheRun) {
   TrainConfig c = cart_pole_config();
   c.run.total_steps = 4 * 512;

@@ -18,6 +18,15 @@
 // episode from a seed derived from (run seed, update, environment), so a run resumed from a
 // checkpoint repeats the run that wrote it exactly (same seed, same curve).
 //
+// Evaluation (run.evaluate_every_updates > 0): after every such update the deterministic
+// policy (mean action, what the agent runs) plays run.evaluate_episodes episodes, episode k
+// from evaluation_seed(run seed, k), the same episodes each time, in the trainer's own
+// environments; the curve row takes their mean return, length and speed. It falls on a
+// checkpoint boundary, where every environment starts afresh, so the training is the same with
+// or without it. A run's return varies much from update to update (measured: the stage-2 curve
+// peaked near 0.6M steps and fell after), and the best evaluation is the policy to keep
+// (best_so_far()).
+//
 // Across processes (issue 8, item 4; `mpirun -np N strider-train`): every rank runs its own
 // environments (their seeds are distinct over the ranks) and the same network from the same
 // seed; each minibatch gradient is averaged over the ranks before the Adam step (as in the
@@ -31,10 +40,12 @@
 // the log-probability.
 
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 #include <span>
@@ -141,7 +152,15 @@ struct CurveRow {
   double value_loss = 0.0;
   double approx_kl = 0.0;
   double mean_std = 0.0;        // mean sigma over the active outputs (raw units)
+  // The deterministic policy's evaluation after this update (NaN where there was none).
+  double eval_return = std::numeric_limits<double>::quiet_NaN();
+  double eval_length_s = std::numeric_limits<double>::quiet_NaN();
+  double eval_speed_m_s = std::numeric_limits<double>::quiet_NaN();
+  bool evaluated() const { return !std::isnan(eval_return); }
 };
+
+// The seed of evaluation episode k of a run (distinct from every training episode's).
+std::uint64_t evaluation_seed(int run_seed, int episode);
 
 // Running mean and variance (Chan et al.'s parallel update) of the observations.
 struct RunningStats {
@@ -178,6 +197,8 @@ class PpoTrainer {
   long long steps() const { return steps_; }
   bool at_checkpoint() const { return updates_ % config_.run.checkpoint_every_updates == 0; }
   const std::vector<CurveRow>& curve() const { return curve_; }
+  // The last update was evaluated and its mean return passes every earlier evaluation's.
+  bool best_so_far() const;
 
   // The deterministic policy (mean action) as the agent runs it.
   policy::Mlp agent_policy() const;
@@ -201,6 +222,7 @@ class PpoTrainer {
   policy::MlpScaling scaling() const;
   void distribute_policy();
   void rollout();
+  void evaluate(CurveRow& row);
   void learn(CurveRow& row);
   void average_gradients();
   void take_in_observations();

@@ -7,7 +7,7 @@
 //
 // The file has three blocks:
 //   ppo        the algorithm (network shape, optimiser, GAE, clipping)
-//   run        seed, budget, environments and threads, checkpoint interval
+//   run        seed, budget, environments and threads, checkpoint and evaluation intervals
 //   stability  the environment: the stability scenario on the embedded simulator (stage, action
 //              scales, episode cap)
 
@@ -44,6 +44,12 @@ struct RunParams {
   int environments = 8;
   int threads = 2;                 // rollout threads (environments are split over them)
   int checkpoint_every_updates = 10;  // environments restart their episodes at each checkpoint
+  // The deterministic policy's evaluation during the run (PpoTrainer::update): every this many
+  // updates (0: never; a multiple of checkpoint_every_updates), evaluate_episodes episodes of
+  // the mean action on fixed seeds, each to evaluate_cap_s (0: to the environment's own cap).
+  int evaluate_every_updates = 0;
+  int evaluate_episodes = 16;
+  double evaluate_cap_s = 0.0;
 };
 
 enum class TrainStage : std::uint8_t { Arms, ArmsComHeight };

@@ -12,7 +12,10 @@
 // scripts/plot_training.py), checkpoint/ (every run.checkpoint_every_updates updates; --resume
 // continues from it), policy.txt (the deterministic policy in the agent's weights-file format,
 // policy/policy_file.hpp, at every checkpoint and at the end) and command.txt (the command line).
-// One progress line per update on stderr.
+// One progress line per update on stderr. With run.evaluate_every_updates, the updates so
+// evaluated add the deterministic policy's figures to their line and to the curve, and the best
+// of them so far (by mean return) is kept in best/: a checkpoint (stage 2 can start --from it)
+// and its policy.txt.
 //
 // --evaluate N runs N episodes of the stability environment without exploration, with the zero
 // policy and (with --policy FILE) with that policy, and prints episode length and speed,
@@ -167,7 +170,7 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    const fs::path out(out_dir), checkpoint = out / "checkpoint";
+    const fs::path out(out_dir), checkpoint = out / "checkpoint", best = out / "best";
     if (lead) {
       fs::create_directories(out);
       std::ofstream cmd(out / "command.txt", vm.count("resume") ? std::ios::app : std::ios::trunc);
@@ -209,6 +212,14 @@ int main(int argc, char** argv) {
                    "speed %.3f m/s  kl %.4f  std %.3f  time left %s\n",
                    r.update, r.steps, config.run.total_steps, r.steps_per_s, r.episodes, r.mean_return,
                    r.mean_length_s, r.mean_speed_m_s, r.approx_kl, r.mean_std, format_duration(left).c_str());
+      if (r.evaluated())
+        std::fprintf(stderr, "evaluation at update %d: %d episodes of the mean action: return %.3f  episode %.2f s  speed %.3f m/s%s\n",
+                     r.update, config.run.evaluate_episodes, r.eval_return, r.eval_length_s, r.eval_speed_m_s,
+                     trainer.best_so_far() ? "  (best so far: best/)" : "");
+      if (trainer.best_so_far()) {
+        trainer.save_checkpoint(best);
+        policy::save_policy_file(best / "policy.txt", trainer.agent_policy());
+      }
       std::ofstream(out / "curve.csv") << train::curve_csv(trainer.curve());
       if (trainer.at_checkpoint()) {
         trainer.save_checkpoint(checkpoint);
@@ -220,8 +231,8 @@ int main(int argc, char** argv) {
     const std::string plot = std::string("/usr/bin/python3 ") + STRIDER_PLOT_SCRIPT + " " + (out / "curve.csv").string() +
                              " " + (out / "curve.png").string();
     if (std::system(plot.c_str()) != 0) std::fprintf(stderr, "strider-train: the plot failed (%s)\n", plot.c_str());
-    std::fprintf(stderr, "strider-train: %lld steps; wrote %s (curve.csv, curve.png, policy.txt, checkpoint/)\n",
-                 trainer.steps(), out.string().c_str());
+    std::fprintf(stderr, "strider-train: %lld steps; wrote %s (curve.csv, curve.png, policy.txt, checkpoint/%s)\n",
+                 trainer.steps(), out.string().c_str(), fs::exists(best / "policy.txt") ? ", best/" : "");
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "strider-train: " << e.what() << "\n";
