@@ -55,15 +55,21 @@ double max_weight_difference(const policy::Mlp& a, const policy::Mlp& b) {
   return d;
 }
 
-TEST(PpoRanks, TwoRanksKeepEqualNetworksCountBothAndLearnTheCartPole) {
-  TrainConfig c = cart_pole_config();
-  c.run.total_steps = 60 * 512 * 2;  // 60 updates of 2 x 512 steps
-  ThreadSum bus(2);
+// Two trainers of the cart-pole as ranks 0 and 1 of one run, summing over bus.
+std::array<std::unique_ptr<PpoTrainer>, 2> two_ranks(const TrainConfig& c, ThreadSum& bus) {
   std::array<std::unique_ptr<PpoTrainer>, 2> t;
   for (int r = 0; r < 2; ++r)
     t[static_cast<std::size_t>(r)] = std::make_unique<PpoTrainer>(
         c, 4, one_output(), cart_poles(),
         RankGroup{.rank = r, .size = 2, .sum = [&bus, r](std::span<double> v) { bus.sum(r, v); }});
+  return t;
+}
+
+TEST(PpoRanks, TwoRanksKeepEqualNetworksCountBothAndLearnTheCartPole) {
+  TrainConfig c = cart_pole_config();
+  c.run.total_steps = 60 * 512 * 2;  // 60 updates of 2 x 512 steps
+  ThreadSum bus(2);
+  const std::array<std::unique_ptr<PpoTrainer>, 2> t = two_ranks(c, bus);
   std::array<double, 2> best{0.0, 0.0};
   std::array<long long, 2> steps{0, 0};
   auto run = [&](int r) {
@@ -111,11 +117,7 @@ TEST(PpoRanks, TwoRanksShareTheEvaluationEpisodes) {
   c.run.evaluate_every_updates = 2;
   c.run.evaluate_episodes = 5;
   ThreadSum bus(2);
-  std::array<std::unique_ptr<PpoTrainer>, 2> t;
-  for (int r = 0; r < 2; ++r)
-    t[static_cast<std::size_t>(r)] = std::make_unique<PpoTrainer>(
-        c, 4, one_output(), cart_poles(),
-        RankGroup{.rank = r, .size = 2, .sum = [&bus, r](std::span<double> v) { bus.sum(r, v); }});
+  const std::array<std::unique_ptr<PpoTrainer>, 2> t = two_ranks(c, bus);
   auto run = [&](int r) {
     while (!t[static_cast<std::size_t>(r)]->finished()) t[static_cast<std::size_t>(r)]->update();
   };
