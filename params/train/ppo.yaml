@@ -8,6 +8,11 @@
 #   Emergency crouch changed in between); that second run had 15.96 s at 4.9M;
 # - at 0.02 (this file) 31.29 s (+269 %); the exploration std ended at 0.29 (0.16 at 0.05), and
 #   the training episodes led both runs at 0.05 from 2.5M steps on.
+# - that run's policy swings from evaluation to evaluation (24 episodes of the mean action every
+#   40 updates, cap 60 s: 25.43 s at 3.1M, 31.18 s at 4.9M, 35.41 s at 7.7M, 30.55 s at the end);
+#   the best of them (best/, which scripts/train.sh ships) gives 37.27 s (+339 %) over the 500
+#   episodes. The evaluations leave the training as it was (the last policy is the one above,
+#   weight for weight) and took 370 s (3.0-10.2 s each) of its 4055 s on a slower machine.
 # Schema and ranges: src/train/ppo_config.cpp.
 # scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:

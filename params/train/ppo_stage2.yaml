@@ -8,9 +8,12 @@
 # - from the stage 1 shipped before (29.98 s, at target_kl 0.05), 2.46M steps gave 31.87 s at
 #   target_kl 0.01, 25.82 s at 0.02 and 22.69 s at 0.05 (at 0.05, on 100 episodes, 1M and 4.9M
 #   steps did worse than 2.46M);
-# - from the shipped stage 1 (31.29 s, at 0.02), at 0.01: 25.70 s after 0.98M steps and 23.28 s
+# - from stage 1's last policy (31.29 s, at 0.02), at 0.01: 25.70 s after 0.98M steps and 23.28 s
 #   after 2.46M (the training episodes peaked near 0.6M and declined as the exploration std grew
-#   from 0.29 to 0.34). Here stage 2 trails its stage 1; it runs 0.98M steps, the better of the two.
+#   from 0.29 to 0.34). Here stage 2 trails its stage 1; it runs 0.98M steps, the better of the two;
+# - from stage 1's best/ (37.27 s, which scripts/train.sh starts from), the first evaluation, after
+#   82k steps, is the run's best (36.16 s on its 24 episodes; later ones 16-26 s) and gives 36.69 s
+#   (+332 %) over the 500 episodes: best/, which scripts/train.sh ships.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)

@@ -437,14 +437,14 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
 // stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
 // on (params/walk_ga_two_mass.yaml), in the stability course over 20 seeds, each episode ending
 // where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 50 %
-// longer than the walk alone, and no slower (measured in Release: +87 % and +96 %, 13.18 and
-// 13.79 s against 7.04 s; over 500 episodes capped at 60 s, in the files' headers: +269 %
-// and +203 %).
+// longer than the walk alone, and no slower (measured in Release: +113 % and +105 %, 15.00 s
+// (every episode to the cap) and 14.44 s against 7.04 s; over 500 episodes capped at 60 s, in
+// the files' headers: +339 % and +332 %).
 TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
   // Episodes end as in training; the cap keeps the runs short (the walk alone lasts 8.5 s on
-  // average, the policies 26-31 s: 500 episodes capped at 60 s, in the policy files' headers).
+  // average, the policies 37 s: 500 episodes capped at 60 s, in the policy files' headers).
   o.episodes = 20;
   o.stability_cap_s = 15.0;
   o.stability_end_at_emergency = true;
