@@ -6,7 +6,8 @@
 # checkpoint when run again, and writes curve.csv, curve.png and policy.txt into OUT/arms and
 # OUT/arms_com_height, and best/ (checkpoint and policy.txt), its best evaluation of the mean
 # action; stage 2 starts from stage 1's best/, and best/policy.txt is each stage's result. Then
-# both are compared with the walk alone in the stability and straight scenarios (OUT/compare-*). Installs the packages first (libtorch among them).
+# both are compared with the walk alone in the stability and straight scenarios
+# (OUT/compare-*). Installs the packages first (libtorch among them).
 #   scripts/train.sh [OUT]        (default runs/train)
 set -euo pipefail
 cd "$(dirname "$0")/.."
