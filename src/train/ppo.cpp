@@ -46,7 +46,40 @@ double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
 }
 
+// work(t) on `threads` threads, t = 0 on this one.
+void on_threads(std::size_t threads, const std::function<void(std::size_t)>& work) {
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+}
+
 }  // namespace
+
+EpisodeFigures play_episode(Environment& env, std::uint64_t seed, double cap_s, std::size_t observation_size,
+                            std::size_t action_size) {
+  const double dt = env.step_duration_s();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(action_size));
+  Eigen::VectorXd observation(static_cast<Eigen::Index>(observation_size)), action(zero.size());
+  env.reset(seed);
+  EpisodeFigures f;
+  double forward_m = 0.0;
+  long long steps = 0;
+  for (;;) {
+    const StepResult s = env.step(zero, observation, action);
+    f.ret += s.reward;
+    forward_m += s.forward_m;
+    ++steps;
+    if (s.end == StepEnd::Terminal) {
+      f.terminal = true;
+      break;
+    }
+    if (cap_s > 0.0 ? static_cast<double>(steps) * dt >= cap_s - 1e-9 : s.end == StepEnd::Truncated) break;
+  }
+  f.length_s = static_cast<double>(steps) * dt;
+  f.speed_m_s = forward_m / f.length_s;
+  return f;
+}
 
 std::uint64_t evaluation_seed(int run_seed, int episode) {
   // Update 2^32 - 2 of derive_seed, which no run reaches (its update count is an int).
@@ -321,10 +354,7 @@ void PpoTrainer::rollout() {
     }
   };
   const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.run.threads), envs_.size());
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t, threads);
-  work(0, threads);
-  for (auto& th : pool) th.join();
+  on_threads(threads, [&](std::size_t t) { work(t, threads); });
   for (auto& e : envs_)
     for (const auto& f : e->finished) {
       ++episodes_;
@@ -343,37 +373,16 @@ void PpoTrainer::evaluate(CurveRow& row) {
   std::vector<double> figures(3 * static_cast<std::size_t>(episodes), 0.0);  // return, length s, speed
   std::atomic<int> next{ranks_.rank};
   auto work = [&](std::size_t index) {
-    Environment& env = *envs_[index]->env;
-    const double dt = env.step_duration_s();
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(act_size_));
-    Eigen::VectorXd observation(static_cast<Eigen::Index>(obs_size_)), action(zero.size());
     for (int k = next.fetch_add(ranks_.size); k < episodes; k = next.fetch_add(ranks_.size)) {
-      env.reset(evaluation_seed(r.seed, k));
-      double ret = 0.0, forward_m = 0.0;
-      long long steps = 0;
-      for (;;) {
-        const StepResult s = env.step(zero, observation, action);
-        ret += s.reward;
-        forward_m += s.forward_m;
-        ++steps;
-        if (s.end == StepEnd::Terminal) break;
-        // Past the environment's own cap (Truncated) it steps on to evaluate_cap_s.
-        if (r.evaluate_cap_s > 0.0 ? static_cast<double>(steps) * dt >= r.evaluate_cap_s - 1e-9
-                                   : s.end == StepEnd::Truncated)
-          break;
-      }
-      const double length_s = static_cast<double>(steps) * dt;
+      const EpisodeFigures f =
+          play_episode(*envs_[index]->env, evaluation_seed(r.seed, k), r.evaluate_cap_s, obs_size_, act_size_);
       const auto at = 3 * static_cast<std::size_t>(k);
-      figures[at] = ret;
-      figures[at + 1] = length_s;
-      figures[at + 2] = forward_m / length_s;
+      figures[at] = f.ret;
+      figures[at + 1] = f.length_s;
+      figures[at + 2] = f.speed_m_s;
     }
   };
-  const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(config_.run.threads), envs_.size());
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
+  on_threads(std::min<std::size_t>(static_cast<std::size_t>(config_.run.threads), envs_.size()), work);
   sum_over_ranks(figures);
   double ret = 0.0, length_s = 0.0, speed = 0.0;
   for (int k = 0; k < episodes; ++k) {

@@ -131,6 +131,19 @@ class Environment {
 
 using EnvironmentFactory = std::function<std::unique_ptr<Environment>(std::size_t index)>;
 
+// One episode of the policy without exploration (its mean action, what the agent runs) from
+// `seed`: to its end (Terminal), or to cap_s, stepping on past the environment's own cap
+// (Truncated); cap_s 0 stops at the environment's own cap. The trainer's evaluations and
+// strider-train --evaluate both play theirs so.
+struct EpisodeFigures {
+  double ret = 0.0;
+  double length_s = 0.0;
+  double speed_m_s = 0.0;  // forward distance / length
+  bool terminal = false;   // ended by the environment (fell), not by a cap
+};
+EpisodeFigures play_episode(Environment& env, std::uint64_t seed, double cap_s, std::size_t observation_size,
+                            std::size_t action_size);
+
 // ---- The run ---------------------------------------------------------------------------------
 
 struct ActionSpec {

@@ -67,22 +67,14 @@ Evaluation evaluate(const robot::RobotModel& model, const walk::WalkEngineConfig
   auto work = [&] {
     train::StabilityEnvironment env(model, walk_config, env_params);
     if (net) env.set_policy(*net);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
-    Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize)), act(zero.size());
     for (int e = next++; e < episodes; e = next++) {
-      env.reset(seed + static_cast<std::uint64_t>(e));
-      double fwd = 0.0, g = 0.0;
-      train::StepResult r;
-      do {
-        r = env.step(zero, obs, act);
-        fwd += r.forward_m;
-        g += r.reward;
-      } while (r.end == train::StepEnd::Continue);
+      const train::EpisodeFigures f = train::play_episode(env, seed + static_cast<std::uint64_t>(e), 0.0,
+                                                          policy::kObservationSize, policy::kActionSize);
       const auto i = static_cast<std::size_t>(e);
-      len[i] = env.time_s();
-      spd[i] = fwd / env.time_s();
-      ret[i] = g;
-      low[i] = r.end == train::StepEnd::Terminal ? 1 : 0;
+      len[i] = f.length_s;
+      spd[i] = f.speed_m_s;
+      ret[i] = f.ret;
+      low[i] = f.terminal ? 1 : 0;
     }
   };
   std::vector<std::thread> pool;
