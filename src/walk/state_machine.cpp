@@ -11,8 +11,6 @@ namespace {
 // Timers compare with this slack so that N cycles of dt reach N * dt despite rounding.
 constexpr double kTimerSlack_s = 1e-9;
 
-Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
-
 void require(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("WalkStateMachine: ") + what);
 }

@@ -24,7 +24,6 @@ constexpr int kRecoverySteps = 2;
 // IK passes per cycle: the COM offset of the new posture replaces that of the last one.
 constexpr int kComOffsetPasses = 2;
 
-planning::Side to_planning(Side s) { return s == Side::Left ? planning::Side::Left : planning::Side::Right; }
 std::size_t side_index(Side s) { return s == Side::Left ? 0 : 1; }
 
 Eigen::Matrix3d rot_x(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix(); }
@@ -296,7 +295,7 @@ MachineInput WalkEngine::machine_input() {
 
 void WalkEngine::begin_step(const WalkPhase& phase) {
   if (recovery_steps_left_ > 0) --recovery_steps_left_;  // this step plans with the zero command
-  const planning::Side support = to_planning(phase.support);
+  const planning::Side support = phase.support;
   const planning::Side swing = planning::other(support);
   feet_.foot(support).role = planning::FootRole::Support;
   feet_.foot(swing).role = planning::FootRole::Swing;
@@ -320,13 +319,13 @@ void WalkEngine::plan(const WalkPhase& phase) {
   const bool walking = phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport;
   if (phase.entered && phase.state == WalkState::SingleSupport) begin_step(phase);
   if (!walking) {
-    support_pose_ = feet_.foot(to_planning(phase.support)).pose;
+    support_pose_ = feet_.foot(phase.support).pose;
     step_end_valid_ = false;
   } else {
     step_end_valid_ = true;  // set below from this step's x_f
   }
 
-  const planning::Side swing_side = planning::other(to_planning(phase.support));
+  const planning::Side swing_side = planning::other(phase.support);
   const double t_step = phase.state == WalkState::DoubleSupport ? zmp_params_.single_support_s + phase.time_s : phase.time_s;
   if (walking) {
     // This cycle's share of the way: the step's last cycle reaches the setpoint.

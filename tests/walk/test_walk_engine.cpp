@@ -190,9 +190,9 @@ TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
     // FK of the commanded (analytical) targets: the other sole relative to the support sole.
     robot::forward_kinematics(kin, t.analytical_target_rad, fk);
     const Side support = t.phase.support;
-    const Side other = support == Side::Left ? Side::Right : Side::Left;
+    const Side swing = other(support);
     const robot::BodyPose& s = fk.sole(support);
-    const Eigen::Vector3d support_p_other = s.torso_R_body.transpose() * (fk.sole(other).torso_p_body_m - s.torso_p_body_m);
+    const Eigen::Vector3d support_p_other = s.torso_R_body.transpose() * (fk.sole(swing).torso_p_body_m - s.torso_p_body_m);
     EXPECT_NEAR(support_p_other.z(), t.other_foot.z_m, 1e-6) << "cycle " << k;
     EXPECT_NEAR(support_p_other.x(), t.other_foot.x_m, 1e-6) << "cycle " << k;
     EXPECT_NEAR(support_p_other.y(), t.other_foot.y_m, 1e-6) << "cycle " << k;

@@ -34,6 +34,8 @@ using JointArray = std::array<T, kJointCount>;
 
 enum class Side : std::uint8_t { Left, Right };
 
+[[nodiscard]] constexpr Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+
 struct JointNames {
   std::string_view perceptor;  // HJ name, e.g. "llj3"
   std::string_view effector;   // hinge effector name, e.g. "lle3"

@@ -17,13 +17,14 @@
 // Arm swing is the left shoulder pitch offset, positive moving the left arm forward; the right
 // arm gets the opposite oscillation about the same offset.
 
+#include "strider/common/joints.hpp"
 #include "strider/common/units.hpp"
 
 namespace strider::planning {
 
-enum class Side { Left, Right };
-
-[[nodiscard]] constexpr Side other(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
+// The planners' sides are the robot's (strider::Side, common/joints.hpp).
+using strider::other;
+using strider::Side;
 
 // value(t) = offset + amplitude * cos(2 pi t / (period_steps T) + phase), with derivatives.
 struct Sinusoid {
