@@ -256,7 +256,7 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
     if (perception_.game.team_side) side = perception_.game.team_side;
   };
   note(l.agent.receive(options.timeout_s));
-  l.agent.receive_until_silent(0.3, 199, note);
+  l.agent.receive_until_silent(options.sync_catch_up_s, 199, note);
   if (!unum || !side)
     throw std::runtime_error("ServerWorld: the server at " + l.agent.peer() + " did not give the robot a number");
   unum_ = *unum;
