@@ -9,7 +9,9 @@ Every number plotted is read from these files.
 
 stability: stability_comparison.png, episode length and mean speed per episode, baseline against
   the policy (boxes, every episode as a dot, mean +- SD as a bar; episodes stopped by the time cap
-  drawn as open dots), the paper's Table 5 as a figure.
+  drawn as open dots), the paper's Table 5 as a figure; stability_survival.png, the share of
+  episodes still going against time and the rate at which they end, per second of episode time,
+  in the windows of end_rate.csv (those fewer than 10 episodes reach are left out).
 straight: straight_speed_histogram.png, the mean speed of the successful episodes (the paper's
   Figure 10); straight_displacement.png, the angular displacement of the arm joints (sum) and of
   all joints per 1 m section of the path, mean +- SD over the successful episodes (Figure 11; in
@@ -29,6 +31,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ARMS = ("baseline", "policy")
 COLOURS = {"baseline": "tab:blue", "policy": "tab:red"}
+MIN_GOING = 10  # stability_survival.png leaves out the windows fewer episodes reach
 
 
 def read_table(path):
@@ -86,6 +89,35 @@ def plot_stability(d, comparison, policy_name):
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "stability_comparison.png"), dpi=120)
+    plt.close(fig)
+
+
+def plot_survival(d, comparison, policy_name):
+    eps = {a: read_table(os.path.join(d, a, "episodes.csv")) for a in ARMS}
+    rates = {a: read_table(os.path.join(d, a, "end_rate.csv")) for a in ARMS}
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+    for a in ARMS:
+        lengths = sorted(eps[a]["length_s"])
+        n = len(lengths)
+        # Share still going after each episode's end (the capped ones all end at the cap).
+        axes[0].step([0.0] + lengths, [1.0] + [(n - i - 1) / n for i in range(n)], where="post", color=COLOURS[a],
+                     label="%s (mean %.3g s)" % (arm_label(a, policy_name), comparison["length_mean"][a]))
+        r = rates[a]
+        keep = [i for i, g in enumerate(r["going"]) if g >= MIN_GOING]
+        axes[1].plot([0.5 * (r["start_s"][i] + r["end_s"][i]) for i in keep], [r["rate_per_s"][i] for i in keep],
+                     "o-", color=COLOURS[a], label=arm_label(a, policy_name))
+    axes[0].set_xlabel("time (s)")
+    axes[0].set_ylabel("share of episodes still going")
+    axes[1].set_xlabel("time (s), windows of end_rate.csv")
+    axes[1].set_ylabel("ends per second of episode time")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("stability: %d episodes per arm, time cap %.1f s; end rate over windows with %d or more episodes "
+                 "going" % (comparison["episodes"]["baseline"], comparison["time_cap"]["baseline"], MIN_GOING),
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "stability_survival.png"), dpi=120)
     plt.close(fig)
 
 
@@ -165,6 +197,7 @@ def main():
         policy_name = first[len("policy: "):] if first.startswith("policy: ") else ""
     if scenario == "stability":
         plot_stability(args.dir, comparison, policy_name)
+        plot_survival(args.dir, comparison, policy_name)
     elif scenario == "straight":
         plot_straight(args.dir, comparison, policy_name)
     else:

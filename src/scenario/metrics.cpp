@@ -146,6 +146,30 @@ double largest_survived_impulse(std::span<const PushTrial> trials) {
   return best;
 }
 
+EndRate end_rate(std::span<const EpisodeEnd> episodes, double start_s, double end_s) {
+  EndRate r;
+  r.start_s = start_s;
+  r.end_s = end_s;
+  for (const EpisodeEnd& e : episodes) {
+    if (!(e.length_s > start_s)) continue;
+    ++r.going;
+    r.exposure_s += std::min(e.length_s, end_s) - start_s;
+    if (e.ended && e.length_s <= end_s) ++r.ended;
+  }
+  r.rate_per_s = r.exposure_s > 0.0 ? static_cast<double>(r.ended) / r.exposure_s : 0.0;
+  return r;
+}
+
+std::vector<EndRate> end_rate_bins(std::span<const EpisodeEnd> episodes, double bin_s) {
+  if (!(bin_s > 0.0)) throw std::invalid_argument("end_rate_bins: bin_s must be > 0");
+  double longest = 0.0;
+  for (const EpisodeEnd& e : episodes) longest = std::max(longest, e.length_s);
+  std::vector<EndRate> out;
+  for (std::size_t k = 0; static_cast<double>(k) * bin_s < longest; ++k)
+    out.push_back(end_rate(episodes, static_cast<double>(k) * bin_s, static_cast<double>(k + 1) * bin_s));
+  return out;
+}
+
 MeanSd mean_sd(std::span<const double> values) {
   MeanSd m;
   m.n = values.size();

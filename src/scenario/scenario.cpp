@@ -111,6 +111,11 @@ class Episode {
     r.com_z_m = gt.world_p_com_m.z();
     r.fallen = is_fallen(r.torso_z_m, r.torso_tilt_rad) || (!log_.empty() && log_.rows().back().fallen);
     r.frozen_joints = gt.frozen_joints;
+    const Eigen::Vector3d up_est = tm.estimate.world_R_torso.transpose().col(2);
+    const Eigen::Vector3d up_true = gt.world_R_torso.transpose().col(2);
+    const Eigen::Vector3d tilt_error = up_est.cross(up_true);
+    r.tilt_error_x_rad = tilt_error.x();
+    r.tilt_error_y_rad = tilt_error.y();
     log_.push(r);
   }
 
@@ -358,6 +363,12 @@ ScenarioResult run_max_speed(const WorldFactory& make_world, const RunOptions& o
 // stability
 
 
+// The stability scenario's end rates (metrics.hpp: end_rate): per window of this, and early
+// (the first seconds) against late (from a later time to the cap); all times --time-scale.
+constexpr double kEndRateBin_s = 10.0;
+constexpr double kEndRateEarly_s = 20.0;
+constexpr double kEndRateLate_s = 30.0;
+
 struct StabilityEpisode {
   RunLog log;
   CourseStart start;
@@ -448,6 +459,24 @@ ScenarioResult run_stability(const WorldFactory& make_world, const RunOptions& o
                           r.reached_cap() ? 1.0 : 0.0, r.stepping_s, r.emergency_s});
   }
   res.tables.push_back(std::move(table));
+  // How the ends spread over time: the rate per 10 s window, and in the first 20 s against from
+  // 30 s on (a walk that fails at a constant rate has the same rate in both).
+  std::vector<EpisodeEnd> ends;
+  for (const StabilityEpisode& r : eps) ends.push_back({r.length_s, !r.reached_cap()});
+  Table rates{"end_rate", {"start_s", "end_s", "going", "ended", "exposure_s", "rate_per_s"}, {}};
+  for (const EndRate& b : end_rate_bins(ends, kEndRateBin_s * o.time_scale))
+    rates.rows.push_back({b.start_s, b.end_s, static_cast<double>(b.going), static_cast<double>(b.ended),
+                          b.exposure_s, b.rate_per_s});
+  res.tables.push_back(std::move(rates));
+  const double early_s = kEndRateEarly_s * o.time_scale, late_s = kEndRateLate_s * o.time_scale;
+  const EndRate early = end_rate(ends, 0.0, early_s), late = end_rate(ends, late_s, std::max(cap_s, late_s));
+  res.metrics.push_back({"end_rate_early", early.rate_per_s, "1/s"});
+  res.metrics.push_back({"end_rate_early_until", early_s, "s"});
+  res.metrics.push_back({"end_rate_late", late.rate_per_s, "1/s"});
+  res.metrics.push_back({"end_rate_late_from", late_s, "s"});
+  res.summary.push_back(line("ends per minute of episode time: %.2f in the first %.0f s, %.2f from %.0f s on (%zu "
+                             "episodes got there)",
+                             60.0 * early.rate_per_s, early_s, 60.0 * late.rate_per_s, late_s, late.going));
   res.log = take_logged_episode(eps, o);
   return res;
 }
@@ -1017,6 +1046,11 @@ std::vector<std::string> stability_table(const PolicyComparison& c) {
   out.push_back(line("policy vs baseline: episode length %s, speed %s",
                      change(b.value("length_mean"), c.with_policy.value("length_mean")).c_str(),
                      change(b.value("speed_mean"), c.with_policy.value("speed_mean")).c_str()));
+  out.push_back(line("ends per minute of episode time, first %.0f s / from %.0f s on: baseline %.2f / %.2f, policy "
+                     "%.2f / %.2f (per window: end_rate.csv)",
+                     b.value("end_rate_early_until"), b.value("end_rate_late_from"), 60.0 * b.value("end_rate_early"),
+                     60.0 * b.value("end_rate_late"), 60.0 * c.with_policy.value("end_rate_early"),
+                     60.0 * c.with_policy.value("end_rate_late")));
   return out;
 }
 

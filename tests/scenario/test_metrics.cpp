@@ -1,6 +1,7 @@
 // Each metric on a synthetic log whose answer is known in closed form.
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -211,4 +212,43 @@ TEST(Metrics, LargestSurvivedImpulseStopsAtTheFirstFall) {
   EXPECT_EQ(largest_survived_impulse(std::vector<PushTrial>{{0.25, false}, {0.5, true}}), 0.0);
   EXPECT_EQ(largest_survived_impulse(std::vector<PushTrial>{{0.25, true}, {0.5, true}}), 0.5);
   EXPECT_EQ(largest_survived_impulse({}), 0.0);
+}
+
+TEST(Metrics, EndRatesOfAHandCountedBatch) {
+  // Ends at 5, 8, 12 and 30 s (the last on a window's edge: it counts in (20, 30]); one episode
+  // stopped at 25 s without ending.
+  const std::vector<EpisodeEnd> e{{5.0, true}, {12.0, true}, {25.0, false}, {30.0, true}, {8.0, true}};
+  const std::vector<EndRate> bins = end_rate_bins(e, 10.0);
+  ASSERT_EQ(bins.size(), 3u);
+  EXPECT_EQ(bins[0].going, 5u);
+  EXPECT_EQ(bins[0].ended, 2u);
+  EXPECT_DOUBLE_EQ(bins[0].exposure_s, 5.0 + 10.0 + 10.0 + 10.0 + 8.0);
+  EXPECT_DOUBLE_EQ(bins[0].rate_per_s, 2.0 / 43.0);
+  EXPECT_EQ(bins[1].going, 3u);
+  EXPECT_EQ(bins[1].ended, 1u);
+  EXPECT_DOUBLE_EQ(bins[1].rate_per_s, 1.0 / (2.0 + 10.0 + 10.0));
+  EXPECT_EQ(bins[2].going, 2u);
+  EXPECT_EQ(bins[2].ended, 1u);
+  EXPECT_DOUBLE_EQ(bins[2].rate_per_s, 1.0 / (5.0 + 10.0));
+  EXPECT_DOUBLE_EQ(bins[2].end_s, 30.0);
+  const EndRate none = end_rate(e, 40.0, 50.0);
+  EXPECT_EQ(none.going, 0u);
+  EXPECT_EQ(none.rate_per_s, 0.0);
+  EXPECT_THROW(end_rate_bins(e, 0.0), std::invalid_argument);
+}
+
+TEST(Metrics, EndRateOfExponentialLifetimesIsTheirRate) {
+  // Lifetimes drawn from an exponential of rate 0.05 /s and stopped at 60 s: every window's rate
+  // is the constant hazard (the maximum-likelihood estimate of an exponential's rate).
+  constexpr double kRate = 0.05;
+  std::mt19937_64 rng(7);
+  std::exponential_distribution<double> life(kRate);
+  std::vector<EpisodeEnd> e;
+  for (int i = 0; i < 200'000; ++i) {
+    const double t = life(rng);
+    e.push_back(t < 60.0 ? EpisodeEnd{t, true} : EpisodeEnd{60.0, false});
+  }
+  const std::vector<EndRate> bins = end_rate_bins(e, 10.0);
+  ASSERT_EQ(bins.size(), 6u);
+  for (const EndRate& b : bins) EXPECT_NEAR(b.rate_per_s, kRate, 0.05 * kRate) << "window from " << b.start_s << " s";
 }

@@ -82,6 +82,26 @@ struct PushTrial {
 // already falls). Later survivals after a fall do not count.
 double largest_survived_impulse(std::span<const PushTrial> trials);
 
+// How the episodes of a batch end over time (a life table). An episode lasts length_s and either
+// ended then (a fall, say) or was stopped without ending (the time cap). The rate of a window
+// (t0, t1] is the ends in it per second of episode time spent in it: ends / sum over episodes of
+// the part of the window they lasted (0 where no episode lasted beyond t0).
+struct EpisodeEnd {
+  double length_s = 0.0;
+  bool ended = true;  // false: stopped without ending (censored)
+};
+struct EndRate {
+  double start_s = 0.0, end_s = 0.0;
+  std::size_t going = 0;    // episodes that lasted beyond start_s
+  std::size_t ended = 0;    // episodes that ended in (start_s, end_s]
+  double exposure_s = 0.0;  // episode time spent in the window
+  double rate_per_s = 0.0;  // ended / exposure_s
+};
+EndRate end_rate(std::span<const EpisodeEnd> episodes, double start_s, double end_s);
+// Consecutive windows of bin_s from 0 up to the longest episode. Throws std::invalid_argument
+// unless bin_s > 0.
+std::vector<EndRate> end_rate_bins(std::span<const EpisodeEnd> episodes, double bin_s);
+
 struct MeanSd {
   double mean = 0.0;
   double sd = 0.0;   // sample standard deviation (n - 1); 0 for fewer than two values

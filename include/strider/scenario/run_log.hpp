@@ -38,6 +38,10 @@ struct CycleRow {
   double com_x_m = 0.0, com_y_m = 0.0, com_z_m = 0.0;
   bool fallen = false;
   std::size_t frozen_joints = 0;  // GroundTruth::frozen_joints (the self-collision freeze)
+  // The attitude estimate's error, torso frame: the rotation vector (small angle, about x then
+  // y) that turns the estimated up onto the true one. +x: the torso leans further left than
+  // estimated; +y: further forward.
+  double tilt_error_x_rad = 0.0, tilt_error_y_rad = 0.0;
 };
 
 class RunLog {
