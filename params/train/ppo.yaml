@@ -49,4 +49,5 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
+  warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start)
   com_height_init_log_std: -1.0  # stage 2 only (the COM output is off in stage 1 and keeps its start)

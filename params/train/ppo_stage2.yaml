@@ -49,4 +49,5 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
+  warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start)
   com_height_init_log_std: -2.0  # the COM output's exploration at the start (stage 1 left it at -1)

@@ -61,7 +61,7 @@ EpisodeFigures play_episode(Environment& env, std::uint64_t seed, double cap_s, 
   const double dt = env.step_duration_s();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(action_size));
   Eigen::VectorXd observation(static_cast<Eigen::Index>(observation_size)), action(zero.size());
-  env.reset(seed);
+  env.reset_for_evaluation(seed);
   EpisodeFigures f;
   double forward_m = 0.0;
   long long steps = 0;

@@ -77,6 +77,10 @@ void declare_params(params::Block& root, TrainConfig& c) {
            {.def = -1.0, .min = -10.0, .max = 2.0,
             .doc = "Stage 2: the Gaussian log std (raw output units) the COM-height output starts with, "
                    "also when started from stage 1, which leaves that output untrained."});
+  env.real("warm_up_max_s", e.warm_up_max_s,
+           {.unit = params::kSeconds, .def = 0.0, .min = 0.0, .max = 600.0,
+            .doc = "Training episodes start after the robot has walked the course for a time drawn uniformly from [0, this] "
+                   "with the policy's mean action (not counted as steps; 0: from the start, as evaluations always do)."});
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "strider/policy/residual_policy.hpp"
 
@@ -9,6 +10,7 @@ namespace strider::train {
 
 namespace {
 constexpr double kSettle_s = 1.0;  // standing after placement, before the episode
+constexpr std::uint64_t kWarmUpSalt = 0x3A7B11C0FFEEULL;  // the warm-up's length from the episode seed
 }  // namespace
 
 double stability_reward(double dx_m, double dy_m, double yaw_rad) {
@@ -40,6 +42,33 @@ void StabilityEnvironment::set_policy(const policy::Mlp& net) {
 double StabilityEnvironment::step_duration_s() const { return kCycle_s; }
 
 void StabilityEnvironment::reset(std::uint64_t seed) {
+  start_episode(seed);
+  if (!(params_.warm_up_max_s > 0.0)) return;
+  // Walk the course for a while with the mean action (exploration is zero after the start), so
+  // that training also meets the states of later in an episode; an end on the way starts over
+  // without it.
+  std::mt19937_64 rng(seed ^ kWarmUpSalt);
+  const double warm_up_s = std::uniform_real_distribution<double>(0.0, params_.warm_up_max_s)(rng);
+  const long n = std::lround(warm_up_s / kCycle_s);
+  for (long i = 0; i < n; ++i) {
+    engine_->set_command(course_.command(world_->truth()), true);
+    world_->step(engine_->tick(world_->perception()));
+    if (ended()) {
+      start_episode(seed);
+      return;
+    }
+  }
+}
+
+void StabilityEnvironment::reset_for_evaluation(std::uint64_t seed) { start_episode(seed); }
+
+bool StabilityEnvironment::ended() const {
+  const scenario::GroundTruth& now = world_->truth();
+  return scenario::stability_fell(now) || scenario::stability_frozen(now) ||
+         engine_->telemetry().phase.state == walk::WalkState::Emergency;
+}
+
+void StabilityEnvironment::start_episode(std::uint64_t seed) {
   const scenario::CourseStart start = course_.reset(seed);
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,
                                                net_ ? policy::ResidualPolicy(*net_) : policy::ResidualPolicy());
@@ -71,8 +100,7 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   r.reward = stability_reward(dx, dy, now.yaw_rad());
   r.forward_m = r.reward - kAliveBonus;
   elapsed_s_ += kCycle_s;
-  if (scenario::stability_fell(now) || scenario::stability_frozen(now) ||
-      engine_->telemetry().phase.state == walk::WalkState::Emergency)
+  if (ended())
     r.end = StepEnd::Terminal;
   else if (elapsed_s_ >= params_.episode_cap_s - 1e-9)
     r.end = StepEnd::Truncated;

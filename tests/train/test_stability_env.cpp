@@ -150,5 +150,33 @@ TEST(StabilityEnvironment, WithoutTheWalksEmergencyOnlyTheFallEndsAnEpisode) {
   EXPECT_GT(without_s, with_trigger_s);
 }
 
+TEST(StabilityEnvironment, AWarmUpStartsTrainingEpisodesLaterOnTheCourse) {
+  // stability.warm_up_max_s: reset() walks the course first (here up to 3 s, the GA walk alone);
+  // the episode's own time starts after it, and an evaluation's start has none.
+  const GaWalk ga;
+  StabilityEnvParams p;
+  p.warm_up_max_s = 3.0;
+  StabilityEnvironment env(ga.model, ga.config, p);
+  const std::uint64_t seed = 5;
+  env.reset_for_evaluation(seed);
+  const double start_s = env.truth().time_s;
+  const Eigen::Vector3d start_p = env.truth().world_p_torso_m;
+  env.reset(seed);
+  const double warmed_s = env.truth().time_s;
+  EXPECT_GT(warmed_s, start_s + 0.5);  // this seed's draw is longer (the walk alone survives 3 s)
+  EXPECT_LE(warmed_s, start_s + p.warm_up_max_s + 1e-9);
+  EXPECT_GT((env.truth().world_p_torso_m - start_p).head<2>().norm(), 0.1) << "it walked";
+  EXPECT_EQ(env.time_s(), 0.0);
+  env.reset(seed);
+  EXPECT_EQ(env.truth().time_s, warmed_s) << "the same seed, the same warm-up";
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd expl = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  EXPECT_EQ(env.step(expl, obs, act).end, StepEnd::Continue);
+  EXPECT_DOUBLE_EQ(env.time_s(), kCycle_s);
+  env.reset_for_evaluation(seed);
+  EXPECT_EQ(env.truth().time_s, start_s);
+}
+
 }  // namespace
 }  // namespace strider::train

@@ -122,6 +122,9 @@ class Environment {
   virtual void set_policy(const policy::Mlp& net) = 0;
   // Starts a new episode; everything random in it derives from `seed`.
   virtual void reset(std::uint64_t seed) = 0;
+  // Starts an episode of an evaluation: the episode itself, without what reset() may add to widen
+  // the training's starts (StabilityEnvParams::warm_up_max_s).
+  virtual void reset_for_evaluation(std::uint64_t seed) { reset(seed); }
   // One step: the policy acts on the current state with `exploration` added to its (scaled)
   // action; writes the raw observation it saw and the scaled action taken.
   virtual StepResult step(const Eigen::VectorXd& exploration, Eigen::Ref<Eigen::VectorXd> observation,

@@ -62,6 +62,7 @@ struct StabilityEnvParams {
   double episode_cap_s = 30.0;
   int robot_type = 0;
   bool walk_emergency = true;  // false: the walk's Emergency trigger is off in the episodes
+  double warm_up_max_s = 0.0;  // training episodes start after up to this long of the mean action
 };
 
 struct TrainConfig {

@@ -18,6 +18,12 @@
 // a 25 s episode in Emergency after 0.5M steps of stage 2) instead of walking. With
 // StabilityEnvParams::walk_emergency false the walk's trigger is off instead, and only the fall
 // ends an episode, as in the paper.
+// With StabilityEnvParams::warm_up_max_s > 0 a training episode (reset) starts after the robot
+// has walked the course for a time drawn from [0, warm_up_max_s] with the policy's mean action,
+// so that training meets the states of later in an episode too (measured on the shipped stage-1
+// policy: its episodes end at 0.13 per minute in their first 10 s and 2.4 per minute after 40 s);
+// an end during the warm-up starts the episode over without one. Evaluations
+// (reset_for_evaluation) always start at the start.
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
@@ -53,7 +59,9 @@ class StabilityEnvironment final : public Environment {
                        const StabilityEnvParams& params);
 
   void set_policy(const policy::Mlp& net) override;
+  // With StabilityEnvParams::warm_up_max_s > 0 the episode starts after a warm-up on the course.
   void reset(std::uint64_t seed) override;
+  void reset_for_evaluation(std::uint64_t seed) override;  // never a warm-up
   StepResult step(const Eigen::VectorXd& exploration, Eigen::Ref<Eigen::VectorXd> observation,
                   Eigen::Ref<Eigen::VectorXd> action) override;
   double step_duration_s() const override;
@@ -61,9 +69,13 @@ class StabilityEnvironment final : public Environment {
   double time_s() const { return elapsed_s_; }
   walk::WalkState walk_state() const { return engine_->telemetry().phase.state; }
   double torso_height_m() const { return world_->truth().world_p_torso_m.z(); }
+  const scenario::GroundTruth& truth() const { return world_->truth(); }
   std::size_t frozen_joints() const { return world_->truth().frozen_joints; }
 
  private:
+  void start_episode(std::uint64_t seed);  // place, stand kSettle_s, episode time 0
+  bool ended() const;                      // the episode's Terminal condition holds now
+
   const robot::RobotModel& model_;
   walk::WalkEngineConfig config_;
   StabilityEnvParams params_;
