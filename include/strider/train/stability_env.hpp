@@ -20,10 +20,11 @@
 // ends an episode, as in the paper.
 // With StabilityEnvParams::warm_up_max_s > 0 a training episode (reset) starts after the robot
 // has walked the course for a time drawn from [0, warm_up_max_s] with the policy's mean action,
-// so that training meets the states of later in an episode too (measured on the shipped stage-1
-// policy: its episodes end at 0.13 per minute in their first 10 s and 2.4 per minute after 40 s);
-// an end during the warm-up starts the episode over without one. Evaluations
-// (reset_for_evaluation) always start at the start.
+// so that training meets the states of later in an episode too (the shipped stage-1 policy's
+// episodes end at 0.21 per minute of episode time in their first 20 s and 2.26 from 30 s on,
+// strider-scenario stability, 500 uncapped episodes of the paper's rule); an end during the
+// warm-up starts the episode over without one. Evaluations (reset_for_evaluation) always start
+// at the start.
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
