@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <thread>
 
+#include "strider/common/threads.hpp"
 #include "strider/learn/random.hpp"
 
 namespace strider::learn {
@@ -112,9 +111,7 @@ std::vector<double> evaluate_candidates(const FitnessFunction& fitness, std::spa
   std::vector<double> result(count, 0.0);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
+  auto worker = [&](std::size_t) {
     for (std::size_t k = next++; k < mine && !failed; k = next++) {
       const std::size_t i = rank + k * ranks;
       try {
@@ -126,21 +123,14 @@ std::vector<double> evaluate_candidates(const FitnessFunction& fitness, std::spa
         }
         result[i] = sum / repeats;
       } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
+        failed = true;  // the other threads stop after their current candidate; on_threads rethrows
+        throw;
       }
     }
   };
-  const std::size_t threads =
-      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options.threads, 1)), 1, std::max<std::size_t>(mine, 1));
-  if (threads == 1) {
-    worker();
-  } else {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
-  }
-  if (error) std::rethrow_exception(error);
+  on_threads(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(options.threads, 1)), 1,
+                                     std::max<std::size_t>(mine, 1)),
+             worker);
   if (ranks > 1) options.combine(result);
   return result;
 }

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
+#include "strider/common/threads.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/lqg.hpp"
 #include "strider/planning/hip_planner.hpp"
@@ -137,19 +137,15 @@ std::vector<Result> run_episodes(int n, const RunOptions& options, std::string_v
   std::vector<Result> results(static_cast<std::size_t>(n));
   std::atomic<int> next{0};
   std::atomic<int> done{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
   const auto start = std::chrono::steady_clock::now();
   std::mutex print_mutex;
-  const auto worker = [&] {
+  const auto worker = [&](std::size_t) {
     for (int e = next++; e < n; e = next++) {
       try {
         results[static_cast<std::size_t>(e)] = fn(e);
       } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = n;
-        return;
+        next = n;  // the other threads stop after their current episode; on_threads rethrows
+        throw;
       }
       const int d = ++done;
       if (options.progress) {
@@ -163,12 +159,7 @@ std::vector<Result> run_episodes(int n, const RunOptions& options, std::string_v
       }
     }
   };
-  const unsigned threads = std::clamp<unsigned>(options.threads, 1u, static_cast<unsigned>(std::max(n, 1)));
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  on_threads(std::clamp<unsigned>(options.threads, 1u, static_cast<unsigned>(std::max(n, 1))), worker);
   return results;
 }
 

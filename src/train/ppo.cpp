@@ -12,7 +12,8 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
+
+#include "strider/common/threads.hpp"
 
 namespace strider::train {
 
@@ -44,14 +45,6 @@ void push_recent(std::vector<double>& v, double x) {
 
 double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-// work(t) on `threads` threads, t = 0 on this one.
-void on_threads(std::size_t threads, const std::function<void(std::size_t)>& work) {
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
 }
 
 }  // namespace

@@ -51,8 +51,7 @@ void StabilityEnvironment::reset(std::uint64_t seed) {
   const double warm_up_s = std::uniform_real_distribution<double>(0.0, params_.warm_up_max_s)(rng);
   const long n = std::lround(warm_up_s / kCycle_s);
   for (long i = 0; i < n; ++i) {
-    engine_->set_command(course_.command(world_->truth()), true);
-    world_->step(engine_->tick(world_->perception()));
+    cycle();
     if (ended()) {
       start_episode(seed);
       return;
@@ -61,6 +60,11 @@ void StabilityEnvironment::reset(std::uint64_t seed) {
 }
 
 void StabilityEnvironment::reset_for_evaluation(std::uint64_t seed) { start_episode(seed); }
+
+void StabilityEnvironment::cycle() {
+  engine_->set_command(course_.command(world_->truth()), true);
+  world_->step(engine_->tick(world_->perception()));
+}
 
 bool StabilityEnvironment::ended() const {
   const scenario::GroundTruth& now = world_->truth();
@@ -86,11 +90,9 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
                                       Eigen::Ref<Eigen::VectorXd> action) {
   const scenario::GroundTruth& g = world_->truth();
   const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
-  engine_->set_command(course_.command(g), true);
-
   exploration_ = exploration;
   engine_->policy().set_exploration(exploration_);
-  world_->step(engine_->tick(world_->perception()));
+  cycle();
   observation = engine_->policy().last_observation();
   action = engine_->policy().last_action();
 

@@ -75,6 +75,7 @@ class StabilityEnvironment final : public Environment {
 
  private:
   void start_episode(std::uint64_t seed);  // place, stand kSettle_s, episode time 0
+  void cycle();                            // one cycle of the course: its command, the walk, the world
   bool ended() const;                      // the episode's Terminal condition holds now
 
   const robot::RobotModel& model_;

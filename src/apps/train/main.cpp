@@ -31,17 +31,18 @@
 #include <iostream>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <boost/program_options.hpp>
 
 #include "strider/common/params.hpp"
+#include "strider/common/threads.hpp"
 #include "strider/control/walk_params.hpp"
 #include "strider/policy/layout.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/ranks/ranks.hpp"
 #include "strider/robot/robot_model.hpp"
+#include "strider/scenario/metrics.hpp"
 #include "strider/train/ppo.hpp"
 #include "strider/train/ppo_config.hpp"
 #include "strider/train/stability_env.hpp"
@@ -64,7 +65,7 @@ Evaluation evaluate(const robot::RobotModel& model, const walk::WalkEngineConfig
   std::vector<double> len(static_cast<std::size_t>(episodes)), spd(len.size()), ret(len.size());
   std::vector<int> low(len.size(), 0);
   std::atomic<int> next{0};
-  auto work = [&] {
+  auto work = [&](std::size_t) {
     train::StabilityEnvironment env(model, walk_config, env_params);
     if (net) env.set_policy(*net);
     for (int e = next++; e < episodes; e = next++) {
@@ -77,23 +78,14 @@ Evaluation evaluate(const robot::RobotModel& model, const walk::WalkEngineConfig
       low[i] = f.terminal ? 1 : 0;
     }
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  auto mean_sd = [](const std::vector<double>& v, double& m, double& sd) {
-    m = 0;
-    for (double x : v) m += x;
-    m /= static_cast<double>(v.size());
-    sd = 0;
-    for (double x : v) sd += (x - m) * (x - m);
-    sd = v.size() > 1 ? std::sqrt(sd / static_cast<double>(v.size() - 1)) : 0.0;
-  };
+  on_threads(threads, work);
   Evaluation ev;
-  mean_sd(len, ev.length_mean_s, ev.length_sd_s);
-  mean_sd(spd, ev.speed_mean_m_s, ev.speed_sd_m_s);
-  double sd = 0;
-  mean_sd(ret, ev.return_mean, sd);
+  const scenario::MeanSd length = scenario::mean_sd(len), speed = scenario::mean_sd(spd);
+  ev.length_mean_s = length.mean;
+  ev.length_sd_s = length.sd;
+  ev.speed_mean_m_s = speed.mean;
+  ev.speed_sd_m_s = speed.sd;
+  ev.return_mean = scenario::mean_sd(ret).mean;
   for (int l : low) ev.ended_low += l;
   return ev;
 }
