@@ -3,7 +3,8 @@
 # (walk_machine.startup_s) existed, the second started from its result with the current walk:
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --generations 80 --out runs/optimize/ga-two_mass
 #   strider-optimize --config params/optimize/walk_max_speed.yaml --start runs/optimize/ga-two_mass/walk.yaml --generations 15 --out runs/optimize/ga-two_mass-2
-# fitness eq. (10) = -5.907; max-speed scenario: 0.629 m/s (10 m in 15.9 s, 0.24 m lateral deviation).
+# fitness eq. (10) = -5.907 when tuned; max-speed scenario: 0.629 m/s then (10 m in 15.9 s, 0.24 m lateral deviation), 0.619 m/s
+# (16.2 s, 0.31 m) since the attitude filter corrects only while the torso is still.
 # Use: strider-scenario max-speed --params params/walk_ga_two_mass.yaml (with params/walk_machine.yaml).
 walk:
   model: two_mass

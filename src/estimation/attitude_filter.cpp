@@ -23,10 +23,16 @@ Eigen::Quaterniond exp_map(const Eigen::Vector3d& rotation_vector) {
 void declare_block(params::Block& b, AttitudeFilterParams& p) {
   b.real("correction_gain_per_s", p.correction_gain_per_s,
          {.unit = params::kPerSecond, .def = 0.1, .min = 0.0, .max = 20.0,
-          .doc = "Tilt correction gain kp of the complementary filter (time constant 1/kp)."});
+          .doc = "Tilt correction gain kp of the complementary filter (time constant 1/kp), while still."});
   b.real("accel_gate_ratio", p.accel_gate_ratio,
          {.unit = params::kUnitless, .def = 0.15, .min = 0.001, .max = 1.0,
           .doc = "Accelerometer used only when | |a| / g - 1 | is at most this."});
+  b.real("still_rate_deg_s", p.still_rate_rad_s,
+         {.unit = params::kDegPerSecond, .def = 3.0, .min = 0.01, .max = 90.0,
+          .doc = "The torso counts as still while the gyro's magnitude is at most this."});
+  b.real("still_time_s", p.still_time_s,
+         {.unit = params::kSeconds, .def = 0.2, .min = 0.02, .max = 10.0,
+          .doc = "How long the torso must be still before the accelerometer corrects the tilt."});
   b.real("relevel_angle_deg", p.relevel_angle_rad,
          {.unit = params::kDegrees, .def = 10.0, .min = 2.0, .max = 90.0,
           .doc = "Disagreement between measured and estimated up that, held, resets the tilt."});
@@ -54,6 +60,8 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
   const bool accel_ok = has_accel && accel.allFinite() &&
                         std::abs(accel_norm / kGravity_m_s2 - 1.0) <= p.accel_gate_ratio;
   const Eigen::Vector3d gyro_ok = gyro.allFinite() ? gyro : Eigen::Vector3d::Zero();
+  s.still_s = gyro_ok.norm() <= p.still_rate_rad_s ? s.still_s + kCycle_s : 0.0;
+  const bool still = s.still_s >= p.still_time_s - 1e-9;
 
   // The accelerometer reports the previous step: compare it with the estimate before this
   // cycle's propagation.
@@ -66,7 +74,8 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
     } else {
       const Eigen::Vector3d v_hat = s.world_q_torso.conjugate() * Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d e = a_hat.cross(v_hat);
-      correction = p.correction_gain_per_s * e;
+      if (still) correction = p.correction_gain_per_s * e;
+      out.corrected = still;
       const double disagreement = std::atan2(e.norm(), a_hat.dot(v_hat));
       s.disagreement_s = disagreement > p.relevel_angle_rad ? s.disagreement_s + kCycle_s : 0.0;
       if (s.disagreement_s >= p.relevel_time_s - 1e-9) {

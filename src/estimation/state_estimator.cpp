@@ -38,6 +38,7 @@ EstimatedState step(const EstimatorInput& in, const EstimatorParams& p, Estimato
   out.world_R_torso = att.world_R_torso;
   out.attitude_initialised = att.initialised;
   out.accel_used = att.accel_used;
+  out.attitude_corrected = att.corrected;
 
   // 2. Support foot.
   out.left_load_n = std::isfinite(in.left_load_n) ? std::max(0.0, in.left_load_n) : 0.0;

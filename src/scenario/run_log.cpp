@@ -17,7 +17,7 @@ std::string csv_header() {
   for (const auto& n : kJointNames) h += ",target_" + std::string(n.label) + "_rad";
   for (const auto& n : kJointNames) h += ",angle_" + std::string(n.label) + "_rad";
   h += ",torso_x_m,torso_y_m,torso_z_m,torso_yaw_rad,torso_tilt_rad,com_x_m,com_y_m,com_z_m,fallen,frozen_joints";
-  h += ",tilt_error_x_rad,tilt_error_y_rad";
+  h += ",tilt_error_x_rad,tilt_error_y_rad,attitude_corrected";
   return h;
 }
 
@@ -42,7 +42,8 @@ void write_csv(const RunLog& log, const std::filesystem::path& file) {
     for (double v : {r.torso_x_m, r.torso_y_m, r.torso_z_m, r.torso_yaw_rad, r.torso_tilt_rad,
                      r.com_x_m, r.com_y_m, r.com_z_m})
       std::fprintf(out, ",%.5f", v);
-    std::fprintf(out, ",%d,%zu,%.5f,%.5f\n", r.fallen ? 1 : 0, r.frozen_joints, r.tilt_error_x_rad, r.tilt_error_y_rad);
+    std::fprintf(out, ",%d,%zu,%.5f,%.5f,%d\n", r.fallen ? 1 : 0, r.frozen_joints, r.tilt_error_x_rad,
+                 r.tilt_error_y_rad, r.attitude_corrected ? 1 : 0);
   }
   if (std::ferror(out)) throw std::runtime_error("error writing " + file.string());
 }

@@ -116,6 +116,7 @@ class Episode {
     const Eigen::Vector3d tilt_error = up_est.cross(up_true);
     r.tilt_error_x_rad = tilt_error.x();
     r.tilt_error_y_rad = tilt_error.y();
+    r.attitude_corrected = tm.estimate.attitude_corrected;
     log_.push(r);
   }
 

@@ -1,5 +1,6 @@
 // The attitude filter against closed forms: exact tracking of a known rotation, the tilt error's
-// decay law, the low-pass attenuation of a linear acceleration, the accelerometer gate.
+// decay law, the low-pass attenuation of a linear acceleration, the accelerometer gate, and the
+// stillness that the correction waits for.
 #include <gtest/gtest.h>
 
 #include "strider/common/units.hpp"
@@ -25,6 +26,8 @@ TEST(AttitudeFilter, DefaultsAreDeclaredOnce) {
   EXPECT_DOUBLE_EQ(p.correction_gain_per_s, 0.1);
   EXPECT_NEAR(p.relevel_angle_rad, deg_to_rad(10.0), 1e-15);
   EXPECT_DOUBLE_EQ(p.accel_gate_ratio, 0.15);
+  EXPECT_NEAR(p.still_rate_rad_s, deg_to_rad(3.0), 1e-15);
+  EXPECT_DOUBLE_EQ(p.still_time_s, 0.2);
 }
 
 TEST(AttitudeFilter, InitialisesTiltFromTheFirstAcceptedReading) {
@@ -79,6 +82,7 @@ TEST(AttitudeFilter, TiltErrorDecaysAsTheClosedForm) {
   AttitudeFilterParams p = default_params();
   p.correction_gain_per_s = 0.5;
   p.relevel_angle_rad = deg_to_rad(90.0);  // no re-levelling: the law alone
+  p.still_time_s = kCycle_s;               // still from the first cycle
   const double e0 = 0.5;
   AttitudeFilterState s;
   s.initialised = true;
@@ -93,9 +97,9 @@ TEST(AttitudeFilter, TiltErrorDecaysAsTheClosedForm) {
   }
 }
 
-// Upright torso rocked sideways with a = A sin(w t): the accelerometer's apparent tilt A/g sin(wt)
-// reaches the estimate through the first-order low-pass kp / (s + kp): amplitude
-// (A/g) kp / sqrt(kp^2 + w^2).
+// Upright torso, still (no rotation), pushed sideways with a = A sin(w t): the accelerometer's
+// apparent tilt A/g sin(wt) reaches the estimate through the first-order low-pass kp / (s + kp):
+// amplitude (A/g) kp / sqrt(kp^2 + w^2).
 TEST(AttitudeFilter, LinearAccelerationIsLowPassed) {
   const auto p = default_params();
   const double amplitude = 1.0, w = 2.0 * kPi * 1.0;
@@ -114,7 +118,56 @@ TEST(AttitudeFilter, LinearAccelerationIsLowPassed) {
   const double kp = p.correction_gain_per_s;
   const double expected = std::atan(amplitude / kGravity_m_s2) * kp / std::hypot(kp, w);
   EXPECT_NEAR(worst, expected, 0.1 * expected);
-  EXPECT_LT(worst, deg_to_rad(0.25));
+}
+
+// A torso rocking about x at the gait frequency, theta = A sin(w t), with a sideways acceleration
+// of 1 m/s^2 in phase: |gyro| is below still_rate for only ~0.02 s around each reversal, never for
+// still_time, so the accelerometer never corrects and the estimate is the exact gyro integral.
+TEST(AttitudeFilter, ARockingTorsoIsTrackedByTheGyroAlone) {
+  const auto p = default_params();
+  const double amplitude = deg_to_rad(3.0), w = 2.0 * kPi * 1.5;
+  AttitudeFilterState s;
+  Eigen::Matrix3d truth = Eigen::Matrix3d::Identity();
+  attitude_step(Eigen::Vector3d(amplitude * w, 0, 0), specific_force(truth), true, p, s);
+  truth = Eigen::AngleAxisd(amplitude * w * kCycle_s, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  double worst = 0.0;
+  int used = 0;
+  for (int k = 1; k < 2500; ++k) {
+    const double t = k * kCycle_s;
+    const Eigen::Vector3d omega(amplitude * w * std::cos(w * t), 0, 0);
+    const Eigen::Vector3d push(0, std::sin(w * t), 0);
+    const Eigen::Vector3d force = specific_force(truth, push);  // one step late
+    truth = truth * Eigen::AngleAxisd(omega.x() * kCycle_s, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const auto out = attitude_step(omega, force, true, p, s);
+    EXPECT_FALSE(out.corrected) << "t " << t;
+    used += out.accel_used ? 1 : 0;
+    worst = std::max(worst, Eigen::AngleAxisd(out.world_R_torso.transpose() * truth).angle());
+  }
+  EXPECT_GT(used, 2000);  // the readings pass the magnitude gate: stillness alone keeps them out
+  EXPECT_LT(worst, 1e-9);
+}
+
+// The correction starts once |gyro| has stayed within still_rate for still_time, and a single
+// faster cycle starts the wait again.
+TEST(AttitudeFilter, TheCorrectionWaitsForStillness) {
+  const auto p = default_params();
+  const Eigen::Matrix3d truth = Eigen::Matrix3d::Identity();
+  AttitudeFilterState s;
+  s.initialised = true;
+  s.world_q_torso = Eigen::Quaterniond(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()));
+  const int wait = static_cast<int>(std::lround(p.still_time_s / kCycle_s));
+  const Eigen::Vector3d slow(0, 0, 0.5 * p.still_rate_rad_s);  // about z: no tilt change
+  for (int k = 1; k <= wait; ++k) {
+    const auto out = attitude_step(slow, specific_force(truth), true, p, s);
+    EXPECT_EQ(out.corrected, k == wait) << k;
+  }
+  const Eigen::Vector3d fast(0, 0, 2.0 * p.still_rate_rad_s);
+  EXPECT_FALSE(attitude_step(fast, specific_force(truth), true, p, s).corrected);
+  const double before = tilt_error_rad(s.world_q_torso.toRotationMatrix(), truth);
+  for (int k = 1; k < wait; ++k) EXPECT_FALSE(attitude_step(slow, specific_force(truth), true, p, s).corrected) << k;
+  EXPECT_NEAR(tilt_error_rad(s.world_q_torso.toRotationMatrix(), truth), before, 1e-12);
+  EXPECT_TRUE(attitude_step(slow, specific_force(truth), true, p, s).corrected);
+  EXPECT_LT(tilt_error_rad(s.world_q_torso.toRotationMatrix(), truth), before);
 }
 
 // A teleport turns the torso by 30 deg (no gyro signal): after relevel_time_s of disagreement the

@@ -108,7 +108,7 @@ TEST(StabilityEnvironment, AnEpisodeEndsAtAFallOrWhereTheWalkGivesUp) {
   // falls, with the torso still high.
   const GaWalk ga;
   StabilityEnvParams p;
-  p.episode_cap_s = 30.0;
+  p.episode_cap_s = 120.0;
   StabilityEnvironment env(ga.model, ga.config, p);
   int at_emergency = 0;
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
@@ -128,7 +128,7 @@ TEST(StabilityEnvironment, WithoutTheWalksEmergencyOnlyTheFallEndsAnEpisode) {
   // trigger fires before the fall).
   const GaWalk ga;
   StabilityEnvParams p;
-  p.episode_cap_s = 30.0;
+  p.episode_cap_s = 120.0;
   double with_trigger_s = 0.0, without_s = 0.0;
   for (bool trigger : {true, false}) {
     p.walk_emergency = trigger;

@@ -3,7 +3,8 @@
 // SO(3) (Mahony, Hamel, Pflimlin, "Nonlinear complementary filters on the special orthogonal
 // group", IEEE TAC 2008, the "explicit complementary filter" with one vector measurement).
 //
-//   world_R_torso(k) = world_R_torso(k-1) * Exp((gyro + kp * e) * dt),   dt = kCycle_s
+//   world_R_torso(k) = world_R_torso(k-1) * Exp((gyro + kp * e) * dt),   dt = kCycle_s,
+//   the kp * e term only while the torso is still (below)
 //   e = a_hat x v_hat   (a_hat: measured up direction = accel / |accel|, torso frame;
 //                        v_hat: estimated up direction = world_R_torso^T e_z)
 // (Mahony's bias integrator is left out: SimSpark's gyro has no bias.)
@@ -13,13 +14,23 @@
 // and slow drift need correcting. The accelerometer is also noise-free but measures the specific
 // force, i.e. gravity PLUS the torso's own linear acceleration: +-1 m/s^2 while the robot rocks
 // (about 6 deg of apparent tilt). It is also a finite difference of the velocity one step late.
-// A complementary filter with a low crossover (kp, in 1/s; the tilt correction acts as a
-// first-order low-pass with cut-off kp / (2 pi) Hz on the accelerometer and a high-pass on the
-// gyro) keeps the gyro's accuracy at the gait frequencies and removes drift over ~1/kp seconds.
-// An EKF would need noise models that SimSpark does not have; this filter has one gain to
-// justify. Because the accelerometer is one step late, its up direction is compared with the
-// PREVIOUS cycle's estimate. Readings with | |a| - g | above a gate (free fall, landing spikes,
-// the 29.42 m/s^2 spike after a teleport) are not used; the gate is a ratio of g.
+// An EKF would need noise models that SimSpark does not have. Because the accelerometer is one
+// step late, its up direction is compared with the PREVIOUS cycle's estimate. Readings with
+// | |a| - g | above a gate (free fall, landing spikes, the 29.42 m/s^2 spike after a teleport)
+// are not used; the gate is a ratio of g.
+//
+// The correction acts only while the torso is STILL: |gyro| at most still_rate for still_time
+// without a break. A walk never is: its torso rocks at the gait frequency, so walking is gyro
+// integration alone, which does not drift in SimSpark. Measured on the stability course (8
+// episodes of the arms policy, rms tilt error about x / y): with the correction acting on every
+// gated reading at 0.1 /s, 0.39 / 0.71 deg in the first 5 s grew to 1.14 / 1.93 deg after 70 s,
+// because the readings that pass the magnitude gate while walking come from particular phases
+// of the gait and carry its linear acceleration as a bias; with the gyro alone the error stayed
+// at 0.33-0.36 / 0.66-0.73 deg for 150 s (zero mean: the one-step lag of the estimate behind the
+// recorded truth). Still is judged by the gyro alone, so a torso that translates without turning
+// (a sideways hip sway) counts as still, and its linear acceleration reaches the estimate through
+// the low-pass kp / (s + kp): kp stays low (0.1 /s) for that. On the real server's recorded sway
+// (reference/dynamic/sway_type0_k10, 0.58 m/s^2 at 0.4 Hz) kp = 1 /s gave 0.78 deg of tilt error.
 //
 // The first accepted accelerometer reading initialises the tilt directly (yaw 0); before that the
 // filter integrates the gyro from the identity and reports initialised = false. Re-levelling:
@@ -44,6 +55,8 @@ namespace strider::estimation {
 struct AttitudeFilterParams {
   double correction_gain_per_s = 0.0;  // kp: the accelerometer correction's bandwidth, rad/s
   double accel_gate_ratio = 0.0;       // accelerometer used only when | |a| / g - 1 | <= this
+  double still_rate_rad_s = 0.0;       // the torso is still while |gyro| <= this ...
+  double still_time_s = 0.0;           // ... for this long; only then does the correction act
   double relevel_angle_rad = 0.0;      // persistent disagreement that resets the tilt, rad
   double relevel_time_s = 0.0;         // ... when it lasts this long, s
 };
@@ -54,12 +67,14 @@ struct AttitudeFilterState {
   Eigen::Quaterniond world_q_torso = Eigen::Quaterniond::Identity();
   bool initialised = false;  // the tilt has been set from an accepted accelerometer reading
   double disagreement_s = 0.0;  // how long accepted readings have disagreed by > relevel_angle
+  double still_s = 0.0;         // how long |gyro| has been at most still_rate
 };
 
 struct AttitudeFilterOutput {
   Eigen::Matrix3d world_R_torso = Eigen::Matrix3d::Identity();
   bool initialised = false;
   bool accel_used = false;  // this cycle's accelerometer reading passed the gate
+  bool corrected = false;   // ... and the torso was still: the correction acted
   bool relevelled = false;  // the tilt was reset from the accelerometer this cycle
 };
 

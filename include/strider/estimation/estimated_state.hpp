@@ -21,6 +21,7 @@ struct EstimatedState {
   Eigen::Matrix3d world_R_torso = Eigen::Matrix3d::Identity();
   bool attitude_initialised = false;  // tilt set from an accepted accelerometer reading
   bool accel_used = false;            // this cycle's accelerometer passed the gate
+  bool attitude_corrected = false;    // ... and the torso was still: it corrected the tilt
 
   // Contacts (support_detector.hpp).
   Side support_side = Side::Left;

@@ -42,6 +42,7 @@ struct CycleRow {
   // y) that turns the estimated up onto the true one. +x: the torso leans further left than
   // estimated; +y: further forward.
   double tilt_error_x_rad = 0.0, tilt_error_y_rad = 0.0;
+  bool attitude_corrected = false;  // EstimatedState::attitude_corrected
 };
 
 class RunLog {
