@@ -30,3 +30,16 @@ walk_machine:
     file: ""                   # residual-policy weights (params/policy/*.policy); empty = zero residuals
     min_com_height_m: 0.15     # bounds on the COM height the policy sets for the next cycle
     max_com_height_m: 0.35
+  estimator:                   # the estimation stage (include/strider/estimation/)
+    attitude:                  # torso attitude: gyro integration, corrected by the accelerometer
+      correction_gain_per_s: 0.1   # ... at this gain (time constant 1/kp) ...
+      accel_gate_ratio: 0.15       # ... from readings with | |a|/g - 1 | at most this ...
+      still_rate_deg_s: 3          # ... only while |gyro| stays at most this ...
+      still_time_s: 0.2            # ... for this long (a walk never does: walking is the gyro alone)
+      relevel_angle_deg: 10        # readings this far off the estimate ...
+      relevel_time_s: 0.5          # ... for this long reset the tilt (a teleport turns no gyro)
+    support:                   # support foot from the foot force sensors
+      contact_on_n: 5              # a foot's contact begins at this load ...
+      contact_off_n: 2             # ... and ends below this
+      switch_margin_n: 4           # the other foot takes the support with this much more load
+    com_velocity_time_constant_s: 0.03  # first-order lag on the COM velocity

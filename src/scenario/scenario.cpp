@@ -58,8 +58,10 @@ class Episode {
   bool cycle(const WalkCommand& command, bool walk) {
     engine_.set_command(command, walk);
     const protocol::EffectorCommand& out = engine_.tick(world_.perception());
+    // The attitude the perception describes, before the step: the estimate is compared with it.
+    const Eigen::Matrix3d perceived_R_torso = world_.truth().world_R_torso;
     world_.step(out);
-    record(command, walk);
+    record(command, walk, perceived_R_torso);
     return log_.rows().back().fallen;
   }
 
@@ -69,7 +71,7 @@ class Episode {
   RunLog& log() { return log_; }
 
  private:
-  void record(const WalkCommand& command, bool walk) {
+  void record(const WalkCommand& command, bool walk, const Eigen::Matrix3d& perceived_R_torso) {
     const walk::WalkTelemetry& tm = engine_.telemetry();
     const GroundTruth& gt = world_.truth();
     CycleRow r;
@@ -112,7 +114,7 @@ class Episode {
     r.fallen = is_fallen(r.torso_z_m, r.torso_tilt_rad) || (!log_.empty() && log_.rows().back().fallen);
     r.frozen_joints = gt.frozen_joints;
     const Eigen::Vector3d up_est = tm.estimate.world_R_torso.transpose().col(2);
-    const Eigen::Vector3d up_true = gt.world_R_torso.transpose().col(2);
+    const Eigen::Vector3d up_true = perceived_R_torso.transpose().col(2);
     const Eigen::Vector3d tilt_error = up_est.cross(up_true);
     r.tilt_error_x_rad = tilt_error.x();
     r.tilt_error_y_rad = tilt_error.y();

@@ -100,7 +100,6 @@ const WalkEngineConfig& validated(const WalkEngineConfig& c) {
 WalkEngineConfig default_walk_engine_config() {
   WalkEngineConfig c;
   c.walk = params::defaults<control::WalkParams>();
-  c.estimator = params::defaults<estimation::EstimatorParams>();
   c.machine = params::defaults<WalkMachineParams>();
   // Arms by the sides: shoulder pitch -90 deg (0 points forward), slightly out and bent.
   c.left_arm_posture = {deg_to_rad(-90.0), deg_to_rad(8.0), 0.0, deg_to_rad(-15.0)};
@@ -202,7 +201,7 @@ void WalkEngine::set_command(const WalkCommand& command, bool walk) {
 
 const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& perception) {
   perceive(perception);                                            // Perception -> estimator input (FK, IMU, loads)
-  telemetry_.estimate = estimation::step(estimator_in_, config_.estimator, estimator_ws_);  // estimate
+  telemetry_.estimate = estimation::step(estimator_in_, config_.machine.estimator, estimator_ws_);  // estimate
   telemetry_.command = command_filter_.step(command_target_, kCycle_s);                       // walk command, smoothed
   if (recovery_steps_left_ > 0) {
     // From the Emergency's entry to the second step after it. The crouch leaves the feet where

@@ -64,6 +64,7 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
 
   Block servo = m.block("joint_servo", "Joint servo: IK targets -> hinge speeds (control/joint_servo.hpp).");
   control::declare_block(servo, p.servo);
+  estimation::declare_params(m, p.estimator);  // walk_machine.estimator
 
   Block pol = m.block("policy", "Residual policy (arm residuals and COM height).");
   pol.text("file", p.policy_file,

@@ -39,8 +39,9 @@ struct CycleRow {
   bool fallen = false;
   std::size_t frozen_joints = 0;  // GroundTruth::frozen_joints (the self-collision freeze)
   // The attitude estimate's error, torso frame: the rotation vector (small angle, about x then
-  // y) that turns the estimated up onto the true one. +x: the torso leans further left than
-  // estimated; +y: further forward.
+  // y) that turns the estimated up onto the true one at the time of the perception the estimate
+  // came from (the row's other truths are a cycle later, after the step). +x: the torso leans
+  // further left than estimated; +y: further forward.
   double tilt_error_x_rad = 0.0, tilt_error_y_rad = 0.0;
   bool attitude_corrected = false;  // EstimatedState::attitude_corrected
 };

@@ -77,8 +77,7 @@ namespace strider::walk {
 
 struct WalkEngineConfig {
   control::WalkParams walk;             // planners + LQG (params/walk.yaml, the control stage's)
-  estimation::EstimatorParams estimator;
-  WalkMachineParams machine;            // params/walk_machine.yaml
+  WalkMachineParams machine;            // params/walk_machine.yaml (with the estimator's)
   robot::ArmAngles left_arm_posture;    // the right arm takes the mirror image
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // The walk stage's own parameters (file params/walk_machine.yaml): the state machine's
-// Initialize timer and emergency bounds, the command filter, the residual-policy file and the
-// joint servo. The
+// Initialize timer and emergency bounds, the command filter, the residual-policy file, the
+// joint servo and the state estimator's filters. The
 // step and double-support times belong to the planners (params/walk.yaml) and reach the state
 // machine as plain numbers (PhaseTimings).
 
@@ -11,6 +11,7 @@
 
 #include "strider/common/params.hpp"
 #include "strider/control/joint_servo.hpp"
+#include "strider/estimation/state_estimator.hpp"
 #include "strider/walk/state_machine.hpp"
 
 namespace strider::walk {
@@ -37,6 +38,7 @@ struct WalkMachineParams {
   double max_com_correction_m = 0.02;
   double max_lean_correction_rad = 0.087;
   control::JointServoParams servo;  // the walk's joint servo (gain, limit margin)
+  estimation::EstimatorParams estimator;  // the estimation stage's (attitude, support, COM velocity)
 };
 
 void declare_params(params::Block& root, WalkMachineParams& p);
