@@ -22,15 +22,16 @@
 // The correction acts only while the torso is STILL: |gyro| at most still_rate for still_time
 // without a break. A walk never is: its torso rocks at the gait frequency, so walking is gyro
 // integration alone, which does not drift in SimSpark. Measured on the stability course (8
-// episodes of the arms policy, rms tilt error about x / y): with the correction acting on every
-// gated reading at 0.1 /s, 0.39 / 0.71 deg in the first 5 s grew to 1.14 / 1.93 deg after 70 s,
-// because the readings that pass the magnitude gate while walking come from particular phases
-// of the gait and carry its linear acceleration as a bias; with the gyro alone the error stayed
-// at 0.33-0.36 / 0.66-0.73 deg for 150 s (zero mean: the one-step lag of the estimate behind the
-// recorded truth). Still is judged by the gyro alone, so a torso that translates without turning
-// (a sideways hip sway) counts as still, and its linear acceleration reaches the estimate through
-// the low-pass kp / (s + kp): kp stays low (0.1 /s) for that. On the real server's recorded sway
-// (reference/dynamic/sway_type0_k10, 0.58 m/s^2 at 0.4 Hz) kp = 1 /s gave 0.78 deg of tilt error.
+// episodes of the arms policy, rms tilt error about x / y against the true attitude of the same
+// cycle): with the correction acting on every gated reading at 0.1 /s, 0.11 / 0.16 deg in the
+// first 5 s grew to 0.79 / 0.85 deg after 70 s; gated by stillness, 0.02-0.04 deg throughout
+// the 150 s. The drift is the correction's own: the readings that pass the magnitude gate while
+// walking carry the gait's linear acceleration, and do not average it out.
+// Still is judged by the gyro alone, so a torso that translates without turning (a sideways hip
+// sway) counts as still, and its linear acceleration reaches the estimate through the low-pass
+// kp / (s + kp): kp stays low for that. On the real server's recorded sway
+// (reference/dynamic/sway_type0_k10, 0.58 m/s^2 at 0.4 Hz) the tilt error peaks at 0.078 deg with
+// kp = 0.1 /s and at 0.78 deg with 1 /s.
 //
 // The first accepted accelerometer reading initialises the tilt directly (yaw 0); before that the
 // filter integrates the gyro from the identity and reports initialised = false. Re-levelling:
