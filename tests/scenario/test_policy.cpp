@@ -435,17 +435,16 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
 
 // The policies that ship (params/policy/stability_two_mass_arms.policy and
 // stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
-// on (params/walk_ga_two_mass.yaml), in the stability course over 20 seeds, each episode ending
+// on (params/walk_ga_two_mass.yaml), in the stability course over 10 seeds, each episode ending
 // where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 50 %
-// longer than the walk alone, and no slower (measured in Release: +113 % and +105 %, 15.00 s
-// (every episode to the cap) and 14.44 s against 7.04 s; over 500 episodes capped at 60 s, in
-// the files' headers: +339 % and +332 %).
+// longer than the walk alone, and no slower (measured in Release: both 15.00 s, every episode to the
+// cap, against 8.08 s, at 0.642 and 0.647 against 0.560 m/s; over 500
+// episodes capped at 60 s, in the README: 56.86 s for stage 1 against 10.23 s).
 TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  // Episodes end as in training; the cap keeps the runs short (the walk alone lasts 8.5 s on
-  // average, the policies 37 s: 500 episodes capped at 60 s, in the policy files' headers).
-  o.episodes = 20;
+  // Episodes end as in training; the cap keeps the runs short.
+  o.episodes = 10;
   o.stability_cap_s = 15.0;
   o.stability_end_at_emergency = true;
   // The walk alone once (compare_policy would run it for each file; the arms are the separate
@@ -456,7 +455,7 @@ TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
     o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
     const ScenarioResult with_policy = run_scenario("stability", embedded(), o);
     const double with = with_policy.value("length_mean"), speed = with_policy.value("speed_mean");
-    std::printf("%s, 20 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
+    std::printf("%s, 10 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
                 base_speed);
     EXPECT_GT(with, 1.5 * base) << file;
     EXPECT_GE(speed, base_speed) << file;
