@@ -18,6 +18,13 @@ Eigen::Quaterniond exp_map(const Eigen::Vector3d& rotation_vector) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, rotation_vector / angle));
 }
 
+// One cycle of a "held without a break" timer: held_s grows by a cycle while the condition holds
+// and restarts at 0 when it does not; true once it has held for needed_s.
+bool held_for(double& held_s, bool condition, double needed_s) {
+  held_s = condition ? held_s + kCycle_s : 0.0;
+  return condition && held_s >= needed_s - 1e-9;
+}
+
 }  // namespace
 
 void declare_block(params::Block& b, AttitudeFilterParams& p) {
@@ -60,8 +67,7 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
   const bool accel_ok = has_accel && accel.allFinite() &&
                         std::abs(accel_norm / kGravity_m_s2 - 1.0) <= p.accel_gate_ratio;
   const Eigen::Vector3d gyro_ok = gyro.allFinite() ? gyro : Eigen::Vector3d::Zero();
-  s.still_s = gyro_ok.norm() <= p.still_rate_rad_s ? s.still_s + kCycle_s : 0.0;
-  const bool still = s.still_s >= p.still_time_s - 1e-9;
+  const bool still = held_for(s.still_s, gyro_ok.norm() <= p.still_rate_rad_s, p.still_time_s);
 
   // The accelerometer reports the previous step: compare it with the estimate before this
   // cycle's propagation.
@@ -77,13 +83,13 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
       if (still) correction = p.correction_gain_per_s * e;
       out.corrected = still;
       const double disagreement = std::atan2(e.norm(), a_hat.dot(v_hat));
-      s.disagreement_s = disagreement > p.relevel_angle_rad ? s.disagreement_s + kCycle_s : 0.0;
-      if (s.disagreement_s >= p.relevel_time_s - 1e-9) {
+      if (held_for(s.disagreement_s, disagreement > p.relevel_angle_rad, p.relevel_time_s)) {
         // New tilt from the accelerometer, yaw kept: rotate the estimate by the rotation that
         // takes the estimated up onto the measured one (about a horizontal axis).
         s.world_q_torso = (s.world_q_torso * Eigen::Quaterniond::FromTwoVectors(a_hat, v_hat)).normalized();
         correction.setZero();
         s.disagreement_s = 0.0;
+        out.corrected = false;  // reset, not corrected
         out.relevelled = true;
       }
     }
