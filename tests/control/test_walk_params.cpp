@@ -1,6 +1,11 @@
 // params/walk.yaml and params/walk_paper_best.yaml load through the schema, hold the documented
-// values, and build every model's LQG at start-up.
+// values, and build every model's LQG at start-up; params/walk_ga_two_mass_fast.yaml is the tuned
+// walk with a longer step.
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "../planning/model_fixtures.hpp"
 #include "strider/control/walk_params.hpp"
@@ -46,6 +51,27 @@ TEST(WalkParams, PaperBestFileHoldsThePapersTable) {
   EXPECT_NEAR(p.planners.torso_amplitude_rad, deg_to_rad(-1.9195), 1e-15);
   // The tuned step fits the default limits.
   EXPECT_LE(p.planners.default_command.step_length_m, p.planners.footsteps.max_step_length_m);
+}
+
+// The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
+// the GA-tuned walk with a longer step, every other value the same.
+TEST(WalkParams, FastFileIsTheTunedWalkWithALongerStep) {
+  const auto values = [](const char* name) {
+    std::ifstream in(strider::testing::source_dir() / "params" / name);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+      const std::string value = line.substr(0, line.find('#'));
+      if (value.find_first_not_of(' ') != std::string::npos && value.find("step_length_m") == std::string::npos)
+        lines.push_back(value);
+    }
+    return lines;
+  };
+  EXPECT_EQ(values("walk_ga_two_mass_fast.yaml"), values("walk_ga_two_mass.yaml"));
+  const WalkParams tuned = load_file("walk_ga_two_mass.yaml");
+  const WalkParams fast = load_file("walk_ga_two_mass_fast.yaml");
+  EXPECT_DOUBLE_EQ(fast.planners.default_command.step_length_m, 0.09);
+  EXPECT_GT(fast.planners.default_command.step_length_m, tuned.planners.default_command.step_length_m);
+  EXPECT_LE(fast.planners.default_command.step_length_m, fast.planners.footsteps.max_step_length_m);
 }
 
 TEST(WalkParams, BothFilesBuildEveryModelsController) {

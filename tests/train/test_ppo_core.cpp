@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "strider/common/params.hpp"
@@ -163,38 +164,47 @@ TEST(PpoLoss, GradientMatchesFiniteDifferences) {
   EXPECT_GT(checked, 50);
 }
 
+// Each shipped pair: the tuned walk's (ppo.yaml, ppo_stage2.yaml) and the faster walk's
+// (ppo_fast.yaml, ppo_fast_stage2.yaml, scripts/train.sh --fast).
 TEST(TrainConfig, ShippedFilesHoldThePapersSettingsAndStageTwoContinuesStageOne) {
-  const TrainConfig one = load_train_config(strider::testing::source_dir() / "params/train/ppo.yaml");
-  const TrainConfig two = load_train_config(strider::testing::source_dir() / "params/train/ppo_stage2.yaml");
-  for (const TrainConfig* c : {&one, &two}) {
-    EXPECT_EQ(c->ppo.hidden_layers, 2);
-    EXPECT_EQ(c->ppo.hidden_width, 64);
-    EXPECT_DOUBLE_EQ(c->ppo.clip, 0.2);
-    EXPECT_DOUBLE_EQ(c->ppo.entropy_coef, 0.0);
-    EXPECT_EQ(c->ppo.epochs, 10);
-    EXPECT_EQ(c->ppo.minibatch_size, 64);
-    EXPECT_DOUBLE_EQ(c->ppo.learning_rate, 2.5e-4);
-    EXPECT_EQ(c->ppo.steps_per_update, 4096);
-    EXPECT_DOUBLE_EQ(c->ppo.gamma, 0.99);
-    EXPECT_DOUBLE_EQ(c->ppo.gae_lambda, 0.95);
-    // --from needs a checkpoint at the end of stage 1.
-    EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.checkpoint_every_updates), 0);
-    // Evaluated (the best is what scripts/train.sh ships), on checkpoint boundaries, the last update too.
-    EXPECT_GT(c->run.evaluate_every_updates, 0);
-    EXPECT_EQ(c->run.evaluate_every_updates % c->run.checkpoint_every_updates, 0);
-    EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.evaluate_every_updates), 0);
+  const std::pair<const char*, const char*> pairs[] = {{"ppo.yaml", "ppo_stage2.yaml"},
+                                                      {"ppo_fast.yaml", "ppo_fast_stage2.yaml"}};
+  for (const auto& [first, second] : pairs) {
+    SCOPED_TRACE(first);
+    const TrainConfig one = load_train_config(strider::testing::source_dir() / "params/train" / first);
+    const TrainConfig two = load_train_config(strider::testing::source_dir() / "params/train" / second);
+    for (const TrainConfig* c : {&one, &two}) {
+      EXPECT_EQ(c->ppo.hidden_layers, 2);
+      EXPECT_EQ(c->ppo.hidden_width, 64);
+      EXPECT_DOUBLE_EQ(c->ppo.clip, 0.2);
+      EXPECT_DOUBLE_EQ(c->ppo.entropy_coef, 0.0);
+      EXPECT_EQ(c->ppo.epochs, 10);
+      EXPECT_EQ(c->ppo.minibatch_size, 64);
+      EXPECT_DOUBLE_EQ(c->ppo.learning_rate, 2.5e-4);
+      EXPECT_EQ(c->ppo.steps_per_update, 4096);
+      EXPECT_DOUBLE_EQ(c->ppo.gamma, 0.99);
+      EXPECT_DOUBLE_EQ(c->ppo.gae_lambda, 0.95);
+      // --from needs a checkpoint at the end of stage 1.
+      EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.checkpoint_every_updates), 0);
+      // Evaluated (the best is what scripts/train.sh keeps), on checkpoint boundaries, the last update too.
+      EXPECT_GT(c->run.evaluate_every_updates, 0);
+      EXPECT_EQ(c->run.evaluate_every_updates % c->run.checkpoint_every_updates, 0);
+      EXPECT_EQ(c->run.total_steps % (c->ppo.steps_per_update * c->run.evaluate_every_updates), 0);
+    }
+    EXPECT_EQ(one.stability.stage, TrainStage::Arms);
+    EXPECT_EQ(two.stability.stage, TrainStage::ArmsComHeight);
+    // Both stages stop an update early past their KL bound (the paper runs every epoch; the
+    // measurements that made the change are in ppo.yaml and ppo_stage2.yaml).
+    EXPECT_GT(one.ppo.target_kl, 0.0);
+    EXPECT_GT(two.ppo.target_kl, 0.0);
+    // Stage 2 starts exploring the COM height below the arms' starting std (stage 1 never trained
+    // that output; the measurements are in ppo_stage2.yaml).
+    EXPECT_LT(two.stability.com_height_init_log_std, two.ppo.init_log_std);
+    // Stage 2 reads stage 1's network: the same arm outputs mean the same residuals, and it
+    // ends its episodes by the same rule.
+    EXPECT_EQ(one.stability.arm_residual_scale_rad, two.stability.arm_residual_scale_rad);
+    EXPECT_EQ(one.stability.walk_emergency, two.stability.walk_emergency);
   }
-  EXPECT_EQ(one.stability.stage, TrainStage::Arms);
-  EXPECT_EQ(two.stability.stage, TrainStage::ArmsComHeight);
-  // Both stages stop an update early past their KL bound (the paper runs every epoch; the
-  // measurements that made the change are in the two files).
-  EXPECT_GT(one.ppo.target_kl, 0.0);
-  EXPECT_GT(two.ppo.target_kl, 0.0);
-  // Stage 2 starts exploring the COM height below the arms' starting std (stage 1 never trained
-  // that output; the measurements are in ppo_stage2.yaml).
-  EXPECT_LT(two.stability.com_height_init_log_std, two.ppo.init_log_std);
-  // Stage 2 reads stage 1's network: the same arm outputs mean the same residuals.
-  EXPECT_EQ(one.stability.arm_residual_scale_rad, two.stability.arm_residual_scale_rad);
 }
 
 TEST(TrainConfig, OutOfRangeValueNamesFileKeyValueAndRange) {

@@ -1,0 +1,49 @@
+# strider-train: PPO on the stability scenario, stage 1 (the arms) on the faster walk
+# (params/walk_ga_two_mass_fast.yaml, a 0.09 m step: 0.844 m/s commanded; scripts/train.sh --fast,
+# then ppo_fast_stage2.yaml). Every value as in ppo.yaml but walk_emergency and total_steps: on
+# this walk the walk's own Emergency trigger fires within 1.5 s (the mean action's first
+# evaluation, ending as in ppo.yaml), long before it falls, so its episodes end at a fall or a
+# freeze only, the paper's rule.
+# Measured: 4.9M steps in 2217 s on 2 cores; the best evaluation (best/) at update 840 (3.44M
+# steps, 21.47 s on its 24 episodes). 100 episodes of strider-scenario stability --params
+# params/walk_ga_two_mass_fast.yaml --no-emergency --stability-cap-s 3600 (seed 1): the walk alone
+# 9.96 +- 10.07 s, 0.509 m/s; best/ 18.29 +- 16.57 s, 0.620 m/s (+83.6 %, +21.8 %). Slower than
+# the policies trained on the tuned walk's own 0.0826 m step (0.652 m/s): see README.
+# Schema and ranges: src/train/ppo_config.cpp.
+ppo:
+  hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
+  hidden_width: 64
+  init_log_std: -1.0        # Gaussian log std at the start (raw output units, state independent)
+  learning_rate: 2.5e-4     # Adam, constant
+  adam_epsilon: 1.0e-5
+  epochs: 10
+  minibatch_size: 64
+  steps_per_update: 4096
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip: 0.2
+  entropy_coef: 0.0         # no entropy bonus
+  value_coef: 0.5
+  max_grad_norm: 0.5
+  normalize_advantages: true
+  observation_clip: 10.0
+  target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
+run:
+  seed: 1
+  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps
+  environments: 8
+  threads: 2
+  checkpoint_every_updates: 10
+  evaluate_every_updates: 40   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
+  evaluate_episodes: 24
+  evaluate_cap_s: 60.0
+stability:
+  stage: arms               # arms (stage 1) | arms_com_height (stage 2)
+  arm_residual_scale_rad: 0.2
+  com_height_scale_m: 0.01
+  episode_cap_s: 30.0
+  robot_type: 0
+  walk_emergency: false     # episodes end at a fall or a freeze only (the paper); true: also where the walk enters Emergency
+  warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start;
+                            # 40 s for 0.98M steps on from best/ did no better, see README)
+  com_height_init_log_std: -1.0  # stage 2 only (the COM output is off in stage 1 and keeps its start)

@@ -1,0 +1,42 @@
+# The GA-tuned two-mass walk (params/walk_ga_two_mass.yaml) with a longer step: 0.09 m instead of
+# the tuned 0.0826 m, every other value the same. Its commanded speed is 0.09 m per 0.1067 s step,
+# 0.844 m/s (the tuned walk's 0.775 m/s). The walk alone falls sooner on it and reaches less of its
+# command; it is the walk the faster residual policies are trained on (params/train/ppo_fast.yaml).
+walk:
+  model: two_mass
+  single_support_s: 0.10666196219193735
+  double_support_s: 0.0
+  footstep:
+    nominal_foot_distance_m: 0.1
+    max_step_length_m: 0.1
+    max_step_width_m: 0.05
+    max_step_angle_deg: 20.0
+    min_foot_distance_m: 0.08
+    max_foot_distance_m: 0.2
+    sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
+  swing:
+    height_m: 0.030770951815108652
+  com:
+    height_m: 0.24
+    amplitude_m: 0.00054692943361857142
+    phase_deg: 0.0
+  torso:
+    inclination_deg: 0.97698868890524526
+    amplitude_deg: -1.0998886901537444
+    phase_deg: 90.0
+    sway_amplitude_deg: 0.0
+    sway_phase_deg: 90.0
+  arms:
+    offset_deg: 0.0
+    amplitude_deg: 0.0
+    phase_deg: 0.0
+  command:
+    step_length_m: 0.09
+    step_width_m: -0.029382876134343778
+    step_angle_deg: -0.88161455895795315
+  lqg:
+    state_weight: [1.0, 0.1, 1.0, 0.1]
+    integral_weight: [1.0, 1.0]
+    input_weight: [1.0, 1e-04]
+    process_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]
+    measurement_noise_variance: [1e-06, 0.0001, 1e-06, 0.0001]
