@@ -1,20 +1,20 @@
 # strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 1: the arms.
-# The ppo block holds the paper's settings but for target_kl. Measured over 500 episodes of
-# strider-scenario stability (seed 1, ending as in training, cap 60 s; the walk alone 8.49 s):
+# The ppo block holds the paper's settings but for target_kl. Measured when the estimator's
+# attitude estimate still drifted over an episode (500 episodes of strider-scenario stability,
+# seed 1, ending as in training, cap 60 s; the walk alone 8.49 s then):
 # - with every epoch run the KL per update grew to 0.2 as the exploration std shrank to 0.09 and
 #   the policy got worse after 0.8M steps (100 episodes: 14.9 s at 0.76M, 10.5 s at 1.56M);
 # - at target_kl 0.05 the whole budget gave 29.98 s in one run and 15.25 s in a second, whose only
-#   difference was the last observation of the episodes that end at an Emergency (the walk's
-#   Emergency crouch changed in between); that second run had 15.96 s at 4.9M;
-# - at 0.02 (this file) 31.29 s (+269 %); the exploration std ended at 0.29 (0.16 at 0.05), and
-#   the training episodes led both runs at 0.05 from 2.5M steps on.
-# - that run's policy swings from evaluation to evaluation (24 episodes of the mean action every
-#   40 updates, cap 60 s: 25.43 s at 3.1M, 31.18 s at 4.9M, 35.41 s at 7.7M, 30.55 s at the end);
-#   the best of them (best/, which scripts/train.sh ships) gives 37.27 s (+339 %) over the 500
-#   episodes. The evaluations leave the training as it was (the last policy is the one above,
-#   weight for weight) and took 370 s (3.0-10.2 s each) of its 4055 s on a slower machine.
+#   difference was the last observation of the episodes that end at an Emergency;
+# - at 0.02 (this file) 31.29 s; the exploration std ended at 0.29 (0.16 at 0.05).
+# The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/, on the
+# drift-free estimate: 4.9M steps in 2483 s on 2 cores, evaluations of the mean action every 40
+# updates (24 episodes, cap 120 s; at 60 s they saturated) rising from 15.87 s at 0.16M steps to
+# 77.00 s at 1.97M and 88.82 s at 4.1M (the best, at 2080 s), swinging between 45 and 83 s in
+# between. The evaluations leave the training as it was (the last policy is the same, weight for
+# weight). Its results are in the policy file's header and the README.
+# scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
-# scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its network.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
   hidden_width: 64
@@ -35,13 +35,13 @@ ppo:
   target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 9830400     # 240 checkpoint intervals of 10 updates x 4096 steps (26 min on 2 cores)
+  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps (41 min on 2 cores)
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
   evaluate_every_updates: 40   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
   evaluate_episodes: 24
-  evaluate_cap_s: 60.0
+  evaluate_cap_s: 120.0
 stability:
   stage: arms               # arms (stage 1) | arms_com_height (stage 2)
   arm_residual_scale_rad: 0.2

@@ -1,6 +1,6 @@
 # strider-train: PPO on the stability scenario, stage 1 (the arms) on the faster walk
 # (params/walk_ga_two_mass_fast.yaml, a 0.09 m step: 0.844 m/s commanded; scripts/train.sh --fast,
-# then ppo_fast_stage2.yaml). Every value as in ppo.yaml but walk_emergency and total_steps: on
+# then ppo_fast_stage2.yaml). Every value as in ppo.yaml but walk_emergency and evaluate_cap_s (60 s): on
 # this walk the walk's own Emergency trigger fires within 1.5 s (the mean action's first
 # evaluation, ending as in ppo.yaml), long before it falls, so its episodes end at a fall or a
 # freeze only, the paper's rule.
@@ -8,7 +8,7 @@
 # steps, 21.47 s on its 24 episodes). 100 episodes of strider-scenario stability --params
 # params/walk_ga_two_mass_fast.yaml --no-emergency --stability-cap-s 3600 (seed 1): the walk alone
 # 9.96 +- 10.07 s, 0.509 m/s; best/ 18.29 +- 16.57 s, 0.620 m/s (+83.6 %, +21.8 %). Slower than
-# the policies trained on the tuned walk's own 0.0826 m step (0.652 m/s): see README.
+# the policies trained on the tuned walk's own 0.0826 m step (0.645 and 0.655 m/s): see README.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)

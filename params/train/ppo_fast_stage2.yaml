@@ -1,7 +1,7 @@
 # strider-train: PPO on the stability scenario, stage 2 on the faster walk (params/walk_ga_two_mass_fast.yaml):
 # arms and COM height, from stage 1's best/ (params/train/ppo_fast.yaml; scripts/train.sh --fast).
 # Every value as in ppo_stage2.yaml but walk_emergency (episodes end at a fall or a freeze only, as
-# in ppo_fast.yaml) and total_steps. Measured: 0.49M steps in 204 s on 2 cores; the best
+# in ppo_fast.yaml) and evaluate_cap_s (60 s). Measured: 0.49M steps in 204 s on 2 cores; the best
 # evaluation (best/) is the last, at update 120 (24.30 s on its 24 episodes). 100 episodes of
 # strider-scenario stability --params params/walk_ga_two_mass_fast.yaml --no-emergency
 # --stability-cap-s 3600 (seed 1): the walk alone 9.96 +- 10.07 s, 0.509 m/s; best/ 23.53 +- 13.49

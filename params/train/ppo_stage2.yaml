@@ -1,19 +1,16 @@
 # strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 2: arms and COM height,
-# started from stage 1's network (strider-train --from STAGE1/checkpoint).
+# started from stage 1's network (strider-train --from STAGE1/best).
 # The ppo block holds the paper's settings but for target_kl, and the COM step is 0.01 m per output
 # unit. Stage 1 leaves the COM output at its starting log std of -1 (0.37 units, 3.7 mm per step),
 # which halved the training episodes at once; stage 2 starts it at -2 (com_height_init_log_std;
-# -3 did no better). Measured over 500 episodes of strider-scenario stability (seed 1, ending as
-# in training, cap 60 s):
-# - from the stage 1 shipped before (29.98 s, at target_kl 0.05), 2.46M steps gave 31.87 s at
-#   target_kl 0.01, 25.82 s at 0.02 and 22.69 s at 0.05 (at 0.05, on 100 episodes, 1M and 4.9M
-#   steps did worse than 2.46M);
-# - from stage 1's last policy (31.29 s, at 0.02), at 0.01: 25.70 s after 0.98M steps and 23.28 s
-#   after 2.46M (the training episodes peaked near 0.6M and declined as the exploration std grew
-#   from 0.29 to 0.34). Here stage 2 trails its stage 1; it runs 0.98M steps, the better of the two;
-# - from stage 1's best/ (37.27 s, which scripts/train.sh starts from), the first evaluation, after
-#   82k steps, is the run's best (36.16 s on its 24 episodes; later ones 16-26 s) and gives 36.69 s
-#   (+332 %) over the 500 episodes: best/, which scripts/train.sh ships.
+# -3 did no better). Measured when the attitude estimate still drifted (500 episodes, seed 1,
+# ending as in training, cap 60 s): from a stage 1 of 29.98 s, 2.46M steps gave 31.87 s at
+# target_kl 0.01 (this file), 25.82 s at 0.02 and 22.69 s at 0.05; later evaluations of a run
+# fell below its first ones, so the stage is short.
+# The shipped policy (params/policy/stability_two_mass.policy) is this file's best/ from stage 1's
+# best/, on the drift-free estimate: 0.49M steps in 333 s on 2 cores, evaluations every 20 updates
+# (24 episodes, cap 120 s) of 103.10, 83.97, 71.02, 108.83 (the best, at update 80: 0.33M steps,
+# 232 s), 60.27 and 95.47 s.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -35,13 +32,13 @@ ppo:
   target_kl: 0.01           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 983040      # 24 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 491520      # 12 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
   evaluate_every_updates: 20   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
   evaluate_episodes: 24
-  evaluate_cap_s: 60.0
+  evaluate_cap_s: 120.0
 stability:
   stage: arms_com_height    # arms (stage 1) | arms_com_height (stage 2)
   arm_residual_scale_rad: 0.2

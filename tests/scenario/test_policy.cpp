@@ -437,9 +437,9 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
 // stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
 // on (params/walk_ga_two_mass.yaml), in the stability course over 10 seeds, each episode ending
 // where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 50 %
-// longer than the walk alone, and no slower (measured in Release: both 15.00 s, every episode to the
-// cap, against 8.08 s, at 0.642 and 0.647 against 0.560 m/s; over 500
-// episodes capped at 60 s, in the README: 56.86 s for stage 1 against 10.23 s).
+// longer than the walk alone, and no slower (measured in Release: 14.34 and 15.00 s, stage 2's every
+// episode to the cap, against 8.08 s, at 0.636 and 0.642 against 0.560 m/s; over 200 episodes on
+// the paper's rule, in the README: 150.28 and 199.90 s against 12.95 s).
 TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
