@@ -1,9 +1,9 @@
 # strider-train: PPO on the stability scenario, stage 1 (the arms) on the faster walk
 # (params/walk_ga_two_mass_fast.yaml, a 0.09 m step: 0.844 m/s commanded; scripts/train.sh --fast,
-# then ppo_fast_stage2.yaml). Every value as in ppo.yaml but walk_emergency and evaluate_cap_s (60 s): on
-# this walk the walk's own Emergency trigger fires within 1.5 s (the mean action's first
-# evaluation, ending as in ppo.yaml), long before it falls, so its episodes end at a fall or a
-# freeze only, the paper's rule.
+# then ppo_fast_stage2.yaml). Every value as in ppo.yaml but walk_emergency and evaluate_cap_s
+# (60 s): on this walk the walk's own Emergency trigger fires within 1.5 s (the mean action's
+# first evaluation, ending as in ppo.yaml), long before it falls, so its episodes end at a fall
+# or a freeze only, the paper's rule.
 # Measured: 4.9M steps in 2217 s on 2 cores; the best evaluation (best/) at update 840 (3.44M
 # steps, 21.47 s on its 24 episodes). 100 episodes of strider-scenario stability --params
 # params/walk_ga_two_mass_fast.yaml --no-emergency --stability-cap-s 3600 (seed 1): the walk alone
