@@ -8,11 +8,10 @@
 #   difference was the last observation of the episodes that end at an Emergency;
 # - at 0.02 (this file) 31.29 s; the exploration std ended at 0.29 (0.16 at 0.05).
 # The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/, on the
-# drift-free estimate: 4.9M steps in 2483 s on 2 cores, evaluations of the mean action every 40
-# updates (24 episodes, cap 120 s, which their means passed 60 s of) rising from 15.87 s at 0.16M to
-# 77.00 s at 1.97M and 88.82 s at 4.1M (the best, at 2080 s), swinging between 45 and 83 s
-# around it. The evaluations leave the training as it was (the last policy is the same, weight for
-# weight). Its results are in the policy file's header and the README.
+# drift-free estimate: 4.9M steps in 2483 s on 2 cores. The evaluations of the mean action (every
+# 40 updates, 24 episodes, cap 120 s) rise from 15.87 s at 0.16M steps to 77.00 s at 1.97M and
+# 88.82 s at 4.1M (the best, at 2080 s), and swing between 45 and 83 s around it. The evaluations leave the training as it was (the last policy is
+# the same, weight for weight). Its results are in the policy file's header and the README.
 # scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
