@@ -80,17 +80,16 @@ AttitudeFilterOutput attitude_step(const Eigen::Vector3d& gyro, const Eigen::Vec
     } else {
       const Eigen::Vector3d v_hat = s.world_q_torso.conjugate() * Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d e = a_hat.cross(v_hat);
-      if (still) correction = p.correction_gain_per_s * e;
-      out.corrected = still;
       const double disagreement = std::atan2(e.norm(), a_hat.dot(v_hat));
       if (held_for(s.disagreement_s, disagreement > p.relevel_angle_rad, p.relevel_time_s)) {
         // New tilt from the accelerometer, yaw kept: rotate the estimate by the rotation that
         // takes the estimated up onto the measured one (about a horizontal axis).
         s.world_q_torso = (s.world_q_torso * Eigen::Quaterniond::FromTwoVectors(a_hat, v_hat)).normalized();
-        correction.setZero();
         s.disagreement_s = 0.0;
-        out.corrected = false;  // reset, not corrected
         out.relevelled = true;
+      } else if (still) {
+        correction = p.correction_gain_per_s * e;
+        out.corrected = true;
       }
     }
   } else {
