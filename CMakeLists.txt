@@ -21,6 +21,16 @@ option(STRIDER_TESTS "Build the tests" ON)
 set(STRIDER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Reference data: simspark/ (facts, model files, captures, reference runs) and paper/")
 
+# The league's server for the real-server tests and tools (scripts/build-rcssserver3d.sh).
+if(DEFINED ENV{STRIDER_RCSSSERVER3D})
+  set(strider_rcss_default "$ENV{STRIDER_RCSSSERVER3D}")
+elseif(DEFINED ENV{XDG_CACHE_HOME})
+  set(strider_rcss_default "$ENV{XDG_CACHE_HOME}/strider/rcssserver3d")
+else()
+  set(strider_rcss_default "$ENV{HOME}/.cache/strider/rcssserver3d")
+endif()
+set(STRIDER_RCSSSERVER3D "${strider_rcss_default}" CACHE PATH "rcssserver3d install prefix (scripts/build-rcssserver3d.sh)")
+
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(Strider)
 

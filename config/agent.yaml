@@ -23,8 +23,10 @@ agent:
   team: "Strider"
   # Player number; 0 lets the server pick (--unum). (integer in [0, 11], default 0)
   unum: 0
-  # NAO type 0-4 (--type). (integer in [0, 4], default 0)
+  # NAO type 0-4 of a player whose number the server picks (unum 0). (integer in [0, 4], default 0)
   robot_type: 0
+  # NAO type 0-4 of each player, by unum 1-11 (--type overrides): the server fields at most 7 robots of one type per team, at least 3 types in a team of 11 and no two types above 9 together (types 2 and 4 have type 0's legs). (list of 11 reals, each in [0.0, 4.0])
+  robot_types: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0, 4.0, 4.0]
   # Scene file the server builds the robot from. (string, default "rsg/agent/nao/nao_hetero.rsg")
   rsg: "rsg/agent/nao/nao_hetero.rsg"
   # Robot description (joint limits, speeds); relative to this file's folder. (string, default "robots/nao.yaml")

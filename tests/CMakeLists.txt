@@ -9,7 +9,8 @@ add_library(strider::testing ALIAS strider_testing)
 target_include_directories(strider_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(strider_testing INTERFACE
   STRIDER_SHARED_DIR="${STRIDER_SHARED_DIR}"
-  STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  STRIDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRIDER_RCSSSERVER3D="${STRIDER_RCSSSERVER3D}")
 
 # strider::test_allocation_counter: counting replacements of the global operator new/delete
 # (support/allocation_counter.hpp) for tests that prove a code path does not allocate. An OBJECT

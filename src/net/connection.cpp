@@ -1,5 +1,6 @@
 #include "strider/net/connection.hpp"
 
+#include <stdexcept>
 #include <sys/ioctl.h>
 
 #include <cstring>
@@ -150,6 +151,11 @@ void Connection::send(std::string_view payload) {
 std::string_view Connection::receive() { return impl_->receive(impl_->options.read_timeout_s); }
 std::string_view Connection::receive(double timeout_s) { return impl_->receive(timeout_s); }
 std::size_t Connection::frames_skipped() const { return impl_->skipped; }
+void Connection::set_keep_newest(bool on) {
+  if (on && !impl_->latest)
+    throw std::logic_error("Connection::set_keep_newest: the connection was opened without keep_newest");
+  impl_->options.keep_newest = on;
+}
 const std::string& Connection::peer() const { return impl_->peer; }
 
 void Connection::close() {

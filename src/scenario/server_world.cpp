@@ -32,6 +32,8 @@ constexpr double kZeroPoseGain_1_s = 20.0;  // joint speed per rad of angle whil
 constexpr double kWakeSpeed_rad_s = 0.01;   // added to every joint for one cycle: 0.2 mrad
 // On loopback a cycle's monitor message follows its perception within a millisecond or two.
 constexpr double kSkippedCycleWait_s = 0.02;
+// Perceptions answered after the init before the number must have come (both servers: 2).
+constexpr int kMaxInitRounds = 10;
 
 bool is_nd(const sexp::Node& n) { return n.is_list() && n.head() == "nd"; }
 
@@ -245,8 +247,10 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
   init.init->team_name.assign(options.team);
   init.syn = true;
   send_agent(init);
-  // The server counts an agent's first cycles as synced and steps without waiting: read until
-  // it waits for us (no perception for a while), keeping the number it gave the robot.
+  // Both servers step a cycle or two without waiting once a robot is built, and announce the
+  // number in the second perception after the init (rcssserver3d: about 1 s apart while it
+  // builds the robot). So: read until the agent port is quiet, and answer the newest perception
+  // with (syn) until one carries the number; never two (syn) for one perception.
   std::optional<int> unum;
   std::optional<protocol::TeamSide> side;
   const auto note = [&](std::string_view frame) {
@@ -255,10 +259,18 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
     if (perception_.game.unum) unum = perception_.game.unum;
     if (perception_.game.team_side) side = perception_.game.team_side;
   };
-  note(l.agent.receive(options.timeout_s));
-  l.agent.receive_until_silent(options.sync_catch_up_s, 199, note);
+  for (int round = 0; round < kMaxInitRounds && !(unum && side); ++round) {
+    note(l.agent.receive(options.timeout_s));
+    l.agent.receive_until_silent(options.sync_catch_up_s, 199, note);
+    if (unum && side) break;
+    protocol::EffectorCommand syn;
+    syn.syn = true;
+    send_agent(syn);
+  }
   if (!unum || !side)
-    throw std::runtime_error("ServerWorld: the server at " + l.agent.peer() + " did not give the robot a number");
+    throw std::runtime_error("ServerWorld: the server at " + l.agent.peer() + " gave the robot no number within " +
+                             std::to_string(kMaxInitRounds) + " cycles (its team may be full, or its robot type over the "
+                             "server's limits)");
   unum_ = *unum;
   side_ = *side;
   l.reader.set_robot(unum_, side_);

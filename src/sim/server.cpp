@@ -1,6 +1,7 @@
 #include "strider/sim/server.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <chrono>
 #include <optional>
@@ -20,16 +21,30 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using protocol::TeamSide;
 
-constexpr int kSyncGraceCycles = 5;        // an agent's first cycles count as synced
+// rcssserver3d (measured, sync mode; tests/sim/test_session_start.cpp): a new robot's first
+// perception comes with the third step after its (scene) was read, and the server does not wait
+// for that agent's (syn) before the fourth; from then on it does. Alone on the server, the
+// agent therefore gets two perceptions of consecutive cycles unasked, and then none until it
+// answers.
+constexpr int kSilentSteps = 2;
+constexpr int kSyncGraceCycles = 4;
 constexpr double kPollSlice_s = 0.002;     // longest single wait, so both ports stay served
 constexpr std::chrono::microseconds kCycle{20'000};
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
+// An (init ...) waiting for its cycle: the server realises it as an action, one cycle late like
+// every effector, so its number shows in the second perception after the one it answered.
+struct PendingInit {
+  protocol::TeamName team;
+  int unum = 0;
+};
+
 struct Agent {
   net::ClientId client;
   std::optional<RobotIndex> robot;
-  int cycles = 0;        // perceptions received since the robot was created
+  std::optional<PendingInit> init;
+  int cycles = 0;        // steps since the robot was created
   bool synced = false;   // (syn) since the last step
   Clock::time_point last_heard;
 };
@@ -72,8 +87,6 @@ struct Server::Impl {
   std::vector<TrainerCommand> trainer_commands;
   MonitorSnapshot snapshot;
   std::string monitor_text;
-  protocol::TeamName team_left;
-  protocol::TeamName team_right;
   int score_left = 0;
   int score_right = 0;
   bool quit = false;
@@ -131,18 +144,6 @@ struct Server::Impl {
     if (a.robot) agent_port.send(a.client, world.perception_text(*a.robot));
   }
 
-  std::optional<TeamSide> side_for_team(std::string_view name) {
-    if (team_left.empty() || team_left == name) {
-      team_left.assign(name);
-      return TeamSide::Left;
-    }
-    if (team_right.empty() || team_right == name) {
-      team_right.assign(name);
-      return TeamSide::Right;
-    }
-    return std::nullopt;  // a third team: the server refuses it
-  }
-
   void handle_agent_frame(Agent& a, std::string_view message) {
     a.last_heard = Clock::now();
     if (agent_doc.parse(message)) {
@@ -163,7 +164,7 @@ struct Server::Impl {
         a.cycles = 0;
         created = true;
       } else if (name == "init") {
-        if (!a.robot || world.team_side(*a.robot)) {
+        if (!a.robot || world.team_side(*a.robot) || a.init) {
           ++stats.ignored_agent_messages;
           continue;
         }
@@ -174,25 +175,25 @@ struct Server::Impl {
           if (q.head() == "unum" && sexp::to_int(q.child(1), unum)) unum = 0;
           if (q.head() == "teamname") team = q.child(1).text();
         }
-        const auto side = team.empty() ? std::nullopt : side_for_team(team);
-        if (!side || unum < 0) {
+        if (team.empty() || unum < 0) {
           ++stats.ignored_agent_messages;
           continue;
         }
-        world.init_robot(*a.robot, *side, team, unum);
+        a.init = PendingInit{};
+        a.init->team.assign(team);
+        a.init->unum = unum;
       } else if (name == "syn") {
         a.synced = true;
       }
     }
     // Everything else is effectors, read by the World as the server reads them.
     if (a.robot && !created) world.set_command_text(*a.robot, message);
-    if (created) send_perception(a);  // the first perception comes at once
   }
 
   void handle_agent_event(const net::ServerEvent& e) {
     switch (e.kind) {
       case net::ServerEventKind::Connected:
-        agents.push_back(Agent{e.client, std::nullopt, 0, false, Clock::now()});
+        agents.push_back(Agent{e.client, std::nullopt, std::nullopt, 0, false, Clock::now()});
         ++stats.agents_connected;
         break;
       case net::ServerEventKind::Frame:
@@ -213,8 +214,8 @@ struct Server::Impl {
     g.play_mode = world.play_mode();
     g.score_left = score_left;
     g.score_right = score_right;
-    g.team_left = team_left;
-    g.team_right = team_right;
+    g.team_left.assign(world.referee().team_name(TeamSide::Left));
+    g.team_right.assign(world.referee().team_name(TeamSide::Right));
     snapshot.world_T_ball = Eigen::Isometry3d(Eigen::Translation3d(world.ball()));
     snapshot.robots.resize(world.robot_count());
     for (RobotIndex r = 0; r < world.robot_count(); ++r) {
@@ -330,7 +331,17 @@ struct Server::Impl {
       if (!a.robot) continue;
       a.synced = false;
       ++a.cycles;
-      send_perception(a);
+      if (a.cycles > kSilentSteps) send_perception(a);
+    }
+    // Inits that came before this step act now: the next perception announces the number.
+    for (Agent& a : agents) {
+      if (!a.robot || !a.init) continue;
+      const Admission admission = world.init_robot(*a.robot, a.init->team.view(), a.init->unum);
+      if (!admission.admitted) {
+        ++stats.inits_refused;
+        std::fprintf(stderr, "strider-sim: init refused: %s\n", admission.refusal.c_str());
+      }
+      a.init.reset();
     }
     if (!monitors.empty() && stats.cycles % static_cast<std::uint64_t>(options.monitor_interval_cycles) == 0) {
       fill_snapshot();

@@ -35,13 +35,18 @@
 // Ball (ball.rsg): 0.026 kg sphere of radius 0.042, drag 0.018 / 0.00004 with the stillness
 //   decelerator (factor 1.5, base 3), contact handler bounce 0.8 (from 0.8 m/s), slip 4, soft
 //   ERP 0.5, soft CFM 0.05, mixed with the other surface as above.
-// Init (InitEffector, GameStateAspect): start slot left (-14.2, 9.2 - 1.2 k, 0.4), right
-//   (14.2, 9.2 - 1.2 k, 0.4), orientation -90 (left) / 90 (right).
-// Self-collision (BoxCollider::CheckCollisions + the SC freeze lists): while the game runs, two
-//   overlapping named boxes of one robot (a pair not excluded by addNotCollideWithColliderName)
-//   freeze the joints listed on both for 1 s: their commands are realized as speed 0. (The
-//   caller of CheckCollisions is not in the sources at hand; the arms' unnamed boxes are left
-//   out because the server's arms recording overlaps a lower arm with a thigh without a freeze.)
+// Init (InitEffector, GameStateAspect): the Referee's (referee.hpp: sides, numbers, the robot
+//   type limits, start slots), then MoveAndRotateAgent to the slot it gives.
+// Self-collision (SoccerRuleAspect::AutomaticSimpleReferee, AnalyseSelfCollisionFouls,
+//   UpdateSelfCollisions; BoxCollider::CheckCollisions; docs/notes_self_collision.md): after the
+//   step and the game clock, unless the game is paused (BeforeKickOff, Goal_Left/Right; GameOver
+//   is not), every pair of box colliders of each robot on a team, arms included, is tested, except
+//   where the later box (scene order) names the earlier in addNotCollideWithColliderName. The test
+//   is the server's, in float: tolerance 0.04 on each of the 15 axes, not normalised, so boxes
+//   with a parallel pair of axes never collide (the sagittal arm swing of arms_type0_k10 never
+//   does). A colliding pair freezes each joint on the two boxes' addSCFreezeJointEffName lists
+//   not frozen in the last 3 s: 1 s of commands realized as speed 0, then 2 s of immunity. The
+//   memory is per (team, uniform number) and joint, in float game time; a pause clears it.
 #include "strider/sim/world.hpp"
 
 #include <algorithm>
@@ -61,6 +66,7 @@
 #include "strider/common/units.hpp"
 #include "strider/protocol/effector_reader.hpp"
 #include "strider/protocol/perception_writer.hpp"
+#include "strider/sim/referee.hpp"
 #include "strider/sim/vision.hpp"
 
 namespace strider::sim {
@@ -78,7 +84,9 @@ const double kSurfaceLayer_m = static_cast<double>(0.001f);
 constexpr int kMaxContactsPerPair = 4;
 constexpr std::size_t kMaxWorldContacts = 512;
 constexpr std::size_t kMaxFrpContacts = 32;
-constexpr double kFreezeDuration_s = 1.0;
+// naosoccersim.rb:108-109, as the server holds them (float game time).
+constexpr float kSelfCollisionFrozen_s = 1.0f;  // SelfCollisionJointFrozenTime
+constexpr float kSelfCollisionThaw_s = 2.0f;    // SelfCollisionJointThawTime
 constexpr double kAgentRadius_m = 0.4;   // the NAO's AgentRadius (beam height, start slots)
 constexpr double kBeamNoiseXY_m = 0.05;
 constexpr double kBeamNoiseAngle_deg = 10.0;
@@ -227,7 +235,7 @@ struct ColliderSim {
   BodyId body = BodyId::Torso;
   std::optional<protocol::FootSensor> frp;  // a touch-perceptor collider feeds this FRP
   bool box = false;
-  Vec3 half_extent_ss = Vec3::Zero();       // boxes, SimSpark body axes
+  Eigen::Vector3f half_extent_ss = Eigen::Vector3f::Zero();  // boxes, SimSpark body axes (float)
   std::string name;
   std::vector<std::string> not_collide_with;
   JointArray<bool> freeze{};
@@ -287,6 +295,7 @@ struct RobotSim {
   std::array<float, kJointCount> max_speed{};
   std::vector<ColliderSim> colliders;
   std::vector<std::pair<std::size_t, std::size_t>> self_pairs;  // box pairs the SC rule checks
+  std::vector<SelfCollisionPair> self_collisions;  // found by the last check (capacity reserved)
   Actions incoming;
   Actions pending;
   bool has_incoming = false;
@@ -295,7 +304,7 @@ struct RobotSim {
   Vec3 acc_ss = Vec3::Zero();  // torso frame, SimSpark axes
   std::array<FrpAccumulator, protocol::kFootSensorCount> frp{};
   std::array<bool, protocol::kFootSensorCount> has_frp{};
-  JointArray<double> freeze_until_s{};
+  JointArray<bool> joint_disabled{};  // HingeEffector disabled by the self-collision rule
   std::optional<protocol::TeamSide> side;
   protocol::TeamName team;
   int unum = 0;
@@ -329,13 +338,17 @@ struct World::Impl {
   std::array<dContact, kMaxContactsPerPair> scratch{};
   protocol::PlayMode play_mode = protocol::PlayMode::BeforeKickOff;
   double game_time = 0.0;
+  // GameStateAspect::mTime as the server keeps it (float, += 0.02f a cycle): the rule's clock.
+  float game_time_f = 0.0f;
+  bool paused = true;  // GameStateAspect::mGamePaused (true at start, gamestateaspect.cpp:52)
+  // SoccerRuleAspect::lastTimeJointFrozen[unum][team] (soccerruleaspect.h:568): the game time of
+  // each joint's last freeze, kept per (team, uniform number), not per robot; empty = can freeze.
+  std::array<std::array<JointArray<std::optional<float>>, 12>, 2> last_frozen_s{};
   int score_left = 0;
   int score_right = 0;
   std::uint64_t cycle = 0;
   NoiseSource beam_rng;
-  std::array<Vec3, 2> next_slot{Vec3(-kFieldLength_m / 2 + 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m),
-                                Vec3(kFieldLength_m / 2 - 2 * kAgentRadius_m, kFieldWidth_m / 2 - 2 * kAgentRadius_m, kAgentRadius_m)};
-  std::array<std::array<bool, 12>, 2> unum_taken{};
+  Referee referee;
   std::array<Said, kMaxRobots> said{};
   std::size_t said_count = 0;
   std::array<VisiblePlayer, kMaxRobots> visible_players{};
@@ -380,7 +393,7 @@ struct World::Impl {
 
   void remove_robot(RobotIndex index_of) {
     RobotSim& r = robot_at(index_of);
-    if (r.side && r.unum > 0) unum_taken[r.side == protocol::TeamSide::Right ? 1 : 0][static_cast<std::size_t>(r.unum)] = false;
+    if (r.side && r.unum > 0) referee.release(*r.side, r.unum, r.model.type.type);
     for (dJointID j : r.hinge)
       if (j) dJointDestroy(j);
     for (dBodyID b : r.body)
@@ -488,7 +501,7 @@ struct World::Impl {
                 cs.geom = dCreateBox(r.space, static_cast<float>(s.x()), static_cast<float>(s.y()),
                                      static_cast<float>(s.z()));
                 cs.box = true;
-                cs.half_extent_ss = s / 2.0;
+                cs.half_extent_ss = s.cast<float>() * 0.5f;  // GetBoxLengths * 0.5, in float
               } else if constexpr (std::is_same_v<S, robot::SphereShape>) {
                 cs.geom = dCreateSphere(r.space, static_cast<float>(shape.radius_m));
               } else {
@@ -512,22 +525,22 @@ struct World::Impl {
       for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k)
         if (protocol::kFootSensorNames[k] == fs.name) r.has_frp[k] = true;
 
-    // Box pairs for the self-collision rule: every pair of NAMED boxes not excluded by name.
-    // The arms' boxes are unnamed in naoarm.rsg; the server's recording arms_type0_k10 swings
-    // a lower arm through the thigh box without any freeze, so unnamed boxes take no part.
+    // Box pairs for the self-collision rule (SRA:1028-1038): every pair of BoxColliders in scene
+    // order, named or not (the arms' are unnamed), except where the later box's
+    // addNotCollideWithColliderName set holds the earlier one's name (one direction only). Types
+    // 0-3: 11 boxes, 49 pairs; type 4: 13 boxes, 70 pairs.
     for (std::size_t a = 0; a < r.colliders.size(); ++a) {
       for (std::size_t b = a + 1; b < r.colliders.size(); ++b) {
         const auto& ca = r.colliders[a];
         const auto& cb = r.colliders[b];
-        if (!ca.box || !cb.box || ca.name.empty() || cb.name.empty()) continue;
-        auto excluded = [](const ColliderSim& x, const ColliderSim& y) {
-          return !y.name.empty() &&
-                 std::find(x.not_collide_with.begin(), x.not_collide_with.end(), y.name) != x.not_collide_with.end();
-        };
-        if (excluded(ca, cb) || excluded(cb, ca)) continue;
+        if (!ca.box || !cb.box) continue;
+        if (!ca.name.empty() &&
+            std::find(cb.not_collide_with.begin(), cb.not_collide_with.end(), ca.name) != cb.not_collide_with.end())
+          continue;
         r.self_pairs.emplace_back(a, b);
       }
     }
+    r.self_collisions.reserve(r.self_pairs.size());
 
     robots.push_back(std::move(sim));
     const RobotIndex index_of = robots.size() - 1;
@@ -588,15 +601,41 @@ struct World::Impl {
     r.has_incoming = r.has_pending = false;
     r.last_torso_vel = Vec3::Zero();
     r.acc_ss = Vec3::Zero();
-    r.freeze_until_s.fill(0.0);
+    // A fresh start (Strider's episode reset, not a server operation): no freeze, no memory.
+    r.joint_disabled.fill(false);
+    if (auto* memory = rule_memory(r)) memory->fill(std::nullopt);
     r.truth_dirty = true;
   }
 
+  // InitEffector: a refused robot keeps no team and no number and goes to where the referee
+  // says (high above the centre); an admitted one announces both in its next perception.
+  const Admission& apply_admission(RobotSim& r, const Admission& a) {
+    if (a.admitted) {
+      r.side = a.side;
+      r.team.assign(referee.team_name(*a.side));
+      r.unum = a.unum;
+      r.announce = true;
+    }
+    move_and_rotate(r, a.world_p_torso_m, deg_to_rad(a.init_angle_deg));
+    return a;
+  }
+
   // ---- one cycle ----------------------------------------------------------------------------
+  // GameStateAspect::UpdateTime: the game clock runs outside BeforeKickOff and GameOver.
   bool game_running() const {
     return play_mode != protocol::PlayMode::BeforeKickOff && play_mode != protocol::PlayMode::GameOver;
   }
   double now() const { return static_cast<double>(cycle) * kStep_s; }
+
+  // The self-collision rule's memory of the robot's joints; none for a robot without a team and
+  // number (the rule checks only the teams' agents, SoccerBase::GetAgentStates by team).
+  JointArray<std::optional<float>>* rule_memory(const RobotSim& r) {
+    if (!r.side || r.unum < 1 || r.unum >= static_cast<int>(last_frozen_s[0].size())) return nullptr;
+    return &last_frozen_s[*r.side == protocol::TeamSide::Right ? 1 : 0][static_cast<std::size_t>(r.unum)];
+  }
+  const JointArray<std::optional<float>>* rule_memory(const RobotSim& r) const {
+    return const_cast<Impl*>(this)->rule_memory(r);
+  }
 
   void realize_hinges(RobotSim& r, const Actions& a) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -604,7 +643,7 @@ struct World::Impl {
       const float commanded = a.speed[j];
       const float max_speed = r.max_speed[j];
       float v = commanded > 0 ? std::min(commanded, max_speed) : std::max(commanded, -max_speed);
-      if (r.freeze_until_s[j] > now()) v = 0.0f;
+      if (r.joint_disabled[j]) v = 0.0f;  // HingeEffector::Realize: a disabled effector's speed is 0
       const float angle_deg = static_cast<float>(rad_to_deg(dJointGetHingeAngle(r.hinge[j])));
       if (angle_deg < r.hi_stop[j] * 180.0 / std::numbers::pi && angle_deg > r.lo_stop[j] * 180.0 / std::numbers::pi)
         dJointSetHingeParam(r.hinge[j], dParamVel, v);
@@ -758,38 +797,75 @@ struct World::Impl {
     }
   }
 
-  // Separating-axis test of two boxes (BoxCollider::CheckCollisions, tolerance 0).
-  static bool boxes_overlap(const Vec3& pa, const Mat3& ra, const Vec3& ha, const Vec3& pb, const Mat3& rb,
-                            const Vec3& hb) {
-    const Vec3 d = pb - pa;
-    auto separated = [&](const Vec3& axis) {
-      if (axis.squaredNorm() < 1e-20) return false;
-      double reach = 0.0;
-      for (int i = 0; i < 3; ++i) reach += std::abs((ra.col(i) * ha[i]).dot(axis)) + std::abs((rb.col(i) * hb[i]).dot(axis));
-      return std::abs(d.dot(axis)) > reach;
-    };
-    for (int i = 0; i < 3; ++i)
-      if (separated(ra.col(i)) || separated(rb.col(i))) return false;
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k)
-        if (separated(ra.col(i).cross(rb.col(k)))) return false;
-    return true;
+  // A box collider as the rule sees it: its body's pose after the step, in float (the server
+  // tests the Transform copies of the ODE poses, RigidBody::SynchronizeParent).
+  SelfCollisionBox rule_box(const RobotSim& r, const ColliderSim& c) const {
+    dBodyID b = r.body[index(c.body)];
+    return {to_vec(dBodyGetPosition(b)).cast<float>(), to_mat(dBodyGetRotation(b)).cast<float>(), c.half_extent_ss};
   }
 
+  // GameStateAspect::mGamePaused as SoccerRuleAspect::Update's per-mode step leaves it before
+  // the referee runs: set in BeforeKickOff and Goal_* (SRA:2202, 2928), cleared by the other
+  // modes' updates (SRA:2240-2957), kept by offside (whose update does not touch it).
+  void update_paused() {
+    using protocol::PlayMode;
+    switch (play_mode) {
+      case PlayMode::BeforeKickOff:
+      case PlayMode::GoalLeft:
+      case PlayMode::GoalRight:
+        paused = true;
+        break;
+      case PlayMode::OffsideLeft:
+      case PlayMode::OffsideRight:
+      case PlayMode::Unknown:
+        break;
+      default:
+        paused = false;
+    }
+  }
+
+  // AutomaticSimpleReferee's share of the rule (SRA:226-263). Paused: every frozen joint is
+  // enabled and every timer forgotten (UpdateSelfCollisions(true)). Otherwise each team robot's
+  // pairs are tested (AnalyseSelfCollisionFouls, SRA:1001-1151), then the timers run on
+  // (UpdateSelfCollisions(false), SRA:348-360). Times are the float game time.
   void self_collision_rule() {
-    if (!game_running()) return;
+    update_paused();
+    const float now_s = game_time_f;
     for (auto& rp : robots) {
       RobotSim& r = *rp;
+      r.self_collisions.clear();
+      auto* memory = rule_memory(r);
+      if (!memory) continue;
+      if (paused) {
+        for (std::size_t j = 0; j < kJointCount; ++j) {
+          if (!(*memory)[j]) continue;
+          r.joint_disabled[j] = false;
+          (*memory)[j].reset();
+        }
+        continue;
+      }
       for (const auto& [a, b] : r.self_pairs) {
         const ColliderSim& ca = r.colliders[a];
         const ColliderSim& cb = r.colliders[b];
-        dBodyID ba = r.body[index(ca.body)];
-        dBodyID bb = r.body[index(cb.body)];
-        if (!boxes_overlap(to_vec(dBodyGetPosition(ba)), to_mat(dBodyGetRotation(ba)), ca.half_extent_ss,
-                           to_vec(dBodyGetPosition(bb)), to_mat(dBodyGetRotation(bb)), cb.half_extent_ss))
-          continue;
-        for (std::size_t j = 0; j < kJointCount; ++j)
-          if (ca.freeze[j] || cb.freeze[j]) r.freeze_until_s[j] = now() + kFreezeDuration_s;
+        if (!self_collision_boxes_collide(rule_box(r, ca), rule_box(r, cb))) continue;
+        r.self_collisions.push_back({ca.body, cb.body});
+        // The joints on either box's list: frozen now unless frozen within the last 3 s, in which
+        // case nothing happens (no re-freeze, no extension).
+        for (std::size_t j = 0; j < kJointCount; ++j) {
+          if (!ca.freeze[j] && !cb.freeze[j]) continue;
+          std::optional<float>& last = (*memory)[j];
+          if (!last || now_s - *last > kSelfCollisionFrozen_s + kSelfCollisionThaw_s) {
+            last = now_s;
+            r.joint_disabled[j] = true;
+          }
+        }
+      }
+      for (std::size_t j = 0; j < kJointCount; ++j) {
+        std::optional<float>& last = (*memory)[j];
+        if (!last) continue;
+        const float since_s = now_s - *last;
+        if (since_s >= kSelfCollisionFrozen_s) r.joint_disabled[j] = false;
+        if (since_s >= kSelfCollisionFrozen_s + kSelfCollisionThaw_s) last.reset();
       }
     }
   }
@@ -805,7 +881,10 @@ struct World::Impl {
       dWorldStep(world, kStep_s);
     }
     ++cycle;
-    if (game_running()) game_time += kStep_s;
+    if (game_running()) {
+      game_time += kStep_s;
+      game_time_f += static_cast<float>(kStep_s);
+    }
     self_collision_rule();
     const bool see = options.vision && cycle % 3 == 0;
     fill_visible_players();
@@ -1009,6 +1088,39 @@ struct World::Impl {
   }
 };
 
+// ---- the self-collision rule's box test -------------------------------------------------------
+
+namespace {
+
+// salt's Vector3f operations, in their order of evaluation (float throughout).
+using Vec3f = Eigen::Vector3f;
+float dot3(const Vec3f& a, const Vec3f& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+Vec3f cross3(const Vec3f& a, const Vec3f& b) {
+  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
+}
+
+// BoxCollider::CheckSeparatingPlane (boxcollider.cpp:94-110).
+bool separating(const Vec3f& d, const Vec3f& axis, const SelfCollisionBox& a, const SelfCollisionBox& b, float tol) {
+  float reach = 0.0f;
+  for (int i = 0; i < 3; ++i) reach += std::fabs(dot3(Vec3f(a.world_R_box.col(i) * a.half_extent_m[i]), axis));
+  for (int i = 0; i < 3; ++i) reach += std::fabs(dot3(Vec3f(b.world_R_box.col(i) * b.half_extent_m[i]), axis));
+  return std::fabs(dot3(d, axis)) + tol > reach;
+}
+
+}  // namespace
+
+bool self_collision_boxes_collide(const SelfCollisionBox& a, const SelfCollisionBox& b, float tolerance_m) {
+  const Vec3f d = b.world_p_m - a.world_p_m;
+  for (int i = 0; i < 3; ++i)
+    if (separating(d, a.world_R_box.col(i), a, b, tolerance_m)) return false;
+  for (int k = 0; k < 3; ++k)
+    if (separating(d, b.world_R_box.col(k), a, b, tolerance_m)) return false;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (separating(d, cross3(a.world_R_box.col(i), b.world_R_box.col(k)), a, b, tolerance_m)) return false;
+  return true;
+}
+
 // ---- World ----------------------------------------------------------------------------------
 
 World::World(WorldOptions options) : impl_(std::make_unique<Impl>(options)) {}
@@ -1025,32 +1137,16 @@ int World::robot_type(RobotIndex r) const { return impl_->robot_at(r).model.type
 
 int World::init_robot(RobotIndex ri, protocol::TeamSide side, std::string_view team_name, int unum) {
   RobotSim& r = impl_->robot_at(ri);
-  const std::size_t s = side == protocol::TeamSide::Right ? 1 : 0;
-  auto& taken = impl_->unum_taken[s];
-  if (unum <= 0 || unum >= static_cast<int>(taken.size()) || taken[static_cast<std::size_t>(unum)]) {
-    unum = 0;
-    for (std::size_t k = 1; k < taken.size(); ++k)
-      if (!taken[k]) {
-        unum = static_cast<int>(k);
-        break;
-      }
-  }
-  if (unum > 0) taken[static_cast<std::size_t>(unum)] = true;
-  r.side = side;
-  r.team.assign(team_name);
-  r.unum = unum;
-  r.announce = true;
-  // GameStateAspect::RequestInitPosition: the slot, then the next one 3 agent radii lower.
-  Vec3& slot = impl_->next_slot[s];
-  const Vec3 pos = slot;
-  slot.y() -= 3.0 * kAgentRadius_m;
-  if (slot.y() < -kFieldWidth_m / 2.0) {
-    slot.y() = kFieldWidth_m / 2.0 - 2.0 * kAgentRadius_m;
-    slot.x() += (s == 0 ? 1.0 : -1.0) * 2.0 * kAgentRadius_m;
-  }
-  impl_->move_and_rotate(r, pos, deg_to_rad(s == 0 ? -90.0 : 90.0));
-  return unum;
+  return impl_->apply_admission(r, impl_->referee.admit_on_side(side, team_name, unum, r.model.type.type)).unum;
 }
+
+Admission World::init_robot(RobotIndex ri, std::string_view team_name, int unum) {
+  RobotSim& r = impl_->robot_at(ri);
+  return impl_->apply_admission(r, impl_->referee.admit(team_name, unum, r.model.type.type));
+}
+
+Referee& World::referee() { return impl_->referee; }
+const Referee& World::referee() const { return impl_->referee; }
 
 std::optional<protocol::TeamSide> World::team_side(RobotIndex r) const { return impl_->robot_at(r).side; }
 int World::unum(RobotIndex r) const { return impl_->robot_at(r).unum; }
@@ -1115,7 +1211,10 @@ void World::apply_impulse(RobotIndex r, robot::BodyId body, const Eigen::Vector3
 
 void World::set_play_mode(protocol::PlayMode mode) { impl_->play_mode = mode; }
 protocol::PlayMode World::play_mode() const { return impl_->play_mode; }
-void World::set_game_time(double t) { impl_->game_time = t; }
+void World::set_game_time(double t) {
+  impl_->game_time = t;
+  impl_->game_time_f = static_cast<float>(t);
+}
 double World::game_time_s() const { return impl_->game_time; }
 void World::set_score(int left, int right) {
   impl_->score_left = left;
@@ -1160,7 +1259,21 @@ bool World::frozen(RobotIndex ri) const {
 
 double World::joint_freeze_s(RobotIndex ri, JointId j) const {
   const RobotSim& r = impl_->robot_at(ri);
-  return std::max(0.0, r.freeze_until_s[strider::index(j)] - impl_->now());
+  const auto* memory = impl_->rule_memory(r);
+  const std::size_t k = strider::index(j);
+  if (!r.joint_disabled[k] || !memory || !(*memory)[k]) return 0.0;
+  return std::max(0.0f, kSelfCollisionFrozen_s - (impl_->game_time_f - *(*memory)[k]));
+}
+
+double World::joint_freeze_immunity_s(RobotIndex ri, JointId j) const {
+  const auto* memory = impl_->rule_memory(impl_->robot_at(ri));
+  const std::size_t k = strider::index(j);
+  if (!memory || !(*memory)[k]) return 0.0;
+  return std::max(0.0f, kSelfCollisionFrozen_s + kSelfCollisionThaw_s - (impl_->game_time_f - *(*memory)[k]));
+}
+
+std::span<const SelfCollisionPair> World::self_collisions(RobotIndex r) const {
+  return impl_->robot_at(r).self_collisions;
 }
 
 void bare_ode_step(World& world) { world.impl_->bare_step(); }

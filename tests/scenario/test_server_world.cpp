@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "../sim/test_server_support.hpp"
+#include "real_server.hpp"
 #include "scenario_support.hpp"
 #include "strider/common/units.hpp"
 #include "strider/net/net_error.hpp"
@@ -184,6 +185,41 @@ TEST(ServerWorld, MaxSpeedOnStriderSimAgreesWithTheEmbeddedWorld) {
   EXPECT_NEAR(on_server.value("speed_mean"), in_process.value("speed_mean"), 0.05 * in_process.value("speed_mean"));
   EXPECT_NEAR(on_server.value("time_mean"), in_process.value("time_mean"), 0.2);
   // The ground truth carried the COM (all bodies from the full states).
+  EXPECT_GT(on_server.log.rows().back().com_z_m, 0.15);
+}
+
+// The same on the league's server, rcssserver3d-sync: the scenario runs through ServerWorld as
+// on strider-sim, and the walk agrees with the embedded world's (torso path over the 3 s run,
+// speed within 2 %).
+TEST(ServerWorld, MaxSpeedOnRcssserver3dAgreesWithTheEmbeddedWorld) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  strider::testing::RealServer server;
+  ServerWorldOptions so;
+  so.agent_port = server.agent_port();
+  so.monitor_port = server.monitor_port();
+  RunOptions o = short_options(0.1);
+  o.episodes = 1;
+  o.threads = 1;
+  const WorldFactory real = [so](std::uint64_t) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<ServerWorld>(nao(), so);
+  };
+  const ScenarioResult on_server = run_scenario("max-speed", real, o);
+  const WorldFactory wire = [](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<EmbeddedWorld>(nao(), seed, false, PerceptionPath::Wire);
+  };
+  const ScenarioResult in_process = run_scenario("max-speed", wire, o);
+  ASSERT_GT(on_server.log.size(), 50u);
+  for (std::size_t i = 1; i < on_server.log.size(); ++i)
+    ASSERT_NEAR(on_server.log.rows()[i].time_s - on_server.log.rows()[i - 1].time_s, kCycle_s, 1e-3) << i;
+  const double path = max_path_difference_m(on_server.log, in_process.log);
+  std::printf("[ figures  ] rcssserver3d vs embedded: torso path within %.4f m; time %.2f / %.2f s; speed %.4f / %.4f "
+              "m/s\n",
+              path, on_server.value("time_mean"), in_process.value("time_mean"), on_server.value("speed_mean"),
+              in_process.value("speed_mean"));
+  EXPECT_EQ(on_server.value("falls"), in_process.value("falls"));
+  EXPECT_EQ(on_server.value("reached"), in_process.value("reached"));
+  EXPECT_LT(path, 0.08);
+  EXPECT_NEAR(on_server.value("speed_mean"), in_process.value("speed_mean"), 0.02 * in_process.value("speed_mean"));
   EXPECT_GT(on_server.log.rows().back().com_z_m, 0.15);
 }
 

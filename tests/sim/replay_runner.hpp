@@ -1,11 +1,13 @@
 #pragma once
 // Open-loop replay of a dynamic recording (../shared/simspark/reference/dynamic/README.md):
 // the documented initial state at t = 1.00, the command of row 0.98 already in flight, then
-// one step per row with that row's exact command string; compared with the next rows.
+// one step per row with that row's exact command string; compared with the next rows. An
+// optional observer sees the world after each step.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -40,7 +42,8 @@ inline double rotation_angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d
   return rad_to_deg(std::acos(c));
 }
 
-inline ReplayStats replay(const Recording& rec, WorldOptions options = {}) {
+inline ReplayStats replay(const Recording& rec, WorldOptions options = {},
+                          const std::function<void(const World&, RobotIndex)>& after_step = {}) {
   options.beam_noise = false;
   options.vision = false;  // the pose replay does not need it (test_perception_wire checks vision)
   World world(options);
@@ -60,6 +63,7 @@ inline ReplayStats replay(const Recording& rec, WorldOptions options = {}) {
   for (std::size_t i = start; i + 1 < rec.rows.size(); ++i) {
     world.set_command_text(r, rec.commands[i]);
     world.step();
+    if (after_step) after_step(world, r);
     const RecordedRow& want = rec.rows[i + 1];
     const RobotTruth& truth = world.truth(r);
     const auto& torso = truth.body[index(robot::BodyId::Torso)];

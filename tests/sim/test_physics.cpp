@@ -1,14 +1,20 @@
 // The simulator's physics and rules against independent references: free fall (closed form of
 // the server's discrete integration with its drag), standing (weight, gravity, rest), the hinge
-// motor rules, the action latency, placement conventions, auto-disable, the self-collision rule,
-// determinism and independent worlds on threads.
+// motor rules, the action latency, placement conventions, auto-disable, the self-collision rule
+// (the server's box test on hand-computed cases; the freeze, its immunity and the play modes on the
+// simulator; the server's arms recording), determinism and independent worlds on threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <span>
+#include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include "replay_runner.hpp"
+#include "strider/common/frames.hpp"
 #include "strider/sim/vision.hpp"
 
 namespace strider::sim::testing {
@@ -327,27 +333,304 @@ TEST(Placement, BeamInBeforeKickOffWithAndWithoutNoise) {
   EXPECT_NEAR(w.truth(r).body[0].world_p_m.x(), 0.0, 1e-2);
 }
 
-TEST(Rules, SelfCollisionFreezesTheLegsOnlyWhileTheGameRuns) {
-  for (auto mode : {protocol::PlayMode::BeforeKickOff, protocol::PlayMode::PlayOn}) {
-    World w = standing_world();
-    w.set_play_mode(mode);
-    // Hip rolls towards each other until the thighs overlap.
-    JointArray<double> target{};
-    target[index(JointId::LHipRoll)] = deg_to_rad(-25.0);
-    target[index(JointId::RHipRoll)] = deg_to_rad(25.0);
-    for (int c = 0; c < 40; ++c) {
-      w.set_command(0, servo(w.perception(0), target, 10.0));
-      w.step();
+// ---- the self-collision rule ------------------------------------------------------------------
+
+SelfCollisionBox cube(const Eigen::Vector3f& world_p_m, const Eigen::Matrix3f& world_R_box, float half_m = 0.05f) {
+  return {world_p_m, world_R_box, Eigen::Vector3f::Constant(half_m)};
+}
+
+Eigen::Matrix3f rot(float angle_deg, const Eigen::Vector3f& axis) {
+  return Eigen::AngleAxisf(static_cast<float>(deg_to_rad(angle_deg)), axis.normalized()).toRotationMatrix();
+}
+
+const Eigen::Vector3f kZero3f = Eigen::Vector3f::Zero();
+
+TEST(SelfCollisionBoxes, AlignedBoxesNeverCollide) {
+  // Every cross axis of two aligned boxes is 0 or a face axis; a zero axis gives 0 + 0.04 > 0:
+  // "separated", however deep the overlap. Without the tolerance it is an ordinary SAT test.
+  const Eigen::Matrix3f I = Eigen::Matrix3f::Identity();
+  for (const Eigen::Vector3f& d : {kZero3f, Eigen::Vector3f(0.01f, 0.0f, 0.0f), Eigen::Vector3f(0.02f, -0.03f, 0.01f)}) {
+    EXPECT_FALSE(self_collision_boxes_collide(cube(kZero3f, I), cube(d, I))) << d.transpose();
+    EXPECT_TRUE(self_collision_boxes_collide(cube(kZero3f, I), cube(d, I), 0.0f)) << d.transpose();
+  }
+  EXPECT_FALSE(self_collision_boxes_collide(cube(kZero3f, I), cube({0.11f, 0.0f, 0.0f}, I), 0.0f));  // 1 cm apart
+}
+
+TEST(SelfCollisionBoxes, ARotationAboutASharedAxisNeverCollides) {
+  // Rz(45 deg): A_z x B_z = 0 separates, as for the NAO's pitch joints, which all turn about x.
+  for (int axis : {0, 2}) {
+    const SelfCollisionBox b = cube(kZero3f, rot(45.0f, Eigen::Vector3f::Unit(axis)));
+    EXPECT_FALSE(self_collision_boxes_collide(cube(kZero3f, Eigen::Matrix3f::Identity()), b));
+    EXPECT_TRUE(self_collision_boxes_collide(cube(kZero3f, Eigen::Matrix3f::Identity()), b, 0.0f));
+  }
+}
+
+TEST(SelfCollisionBoxes, AnEdgeAxisNeedsTheToleranceOverItsLengthOfOverlap) {
+  // Coincident cubes (half h = 0.05), B = Rz(30) Rx(beta). L = A_z x B_z has length sin(beta) and
+  // lies along B_x = (cos 30, sin 30, 0), so its reach is sin(beta) h (cos 30 + sin 30 + 1) =
+  // 0.1183 sin(beta), against 0 + 0.04: separated for sin(beta) < 0.338, beta < 19.77 deg, however
+  // deep the boxes interpenetrate. No other axis separates at these angles (the next shortest,
+  // A_x x B_x of length 1/2, still reaches 0.056 at 15 deg).
+  const SelfCollisionBox a = cube(kZero3f, Eigen::Matrix3f::Identity());
+  const auto tilted = [](float beta_deg) {
+    return cube(kZero3f, rot(30.0f, Eigen::Vector3f::UnitZ()) * rot(beta_deg, Eigen::Vector3f::UnitX()));
+  };
+  EXPECT_FALSE(self_collision_boxes_collide(a, tilted(15.0f)));
+  EXPECT_FALSE(self_collision_boxes_collide(a, tilted(19.5f)));
+  EXPECT_TRUE(self_collision_boxes_collide(a, tilted(20.0f)));
+  EXPECT_TRUE(self_collision_boxes_collide(a, tilted(25.0f)));
+  EXPECT_TRUE(self_collision_boxes_collide(a, tilted(15.0f), 0.0f));
+}
+
+TEST(SelfCollisionBoxes, ARotatedBoxPenetratingMoreThanTheToleranceCollides) {
+  // B = Rz(45) Rx(45) (no axis parallel to one of A's), slid along x by s. The binding axis is the
+  // edge A_z x B_y = (-1/2, -1/2, 0): |d.L| = s / 2, reach h (1/2 + 1/2) + h |B_x.L| = 0.05 +
+  // 0.05 / sqrt 2 = 0.0854, so separated once s / 2 + 0.04 > 0.0854: s > 0.0907 (a penetration
+  // of 0.04 / |L| = 0.057 along its unit direction). The face axis A_x would allow s < 0.0954.
+  // Without the tolerance, A_x binds: overlap until s = 0.05 + 0.05 (0.707 + 0.5 + 0.5) = 0.1354.
+  const SelfCollisionBox a = cube(kZero3f, Eigen::Matrix3f::Identity());
+  const Eigen::Matrix3f r = rot(45.0f, Eigen::Vector3f::UnitZ()) * rot(45.0f, Eigen::Vector3f::UnitX());
+  const auto slid = [&](float s) { return cube({s, 0.0f, 0.0f}, r); };
+  EXPECT_TRUE(self_collision_boxes_collide(a, slid(0.0f)));
+  EXPECT_TRUE(self_collision_boxes_collide(a, slid(0.085f)));
+  EXPECT_FALSE(self_collision_boxes_collide(a, slid(0.095f)));
+  EXPECT_TRUE(self_collision_boxes_collide(a, slid(0.13f), 0.0f));
+  EXPECT_FALSE(self_collision_boxes_collide(a, slid(0.14f), 0.0f));
+  // The test is symmetric in its two boxes (the server calls it with the earlier box first).
+  for (float s : {0.0f, 0.085f, 0.095f})
+    EXPECT_EQ(self_collision_boxes_collide(slid(s), a), self_collision_boxes_collide(a, slid(s))) << s;
+}
+
+// A box collider of the robot as the rule tests it, from the ground truth.
+SelfCollisionBox rule_box(const World& w, RobotIndex r, const robot::Collider& c) {
+  const BodyState& b = w.truth(r).body[index(c.body)];
+  const Eigen::Vector3d size = to_simspark_body(std::get<robot::BoxShape>(c.shape).size_m).cwiseAbs();
+  return {b.world_p_m.cast<float>(), b.world_R_simspark.cast<float>(), size.cast<float>() * 0.5f};
+}
+
+// The box pairs the rule tests (scene order, minus the exclusions) that overlap with this tolerance.
+std::vector<SelfCollisionPair> overlapping_pairs(const World& w, RobotIndex r, float tolerance_m) {
+  const robot::RobotModel& m = w.model(r);
+  std::vector<const robot::Collider*> boxes;
+  for (BodyId id : {BodyId::Torso, BodyId::RUpperArm, BodyId::RLowerArm, BodyId::LUpperArm, BodyId::LLowerArm,
+                    BodyId::RThigh, BodyId::RShank, BodyId::RFoot, BodyId::RToe, BodyId::LThigh, BodyId::LShank,
+                    BodyId::LFoot, BodyId::LToe})
+    for (const robot::Collider& c : m.colliders)
+      if (c.body == id && std::holds_alternative<robot::BoxShape>(c.shape)) boxes.push_back(&c);
+  std::vector<SelfCollisionPair> out;
+  for (std::size_t a = 0; a < boxes.size(); ++a)
+    for (std::size_t b = a + 1; b < boxes.size(); ++b) {
+      const auto& nc = boxes[b]->not_collide_with;
+      if (std::find(nc.begin(), nc.end(), boxes[a]->name) != nc.end()) continue;
+      if (self_collision_boxes_collide(rule_box(w, r, *boxes[a]), rule_box(w, r, *boxes[b]), tolerance_m))
+        out.push_back({boxes[a]->body, boxes[b]->body});
     }
-    const double frozen_s = w.joint_freeze_s(0, JointId::LHipRoll);
-    if (mode == protocol::PlayMode::PlayOn) {
-      EXPECT_GT(frozen_s, 0.0);
-      EXPECT_LE(frozen_s, 1.0);
-      EXPECT_EQ(w.joint_freeze_s(0, JointId::LShoulderPitch), 0.0);
-    } else {
-      EXPECT_EQ(frozen_s, 0.0);
+  return out;
+}
+
+std::string names(std::span<const SelfCollisionPair> pairs) {
+  std::string s;
+  for (const auto& p : pairs) {
+    s.append(robot::name_of(p.first));
+    s.push_back('-');
+    s.append(robot::name_of(p.second));
+    s.push_back(' ');
+  }
+  return s;
+}
+
+// One robot (type 0, left team, number 1) falling from 200 m in its zero pose: no ground, so the
+// legs move as freely as the arms (the rule looks only at the boxes' relative poses).
+World airborne_world(protocol::PlayMode mode) {
+  World w(quiet());
+  const RobotIndex r = w.add_robot(nao(0));
+  w.init_robot(r, protocol::TeamSide::Left, "Test", 1);
+  w.reset_zero_pose(r, Eigen::Vector3d(0.0, 0.0, 200.0), 0.0);
+  w.set_play_mode(mode);
+  return w;
+}
+
+// The right leg rolled out and yaw-pitched, the right forearm turned: with the right shoulder
+// pitched down to -100 deg the lower arm lies in the thigh, tilted against every thigh axis
+// (the rule fires for shoulder pitch -93 to -110 deg); pitched up at 0 it is clear of the body.
+JointArray<double> arm_in_thigh_pose(double shoulder_pitch_deg) {
+  JointArray<double> t{};
+  t[index(JointId::RHipYawPitch)] = deg_to_rad(-45.0);
+  t[index(JointId::RHipRoll)] = deg_to_rad(-20.0);
+  t[index(JointId::RElbowYaw)] = deg_to_rad(30.0);
+  t[index(JointId::RElbowRoll)] = deg_to_rad(30.0);
+  t[index(JointId::RShoulderPitch)] = deg_to_rad(shoulder_pitch_deg);
+  return t;
+}
+
+bool frozen_by_lower_arm_and_thigh(JointId j) {
+  const auto arm = arm_joints(Side::Right);
+  const auto leg = leg_joints(Side::Right);
+  return std::find(arm.begin(), arm.end(), j) != arm.end() || std::find(leg.begin(), leg.end(), j) != leg.end();
+}
+
+double angle_deg(const World& w, JointId j) { return rad_to_deg(w.truth(0).joint_angle_rad[index(j)]); }
+
+TEST(Rules, SelfCollisionOfArmAndThighFreezesTheirJointsOnceThenGivesTwoSecondsOfImmunity) {
+  World w = airborne_world(protocol::PlayMode::PlayOn);
+  auto drive = [&](const JointArray<double>& target) {
+    w.set_command(0, servo(w.perception(0), target, 10.0));
+    w.step();
+  };
+  // The legs and the forearm take their pose with the arm forward: nothing overlaps.
+  for (int c = 0; c < 50; ++c) {
+    drive(arm_in_thigh_pose(0.0));
+    ASSERT_TRUE(w.self_collisions(0).empty()) << "cycle " << c << ": " << names(w.self_collisions(0));
+  }
+  // The arm swings down into the thigh.
+  int c = 0;
+  while (w.self_collisions(0).empty() && c++ < 100) drive(arm_in_thigh_pose(-100.0));
+  ASSERT_FALSE(w.self_collisions(0).empty()) << "the lower arm never reached the thigh";
+  const double t_freeze = w.game_time_s();
+  ASSERT_EQ(w.self_collisions(0).size(), 1u) << names(w.self_collisions(0));
+  EXPECT_EQ(w.self_collisions(0)[0].first, BodyId::RLowerArm);
+  EXPECT_EQ(w.self_collisions(0)[0].second, BodyId::RThigh);
+  EXPECT_EQ(names(overlapping_pairs(w, 0, kSelfCollisionTolerance_m)), names(w.self_collisions(0)));
+  // rae1-4 (the lower arm's list) and rle1-6 (the thigh's): 1 s each; nothing else.
+  for (std::size_t j = 0; j < kJointCountNoToes; ++j) {
+    const JointId id = joint_at(j);
+    const bool listed = frozen_by_lower_arm_and_thigh(id);
+    EXPECT_DOUBLE_EQ(w.joint_freeze_s(0, id), listed ? 1.0 : 0.0) << kJointNames[j].label;
+    EXPECT_DOUBLE_EQ(w.joint_freeze_immunity_s(0, id), listed ? 3.0 : 0.0) << kJointNames[j].label;
+  }
+  // Commanded away at once, the frozen joints hold (their commands are realized as speed 0)
+  // for as long as the freeze lasts, the overlap going on; then the arm leaves the thigh.
+  const double shoulder_at_freeze_deg = angle_deg(w, JointId::RShoulderPitch);
+  const double hip_at_freeze_deg = angle_deg(w, JointId::RHipRoll);
+  double thawed_at = -1.0;
+  while (w.game_time_s() < t_freeze + 1.5) {
+    drive(JointArray<double>{});
+    const bool frozen = w.joint_freeze_s(0, JointId::RShoulderPitch) > 0.0;
+    if (!frozen && thawed_at < 0.0) thawed_at = w.game_time_s();
+    if (frozen) {
+      EXPECT_EQ(w.self_collisions(0).size(), 1u) << "t " << w.game_time_s();
+      EXPECT_NEAR(angle_deg(w, JointId::RShoulderPitch), shoulder_at_freeze_deg, 0.05) << "t " << w.game_time_s();
+      EXPECT_NEAR(angle_deg(w, JointId::RHipRoll), hip_at_freeze_deg, 0.05) << "t " << w.game_time_s();
+      EXPECT_GT(w.joint_freeze_s(0, JointId::RAnkleRoll), 0.0);
+    }
+    EXPECT_EQ(w.joint_freeze_s(0, JointId::LShoulderPitch), 0.0);
+  }
+  // Float game time, as on the server: a boundary may move by one cycle.
+  EXPECT_NEAR(thawed_at - t_freeze, 1.0, kCycle_s + 1e-9);
+  EXPECT_GT(angle_deg(w, JointId::RShoulderPitch), shoulder_at_freeze_deg + 30.0);
+  EXPECT_TRUE(w.self_collisions(0).empty());
+  // Back into the thigh while immune: the overlap is seen again but freezes nothing, until 3 s
+  // after the freeze; then the joints freeze again, from the rule's next check.
+  bool collided_while_immune = false;
+  double refrozen_at = -1.0;
+  while (refrozen_at < 0.0 && w.game_time_s() < t_freeze + 4.0) {
+    drive(arm_in_thigh_pose(-100.0));
+    if (w.joint_freeze_s(0, JointId::RShoulderPitch) > 0.0) {
+      refrozen_at = w.game_time_s();
+    } else if (!w.self_collisions(0).empty()) {
+      collided_while_immune = true;
+      EXPECT_GT(w.joint_freeze_immunity_s(0, JointId::RShoulderPitch), 0.0) << "t " << w.game_time_s();
+      EXPECT_EQ(w.joint_freeze_s(0, JointId::RHipRoll), 0.0);
     }
   }
+  EXPECT_TRUE(collided_while_immune);
+  EXPECT_NEAR(refrozen_at - t_freeze, 3.0 + kCycle_s, kCycle_s + 1e-9);
+  EXPECT_DOUBLE_EQ(w.joint_freeze_s(0, JointId::RHipRoll), 1.0);
+  std::printf("rlowerarm-rthigh: frozen at t %.2f (shoulder pitch %.1f deg), thawed after %.2f s, frozen again after %.2f s\n",
+              t_freeze, shoulder_at_freeze_deg, thawed_at - t_freeze, refrozen_at - t_freeze);
+}
+
+TEST(Rules, SelfCollisionIsCheckedUnlessTheGameIsPausedAndAPauseForgetsIt) {
+  // The pose with the arm forward, then the arm down into the thigh, until the rule sees it.
+  const auto drive_in = [](World& w) {
+    for (int c = 0; c < 150 && (c < 50 || w.self_collisions(0).empty()); ++c) {
+      w.set_command(0, servo(w.perception(0), arm_in_thigh_pose(c < 50 ? 0.0 : -100.0), 10.0));
+      w.step();
+    }
+  };
+  // Paused (BeforeKickOff, after a goal): the lower arm lies in the thigh, unseen.
+  for (auto mode : {protocol::PlayMode::BeforeKickOff, protocol::PlayMode::GoalLeft, protocol::PlayMode::GoalRight}) {
+    World w = airborne_world(mode);
+    drive_in(w);
+    EXPECT_EQ(names(overlapping_pairs(w, 0, kSelfCollisionTolerance_m)), "rlowerarm-rthigh ");
+    EXPECT_TRUE(w.self_collisions(0).empty());
+    EXPECT_EQ(w.joint_freeze_s(0, JointId::RShoulderPitch), 0.0);
+  }
+  // A robot on no team is not checked either.
+  {
+    World w(quiet());
+    w.add_robot(nao(0));
+    w.reset_zero_pose(0, Eigen::Vector3d(0.0, 0.0, 200.0), 0.0);
+    w.set_play_mode(protocol::PlayMode::PlayOn);
+    drive_in(w);
+    EXPECT_FALSE(overlapping_pairs(w, 0, kSelfCollisionTolerance_m).empty());
+    EXPECT_TRUE(w.self_collisions(0).empty());
+  }
+  // GameOver is not a pause: the rule freezes, and with the game clock stopped the freeze stays.
+  {
+    World w = airborne_world(protocol::PlayMode::GameOver);
+    drive_in(w);
+    EXPECT_FALSE(w.self_collisions(0).empty());
+    for (int c = 0; c < 100; ++c) w.step();
+    EXPECT_DOUBLE_EQ(w.joint_freeze_s(0, JointId::RShoulderPitch), 1.0);
+  }
+  // A pause ends the freeze and forgets the timers: back in play the overlap freezes at once.
+  {
+    World w = airborne_world(protocol::PlayMode::PlayOn);
+    drive_in(w);
+    ASSERT_GT(w.joint_freeze_s(0, JointId::RShoulderPitch), 0.0);
+    w.set_play_mode(protocol::PlayMode::GoalLeft);
+    w.step();
+    for (std::size_t j = 0; j < kJointCountNoToes; ++j) {
+      EXPECT_EQ(w.joint_freeze_s(0, joint_at(j)), 0.0) << kJointNames[j].label;
+      EXPECT_EQ(w.joint_freeze_immunity_s(0, joint_at(j)), 0.0) << kJointNames[j].label;
+    }
+    w.set_play_mode(protocol::PlayMode::KickOffRight);
+    w.step();
+    EXPECT_DOUBLE_EQ(w.joint_freeze_s(0, JointId::RShoulderPitch), 1.0);
+  }
+}
+
+TEST(Rules, SelfCollisionIgnoresBoxesTurnedAboutParallelAxes) {
+  // Both hip rolls towards each other: the thighs meet deeply, but they turn about the same
+  // (forward) axis, so a cross axis vanishes and the server's test never flags them.
+  World w = standing_world();
+  JointArray<double> target{};
+  target[index(JointId::LHipRoll)] = deg_to_rad(-25.0);
+  target[index(JointId::RHipRoll)] = deg_to_rad(25.0);
+  bool thighs_overlap = false;
+  for (int c = 0; c < 60; ++c) {
+    w.set_command(0, servo(w.perception(0), target, 10.0));
+    w.step();
+    for (const auto& p : overlapping_pairs(w, 0, 0.0f))
+      thighs_overlap = thighs_overlap || (p.first == BodyId::RThigh && p.second == BodyId::LThigh);
+    EXPECT_TRUE(w.self_collisions(0).empty()) << "cycle " << c << ": " << names(w.self_collisions(0));
+  }
+  EXPECT_TRUE(thighs_overlap);
+  EXPECT_EQ(w.joint_freeze_s(0, JointId::LHipRoll), 0.0);
+}
+
+TEST(Rules, SelfCollisionNeverFreezesTheServersPitchOnlyArmSwing) {
+  // arms_type0_k10 (the server logged no ANALYSECOLLISIONS): the shoulder pitch swings the
+  // arms past the legs and torso with every roll and yaw at 0, so every box keeps its x axis
+  // parallel to the others' and the rule cannot fire, even where the boxes overlap.
+  const Recording rec = load_recording("arms_type0_k10", 0);
+  std::size_t cycles = 0, overlapping = 0;
+  std::string overlap_names;
+  replay(rec, {}, [&](const World& w, RobotIndex r) {
+    ++cycles;
+    EXPECT_TRUE(w.self_collisions(r).empty()) << names(w.self_collisions(r));
+    for (std::size_t j = 0; j < kJointCountNoToes; ++j) EXPECT_EQ(w.joint_freeze_s(r, joint_at(j)), 0.0);
+    const auto pairs = overlapping_pairs(w, r, 0.0f);
+    if (!pairs.empty()) {
+      ++overlapping;
+      if (overlap_names.empty()) overlap_names = names(pairs);
+    }
+  });
+  std::printf("arms_type0_k10: %zu cycles, boxes overlapping (tolerance 0) in %zu, e.g. %s\n", cycles, overlapping,
+              overlap_names.c_str());
+  EXPECT_GT(cycles, 500u);
+  EXPECT_GT(overlapping, 0u);
 }
 
 std::vector<double> trajectory(std::uint64_t seed, int cycles) {

@@ -62,10 +62,21 @@ class RunningServer {
 // A scripted agent: scene, init, then one (syn) per perception.
 class Agent {
  public:
-  Agent(std::uint16_t port, int robot_type, int unum, std::string_view team)
+  // A robot's first perception comes with the third step after its scene (as on rcssserver3d),
+  // and with another agent on the server those steps wait for that one's answers: `pacer`
+  // answers its cycles meanwhile.
+  Agent(std::uint16_t port, int robot_type, int unum, std::string_view team, Agent* pacer = nullptr)
       : conn_("127.0.0.1", port, net::ConnectionOptions{.read_timeout_s = 20.0}) {
     conn_.send("(scene rsg/agent/nao/nao_hetero.rsg " + std::to_string(robot_type) + ")");
-    first_ = std::string(conn_.receive());
+    for (int i = 0; pacer != nullptr && i < 50 && first_.empty(); ++i) {
+      try {
+        first_ = std::string(conn_.receive(0.05));
+      } catch (const net::NetError& e) {
+        if (e.kind() != net::NetErrorKind::Timeout) throw;
+        pacer->cycle();
+      }
+    }
+    if (first_.empty()) first_ = std::string(conn_.receive());
     conn_.send("(init (unum " + std::to_string(unum) + ")(teamname " + std::string(team) + "))(syn)");
   }
   // Receives a perception and answers it.
@@ -222,7 +233,7 @@ TEST(Server, KilledOrDisconnectedAgentLosesItsRobotAndTheServerGoesOn) {
   RunningServer s(sync_options());
   Monitor monitor(s.server().monitor_port());
   Agent a(s.server().agent_port(), 0, 1, "Strider");
-  Agent b(s.server().agent_port(), 2, 2, "Strider");
+  Agent b(s.server().agent_port(), 2, 2, "Strider", &a);
   for (int i = 0; i < 20; ++i) {
     a.cycle();
     b.cycle();
@@ -245,7 +256,7 @@ TEST(Server, KilledOrDisconnectedAgentLosesItsRobotAndTheServerGoesOn) {
 
   // A third agent connects and goes away without a word: its robot is removed, nothing stops.
   {
-    Agent c(s.server().agent_port(), 4, 3, "Strider");
+    Agent c(s.server().agent_port(), 4, 3, "Strider", &a);
     for (int i = 0; i < 10; ++i) {
       a.cycle();
       c.cycle();

@@ -128,6 +128,10 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
   ChildProcess first(agent_command(ports, 1));
+  // Every robot is built at (0, -1, 1.5) and stays there until its init is realised, a few
+  // cycles later (as on rcssserver3d): two robots created in the same cycles meet there. So
+  // the second agent comes once the first robot has its number, as scripts/start.sh spaces them.
+  wait_for_robots(monitor, 1);
   ChildProcess second(agent_command(ports, 2));
   wait_for_robots(monitor, 2);
   monitor.send("(playMode PlayOn)");

@@ -66,6 +66,9 @@ class Connection {
     return n;
   }
 
+  // Switches keep_newest off and on again (on only if the connection was opened with it): for
+  // a phase in which no frame may be passed over.
+  void set_keep_newest(bool on);
   // Frames dropped by keep_newest since the connection opened.
   std::size_t frames_skipped() const;
   // "host:port" as given.

@@ -83,8 +83,8 @@ struct ServerWorldOptions {
   bool exact_truth = true;      // (reqfullstate) every cycle
   double timeout_s = 10.0;      // connect and perception timeout
   double monitor_wait_s = 0.5;  // longest wait for the monitor message of a cycle
-  // After (init) the server steps a few cycles without waiting for answers (FACTS.md: the first
-  // cycles count as synced); the world reads until the agent port stays quiet this long.
+  // After (init) the server may step a cycle without waiting for the answer; the world reads
+  // until the agent port stays quiet this long before it answers the newest perception.
   double sync_catch_up_s = 0.3;
 };
 

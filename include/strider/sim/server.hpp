@@ -54,7 +54,8 @@ struct ServerStats {
   std::uint64_t agents_timed_out = 0;
   std::uint64_t monitors_connected = 0;
   std::uint64_t monitor_messages = 0;
-  std::uint64_t ignored_agent_messages = 0;  // not S-expressions, scene errors, a third team
+  std::uint64_t ignored_agent_messages = 0;  // not S-expressions, scene errors, a second init
+  std::uint64_t inits_refused = 0;           // by the referee: a third team, a taken number, type limits
   TrainerCounters trainer;
   double busy_s = 0.0;                   // wall time spent in run()
 };

@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string_view>
 
@@ -36,6 +37,7 @@
 #include "strider/protocol/effector_command.hpp"
 #include "strider/protocol/perception.hpp"
 #include "strider/robot/robot_model.hpp"
+#include "strider/sim/referee.hpp"
 
 namespace strider::sim {
 
@@ -62,6 +64,35 @@ class SimulationError : public std::runtime_error {
 
 // Index of a robot in its world, in the order of add_robot().
 using RobotIndex = std::size_t;
+
+// ---- the self-collision rule's box test -------------------------------------------------------
+// A box collider as SoccerRuleAspect tests it, in single precision as the server holds it: the
+// centre, the axes (columns: the body's Right, Up, Forward, i.e. its SimSpark x, y, z, in the
+// world) and the half extents along them.
+struct SelfCollisionBox {
+  Eigen::Vector3f world_p_m = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f world_R_box = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f half_extent_m = Eigen::Vector3f::Zero();
+};
+
+// SelfCollisionsTolerance (naosoccersim.rb:106; read at the first BeforeKickOff update, so the
+// code's default 0 never applies in a game).
+inline constexpr float kSelfCollisionTolerance_m = 0.04f;
+
+// BoxCollider::CheckCollisions (boxcollider.cpp:94-134), literally and in float: the 15 axes of
+// the separating-axis test (3 + 3 face normals, 9 cross products) are NOT normalised, and L
+// separates when |d.L| + tol > sum_i |h_ai (A_i.L)| + sum_k |h_bk (B_k.L)|. So the boxes collide
+// only if they overlap by more than tol along each face normal and by more than tol / sin(angle)
+// along each edge axis; boxes with any parallel pair of axes (L = 0) never collide.
+bool self_collision_boxes_collide(const SelfCollisionBox& a, const SelfCollisionBox& b,
+                                  float tolerance_m = kSelfCollisionTolerance_m);
+
+// Two boxes of one robot that the self-collision rule found colliding, the earlier one in the
+// server's scene order first (as its ANALYSECOLLISIONS line names them).
+struct SelfCollisionPair {
+  robot::BodyId first = robot::BodyId::Torso;
+  robot::BodyId second = robot::BodyId::Torso;
+};
 
 inline constexpr std::size_t kMaxRobots = 22;
 inline constexpr std::size_t kMaxContactsPerRobot = 64;
@@ -122,7 +153,13 @@ class World {
   // of that team), the team, and the move to the team's next start slot (left: (-14.2,
   // 9.2 - 1.2 k, 0.4) facing +x; right: mirrored, facing -x), velocities zeroed. The next
   // perception carries (unum N) (team side) once. Returns the uniform number.
+  // The referee's rules apply (referee.hpp): a robot it refuses gets 0, no side and falls from
+  // above the centre.
   int init_robot(RobotIndex r, protocol::TeamSide side, std::string_view team_name, int unum = 0);
+  // The same with the side chosen by the team name, as the server chooses it.
+  Admission init_robot(RobotIndex r, std::string_view team_name, int unum);
+  Referee& referee();
+  const Referee& referee() const;
   std::optional<protocol::TeamSide> team_side(RobotIndex r) const;
   int unum(RobotIndex r) const;
 
@@ -163,7 +200,10 @@ class World {
 
   // ---- the game -----------------------------------------------------------------------------
   // In-process the caller runs the game: it sets the play mode; game time runs (0.02 s a cycle)
-  // outside BeforeKickOff and GameOver; the self-collision rule applies while it runs.
+  // outside BeforeKickOff and GameOver. The self-collision rule applies to the robots on a team
+  // whenever the game is not paused: in every play mode except BeforeKickOff and Goal_Left/Right
+  // (so also in GameOver, where its clock stands still); a pause ends every freeze and forgets
+  // the rule's timers.
   void set_play_mode(protocol::PlayMode mode);
   protocol::PlayMode play_mode() const;
   void set_game_time(double game_time_s);
@@ -194,8 +234,13 @@ class World {
   const RobotTruth& truth(RobotIndex r) const;
   // True while ODE has every body of the robot disabled (auto-disable).
   bool frozen(RobotIndex r) const;
-  // Seconds left of the self-collision freeze of a joint (0: not frozen).
+  // Seconds left of the self-collision freeze of a joint (0: not frozen), in game time.
   double joint_freeze_s(RobotIndex r, JointId j) const;
+  // Seconds left before the rule can freeze the joint again: a freeze (1 s) is followed by 2 s of
+  // immunity, so 3 s at the freeze; 0 once the rule's next check may freeze it.
+  double joint_freeze_immunity_s(RobotIndex r, JointId j) const;
+  // The box pairs found colliding by the last step's rule check (empty while paused).
+  std::span<const SelfCollisionPair> self_collisions(RobotIndex r) const;
 
  private:
   friend void bare_ode_step(World& world);

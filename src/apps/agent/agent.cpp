@@ -1,12 +1,14 @@
 #include "agent.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "strider/common/units.hpp"
 #include "strider/net/connection.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/protocol/effector_writer.hpp"
@@ -30,11 +32,16 @@ void send_command(net::Connection& conn, protocol::EffectorWriter& writer, const
   conn.send(message);
 }
 
+using Clock = std::chrono::steady_clock;
+
 bool interrupted(const SessionLimits& stop) { return stop.interrupt != nullptr && *stop.interrupt != 0; }
 
 // The wait for a perception is cut into slices this long, so that a stop signal (whose handler
 // only sets a flag; the socket's poll resumes after it) ends a wait on a silent server promptly.
 constexpr double kStopCheck_s = 0.1;
+
+// rcssserver3d and strider-sim announce the number in the second perception after the init.
+constexpr std::int64_t kMaxCyclesToNumber = 25;
 
 // The next frame, or nullopt once a stop signal has come. A server silent for read_timeout_s in
 // all is the connection's read-timeout error, reported for the whole wait.
@@ -65,6 +72,24 @@ std::optional<std::string_view> receive_unless_stopped(net::Connection& conn, do
 
 }  // namespace
 
+void ThinkTimes::add(double seconds) {
+  const double bin = std::max(0.0, seconds) / kBin_s;
+  ++bins_[bin >= static_cast<double>(kBins) ? kBins : static_cast<std::size_t>(bin)];
+  ++count_;
+  max_s_ = std::max(max_s_, seconds);
+}
+
+double ThinkTimes::quantile_s(double q) const {
+  if (count_ == 0) return 0.0;
+  const auto rank = static_cast<std::int64_t>(std::ceil(std::clamp(q, 0.0, 1.0) * static_cast<double>(count_)));
+  std::int64_t seen = 0;
+  for (std::size_t i = 0; i <= kBins; ++i) {
+    seen += bins_[i];
+    if (seen >= std::max<std::int64_t>(rank, 1)) return i == kBins ? max_s_ : std::min(max_s_, static_cast<double>(i + 1) * kBin_s);
+  }
+  return max_s_;
+}
+
 SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop) {
   net::ConnectionOptions options;
   options.connect_timeout_s = config.server.connect_timeout_s;
@@ -72,6 +97,9 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   options.write_timeout_s = config.server.write_timeout_s;
   options.keep_newest = config.server.keep_newest;
   net::Connection conn(config.server.host, static_cast<std::uint16_t>(config.server.port), options);
+  // The server announces the player number once, in one perception: none is passed over until
+  // it has come.
+  if (options.keep_newest) conn.set_keep_newest(false);
 
   protocol::EffectorWriter writer;
   protocol::PerceptionDecoder decoder;
@@ -96,6 +124,9 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   bool beamed = false;
   PlayMode beamed_in = PlayMode::Unknown;
   std::optional<double> first_time_s;
+  bool numbered = false;          // a GS has carried the player number
+  std::optional<double> last_time_s;  // of the last decoded perception
+  std::int64_t since_init = 0;    // perceptions decoded since the init was sent
 
   const auto finish = [&summary, &tick, &stop]() {
     const walk::WalkTelemetry& tm = tick.engine().telemetry();
@@ -116,9 +147,18 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     }
     if (perception.has_game_state) {
       play_mode = perception.game.play_mode;
-      if (perception.game.unum) unum = *perception.game.unum;
+      if (perception.game.unum) {
+        unum = *perception.game.unum;
+        if (!numbered && options.keep_newest) conn.set_keep_newest(true);
+        numbered = true;
+        summary.unum = unum;
+      }
     }
+    if (init_sent) ++since_init;
     if (perception.has_time && !first_time_s) first_time_s = perception.sim_time_s;
+    if (perception.has_time && numbered && last_time_s && perception.sim_time_s - *last_time_s > 1.5 * kCycle_s)
+      summary.late_cycles += std::lround((perception.sim_time_s - *last_time_s) / kCycle_s) - 1;
+    if (perception.has_time) last_time_s = perception.sim_time_s;
     if (perception.has_accel && perception.accel_m_s2.norm() > 0.0)
       summary.torso_tilt_rad = std::acos(std::clamp(perception.accel_m_s2.z() / perception.accel_m_s2.norm(), -1.0, 1.0));
     summary.foot_force_z_n = 0.0;
@@ -140,11 +180,13 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   // does not hold the agent up.
   constexpr std::size_t kMaxCatchUpFrames = 50;
   bool pending = false;  // the catch-up left the newest perception to answer
+  Clock::time_point arrived = Clock::now();  // when the perception being answered came
   bool decoded = false;
   for (;;) {
     if (!pending) {
       const std::optional<std::string_view> received = receive_unless_stopped(conn, config.server.read_timeout_s, stop);
       if (!received) return finish();
+      arrived = Clock::now();
       decoded = take(*received);
     }
     pending = false;
@@ -154,6 +196,12 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
         cmd.init = init;
         init_sent = true;
       } else {
+        if (!numbered && since_init > kMaxCyclesToNumber)
+          throw AgentError("the server gave the robot no player number within " + std::to_string(kMaxCyclesToNumber) +
+                           " cycles of the init (team " + config.team + ", unum " + std::to_string(config.unum) +
+                           ", robot type " + std::to_string(config.robot_type) +
+                           "): a team fields 11 numbers, at most 7 robots of one type, at least 3 types and no "
+                           "two types above 9 (agent.robot_types); the server's log names the reason");
         const bool was_emergency = tick.engine().telemetry().phase.state == walk::WalkState::Emergency;
         cmd = tick.step(perception, play_mode);
         const walk::WalkPhase& phase = tick.engine().telemetry().phase;
@@ -164,7 +212,9 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
         }
         if (!beam_allowed(play_mode)) {
           beamed = false;
-        } else if ((!beamed || beamed_in != play_mode) && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
+        } else if ((!beamed || beamed_in != play_mode) && numbered && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
+          // Only once numbered: the server realises the init a cycle late, and its move to the
+          // start slot would undo a beam sent before.
           const auto k = static_cast<std::size_t>(unum - 1);
           cmd.beam = protocol::BeamRequest{config.start.x_m[k], config.start.y_m[k], config.start.rot_rad[k]};
           beamed = true;
@@ -175,6 +225,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     cmd.syn = sync;
     try {
       send_command(conn, writer, cmd);
+      if (numbered) summary.think.add(std::chrono::duration<double>(Clock::now() - arrived).count());
       if (cmd.init && sync && config.server.sync_catch_up_s > 0.0) {
         const std::size_t came = conn.receive_until_silent(config.server.sync_catch_up_s, kMaxCatchUpFrames,
                                                            [&](std::string_view frame) { decoded = take(frame); });

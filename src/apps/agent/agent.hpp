@@ -3,6 +3,7 @@
 // cycle decode the perception, run the tick (agent_tick.hpp: steering, walking engine), beam in
 // BeforeKickOff, and answer. Everything the cycle needs is allocated before the first perception.
 
+#include <array>
 #include <csignal>
 #include <cstdint>
 #include <optional>
@@ -29,6 +30,24 @@ struct SessionLimits {
   const volatile std::sig_atomic_t* interrupt = nullptr;
 };
 
+// The time from a perception's arrival to the answer's send, over a session: a histogram of
+// 50 us bins up to 50 ms (fixed size: the cycle allocates nothing).
+class ThinkTimes {
+ public:
+  static constexpr double kBin_s = 50e-6;
+  static constexpr std::size_t kBins = 1000;
+  void add(double seconds);
+  std::int64_t count() const { return count_; }
+  double max_s() const { return max_s_; }
+  // The q-quantile (0..1), the upper edge of its bin; 0 without samples.
+  double quantile_s(double q) const;
+
+ private:
+  std::array<std::int64_t, kBins + 1> bins_{};  // the last one: beyond kBins x kBin_s
+  std::int64_t count_ = 0;
+  double max_s_ = 0.0;
+};
+
 struct SessionSummary {
   std::int64_t cycles = 0;            // perceptions answered
   std::int64_t decode_failures = 0;   // perceptions that did not decode (answered without commands)
@@ -46,6 +65,12 @@ struct SessionSummary {
   walk::EmergencyCause last_emergency_cause = walk::EmergencyCause::None;
   double last_emergency_time_s = 0.0;  // server time of its first cycle (when emergencies > 0)
   std::optional<int> signal;     // the signal that ended the session, if one did
+  std::optional<int> unum;       // the player number the server gave, once it did
+  // Cycles whose perception came before the answer to the one before it had gone (in real-time
+  // mode the server has stepped without that answer): perceptions passed over by keep_newest
+  // after the start, and gaps of more than a cycle between consecutive perceptions.
+  std::int64_t late_cycles = 0;
+  ThinkTimes think;
 };
 
 // Runs until a limit is reached (returns) or the connection fails (throws net::NetError) or a

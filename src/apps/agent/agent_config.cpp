@@ -30,7 +30,13 @@ void declare_params(params::Block& root, AgentConfig& c) {
 
   agent.text("team", c.team, {.def = "Strider", .doc = "Team name sent with init (--team)."});
   agent.integer("unum", c.unum, {.def = 0, .min = 0, .max = 11, .doc = "Player number; 0 lets the server pick (--unum)."});
-  agent.integer("robot_type", c.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO type 0-4 (--type)."});
+  agent.integer("robot_type", c.robot_type,
+                {.def = 0, .min = 0, .max = 4, .doc = "NAO type 0-4 of a player whose number the server picks (unum 0)."});
+  agent.reals("robot_types", c.robot_types,
+              {.def = {0, 0, 0, 0, 0, 0, 0, 2, 2, 4, 4}, .min = 0.0, .max = 4.0,
+               .doc = "NAO type 0-4 of each player, by unum 1-11 (--type overrides): the server fields at most 7 "
+                      "robots of one type per team, at least 3 types in a team of 11 and no two types above 9 "
+                      "together (types 2 and 4 have type 0's legs)."});
   agent.text("rsg", c.rsg, {.def = "rsg/agent/nao/nao_hetero.rsg", .doc = "Scene file the server builds the robot from."});
   agent.text("robot_file", c.robot_file,
              {.def = "robots/nao.yaml", .doc = "Robot description (joint limits, speeds); relative to this file's folder."});

@@ -38,7 +38,10 @@ struct AgentConfig {
   ServerConfig server;
   std::string team;
   int unum = 0;  // 0: the server picks
-  int robot_type = 0;
+  int robot_type = 0;       // the type when unum is 0 (the server picks the number)
+  // The type of each player, indexed by unum - 1: the server fields at most 7 robots of one
+  // type per team, at least 3 types in a team of 11, and no two types above 9 together.
+  std::array<double, kTeamSize> robot_types{};
   std::string rsg;         // scene file sent with (scene ...)
   std::string robot_file;  // robot description, relative to the config file's folder
   StartPoses start;

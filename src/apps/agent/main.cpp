@@ -7,6 +7,7 @@
 // progress is finished and a one-line summary printed); 1 when the session fails (connection
 // refused, dropped or silent; the reason on one line); 2 for a usage or configuration error.
 
+#include <cmath>
 #include <boost/program_options.hpp>
 
 #include <csignal>
@@ -94,7 +95,7 @@ int run(int argc, char** argv) {
     ("port", po::value<int>(), "server agent port (default: agent.server.port)")
     ("team", po::value<std::string>(), "team name (default: agent.team)")
     ("unum", po::value<int>(), "player number 1-11, 0: the server picks (default: agent.unum)")
-    ("type", po::value<int>(), "robot type 0-4 (default: agent.robot_type)")
+    ("type", po::value<int>(), "robot type 0-4 (default: agent.robot_types by --unum, agent.robot_type for unum 0)")
     ("config", po::value<std::string>()->default_value("config/agent.yaml"), "deployment configuration")
     ("params", po::value<std::string>(), "parameter folder (default: ../params beside the config folder)")
     ("walk-params", po::value<std::string>(), "a walk.yaml-like file replacing PARAMS/walk.yaml "
@@ -156,6 +157,11 @@ int run(int argc, char** argv) {
   if (vm.count("port")) config.server.port = vm["port"].as<int>();
   if (vm.count("team")) config.team = vm["team"].as<std::string>();
   if (vm.count("unum")) config.unum = vm["unum"].as<int>();
+  for (std::size_t k = 0; k < config.robot_types.size(); ++k)
+    if (config.robot_types[k] != std::floor(config.robot_types[k]))
+      throw params::Error(config_file.string() + ": agent.robot_types[" + std::to_string(k) + "] = " +
+                          std::to_string(config.robot_types[k]) + " is not a whole number in [0, 4]");
+  if (config.unum >= 1 && config.unum <= 11) config.robot_type = static_cast<int>(config.robot_types[static_cast<std::size_t>(config.unum - 1)]);
   if (vm.count("type")) config.robot_type = vm["type"].as<int>();
   if (vm.count("sync")) config.server.mode = agent::SyncMode::Sync;
   if (vm.count("realtime")) config.server.mode = agent::SyncMode::Realtime;
@@ -223,12 +229,15 @@ int run(int argc, char** argv) {
                "strider-agent: %sdone after %lld cycles (%lld perceptions failed to decode, %zu skipped, "
                "%lld passed over in the sync catch-up); "
                "last perception: torso tilt %.1f deg, foot force %.1f N; walk: %s, %llu steps, %llu emergencies%s; "
-               "steering: %s\n",
+               "steering: %s; player %s, %lld late cycles, answer after %.2f / %.2f / %.2f ms (median / 99th "
+               "percentile / max)\n",
                why.c_str(), static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures),
                s.frames_skipped, static_cast<long long>(s.sync_passed_over), rad_to_deg(s.torso_tilt_rad),
                s.foot_force_z_n,
                std::string(walk::state_name(s.walk_state)).c_str(), static_cast<unsigned long long>(s.steps),
-               static_cast<unsigned long long>(s.emergencies), emergency.c_str(), steering.c_str());
+               static_cast<unsigned long long>(s.emergencies), emergency.c_str(), steering.c_str(),
+               s.unum ? std::to_string(*s.unum).c_str() : "unnumbered", static_cast<long long>(s.late_cycles),
+               1e3 * s.think.quantile_s(0.5), 1e3 * s.think.quantile_s(0.99), 1e3 * s.think.max_s());
   return 0;
 }
 

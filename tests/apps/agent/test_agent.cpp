@@ -153,10 +153,12 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
     std::smatch m;
     if (std::regex_search(reply, m, beam)) {
       ++beams;
-      EXPECT_EQ(k, 1u) << "beam only once, on the first cycle in BeforeKickOff";
-      EXPECT_NEAR(std::stod(m[1].str()), config.start.x_m[2], 1e-4);
-      EXPECT_NEAR(std::stod(m[2].str()), config.start.y_m[2], 1e-4);
-      EXPECT_NEAR(deg_to_rad(std::stod(m[3].str())), config.start.rot_rad[2], 1e-4);
+      // Once, in answer to the perception whose GS gives the number ("(unum 1) (team left)",
+      // the third recorded one): to that player's pose, whatever number was asked for.
+      EXPECT_EQ(k, 2u) << "beam only once, once numbered, in BeforeKickOff";
+      EXPECT_NEAR(std::stod(m[1].str()), config.start.x_m[0], 1e-4);
+      EXPECT_NEAR(std::stod(m[2].str()), config.start.y_m[0], 1e-4);
+      EXPECT_NEAR(deg_to_rad(std::stod(m[3].str())), config.start.rot_rad[0], 1e-4);
     }
 
     ASSERT_FALSE(decoder.decode(lines[k], perception));
