@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
 # The README's test command: installs the packages, builds Strider in Debug with
 # AddressSanitizer + UndefinedBehaviorSanitizer and runs every test; builds the libFuzzer
-# targets with clang and runs each for STRIDER_FUZZ_SECONDS (default 60).
+# targets with clang and runs each for STRIDER_FUZZ_SECONDS (default 60). The league's server,
+# rcssserver3d, is built first into its cache folder (scripts/build-rcssserver3d.sh: about 12
+# minutes once, reused after) and the tests on it must run (STRIDER_REQUIRE_RCSSSERVER3D=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 jobs=$(nproc)
+
+echo "== rcssserver3d"
+STRIDER_RCSSSERVER3D=$(scripts/build-rcssserver3d.sh)
+export STRIDER_RCSSSERVER3D STRIDER_REQUIRE_RCSSSERVER3D=1
+echo "rcssserver3d in $STRIDER_RCSSSERVER3D"
 
 echo "== Debug + ASan + UBSan build"
 cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DSTRIDER_SANITIZE=ON -DSTRIDER_WERROR=ON \

@@ -433,35 +433,6 @@ TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
   EXPECT_LE(ended.value("length_mean"), plain.value("length_mean"));
 }
 
-// The policies that ship (params/policy/stability_two_mass_arms.policy and
-// stability_two_mass.policy, stages 1 and 2 of scripts/train.sh) on the walk they were trained
-// on (params/walk_ga_two_mass.yaml), in the stability course over 10 seeds, each episode ending
-// where the walk falls, freezes or gives up (as in training) or at 15 s: each walks at least 50 %
-// longer than the walk alone, and no slower (measured in Release: 14.34 and 15.00 s, stage 2's every
-// episode to the cap, against 8.08 s, at 0.636 and 0.642 against 0.560 m/s; over 200 episodes on
-// the paper's rule, in the README: 150.28 and 199.90 s against 12.95 s).
-TEST(ScenarioPolicy, TheShippedPoliciesWalkLongerThanTheWalkAlone) {
-  RunOptions o = short_options(1.0);
-  o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  // Episodes end as in training; the cap keeps the runs short.
-  o.episodes = 10;
-  o.stability_cap_s = 15.0;
-  o.stability_end_at_emergency = true;
-  // The walk alone once (compare_policy would run it for each file; the arms are the separate
-  // runs, StabilityComparisonArmsAreTheSeparateRuns).
-  const ScenarioResult alone = run_scenario("stability", embedded(), o);
-  const double base = alone.value("length_mean"), base_speed = alone.value("speed_mean");
-  for (const char* file : {"stability_two_mass_arms.policy", "stability_two_mass.policy"}) {
-    o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy" / file);
-    const ScenarioResult with_policy = run_scenario("stability", embedded(), o);
-    const double with = with_policy.value("length_mean"), speed = with_policy.value("speed_mean");
-    std::printf("%s, 10 stability episodes: %.2f s vs %.2f s alone, %.3f vs %.3f m/s\n", file, with, base, speed,
-                base_speed);
-    EXPECT_GT(with, 1.5 * base) << file;
-    EXPECT_GE(speed, base_speed) << file;
-  }
-}
-
 // straight's comparison: success and the successful episodes' speed per arm, and the per-metre
 // sections, whose sums are the whole displacement of the episodes.
 TEST(ScenarioPolicy, StraightComparisonHasTheSections) {

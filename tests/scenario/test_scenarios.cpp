@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "strider/policy/policy_file.hpp"
+
 #include "scenario_support.hpp"
 #include "strider/common/params.hpp"
 #include "strider/common/units.hpp"
@@ -104,25 +106,23 @@ TEST(Scenarios, StabilityShort) {
   EXPECT_LE(r.value("return_mean"), cycles * (kAliveReward + 1.5 * kCycle_s) + 1e-9);
 }
 
-TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesTheFeet) {
-  // The GA two-mass walk turning at the full step (0.1 m; without its own command, so no
-  // sideways Y), the walk's emergency trigger off: with no sole clearance planned its feet meet;
-  // the server's rule freezes the legs and the episode ends there, with the torso still up. With
-  // the shipped clearance the same seeds never freeze.
+TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesJoints) {
+  // The stage-2 policy that ships (params/policy/stability_two_mass.policy) was trained while
+  // the embedded rule left the arms' boxes out; under the server's rule its arm swing meets a
+  // thigh (measured: every episode ends frozen, 10 joints, most at 0.96 s, as on rcssserver3d
+  // within 2.2 s). The episode ends there, with the torso still up, and its last cycle is its
+  // first with frozen joints. The walk alone never freezes on the same seeds.
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  o.walk.walk.planners.default_command = {};
   o.walk.machine.emergency.limits.enabled = false;
-  o.episodes = 8;
-  o.stability_cap_s = 20.0;
-  const ScenarioResult shipped = run_scenario("stability", embedded(), o);
-  EXPECT_EQ(shipped.value("ended_frozen"), 0.0);
-  EXPECT_GT(o.walk.walk.planners.footsteps.sole_clearance_m, 0.0);
-  o.walk.walk.planners.footsteps.sole_clearance_m = 0.0;
+  o.episodes = 4;
+  o.stability_cap_s = 10.0;
+  const ScenarioResult alone = run_scenario("stability", embedded(), o);
+  EXPECT_EQ(alone.value("ended_frozen"), 0.0);
+  o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy/stability_two_mass.policy");
   const ScenarioResult touching = run_scenario("stability", embedded(), o);
   ASSERT_GE(touching.value("ended_frozen"), 1.0);
-  EXPECT_EQ(touching.value("ended_frozen") + touching.value("ended_low") + touching.value("reached_cap"), 8.0);
-  // The first episode that ended frozen: its last cycle is its first with frozen joints.
+  EXPECT_EQ(touching.value("ended_frozen") + touching.value("ended_low") + touching.value("reached_cap"), 4.0);
   const Table& t = touching.tables.front();
   const auto column = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(t.columns.begin(), t.columns.end(), name) - t.columns.begin());
@@ -139,7 +139,7 @@ TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesTheFeet) {
   EXPECT_GT(rows.back().frozen_joints, 0u);
   EXPECT_GE(rows.back().torso_z_m, 0.3);
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) ASSERT_EQ(rows[i].frozen_joints, 0u) << "cycle " << i;
-  o.log_episode = 8;
+  o.log_episode = 4;
   EXPECT_THROW(run_scenario("stability", embedded(), o), std::invalid_argument);
 }
 
