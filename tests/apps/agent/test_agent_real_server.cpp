@@ -1,0 +1,113 @@
+// strider-agent on the league's server (rcssserver3d-sync), as scripts/start.sh starts a team:
+// a full team of 11 gets every number and beams to its formation (the server fields at most 7
+// robots of one type per team: agent.robot_types gives unums 8-11 types 2 and 4), and an agent
+// the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "../../sim/test_server_support.hpp"
+#include "child_process.hpp"
+#include "real_server.hpp"
+#include "strider/common/params.hpp"
+#include "strider_test_paths.hpp"
+#include "agent_config.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using strider::testing::ChildProcess;
+using strider::testing::RealServer;
+
+fs::path source(const std::string& rel) { return strider::testing::source_dir() / rel; }
+
+std::unique_ptr<ChildProcess> start_agent(std::uint16_t port, const std::string& team, int unum,
+                                          const std::vector<std::string>& extra, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::vector<std::string> args{STRIDER_AGENT_BIN, "--sync", "--host", "127.0.0.1", "--port", std::to_string(port),
+                                "--team", team, "--unum", std::to_string(unum),
+                                "--config", source("config/agent.yaml").string(), "--params", source("params").string()};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return std::make_unique<ChildProcess>(args, dir);
+}
+
+// Reads monitor messages (the server blocks on a monitor that does not read) until `done`.
+template <class Done>
+bool follow(server_test::Monitor& monitor, Done&& done, int max_messages) {
+  for (int i = 0; i < max_messages; ++i) {
+    monitor.next();
+    if (done()) return true;
+  }
+  return false;
+}
+
+std::size_t numbered(const server_test::Monitor& monitor, const std::string& side) {
+  std::size_t n = 0;
+  for (const auto& r : monitor.robots()) n += r.unum.has_value() && r.team == side;
+  return n;
+}
+
+}  // namespace
+
+TEST(AgentOnRcssserver3d, AFullTeamIsElevenPlayersAndARefusedRobotEndsTheAgent) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  const fs::path dir = fs::temp_directory_path() / ("strider_full_team_" + std::to_string(::getpid()));
+  RealServer server(RealServer::Mode::Sync, dir / "server");
+  server_test::Monitor monitor(server.monitor_port());
+  const auto config = strider::params::load<strider::agent::AgentConfig>(source("config/agent.yaml"));
+
+  std::vector<std::unique_ptr<ChildProcess>> team;
+  for (int unum = 1; unum <= 11; ++unum) {
+    team.push_back(start_agent(server.agent_port(), "Strider", unum, {}, dir / ("agent" + std::to_string(unum))));
+    // One at a time, as scripts/start.sh spaces them: every robot is built at the same place.
+    ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matLeft") == static_cast<std::size_t>(unum); }, 20000))
+        << "player " << unum << " got no number: " << team.back()->err();
+  }
+  // 2 s of BeforeKickOff: every player has beamed to its formation pose and stands.
+  for (int i = 0; i < 100; ++i) monitor.next();
+  monitor.send("(reqfullstate)");
+  for (int i = 0; i < 3; ++i) monitor.next();
+  const auto robots = monitor.robots();
+  ASSERT_EQ(numbered(monitor, "matLeft"), 11u);
+  std::vector<bool> seen(12, false);
+  for (const auto& r : robots) {
+    ASSERT_TRUE(r.unum.has_value());
+    const int u = *r.unum;
+    ASSERT_GE(u, 1);
+    ASSERT_LE(u, 11);
+    seen[static_cast<std::size_t>(u)] = true;
+    const auto k = static_cast<std::size_t>(u - 1);
+    EXPECT_NEAR(r.world_T_torso(0, 3), config.start.x_m[k], 0.1) << "player " << u;
+    EXPECT_NEAR(r.world_T_torso(1, 3), config.start.y_m[k], 0.1) << "player " << u;
+    EXPECT_GT(r.world_T_torso(2, 3), 0.28) << "player " << u << " is not standing";
+    // The mesh names the type: agent.robot_types.
+    EXPECT_EQ(r.mesh, "models/naobody" + std::to_string(static_cast<int>(config.robot_types[k])) + ".obj");
+  }
+  for (int u = 1; u <= 11; ++u) EXPECT_TRUE(seen[static_cast<std::size_t>(u)]) << u;
+
+  // Another team of type-0 robots: seven are players, the eighth is refused by the server
+  // ("cannot insert robot of type 0"), and its agent says so and exits 1.
+  std::vector<std::unique_ptr<ChildProcess>> other;
+  for (int unum = 1; unum <= 7; ++unum) {
+    other.push_back(start_agent(server.agent_port(), "Other", unum, {"--type", "0"}, dir / ("other" + std::to_string(unum))));
+    ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matRight") == static_cast<std::size_t>(unum); }, 20000))
+        << other.back()->err();
+  }
+  auto eighth = start_agent(server.agent_port(), "Other", 8, {"--type", "0"}, dir / "other8");
+  follow(monitor, [&] { return !eighth->running(); }, 40000);
+  const auto status = eighth->wait_exit(10.0);
+  ASSERT_TRUE(status.has_value()) << "the refused agent did not end";
+  EXPECT_EQ(*status, 1);
+  const std::string err = eighth->err();
+  EXPECT_NE(err.find("gave the robot no player number"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(server.log().find("cannot insert robot of type 0"), std::string::npos);
+  EXPECT_EQ(numbered(monitor, "matRight"), 7u);
+  EXPECT_TRUE(server.running());
+}
