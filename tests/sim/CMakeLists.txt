@@ -6,6 +6,7 @@ strider_add_test(sim_monitor SOURCES test_monitor.cpp DEPS strider::sim)
 strider_add_test(sim_trainer SOURCES test_trainer.cpp DEPS strider::sim)
 strider_add_test(sim_perception_wire SOURCES test_perception_wire.cpp DEPS strider::sim strider::robot strider::protocol)
 strider_add_benchmark(sim SOURCES bench_sim.cpp DEPS strider::sim strider::robot)
+strider_add_test(sim_referee SOURCES test_referee.cpp DEPS strider::sim strider::robot)
 strider_add_test(sim_server SOURCES test_server.cpp DEPS strider::sim strider::net)
 # strider-sim and strider-agent as processes over TCP (both binaries built first).
 if(TARGET strider-agent)
