@@ -314,6 +314,47 @@ Error decode_player(Node obj, Perception& p) {
   return kOk;
 }
 
+// One object of a See: (B ...), (L ...), (P ...), a landmark, mypos, myorien.
+Error decode_seen(Node obj, std::string_view name, Perception& p) {
+  Vision& v = p.vision;
+  if (name == "B") {
+    if (const auto err = read_single_polar(obj, v.ball)) return err;
+    v.ball_seen = true;
+    push_order(v, SeenKind::Ball, 0);
+  } else if (name == "L") {
+    if (obj.size() != 3) return missing(obj.offset(), "expected (L (pol ...) (pol ...))");
+    if (v.line_count >= kMaxSeenLines) {
+      ++v.overflow_count;
+      ++p.counters.dropped;
+      return kOk;
+    }
+    SeenLine& line = v.lines[v.line_count];
+    if (const auto err = read_polar(obj.child(1), line.begin)) return err;
+    if (const auto err = read_polar(obj.child(2), line.end)) return err;
+    push_order(v, SeenKind::Line, v.line_count);
+    ++v.line_count;
+  } else if (name == "P") {
+    if (const auto err = decode_player(obj, p)) return err;
+  } else if (name == "mypos") {
+    if (const auto err = decode_mypos(obj, p)) return err;
+  } else if (name == "myorien") {
+    if (const auto err = decode_myorien(obj, p)) return err;
+  } else {
+    bool known = false;
+    for (std::size_t i = 0; i < kLandmarkCount; ++i) {
+      if (kLandmarkNames[i] == name) {
+        if (const auto err = read_single_polar(obj, v.landmark[i])) return err;
+        v.landmark_seen[i] = true;
+        push_order(v, SeenKind::Landmark, i);
+        known = true;
+        break;
+      }
+    }
+    if (!known) ++p.counters.unknown_names;
+  }
+  return kOk;
+}
+
 Error decode_vision(Node list, Perception& p) {
   Vision& v = p.vision;
   v.present = true;
@@ -328,44 +369,14 @@ Error decode_vision(Node list, Perception& p) {
       continue;
     }
     const std::string_view name = obj.head();
-    if (name == "B") {
-      if (const auto err = read_single_polar(obj, v.ball)) return err;
-      v.ball_seen = true;
-      push_order(v, SeenKind::Ball, 0);
-    } else if (name == "L") {
-      if (obj.size() != 3) return missing(obj.offset(), "expected (L (pol ...) (pol ...))");
-      if (v.line_count >= kMaxSeenLines) {
-        ++v.overflow_count;
-        ++p.counters.dropped;
-        continue;
-      }
-      SeenLine& line = v.lines[v.line_count];
-      if (const auto err = read_polar(obj.child(1), line.begin)) return err;
-      if (const auto err = read_polar(obj.child(2), line.end)) return err;
-      push_order(v, SeenKind::Line, v.line_count);
-      ++v.line_count;
-    } else if (name == "P") {
-      if (const auto err = decode_player(obj, p)) return err;
-    } else if (name == "mypos") {
-      if (const auto err = decode_mypos(obj, p)) return err;
-    } else if (name == "myorien") {
-      if (const auto err = decode_myorien(obj, p)) return err;
-    } else {
-      bool known = false;
-      for (std::size_t i = 0; i < kLandmarkCount; ++i) {
-        if (kLandmarkNames[i] == name) {
-          if (const auto err = read_single_polar(obj, v.landmark[i])) return err;
-          v.landmark_seen[i] = true;
-          push_order(v, SeenKind::Landmark, i);
-          known = true;
-          break;
-        }
-      }
-      if (!known) ++p.counters.unknown_names;
+    if (const Error err = decode_seen(obj, name, p); err) {
+      if (err.code != sexp::ErrorCode::BadNumber) return err;
+      ++p.counters.bad_seen_numbers;  // this object only: it is not marked seen
     }
   }
   return kOk;
 }
+
 
 // (hear TEAM TIME self|DIR MESSAGE) (0.7.x), or the older (hear TIME self|DIR MESSAGE).
 Error decode_hear(Node list, Perception& p) {

@@ -254,8 +254,7 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
   std::optional<int> unum;
   std::optional<protocol::TeamSide> side;
   const auto note = [&](std::string_view frame) {
-    if (l.decoder.decode(frame, perception_))
-      throw std::runtime_error("ServerWorld: cannot decode a perception from " + l.agent.peer());
+    decode(frame);
     if (perception_.game.unum) unum = perception_.game.unum;
     if (perception_.game.team_side) side = perception_.game.team_side;
   };
@@ -312,10 +311,13 @@ void ServerWorld::send_agent(const protocol::EffectorCommand& command) {
   links_->agent.send(text);
 }
 
-void ServerWorld::receive_perception() {
-  const std::string_view frame = links_->agent.receive();
-  if (links_->decoder.decode(frame, perception_))
-    throw std::runtime_error("ServerWorld: cannot decode a perception from " + links_->agent.peer());
+void ServerWorld::receive_perception() { decode(links_->agent.receive()); }
+
+void ServerWorld::decode(std::string_view frame) {
+  if (const auto err = links_->decoder.decode(frame, perception_))
+    throw std::runtime_error("ServerWorld: cannot decode a perception from " + links_->agent.peer() + " (byte " +
+                             std::to_string(err.offset) + ": " + std::string(err.message) + "): " +
+                             std::string(frame.substr(err.offset > 80 ? err.offset - 80 : 0, 160)));
 }
 
 void ServerWorld::read_truth() {

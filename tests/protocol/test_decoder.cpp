@@ -431,6 +431,26 @@ TEST(PerceptionDecoder, UnknownThingsAreSkippedAndCounted) {
   EXPECT_EQ(p.game.play_mode, PlayMode::PlayOn);
 }
 
+// rcssserver3d now and then prints a number that is not finite in a See (a failed decode seen
+// in the omni scenario on rcssserver3d-sync): that object is skipped and counted, the rest of
+// the perception stands.
+TEST(PerceptionDecoder, ASeenObjectWithANumberThatIsNotFiniteIsSkippedAndCounted) {
+  const Perception p = decode_ok(
+      "(time (now 2.00))(See (L (pol nan 3.00 -1.00) (pol 1.00 2.00 3.00)) (F1L (pol -nan 1 1)) "
+      "(P (team A) (id 2) (head (pol 1 inf 1))) (B (pol 1.00 2.00 3.00)) (L (pol 1 2 3) (pol 4 5 6)))"
+      "(HJ (n hj2) (ax 2.00))");
+  EXPECT_EQ(p.counters.bad_seen_numbers, 3u);
+  EXPECT_EQ(p.vision.line_count, 1u);
+  EXPECT_FALSE(p.vision.landmark_seen[0]);
+  EXPECT_EQ(p.vision.player_count, 0u);
+  EXPECT_TRUE(p.vision.ball_seen);
+  EXPECT_EQ(p.joint_angle(JointId::HeadPitch), deg_to_rad(2.0));
+  // Outside a See a bad number still fails the perception.
+  PerceptionDecoder decoder;
+  Perception q;
+  EXPECT_EQ(decoder.decode("(HJ (n hj1) (ax nan))", q).code, sexp::ErrorCode::BadNumber);
+}
+
 TEST(PerceptionDecoder, MalformedFieldsAreErrorsWithOffsets) {
   PerceptionDecoder decoder;
   Perception p;

@@ -190,6 +190,9 @@ struct DecodeCounters {
   std::uint32_t unknown_names = 0;       // unknown sub-entries (FRP name, See object, body part, play mode)
   std::uint32_t truncated_texts = 0;     // team names / heard messages longer than their buffers
   std::uint32_t dropped = 0;             // entries dropped because a fixed array was full (vision, hear)
+  // Seen objects skipped for a number that is not finite: rcssserver3d now and then prints one
+  // in a See (seen in the omni scenario on rcssserver3d-sync); the rest of the perception stands.
+  std::uint32_t bad_seen_numbers = 0;
 };
 
 // ---------------------------------------------------------------------------------------------

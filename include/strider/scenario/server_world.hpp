@@ -117,6 +117,7 @@ class ServerWorld final : public ScenarioWorld {
   struct Links;
   void send_agent(const protocol::EffectorCommand& command);
   void receive_perception();
+  void decode(std::string_view frame);  // into perception_; throws with the decoder's error
   void read_truth();
   void trainer(std::string_view commands);
   std::string agent_selector() const;
