@@ -38,7 +38,7 @@
 // Init (InitEffector, GameStateAspect): the Referee's (referee.hpp: sides, numbers, the robot
 //   type limits, start slots), then MoveAndRotateAgent to the slot it gives.
 // Self-collision (SoccerRuleAspect::AutomaticSimpleReferee, AnalyseSelfCollisionFouls,
-//   UpdateSelfCollisions; BoxCollider::CheckCollisions; docs/notes_self_collision.md): after the
+//   UpdateSelfCollisions; BoxCollider::CheckCollisions; docs/self_collision.md): after the
 //   step and the game clock, unless the game is paused (BeforeKickOff, Goal_Left/Right; GameOver
 //   is not), every pair of box colliders of each robot on a team, arms included, is tested, except
 //   where the later box (scene order) names the earlier in addNotCollideWithColliderName. The test
