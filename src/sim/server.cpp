@@ -22,12 +22,13 @@ using Clock = std::chrono::steady_clock;
 using protocol::TeamSide;
 
 // rcssserver3d (measured, sync mode; tests/sim/test_session_start.cpp): a new robot's first
-// perception comes with the third step after its (scene) was read, and the server does not wait
-// for that agent's (syn) before the fourth; from then on it does. Alone on the server, the
-// agent therefore gets two perceptions of consecutive cycles unasked, and then none until it
-// answers.
+// perception comes with the third step after its (scene) was read; for the fourth the server
+// waits for that agent's (syn) at most kFirstAnswerWait_s, and from then on for as long as it
+// takes. An agent alone on the server that does not answer its first perception gets the next
+// one a second later, unasked.
 constexpr int kSilentSteps = 2;
 constexpr int kSyncGraceCycles = 4;
+constexpr double kFirstAnswerWait_s = 1.0;
 constexpr double kPollSlice_s = 0.002;     // longest single wait, so both ports stay served
 constexpr std::chrono::microseconds kCycle{20'000};
 
@@ -45,6 +46,7 @@ struct Agent {
   std::optional<RobotIndex> robot;
   std::optional<PendingInit> init;
   int cycles = 0;        // steps since the robot was created
+  Clock::time_point first_perception;  // when its first perception was sent
   bool synced = false;   // (syn) since the last step
   Clock::time_point last_heard;
 };
@@ -193,7 +195,7 @@ struct Server::Impl {
   void handle_agent_event(const net::ServerEvent& e) {
     switch (e.kind) {
       case net::ServerEventKind::Connected:
-        agents.push_back(Agent{e.client, std::nullopt, std::nullopt, 0, false, Clock::now()});
+        agents.push_back(Agent{e.client, std::nullopt, std::nullopt, 0, {}, false, Clock::now()});
         ++stats.agents_connected;
         break;
       case net::ServerEventKind::Frame:
@@ -287,10 +289,13 @@ struct Server::Impl {
 
   // ---- the cycle -------------------------------------------------------------------------------
 
-  // Sync mode: every agent with a robot has answered (or is in its first cycles).
+  // Sync mode: every agent with a robot has answered (or is within its first kSyncGraceCycles).
   bool all_synced() const {
-    return std::all_of(agents.begin(), agents.end(),
-                       [](const Agent& a) { return !a.robot || a.synced || a.cycles < kSyncGraceCycles; });
+    const Clock::time_point now = Clock::now();
+    return std::all_of(agents.begin(), agents.end(), [&](const Agent& a) {
+      if (!a.robot || a.synced || a.cycles < kSyncGraceCycles - 1) return true;
+      return a.cycles == kSyncGraceCycles - 1 && seconds(now - a.first_perception) > kFirstAnswerWait_s;
+    });
   }
   bool any_robot() const {
     return std::any_of(agents.begin(), agents.end(), [](const Agent& a) { return a.robot.has_value(); });
@@ -332,6 +337,7 @@ struct Server::Impl {
       a.synced = false;
       ++a.cycles;
       if (a.cycles > kSilentSteps) send_perception(a);
+      if (a.cycles == kSilentSteps + 1) a.first_perception = Clock::now();
     }
     // Inits that came before this step act now: the next perception announces the number.
     for (Agent& a : agents) {

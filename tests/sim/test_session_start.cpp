@@ -1,10 +1,10 @@
 // How a session starts, message by message, on the league's server (rcssserver3d-sync) and on
 // strider-sim (--sync): the same script of agent messages on both, and what each server sends
 // back after each of them, in cycles (from the perceptions' time stamps) and structure (which
-// perception carries the player number and the side). Measured on rcssserver3d (FACTS.md):
-//   (scene)       -> the perception of the cycle the robot is built in, and one more cycle
-//                    that the server steps without waiting (about 1 s later there);
-//   (init)(syn)   -> one perception, still without a number;
+// perception carries the player number and the side). Measured on rcssserver3d:
+//   (scene)       -> the robot's first perception (about 2 s later there: it builds the robot);
+//   (init)(syn)   -> at once, one perception, still without a number (unanswered, the server
+//                    would have sent it 1 s after the first, unasked);
 //   (syn)         -> the perception that carries (unum 1) (team left), once;
 //   (syn) ...     -> one perception each.
 // A second agent of another team meets the same sequence, numbered (unum 1) (team right); the
@@ -111,7 +111,8 @@ Session run_script(const Ports& ports) {
                                     monitor.last_message().find("(FieldLength 30)") != std::string::npos;
   std::optional<double> origin;
   ScriptedAgent a(ports.agent, s.first, origin);
-  a.say("scene", "(scene rsg/agent/nao/nao_hetero.rsg 0)", 15.0, 2.0);
+  // As an agent does: the init in answer to the first perception, at once.
+  a.say("scene", "(scene rsg/agent/nao/nao_hetero.rsg 0)", 15.0, 0.0);
   a.say("init", "(init (unum 0)(teamname Alpha))(syn)", 5.0, 0.5);
   for (int k = 0; k < 3; ++k) a.say("syn" + std::to_string(k), "(syn)", 5.0, 0.3);
   // A second agent of another team, which (as every agent) sends its init once it has a

@@ -11,8 +11,8 @@
 // effectors. A connection that closes (or is (kill ...)ed) loses its robot; the server goes on.
 //
 // Cycle. Real-time mode: one step every 20 ms (50 Hz) whatever the agents do. Sync mode: the
-// server steps once every agent with a robot has answered with (syn) (an agent's first 5 cycles
-// count as answered), as fast as they answer. Unlike the real server, nothing waits forever: an
+// server steps once every agent with a robot has answered with (syn) (a new robot's first 3
+// cycles need no answer, the 4th waits for one at most 1 s), as fast as they answer. Unlike the real server, nothing waits forever: an
 // agent silent for agent_timeout_s in sync mode is disconnected, and with no robot at all a
 // sync-mode server paces itself at 50 Hz instead of free-running.
 //

@@ -167,8 +167,8 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     return true;
   };
 
-  // Sync mode: the server counts an agent's first cycles as synced and steps without waiting for
-  // them, so answers to its first perceptions can arrive after it has sent newer ones. An agent
+  // Sync mode: the server steps a new robot's first cycles without waiting for its agent, so
+  // answers to its first perceptions can arrive after it has sent newer ones. An agent
   // that answered each perception as it came would stay behind for good: the server would step on
   // the (syn) of the answer before, and every action would land a cycle later than the walk is
   // tuned for (the in-process worlds run the server's latency exactly); over TCP against
@@ -176,8 +176,8 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   // agent reads without answering until the server has been silent for sync_catch_up_s (it waits
   // for us now) and answers the newest perception: from then on every step waits for the answer
   // to the newest.
-  // At most kMaxCatchUpFrames (the server's free cycles are 5): a real-time server, never silent,
-  // does not hold the agent up.
+  // At most kMaxCatchUpFrames (both servers step one cycle unasked): a real-time server, never
+  // silent, does not hold the agent up.
   constexpr std::size_t kMaxCatchUpFrames = 50;
   bool pending = false;  // the catch-up left the newest perception to answer
   Clock::time_point arrived = Clock::now();  // when the perception being answered came

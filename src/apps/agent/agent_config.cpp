@@ -25,7 +25,7 @@ void declare_params(params::Block& root, AgentConfig& c) {
               {.unit = params::kSeconds, .def = 0.2, .min = 0.0, .max = 5.0,
                .doc = "Sync mode: after the init the agent reads without answering until the server has been "
                       "silent this long (50 perceptions at most), then answers the newest perception (the "
-                      "server's first cycles do not wait for answers: answered one by one, late, they leave "
+                      "server steps a new robot's first cycles without waiting: answered one by one, late, they leave "
                       "every later action a cycle late). 0: answer every perception."});
 
   agent.text("team", c.team, {.def = "Strider", .doc = "Team name sent with init (--team)."});

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Walks strider-agent straight for a distance on a server, as a user would: measured from outside.
+
+Starts a fresh server (rcssserver3d-sync, built by scripts/build-rcssserver3d.sh, or strider-sim
+--sync), one strider-agent with the given flags, moves the robot with the trainer to (-10, 0)
+facing +x in BeforeKickOff, lets it stand SETTLE_S, kicks off (PlayOn) and follows the torso on
+the monitor until it has gone DISTANCE_M along x, fallen (torso below 0.25 m) or TIMEOUT_S of
+game time passed. Repeats --runs times (a fresh server each) and prints one line per run and the
+mean: time, speed, lateral deviation, heading change, falls.
+
+  scripts/walk_on_server.py [--server rcssserver3d|strider-sim] [--runs 3] [--distance-m 10]
+      -- AGENT FLAGS (e.g. --walk-params params/walk_ga_two_mass.yaml --walk 0.0826 -0.0294 -0.88)
+"""
+import argparse, math, os, re, socket, struct, subprocess, sys, time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def free_port():
+    s = socket.socket(); s.bind(("127.0.0.1", 0)); p = s.getsockname()[1]; s.close(); return p
+
+
+class Monitor:
+    def __init__(self, port):
+        for _ in range(600):
+            try:
+                self.s = socket.create_connection(("127.0.0.1", port)); break
+            except OSError:
+                time.sleep(0.05)
+        self.buf = b""
+
+    def send(self, m):
+        b = m.encode(); self.s.sendall(struct.pack(">I", len(b)) + b)
+
+    def recv(self, timeout=30.0):
+        self.s.settimeout(timeout)
+        while True:
+            if len(self.buf) >= 4:
+                n = struct.unpack(">I", self.buf[:4])[0]
+                if len(self.buf) >= 4 + n:
+                    m = self.buf[4:4 + n]; self.buf = self.buf[4 + n:]; return m.decode(errors="replace")
+            d = self.s.recv(1 << 20)
+            if not d: raise RuntimeError("monitor closed")
+            self.buf += d
+
+
+TORSO = re.compile(r"\(SLT ([^)]*)\)\(nd TRF \(SLT [^)]*\)\(nd StaticMesh \(setVisible 1\) "
+                   r"\(load models/naobody\d\.obj\) \(sSc [^)]*\)\(resetMaterials matNum1 matLeft")
+
+
+def torso(mon):
+    """Game time and the torso (x, y, z, yaw) from the next full state."""
+    mon.send("(reqfullstate)")
+    while True:
+        m = mon.recv()
+        if "(RSG 0 1)" not in m: continue
+        t = re.search(r"\(time ([\d.e+-]+)\)", m)
+        g = TORSO.search(m)
+        if not g: return (float(t.group(1)) if t else 0.0), None
+        v = [float(x) for x in g.group(1).split()]
+        # Column-major; the body's forward axis (SimSpark +y) is column 1.
+        yaw = math.atan2(v[5], v[4])
+        return float(t.group(1)) if t else 0.0, (v[12], v[13], v[14], yaw)
+
+
+def one_run(a, agent_flags, run):
+    agent_port, monitor_port = free_port(), free_port()
+    log_dir = os.path.join(a.log_dir, f"run{run}"); os.makedirs(log_dir, exist_ok=True)
+    if a.server == "rcssserver3d":
+        prefix = subprocess.run([os.path.join(ROOT, "scripts/build-rcssserver3d.sh")], check=True,
+                                capture_output=True, text=True).stdout.strip()
+        cmd = [os.path.join(prefix, "bin/rcssserver3d-sync"), "--agent-port", str(agent_port),
+               "--server-port", str(monitor_port)]
+        env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
+    else:
+        cmd = [os.path.join(ROOT, "build/release/src/apps/sim/strider-sim"), "--sync", "--no-noise",
+               "--agent-port", str(agent_port), "--server-port", str(monitor_port)]
+        env = dict(os.environ)
+    server = subprocess.Popen(cmd, env=env, stdout=open(os.path.join(log_dir, "server.log"), "w"),
+                              stderr=subprocess.STDOUT)
+    agent = None
+    try:
+        mon = Monitor(monitor_port)
+        for _ in range(600):
+            try:
+                socket.create_connection(("127.0.0.1", agent_port)).close(); break
+            except OSError:
+                time.sleep(0.05)
+        agent = subprocess.Popen([a.agent, "--sync", "--port", str(agent_port), "--unum", "1",
+                                  "--config", os.path.join(ROOT, "config/agent.yaml")] + agent_flags,
+                                 stdout=open(os.path.join(log_dir, "agent.log"), "w"), stderr=subprocess.STDOUT)
+        while True:  # numbered: the monitor shows matNum1
+            _, p = torso(mon)
+            if p: break
+            if agent.poll() is not None: raise RuntimeError("the agent ended: " + open(os.path.join(log_dir, "agent.log")).read())
+        settle_cycles = int(a.settle_s / 0.02)
+        for i in range(settle_cycles):
+            if i < 10: mon.send("(agent (unum 1) (team Left) (move -10 0 0.385 -90))")
+            torso(mon)
+        mon.send("(playMode PlayOn)")
+        t0, start = torso(mon)
+        x0, y0, _, yaw0 = start
+        result = None
+        while True:
+            t, p = torso(mon)
+            x, y, z, yaw = p
+            if z < 0.25:
+                result = dict(fell=True, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0); break
+            if x - x0 >= a.distance_m:
+                result = dict(fell=False, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0); break
+            if t - t0 > a.timeout_s:
+                result = dict(fell=False, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0, timeout=True); break
+        result["dyaw"] = math.degrees(math.atan2(math.sin(result["dyaw"]), math.cos(result["dyaw"])))
+        return result
+    finally:
+        if agent and agent.poll() is None: agent.terminate(); agent.wait(5)
+        try: mon.send("(killsim)")
+        except Exception: pass
+        try: server.wait(3)
+        except subprocess.TimeoutExpired:
+            server.send_signal(2)
+            try: server.wait(3)
+            except subprocess.TimeoutExpired: server.kill()
+
+
+def main():
+    argv = sys.argv[1:]
+    agent_flags = []
+    if "--" in argv:
+        i = argv.index("--"); agent_flags = argv[i + 1:]; argv = argv[:i]
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--server", choices=["rcssserver3d", "strider-sim"], default="rcssserver3d")
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--distance-m", type=float, default=10.0)
+    ap.add_argument("--settle-s", type=float, default=3.0)
+    ap.add_argument("--timeout-s", type=float, default=60.0)
+    ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
+    ap.add_argument("--log-dir", default=os.path.join(ROOT, "runs/walk_on_server"))
+    a = ap.parse_args(argv)
+    results = []
+    for run in range(a.runs):
+        r = one_run(a, agent_flags, run)
+        results.append(r)
+        state = "FELL" if r["fell"] else ("timeout" if r.get("timeout") else "reached")
+        print(f"run {run}: {state} after {r['time']:.2f} s, {r['dx']:.2f} m forward ({r['dx'] / r['time']:.3f} m/s), "
+              f"{r['dy']:+.2f} m to the left, heading {r['dyaw']:+.1f} deg", flush=True)
+    falls = sum(r["fell"] for r in results)
+    ok = [r for r in results if not r["fell"] and not r.get("timeout")]
+    if ok:
+        t = sum(r["time"] for r in ok) / len(ok); v = sum(r["dx"] / r["time"] for r in ok) / len(ok)
+        dy = sum(abs(r["dy"]) for r in ok) / len(ok)
+        print(f"{a.server}: {len(ok)} of {len(results)} reached {a.distance_m:g} m, mean {t:.2f} s, {v:.3f} m/s, "
+              f"|lateral| {dy:.2f} m; {falls} falls")
+    else:
+        print(f"{a.server}: none of {len(results)} reached {a.distance_m:g} m; {falls} falls")
+    return 0 if falls == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
