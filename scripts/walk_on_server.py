@@ -87,7 +87,7 @@ def one_run(a, agent_flags, run):
             except OSError:
                 time.sleep(0.05)
         agent = subprocess.Popen([a.agent, "--sync", "--port", str(agent_port), "--unum", "1",
-                                  "--config", os.path.join(ROOT, "config/agent.yaml")] + agent_flags,
+                                  "--config", a.config] + agent_flags,
                                  stdout=open(os.path.join(log_dir, "agent.log"), "w"), stderr=subprocess.STDOUT)
         while True:  # numbered: the monitor shows matNum1
             _, p = torso(mon)
@@ -135,6 +135,7 @@ def main():
     ap.add_argument("--settle-s", type=float, default=3.0)
     ap.add_argument("--timeout-s", type=float, default=60.0)
     ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
+    ap.add_argument("--config", default=os.path.join(ROOT, "config/agent.yaml"))
     ap.add_argument("--log-dir", default=os.path.join(ROOT, "runs/walk_on_server"))
     a = ap.parse_args(argv)
     results = []
