@@ -2,8 +2,9 @@
 """Walks strider-agent straight for a distance on a server, as a user would: measured from outside.
 
 Starts a fresh server (rcssserver3d-sync, built by scripts/build-rcssserver3d.sh, or strider-sim
---sync), one strider-agent with the given flags, moves the robot with the trainer to (-10, 0)
-facing +x in BeforeKickOff, lets it stand SETTLE_S, kicks off (PlayOn) and follows the torso on
+--sync), one strider-agent with the given flags as player 1, which beams to its pose in
+BeforeKickOff (with --move the trainer then moves it to (-10, 0) facing +x), lets it stand
+SETTLE_S, kicks off (PlayOn) and follows the torso on
 the monitor until it has gone DISTANCE_M along x, fallen (torso below 0.25 m) or TIMEOUT_S of
 game time passed. Repeats --runs times (a fresh server each) and prints one line per run and the
 mean: time, speed, lateral deviation, heading change, falls.
@@ -95,7 +96,7 @@ def one_run(a, agent_flags, run):
             if agent.poll() is not None: raise RuntimeError("the agent ended: " + open(os.path.join(log_dir, "agent.log")).read())
         settle_cycles = int(a.settle_s / 0.02)
         for i in range(settle_cycles):
-            if i < 10: mon.send("(agent (unum 1) (team Left) (move -10 0 0.385 -90))")
+            if a.move and i < 10: mon.send("(agent (unum 1) (team Left) (move -10 0 0.385 -90))")
             torso(mon)
         mon.send("(playMode PlayOn)")
         t0, start = torso(mon)
@@ -136,6 +137,8 @@ def main():
     ap.add_argument("--timeout-s", type=float, default=60.0)
     ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
     ap.add_argument("--config", default=os.path.join(ROOT, "config/agent.yaml"))
+    ap.add_argument("--move", action="store_true",
+                    help="place the robot at (-10, 0) with the trainer (default: where it beams, player 1's pose)")
     ap.add_argument("--log-dir", default=os.path.join(ROOT, "runs/walk_on_server"))
     a = ap.parse_args(argv)
     results = []
