@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Starts a team of Strider agents against a SimSpark server, in the background, as teams ship
-# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh.
+# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh. Each
+# agent's robot type is config/agent.yaml's agent.robot_types for its unum (the server fields at
+# most 7 robots of one type per team). For rcssserver3d's competition mode (real time) pass
+# STRIDER_AGENT_ARGS=--realtime.
 #
 #   scripts/start.sh HOST PORT TEAM [N]        N defaults to 11
 #
@@ -53,6 +56,8 @@ for unum in $(seq 1 "$count"); do
     --config "$root/config/agent.yaml" --params "$root/params" "${extra[@]}" \
     > "$logdir/agent_$unum.log" 2>&1 &
   echo "$!" >> "$pidfile"
-  sleep 0.2  # the server takes agents one at a time; keep the order of unums
+  # The server builds each robot at the same spot and moves it to its start slot only once its
+  # init is realised: one at a time, in the order of unums.
+  sleep 0.2
 done
 echo "started $count agents of team $team against $host:$port; logs in $logdir; stop with scripts/kill.sh"
