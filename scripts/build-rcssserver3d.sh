@@ -9,7 +9,7 @@
 # rcssserver3d), STRIDER_SHARED_DIR (default: ../shared beside the checkout).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-prefix=${STRIDER_RCSSSERVER3D:-${XDG_CACHE_HOME:-$HOME/.cache}/strider/rcssserver3d}
+prefix=${STRIDER_RCSSSERVER3D:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/strider/rcssserver3d}
 shared=${STRIDER_SHARED_DIR:-$root/../shared}
 build="$shared/simspark/server/build.sh"
 if [ ! -f "$prefix/.complete" ]; then
