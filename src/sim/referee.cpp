@@ -1,6 +1,7 @@
 #include "strider/sim/referee.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "strider/sim/vision.hpp"
 
@@ -120,6 +121,91 @@ void Referee::release(protocol::TeamSide side, int unum, int robot_type) {
   if (robot_type >= 0 && static_cast<std::size_t>(robot_type) < t.type_count.size() &&
       t.type_count[static_cast<std::size_t>(robot_type)] > 0)
     --t.type_count[static_cast<std::size_t>(robot_type)];
+}
+
+bool Referee::beam_allowed(protocol::PlayMode m) {
+  using protocol::PlayMode;
+  return m == PlayMode::BeforeKickOff || m == PlayMode::GoalLeft || m == PlayMode::GoalRight;
+}
+
+std::optional<BeamTarget> Referee::beam_target(std::optional<protocol::TeamSide> side, double x, double y,
+                                               double rot_deg) {
+  if (!std::isfinite(x) || !std::isfinite(y)) return std::nullopt;
+  x = std::clamp(x, -kFieldLength_m / 2.0, 0.0);
+  y = std::clamp(y, -kFieldWidth_m / 2.0, kFieldWidth_m / 2.0);
+  const bool right = side == protocol::TeamSide::Right;
+  BeamTarget t;
+  t.world_p_torso_m = right ? Eigen::Vector3d(-x, -y, kAgentRadius_m) : Eigen::Vector3d(x, y, kAgentRadius_m);
+  t.move_angle_deg = rot_deg + (right ? 90.0 : -90.0);
+  return t;
+}
+
+// GameStateAspect::mGamePaused as SoccerRuleAspect::Update's per-mode step leaves it before the
+// referee runs: set in BeforeKickOff and Goal_* (SRA:2202, 2928), cleared by the other modes'
+// updates (SRA:2240-2957), kept by offside (whose update does not touch it).
+void Referee::update_pause(protocol::PlayMode mode) {
+  using protocol::PlayMode;
+  switch (mode) {
+    case PlayMode::BeforeKickOff:
+    case PlayMode::GoalLeft:
+    case PlayMode::GoalRight:
+      paused_ = true;
+      break;
+    case PlayMode::OffsideLeft:
+    case PlayMode::OffsideRight:
+    case PlayMode::Unknown:
+      break;
+    default:
+      paused_ = false;
+  }
+}
+
+bool Referee::checks(std::optional<protocol::TeamSide> side, int unum) {
+  return side.has_value() && unum >= 1 && unum <= kTeamSize;
+}
+
+Referee::JointMemory* Referee::memory(std::optional<protocol::TeamSide> side, int unum) {
+  if (!checks(side, unum)) return nullptr;
+  return &last_frozen_[slot_of(*side)][static_cast<std::size_t>(unum)];
+}
+const Referee::JointMemory* Referee::memory(std::optional<protocol::TeamSide> side, int unum) const {
+  return const_cast<Referee*>(this)->memory(side, unum);
+}
+
+// AutomaticSimpleReferee's share of the rule (SRA:226-263): paused, every frozen joint is
+// enabled and every time forgotten (UpdateSelfCollisions(true)); otherwise the collisions of
+// this cycle freeze their joints (AnalyseSelfCollisionFouls, SRA:1001-1151), then the times run
+// on (UpdateSelfCollisions(false), SRA:348-360).
+void Referee::self_collision_cycle(std::optional<protocol::TeamSide> side, int unum, const JointArray<bool>& hit,
+                                   float now_s, JointArray<bool>& disabled) {
+  JointMemory* m = memory(side, unum);
+  if (m == nullptr) return;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    std::optional<float>& last = (*m)[j];
+    if (paused_) {
+      if (last) disabled[j] = false;
+      last.reset();
+      continue;
+    }
+    // Frozen now unless frozen within the last 3 s (then nothing: no re-freeze, no extension).
+    if (hit[j] && (!last || now_s - *last > kSelfCollisionFrozen_s + kSelfCollisionThaw_s)) {
+      last = now_s;
+      disabled[j] = true;
+    }
+    if (!last) continue;
+    const float since_s = now_s - *last;
+    if (since_s >= kSelfCollisionFrozen_s) disabled[j] = false;
+    if (since_s >= kSelfCollisionFrozen_s + kSelfCollisionThaw_s) last.reset();
+  }
+}
+
+std::optional<float> Referee::last_frozen_s(std::optional<protocol::TeamSide> side, int unum, JointId joint) const {
+  const JointMemory* m = memory(side, unum);
+  return m == nullptr ? std::nullopt : (*m)[strider::index(joint)];
+}
+
+void Referee::forget_self_collisions(std::optional<protocol::TeamSide> side, int unum) {
+  if (JointMemory* m = memory(side, unum)) m->fill(std::nullopt);
 }
 
 }  // namespace strider::sim

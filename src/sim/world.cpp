@@ -27,9 +27,8 @@
 //   collider carry feedback; the sensor sums f1 (force on the foot) and weights the contact
 //   points (from collision, before the step) by |f1|; both are expressed in the foot body's frame
 //   after the step. While the foot is frozen (feedback all zero) it repeats its last values.
-// Beam (BeamEffector): only in BeforeKickOff and after goals; noise uniform +-0.05 m, +-10 deg;
-//   x clamped to [-15, 0], y to [-10, 10], torso z 0.4; the right team's view is flipped; the
-//   move is MoveAndRotateAgent with the beam angle plus the team's init orientation (-90 / 90).
+// Beam (BeamEffector): noise uniform +-0.05 m, +-10 deg, then the Referee's rule (when, the
+//   clamping, the right team's mirror, the angle) and MoveAndRotateAgent.
 // Move (SoccerBase::MoveAndRotateAgent): every body rotated about the torso centre by
 //   RotZ(angle) * R_torso^-1, torso centre put at the target, velocities zeroed.
 // Ball (ball.rsg): 0.026 kg sphere of radius 0.042, drag 0.018 / 0.00004 with the stillness
@@ -46,7 +45,8 @@
 //   with a parallel pair of axes never collide (the sagittal arm swing of arms_type0_k10 never
 //   does). A colliding pair freezes each joint on the two boxes' addSCFreezeJointEffName lists
 //   not frozen in the last 3 s: 1 s of commands realized as speed 0, then 2 s of immunity. The
-//   memory is per (team, uniform number) and joint, in float game time; a pause clears it.
+//   timing and the pause are the Referee's (per team, uniform number and joint, in float game
+//   time); the geometry is here.
 #include "strider/sim/world.hpp"
 
 #include <algorithm>
@@ -85,9 +85,6 @@ constexpr int kMaxContactsPerPair = 4;
 constexpr std::size_t kMaxWorldContacts = 512;
 constexpr std::size_t kMaxFrpContacts = 32;
 // naosoccersim.rb:108-109, as the server holds them (float game time).
-constexpr float kSelfCollisionFrozen_s = 1.0f;  // SelfCollisionJointFrozenTime
-constexpr float kSelfCollisionThaw_s = 2.0f;    // SelfCollisionJointThawTime
-constexpr double kAgentRadius_m = 0.4;   // the NAO's AgentRadius (beam height, start slots)
 constexpr double kBeamNoiseXY_m = 0.05;
 constexpr double kBeamNoiseAngle_deg = 10.0;
 constexpr double kHearDistance_m = 50.0;
@@ -340,10 +337,6 @@ struct World::Impl {
   double game_time = 0.0;
   // GameStateAspect::mTime as the server keeps it (float, += 0.02f a cycle): the rule's clock.
   float game_time_f = 0.0f;
-  bool paused = true;  // GameStateAspect::mGamePaused (true at start, gamestateaspect.cpp:52)
-  // SoccerRuleAspect::lastTimeJointFrozen[unum][team] (soccerruleaspect.h:568): the game time of
-  // each joint's last freeze, kept per (team, uniform number), not per robot; empty = can freeze.
-  std::array<std::array<JointArray<std::optional<float>>, 12>, 2> last_frozen_s{};
   int score_left = 0;
   int score_right = 0;
   std::uint64_t cycle = 0;
@@ -603,7 +596,7 @@ struct World::Impl {
     r.acc_ss = Vec3::Zero();
     // A fresh start (Strider's episode reset, not a server operation): no freeze, no memory.
     r.joint_disabled.fill(false);
-    if (auto* memory = rule_memory(r)) memory->fill(std::nullopt);
+    referee.forget_self_collisions(r.side, r.unum);
     r.truth_dirty = true;
   }
 
@@ -627,16 +620,6 @@ struct World::Impl {
   }
   double now() const { return static_cast<double>(cycle) * kStep_s; }
 
-  // The self-collision rule's memory of the robot's joints; none for a robot without a team and
-  // number (the rule checks only the teams' agents, SoccerBase::GetAgentStates by team).
-  JointArray<std::optional<float>>* rule_memory(const RobotSim& r) {
-    if (!r.side || r.unum < 1 || r.unum >= static_cast<int>(last_frozen_s[0].size())) return nullptr;
-    return &last_frozen_s[*r.side == protocol::TeamSide::Right ? 1 : 0][static_cast<std::size_t>(r.unum)];
-  }
-  const JointArray<std::optional<float>>* rule_memory(const RobotSim& r) const {
-    return const_cast<Impl*>(this)->rule_memory(r);
-  }
-
   void realize_hinges(RobotSim& r, const Actions& a) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
       if (!a.has[j] || !r.hinge[j]) continue;
@@ -655,9 +638,7 @@ struct World::Impl {
   }
 
   void realize_beam(RobotSim& r, const protocol::BeamRequest& beam) {
-    using protocol::PlayMode;
-    if (!(play_mode == PlayMode::BeforeKickOff || play_mode == PlayMode::GoalLeft || play_mode == PlayMode::GoalRight))
-      return;
+    if (!Referee::beam_allowed(play_mode)) return;
     double x = beam.x_m;
     double y = beam.y_m;
     double angle_deg = rad_to_deg(beam.rot_rad);
@@ -666,14 +647,8 @@ struct World::Impl {
       y += kBeamNoiseXY_m * beam_rng.uniform(-1.0, 1.0);
       angle_deg += kBeamNoiseAngle_deg * beam_rng.uniform(-1.0, 1.0);
     }
-    if (!std::isfinite(x) || !std::isfinite(y)) return;
-    x = std::clamp(x, -kFieldLength_m / 2.0, 0.0);
-    y = std::clamp(y, -kFieldWidth_m / 2.0, kFieldWidth_m / 2.0);
-    Vec3 pos(x, y, kAgentRadius_m);
-    const bool right = r.side == protocol::TeamSide::Right;
-    if (right) pos = Vec3(-x, -y, kAgentRadius_m);
-    angle_deg += right ? 90.0 : -90.0;
-    move_and_rotate(r, pos, deg_to_rad(angle_deg));
+    if (const auto t = Referee::beam_target(r.side, x, y, angle_deg))
+      move_and_rotate(r, t->world_p_torso_m, deg_to_rad(t->move_angle_deg));
   }
 
   void pre_physics() {
@@ -804,69 +779,26 @@ struct World::Impl {
     return {to_vec(dBodyGetPosition(b)).cast<float>(), to_mat(dBodyGetRotation(b)).cast<float>(), c.half_extent_ss};
   }
 
-  // GameStateAspect::mGamePaused as SoccerRuleAspect::Update's per-mode step leaves it before
-  // the referee runs: set in BeforeKickOff and Goal_* (SRA:2202, 2928), cleared by the other
-  // modes' updates (SRA:2240-2957), kept by offside (whose update does not touch it).
-  void update_paused() {
-    using protocol::PlayMode;
-    switch (play_mode) {
-      case PlayMode::BeforeKickOff:
-      case PlayMode::GoalLeft:
-      case PlayMode::GoalRight:
-        paused = true;
-        break;
-      case PlayMode::OffsideLeft:
-      case PlayMode::OffsideRight:
-      case PlayMode::Unknown:
-        break;
-      default:
-        paused = false;
-    }
-  }
-
-  // AutomaticSimpleReferee's share of the rule (SRA:226-263). Paused: every frozen joint is
-  // enabled and every timer forgotten (UpdateSelfCollisions(true)). Otherwise each team robot's
-  // pairs are tested (AnalyseSelfCollisionFouls, SRA:1001-1151), then the timers run on
-  // (UpdateSelfCollisions(false), SRA:348-360). Times are the float game time.
+  // The self-collision rule: which boxes collide is this world's geometry, what follows is the
+  // referee's (Referee::self_collision_cycle). Nothing is tested while the game is paused.
   void self_collision_rule() {
-    update_paused();
+    referee.update_pause(play_mode);
     const float now_s = game_time_f;
     for (auto& rp : robots) {
       RobotSim& r = *rp;
       r.self_collisions.clear();
-      auto* memory = rule_memory(r);
-      if (!memory) continue;
-      if (paused) {
-        for (std::size_t j = 0; j < kJointCount; ++j) {
-          if (!(*memory)[j]) continue;
-          r.joint_disabled[j] = false;
-          (*memory)[j].reset();
-        }
-        continue;
-      }
-      for (const auto& [a, b] : r.self_pairs) {
-        const ColliderSim& ca = r.colliders[a];
-        const ColliderSim& cb = r.colliders[b];
-        if (!self_collision_boxes_collide(rule_box(r, ca), rule_box(r, cb))) continue;
-        r.self_collisions.push_back({ca.body, cb.body});
-        // The joints on either box's list: frozen now unless frozen within the last 3 s, in which
-        // case nothing happens (no re-freeze, no extension).
-        for (std::size_t j = 0; j < kJointCount; ++j) {
-          if (!ca.freeze[j] && !cb.freeze[j]) continue;
-          std::optional<float>& last = (*memory)[j];
-          if (!last || now_s - *last > kSelfCollisionFrozen_s + kSelfCollisionThaw_s) {
-            last = now_s;
-            r.joint_disabled[j] = true;
-          }
+      if (!Referee::checks(r.side, r.unum)) continue;
+      JointArray<bool> hit{};
+      if (!referee.paused()) {
+        for (const auto& [a, b] : r.self_pairs) {
+          const ColliderSim& ca = r.colliders[a];
+          const ColliderSim& cb = r.colliders[b];
+          if (!self_collision_boxes_collide(rule_box(r, ca), rule_box(r, cb))) continue;
+          r.self_collisions.push_back({ca.body, cb.body});
+          for (std::size_t j = 0; j < kJointCount; ++j) hit[j] = hit[j] || ca.freeze[j] || cb.freeze[j];
         }
       }
-      for (std::size_t j = 0; j < kJointCount; ++j) {
-        std::optional<float>& last = (*memory)[j];
-        if (!last) continue;
-        const float since_s = now_s - *last;
-        if (since_s >= kSelfCollisionFrozen_s) r.joint_disabled[j] = false;
-        if (since_s >= kSelfCollisionFrozen_s + kSelfCollisionThaw_s) last.reset();
-      }
+      referee.self_collision_cycle(r.side, r.unum, hit, now_s, r.joint_disabled);
     }
   }
 
@@ -1259,17 +1191,16 @@ bool World::frozen(RobotIndex ri) const {
 
 double World::joint_freeze_s(RobotIndex ri, JointId j) const {
   const RobotSim& r = impl_->robot_at(ri);
-  const auto* memory = impl_->rule_memory(r);
-  const std::size_t k = strider::index(j);
-  if (!r.joint_disabled[k] || !memory || !(*memory)[k]) return 0.0;
-  return std::max(0.0f, kSelfCollisionFrozen_s - (impl_->game_time_f - *(*memory)[k]));
+  const auto last = impl_->referee.last_frozen_s(r.side, r.unum, j);
+  if (!r.joint_disabled[strider::index(j)] || !last) return 0.0;
+  return std::max(0.0f, kSelfCollisionFrozen_s - (impl_->game_time_f - *last));
 }
 
 double World::joint_freeze_immunity_s(RobotIndex ri, JointId j) const {
-  const auto* memory = impl_->rule_memory(impl_->robot_at(ri));
-  const std::size_t k = strider::index(j);
-  if (!memory || !(*memory)[k]) return 0.0;
-  return std::max(0.0f, kSelfCollisionFrozen_s + kSelfCollisionThaw_s - (impl_->game_time_f - *(*memory)[k]));
+  const RobotSim& r = impl_->robot_at(ri);
+  const auto last = impl_->referee.last_frozen_s(r.side, r.unum, j);
+  if (!last) return 0.0;
+  return std::max(0.0f, kSelfCollisionFrozen_s + kSelfCollisionThaw_s - (impl_->game_time_f - *last));
 }
 
 std::span<const SelfCollisionPair> World::self_collisions(RobotIndex r) const {

@@ -2,6 +2,8 @@
 // naosoccersim.rb), case by case.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "strider/sim/referee.hpp"
 #include "strider/sim/world.hpp"
 #include "strider/robot/robot_model.hpp"
@@ -115,4 +117,60 @@ TEST(Referee, TheWorldDropsARefusedRobotFromAboveTheCentre) {
   world.step();
   EXPECT_GT(world.truth(r).body[0].world_p_m.z(), 9.0);
   EXPECT_NEAR(world.truth(r).body[0].world_p_m.x(), 0.0, 1e-6);
+}
+
+TEST(Referee, BeamsOnlyWhenAllowedClampedAndMirrored) {
+  using strider::protocol::PlayMode;
+  EXPECT_TRUE(Referee::beam_allowed(PlayMode::BeforeKickOff));
+  EXPECT_TRUE(Referee::beam_allowed(PlayMode::GoalLeft));
+  EXPECT_FALSE(Referee::beam_allowed(PlayMode::PlayOn));
+  const auto left = Referee::beam_target(TeamSide::Left, -20.0, 3.0, 30.0);
+  ASSERT_TRUE(left);
+  EXPECT_EQ(left->world_p_torso_m, Eigen::Vector3d(-15.0, 3.0, 0.4));
+  EXPECT_DOUBLE_EQ(left->move_angle_deg, -60.0);
+  const auto right = Referee::beam_target(TeamSide::Right, -5.0, 12.0, 0.0);
+  ASSERT_TRUE(right);
+  EXPECT_EQ(right->world_p_torso_m, Eigen::Vector3d(5.0, -10.0, 0.4));
+  EXPECT_DOUBLE_EQ(right->move_angle_deg, 90.0);
+  EXPECT_FALSE(Referee::beam_target(TeamSide::Left, std::nan(""), 0.0, 0.0));
+}
+
+// The rule's timing, cycle by cycle on the server's float clock: frozen once for 1 s, no
+// re-freeze for 2 s more, a pause thaws and forgets, robots without a team take no part.
+TEST(Referee, SelfCollisionFreezesOnceThenTwoSecondsOfImmunity) {
+  using strider::protocol::PlayMode;
+  Referee r;
+  r.update_pause(PlayMode::PlayOn);
+  strider::JointArray<bool> hit{}, none{}, disabled{};
+  const std::size_t k = strider::index(strider::JointId::RShoulderPitch);
+  hit[k] = true;
+  float t = 0.0f;
+  int frozen_cycles = 0, freezes = 0;
+  bool was = false;
+  for (int cycle = 0; cycle < 300; ++cycle, t += 0.02f) {
+    r.self_collision_cycle(TeamSide::Left, 1, hit, t, disabled);  // colliding all the time
+    frozen_cycles += disabled[k];
+    freezes += disabled[k] && !was;
+    was = disabled[k];
+    EXPECT_FALSE(disabled[strider::index(strider::JointId::LKnee)]);
+  }
+  // 6 s of a lasting overlap: frozen at 0 s and again after 3 s (the 3 s have to have passed:
+  // the float clock decides the cycle), each time for 1 s.
+  EXPECT_EQ(freezes, 2);
+  EXPECT_NEAR(frozen_cycles, 100, 2);
+  r.update_pause(PlayMode::GoalLeft);
+  r.self_collision_cycle(TeamSide::Left, 1, hit, t, disabled);
+  EXPECT_FALSE(disabled[k]);
+  EXPECT_FALSE(r.last_frozen_s(TeamSide::Left, 1, strider::JointId::RShoulderPitch));
+  r.update_pause(PlayMode::OffsideLeft);  // keeps the pause
+  r.self_collision_cycle(TeamSide::Left, 1, hit, t, disabled);
+  EXPECT_FALSE(disabled[k]);
+  r.update_pause(PlayMode::KickOffLeft);
+  r.self_collision_cycle(TeamSide::Left, 1, none, t, disabled);
+  EXPECT_FALSE(disabled[k]);
+  r.self_collision_cycle(TeamSide::Left, 1, hit, t, disabled);
+  EXPECT_TRUE(disabled[k]);
+  strider::JointArray<bool> other{};
+  r.self_collision_cycle(std::nullopt, 0, hit, t, other);  // no team: not checked
+  EXPECT_FALSE(other[k]);
 }
