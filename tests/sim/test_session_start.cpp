@@ -176,3 +176,33 @@ TEST(SessionStart, StriderSimStartsASessionAsRcssserver3dDoes) {
   EXPECT_EQ(*numbered->unum, 1);
   EXPECT_EQ(real.monitor_robots, (std::vector<std::pair<int, bool>>{{1, false}, {1, true}}));
 }
+
+// An agent alone on the server that leaves its first perception unanswered: the second comes
+// unasked about a second later (rcssserver3d waits that long for the answer), then none until it
+// answers; on both servers.
+TEST(SessionStart, AnUnansweredFirstPerceptionIsFollowedByOneMoreUnasked) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  const auto script = [](const Ports& ports) {
+    std::vector<Seen> seen;
+    std::optional<double> origin;
+    server_test::Monitor monitor(ports.monitor);
+    ScriptedAgent a(ports.agent, seen, origin);
+    a.say("scene", "(scene rsg/agent/nao/nao_hetero.rsg 0)", 15.0, 2.5);
+    a.say("init", "(init (unum 0)(teamname Alpha))(syn)", 5.0, 0.5);
+    a.say("syn0", "(syn)", 5.0, 0.5);
+    return seen;
+  };
+  std::vector<Seen> real;
+  {
+    RealServer server;
+    real = script({server.agent_port(), server.monitor_port()});
+  }
+  ChildProcess sim({STRIDER_SIM_BIN, "--sync", "--agent-port", "0", "--server-port", "0", "--no-noise"});
+  const std::vector<Seen> ours = script(start_strider_sim(sim));
+  std::printf("rcssserver3d:\n%s", describe(real).c_str());
+  EXPECT_EQ(describe(ours), describe(real));
+  ASSERT_EQ(real.size(), 4u);
+  EXPECT_EQ(real[1].after, "scene");
+  EXPECT_EQ(real[1].cycle, 1);
+  EXPECT_TRUE(real[3].unum.has_value());
+}
