@@ -12,9 +12,10 @@
 //
 // Cycle. Real-time mode: one step every 20 ms (50 Hz) whatever the agents do. Sync mode: the
 // server steps once every agent with a robot has answered with (syn) (a new robot's first 3
-// cycles need no answer, the 4th waits for one at most 1 s), as fast as they answer. Unlike the real server, nothing waits forever: an
-// agent silent for agent_timeout_s in sync mode is disconnected, and with no robot at all a
-// sync-mode server paces itself at 50 Hz instead of free-running.
+// cycles need no answer, the 4th waits for one at most 1 s), as fast as they answer. Unlike the
+// real server, nothing waits forever: an agent silent for agent_timeout_s in sync mode is
+// disconnected, and with no robot at all a sync-mode server paces itself at 50 Hz instead of
+// free-running.
 //
 // Monitor port (3200). Each new monitor gets a full state at once, then an update every
 // monitor_interval_cycles cycles (1: every cycle; 2: every 0.04 s as the server); it may send

@@ -85,7 +85,8 @@ double ThinkTimes::quantile_s(double q) const {
   std::int64_t seen = 0;
   for (std::size_t i = 0; i <= kBins; ++i) {
     seen += bins_[i];
-    if (seen >= std::max<std::int64_t>(rank, 1)) return i == kBins ? max_s_ : std::min(max_s_, static_cast<double>(i + 1) * kBin_s);
+    if (seen < std::max<std::int64_t>(rank, 1)) continue;
+    return i == kBins ? max_s_ : std::min(max_s_, static_cast<double>(i + 1) * kBin_s);
   }
   return max_s_;
 }
@@ -212,7 +213,8 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
         }
         if (!beam_allowed(play_mode)) {
           beamed = false;
-        } else if ((!beamed || beamed_in != play_mode) && numbered && unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
+        } else if ((!beamed || beamed_in != play_mode) && numbered && unum >= 1 &&
+                   unum <= static_cast<int>(kTeamSize)) {
           // Only once numbered: the server realises the init a cycle late, and its move to the
           // start slot would undo a beam sent before.
           const auto k = static_cast<std::size_t>(unum - 1);
