@@ -11,46 +11,9 @@ more than 1 % of its cycles.
 
   scripts/full_game_start.py [--game-s 120] [--agent build/release/src/apps/agent/strider-agent]
 """
-import argparse, os, re, signal, socket, struct, subprocess, sys, time
+import argparse, os, re, signal, subprocess, sys, time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def free_port():
-    s = socket.socket(); s.bind(("127.0.0.1", 0)); p = s.getsockname()[1]; s.close(); return p
-
-
-class Monitor:
-    def __init__(self, port):
-        self.s = socket.create_connection(("127.0.0.1", port)); self.buf = b""
-
-    def send(self, m):
-        b = m.encode(); self.s.sendall(struct.pack(">I", len(b)) + b)
-
-    def recv(self):
-        while True:
-            if len(self.buf) >= 4:
-                n = struct.unpack(">I", self.buf[:4])[0]
-                if len(self.buf) >= 4 + n:
-                    m = self.buf[4:4 + n]; self.buf = self.buf[4 + n:]; return m.decode(errors="replace")
-            d = self.s.recv(1 << 20)
-            if not d: raise RuntimeError("monitor closed")
-            self.buf += d
-
-    def full_state(self):
-        """Asks for a full state; returns (game time, [(unum, side, torso z)])."""
-        self.send("(reqfullstate)")
-        while True:
-            m = self.recv()
-            if "(RSG 0 1)" not in m: continue
-            t = float(re.search(r"\(time ([\d.e+-]+)\)", m).group(1)) if "(time " in m else 0.0
-            robots = []
-            # The torso node: (nd TRF (SLT m0..m15) ... (resetMaterials matNumN matLeft|matRight) ...)
-            for slt, num, side in re.findall(r"\(SLT ([^)]*)\)\(nd TRF \(SLT [^)]*\)\(nd StaticMesh \(setVisible 1\) "
-                                             r"\(load models/naobody\d\.obj\) \(sSc [^)]*\)\(resetMaterials (\w+) (\w+)", m):
-                z = float(slt.split()[14])
-                robots.append((int(num[6:]) if len(num) > 6 and side in ("matLeft", "matRight") else 0, side, z))
-            return t, robots
+from simspark_monitor import ROOT, Monitor, free_port, rcssserver3d_prefix, wait_for_port
 
 
 def proc_stats(pid):
@@ -70,8 +33,7 @@ def main():
     ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
     ap.add_argument("--log-dir", default=os.path.join(ROOT, "runs/full_game_start"))
     a = ap.parse_args()
-    prefix = subprocess.run([os.path.join(ROOT, "scripts/build-rcssserver3d.sh")], check=True,
-                            capture_output=True, text=True).stdout.strip()
+    prefix = rcssserver3d_prefix()
     agent_port, monitor_port = free_port(), free_port()
     os.makedirs(a.log_dir, exist_ok=True)
     server = subprocess.Popen([os.path.join(prefix, "bin/rcssserver3d-match"), "--agent-port", str(agent_port),
@@ -79,11 +41,7 @@ def main():
                               stdout=open(os.path.join(a.log_dir, "server.log"), "w"), stderr=subprocess.STDOUT)
     failures = []
     try:
-        for _ in range(300):
-            try:
-                socket.create_connection(("127.0.0.1", agent_port)).close(); break
-            except OSError:
-                time.sleep(0.1)
+        wait_for_port(agent_port)
         env = dict(os.environ, STRIDER_AGENT=a.agent, STRIDER_AGENT_ARGS="--realtime")
         pidfile = os.path.join(ROOT, "runs/agents/running.pids")
         if os.path.exists(pidfile): os.remove(pidfile)
@@ -95,10 +53,10 @@ def main():
         start = time.time()
         while True:
             _, robots = mon.full_state()
-            numbered = sum(1 for r in robots if r[0] > 0)
+            numbered = sum(1 for r in robots if r.unum > 0)
             if numbered == 22 or time.time() - start > 120: break
             time.sleep(0.5)
-        print(f"{numbered} of 22 robots numbered {time.time() - start:.1f} s after the first agent started")
+        print(f"{numbered} of 22 robots numbered {time.time() - start:.1f} s after both teams were started")
         if numbered < 22: failures.append(f"only {numbered} robots numbered")
         time.sleep(3.0)  # standing in BeforeKickOff at their beam poses
         before = {p: proc_stats(p) for p in pids}
@@ -109,8 +67,8 @@ def main():
         while True:
             t, robots = mon.full_state()
             if t0 is None: t0 = t
-            for unum, side, z in robots:
-                key = (side, unum); lowest[key] = min(lowest.get(key, 9.0), z)
+            for r in robots:
+                key = (r.side, r.unum); lowest[key] = min(lowest.get(key, 9.0), r.z)
             if t - t0 >= a.game_s: break
             time.sleep(1.0)
         after = {p: proc_stats(p) for p in pids}

@@ -12,65 +12,22 @@ mean: time, speed, lateral deviation, heading change, falls.
   scripts/walk_on_server.py [--server rcssserver3d|strider-sim] [--runs 3] [--distance-m 10]
       -- AGENT FLAGS (e.g. --walk-params params/walk_ga_two_mass.yaml --walk 0.0826 -0.0294 -0.88)
 """
-import argparse, math, os, re, socket, struct, subprocess, sys, time
+import argparse, math, os, subprocess, sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def free_port():
-    s = socket.socket(); s.bind(("127.0.0.1", 0)); p = s.getsockname()[1]; s.close(); return p
-
-
-class Monitor:
-    def __init__(self, port):
-        for _ in range(600):
-            try:
-                self.s = socket.create_connection(("127.0.0.1", port)); break
-            except OSError:
-                time.sleep(0.05)
-        self.buf = b""
-
-    def send(self, m):
-        b = m.encode(); self.s.sendall(struct.pack(">I", len(b)) + b)
-
-    def recv(self, timeout=30.0):
-        self.s.settimeout(timeout)
-        while True:
-            if len(self.buf) >= 4:
-                n = struct.unpack(">I", self.buf[:4])[0]
-                if len(self.buf) >= 4 + n:
-                    m = self.buf[4:4 + n]; self.buf = self.buf[4 + n:]; return m.decode(errors="replace")
-            d = self.s.recv(1 << 20)
-            if not d: raise RuntimeError("monitor closed")
-            self.buf += d
-
-
-TORSO = re.compile(r"\(SLT ([^)]*)\)\(nd TRF \(SLT [^)]*\)\(nd StaticMesh \(setVisible 1\) "
-                   r"\(load models/naobody\d\.obj\) \(sSc [^)]*\)\(resetMaterials matNum1 matLeft")
+from simspark_monitor import ROOT, Monitor, free_port, rcssserver3d_prefix, wait_for_port
 
 
 def torso(mon):
-    """Game time and the torso (x, y, z, yaw) from the next full state."""
-    mon.send("(reqfullstate)")
-    while True:
-        m = mon.recv()
-        if "(RSG 0 1)" not in m: continue
-        t = re.search(r"\(time ([\d.e+-]+)\)", m)
-        g = TORSO.search(m)
-        if not g: return (float(t.group(1)) if t else 0.0), None
-        v = [float(x) for x in g.group(1).split()]
-        # Column-major; the body's forward axis (SimSpark +y) is column 1.
-        yaw = math.atan2(v[5], v[4])
-        return float(t.group(1)) if t else 0.0, (v[12], v[13], v[14], yaw)
+    """Game time and player 1's torso (Torso, or None before it has its number)."""
+    t, robots = mon.full_state()
+    return t, next((r for r in robots if r.unum == 1 and r.side == "matLeft"), None)
 
 
 def one_run(a, agent_flags, run):
     agent_port, monitor_port = free_port(), free_port()
     log_dir = os.path.join(a.log_dir, f"run{run}"); os.makedirs(log_dir, exist_ok=True)
     if a.server == "rcssserver3d":
-        prefix = subprocess.run([os.path.join(ROOT, "scripts/build-rcssserver3d.sh")], check=True,
-                                capture_output=True, text=True).stdout.strip()
-        cmd = [os.path.join(prefix, "bin/rcssserver3d-sync"), "--agent-port", str(agent_port),
+        cmd = [os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port", str(agent_port),
                "--server-port", str(monitor_port)]
         env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
     else:
@@ -82,11 +39,7 @@ def one_run(a, agent_flags, run):
     agent = None
     try:
         mon = Monitor(monitor_port)
-        for _ in range(600):
-            try:
-                socket.create_connection(("127.0.0.1", agent_port)).close(); break
-            except OSError:
-                time.sleep(0.05)
+        wait_for_port(agent_port)
         agent = subprocess.Popen([a.agent, "--sync", "--port", str(agent_port), "--unum", "1",
                                   "--config", a.config] + agent_flags,
                                  stdout=open(os.path.join(log_dir, "agent.log"), "w"), stderr=subprocess.STDOUT)
@@ -100,11 +53,11 @@ def one_run(a, agent_flags, run):
             torso(mon)
         mon.send("(playMode PlayOn)")
         t0, start = torso(mon)
-        x0, y0, _, yaw0 = start
+        x0, y0, yaw0 = start.x, start.y, start.yaw
         result = None
         while True:
             t, p = torso(mon)
-            x, y, z, yaw = p
+            x, y, z, yaw = p.x, p.y, p.z, p.yaw
             if z < 0.25:
                 result = dict(fell=True, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0); break
             if x - x0 >= a.distance_m:

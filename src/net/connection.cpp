@@ -1,9 +1,9 @@
 #include "strider/net/connection.hpp"
 
-#include <stdexcept>
 #include <sys/ioctl.h>
 
 #include <cstring>
+#include <stdexcept>
 
 #include "socket_io.hpp"
 

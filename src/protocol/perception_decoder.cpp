@@ -377,7 +377,6 @@ Error decode_vision(Node list, Perception& p) {
   return kOk;
 }
 
-
 // (hear TEAM TIME self|DIR MESSAGE) (0.7.x), or the older (hear TIME self|DIR MESSAGE).
 Error decode_hear(Node list, Perception& p) {
   const std::size_t n = list.size();

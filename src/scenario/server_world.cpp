@@ -258,7 +258,7 @@ ServerWorld::ServerWorld(const robot::RobotModel& model, const ServerWorldOption
     if (perception_.game.unum) unum = perception_.game.unum;
     if (perception_.game.team_side) side = perception_.game.team_side;
   };
-  for (int round = 0; round < kMaxInitRounds && !(unum && side); ++round) {
+  for (int round = 0; round < kMaxInitRounds; ++round) {
     note(l.agent.receive(options.timeout_s));
     l.agent.receive_until_silent(options.sync_catch_up_s, 199, note);
     if (unum && side) break;

@@ -1,9 +1,9 @@
 #include "strider/sim/server.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <array>
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -27,7 +27,6 @@ using protocol::TeamSide;
 // takes. An agent alone on the server that does not answer its first perception gets the next
 // one a second later, unasked.
 constexpr int kSilentSteps = 2;
-constexpr int kSyncGraceCycles = 4;
 constexpr double kFirstAnswerWait_s = 1.0;
 constexpr double kPollSlice_s = 0.002;     // longest single wait, so both ports stay served
 constexpr std::chrono::microseconds kCycle{20'000};
@@ -289,13 +288,15 @@ struct Server::Impl {
 
   // ---- the cycle -------------------------------------------------------------------------------
 
-  // Sync mode: every agent with a robot has answered (or is within its first kSyncGraceCycles).
+  // Sync mode: whether the next step waits for this agent's (syn). Not before its robot's first
+  // perception; after it at most kFirstAnswerWait_s; from then on until it comes.
+  static bool awaited(const Agent& a, Clock::time_point now) {
+    if (!a.robot || a.synced || a.cycles <= kSilentSteps) return false;
+    return a.cycles > kSilentSteps + 1 || seconds(now - a.first_perception) <= kFirstAnswerWait_s;
+  }
   bool all_synced() const {
     const Clock::time_point now = Clock::now();
-    return std::all_of(agents.begin(), agents.end(), [&](const Agent& a) {
-      if (!a.robot || a.synced || a.cycles < kSyncGraceCycles - 1) return true;
-      return a.cycles == kSyncGraceCycles - 1 && seconds(now - a.first_perception) > kFirstAnswerWait_s;
-    });
+    return std::none_of(agents.begin(), agents.end(), [&](const Agent& a) { return awaited(a, now); });
   }
   bool any_robot() const {
     return std::any_of(agents.begin(), agents.end(), [](const Agent& a) { return a.robot.has_value(); });
@@ -305,7 +306,8 @@ struct Server::Impl {
     const Clock::time_point now = Clock::now();
     std::vector<net::ClientId> silent;
     for (const Agent& a : agents)
-      if (a.robot && !a.synced && a.cycles >= kSyncGraceCycles && seconds(now - a.last_heard) > options.agent_timeout_s)
+      // Past its first answer's window (before it, the agent may have been silent since its scene).
+      if (awaited(a, now) && a.cycles > kSilentSteps + 1 && seconds(now - a.last_heard) > options.agent_timeout_s)
         silent.push_back(a.client);
     for (const net::ClientId id : silent) {
       agent_port.close(id);

@@ -84,7 +84,7 @@ const double kSurfaceLayer_m = static_cast<double>(0.001f);
 constexpr int kMaxContactsPerPair = 4;
 constexpr std::size_t kMaxWorldContacts = 512;
 constexpr std::size_t kMaxFrpContacts = 32;
-// naosoccersim.rb:108-109, as the server holds them (float game time).
+// naosoccersim.rb's BeamNoiseXY and BeamNoiseAngle.
 constexpr double kBeamNoiseXY_m = 0.05;
 constexpr double kBeamNoiseAngle_deg = 10.0;
 constexpr double kHearDistance_m = 50.0;
@@ -1077,7 +1077,6 @@ Admission World::init_robot(RobotIndex ri, std::string_view team_name, int unum)
   return impl_->apply_admission(r, impl_->referee.admit(team_name, unum, r.model.type.type));
 }
 
-Referee& World::referee() { return impl_->referee; }
 const Referee& World::referee() const { return impl_->referee; }
 
 std::optional<protocol::TeamSide> World::team_side(RobotIndex r) const { return impl_->robot_at(r).side; }

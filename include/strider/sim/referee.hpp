@@ -85,7 +85,6 @@ class Referee {
   // The side a team name plays on (registering it if a side is free), or none for a third team.
   std::optional<protocol::TeamSide> side_for_team(std::string_view team_name);
   std::string_view team_name(protocol::TeamSide side) const;
-  const TeamRules& rules() const { return rules_; }
 
   // ---- beams
   static bool beam_allowed(protocol::PlayMode mode);

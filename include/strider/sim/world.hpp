@@ -158,7 +158,6 @@ class World {
   int init_robot(RobotIndex r, protocol::TeamSide side, std::string_view team_name, int unum = 0);
   // The same with the side chosen by the team name, as the server chooses it.
   Admission init_robot(RobotIndex r, std::string_view team_name, int unum);
-  Referee& referee();
   const Referee& referee() const;
   std::optional<protocol::TeamSide> team_side(RobotIndex r) const;
   int unum(RobotIndex r) const;

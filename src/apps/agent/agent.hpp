@@ -37,7 +37,6 @@ class ThinkTimes {
   static constexpr double kBin_s = 50e-6;
   static constexpr std::size_t kBins = 1000;
   void add(double seconds);
-  std::int64_t count() const { return count_; }
   double max_s() const { return max_s_; }
   // The q-quantile (0..1), the upper edge of its bin; 0 without samples.
   double quantile_s(double q) const;
@@ -66,9 +65,9 @@ struct SessionSummary {
   double last_emergency_time_s = 0.0;  // server time of its first cycle (when emergencies > 0)
   std::optional<int> signal;     // the signal that ended the session, if one did
   std::optional<int> unum;       // the player number the server gave, once it did
-  // Cycles whose perception came before the answer to the one before it had gone (in real-time
-  // mode the server has stepped without that answer): perceptions passed over by keep_newest
-  // after the start, and gaps of more than a cycle between consecutive perceptions.
+  // Cycles the agent did not answer in time, once numbered: the gaps of more than a cycle between
+  // consecutive decoded perceptions (in real-time mode the server stepped without an answer;
+  // perceptions passed over by keep_newest show as gaps too).
   std::int64_t late_cycles = 0;
   ThinkTimes think;
 };

@@ -7,9 +7,9 @@
 // progress is finished and a one-line summary printed); 1 when the session fails (connection
 // refused, dropped or silent; the reason on one line); 2 for a usage or configuration error.
 
-#include <cmath>
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -161,7 +161,8 @@ int run(int argc, char** argv) {
     if (config.robot_types[k] != std::floor(config.robot_types[k]))
       throw params::Error(config_file.string() + ": agent.robot_types[" + std::to_string(k) + "] = " +
                           std::to_string(config.robot_types[k]) + " is not a whole number in [0, 4]");
-  if (config.unum >= 1 && config.unum <= 11) config.robot_type = static_cast<int>(config.robot_types[static_cast<std::size_t>(config.unum - 1)]);
+  if (config.unum >= 1 && config.unum <= 11)
+    config.robot_type = static_cast<int>(config.robot_types[static_cast<std::size_t>(config.unum - 1)]);
   if (vm.count("type")) config.robot_type = vm["type"].as<int>();
   if (vm.count("sync")) config.server.mode = agent::SyncMode::Sync;
   if (vm.count("realtime")) config.server.mode = agent::SyncMode::Realtime;
