@@ -13,6 +13,7 @@ walk:
     max_step_length_m: 0.1
     max_step_width_m: 0.05
     max_step_angle_deg: 20.0
+    turn_shortening_angle_deg: 0.0   # step length x (1 - |alpha| / this); 0: never
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning

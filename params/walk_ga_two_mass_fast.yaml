@@ -8,9 +8,10 @@ walk:
   double_support_s: 0.0
   footstep:
     nominal_foot_distance_m: 0.1
-    max_step_length_m: 0.1
+    max_step_length_m: 0.09   # VX = 1 of the steering
     max_step_width_m: 0.05
-    max_step_angle_deg: 20.0
+    max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
+    turn_shortening_angle_deg: 32.0  # step length x (1 - |alpha| / this): 60 deg/s at 0.35 m/s, no fall (docs/walk_tracking.md)
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
@@ -32,8 +33,8 @@ walk:
     phase_deg: 0.0
   command:
     step_length_m: 0.09
-    step_width_m: -0.029382876134343778
-    step_angle_deg: -0.88161455895795315
+    step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
+    step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]

@@ -19,6 +19,13 @@ walk_machine:
     crouch_depth_m: 0.03       # COM lowered by this in Emergency
   command:
     time_constant_s: 0.3       # first-order lag on (X, Y, alpha); 0 = none
+  heading:                     # closed-loop turning on the IMU's heading (walk/heading_tracker.hpp)
+    enabled: true              # false: the command's step angle as it is
+    heading_gain: 0.5          # step angle per rad of heading error
+    integral_gain_per_s: 1.0   # ... and per rad and second (takes up the walk's steady turn loss)
+    max_error_deg: 20          # the heading reference stays this close to the measurement
+    max_integral_deg: 16       # bound on the integral's share of the step angle
+    max_correction_deg: 16     # bound on the whole correction (proportional + integral)
   lqg_output:
     enabled: true                  # false: planned references straight to IK (open loop)
     max_com_correction_m: 0.02     # the LQG's shift of the COM target, per axis, at most this

@@ -21,6 +21,7 @@ walk:
     max_step_width_m: 0.05
     # Limit on |alpha|. (real in [0.0, 60.0] deg, default 20.0)
     max_step_angle_deg: 20.0
+    turn_shortening_angle_deg: 0.0   # step length x (1 - |alpha| / this); 0: never
     # Least lateral distance of the swing foot from the support foot (no crossing). (real in [0.02, 0.3] m, default 0.08)
     min_foot_distance_m: 0.08
     # Largest distance of the swing foot from the support foot. (real in [0.05, 0.5] m, default 0.2)

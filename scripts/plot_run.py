@@ -8,7 +8,8 @@ segment's command and achieved velocity), com_zmp.png (reference and estimated C
 walk's plan frame), torso.png (torso height and tilt against time), joints.png (leg joint targets
 and angles). For the tables metrics.json lists (controller-noise's noise.csv): noise_estimator.png
 (the paper's Figure 4: measured, estimated and reference states) and noise_controller.png
-(Figure 5: the true state against its reference, planned and commanded ZMP).
+(Figure 5: the true state against its reference, planned and commanded ZMP); for turn's turn.csv:
+turn.png (achieved against commanded turn rate at each forward speed, falls marked).
 """
 import argparse
 import csv
@@ -162,6 +163,29 @@ def plot_noise(c, out):
     plt.close(fig)
 
 
+def plot_turn(t, out):
+    fig, ax = plt.subplots(figsize=(7, 6))
+    top = max(abs(v) for v in t["cmd_rate_deg_s"]) * 1.1
+    ax.plot([-top, top], [-top, top], color="0.7", lw=1, label="achieved = commanded")
+    for frac in sorted(set(t["forward_fraction"]), reverse=True):
+        idx = [i for i, f in enumerate(t["forward_fraction"]) if f == frac]
+        idx.sort(key=lambda i: t["cmd_rate_deg_s"][i])
+        cmd = [t["cmd_rate_deg_s"][i] for i in idx]
+        got = [t["achieved_rate_deg_s"][i] for i in idx]
+        (line,) = ax.plot(cmd, got, "o-", label="forward x %.2f" % frac)
+        fell = [i for i in idx if t["fell"][i] > 0.5]
+        ax.plot([t["cmd_rate_deg_s"][i] for i in fell], [t["achieved_rate_deg_s"][i] for i in fell], "x",
+                color=line.get_color(), ms=12, mew=2)
+    ax.set_xlabel("commanded turn rate (deg/s)")
+    ax.set_ylabel("achieved turn rate (deg/s)")
+    ax.set_title("turn: achieved against commanded rate (x: fell during the trial)")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "turn.png"), dpi=100)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("csv")
@@ -180,6 +204,8 @@ def main():
         t = read_csv(os.path.join(os.path.dirname(os.path.abspath(a.csv)), name))
         if name == "noise.csv" and t:
             plot_noise(t, out)
+        if name == "turn.csv" and t:
+            plot_turn(t, out)
     if not c:
         if tables:
             return 0

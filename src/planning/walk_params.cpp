@@ -31,6 +31,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
          {.unit = kMeters, .def = 0.05, .min = 0.0, .max = 0.2, .doc = "Limit on |Y|."});
   f.real("max_step_angle_deg", fp.max_step_angle_rad,
          {.unit = kDegrees, .def = 20.0, .min = 0.0, .max = 60.0, .doc = "Limit on |alpha|."});
+  f.real("turn_shortening_angle_deg", fp.turn_shortening_angle_rad,
+         {.unit = kDegrees, .def = 0.0, .min = 0.0, .max = 180.0,
+          .doc = "The step length is scaled by 1 - |alpha| / this (not below 0): a turning walk steps shorter. 0: never."});
   f.real("min_foot_distance_m", fp.min_foot_distance_m,
          {.unit = kMeters, .def = 0.08, .min = 0.02, .max = 0.3,
           .doc = "Least lateral distance of the swing foot from the support foot (no crossing)."});

@@ -171,6 +171,7 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       sole_length_m_(foot_box(model).size_m.x()),
       sole_width_m_(foot_box(model).size_m.y()),
       command_filter_(config.machine.command_time_constant_s),
+      heading_(config.machine.heading),
       machine_(PhaseTimings{zmp_params_.single_support_s, zmp_params_.double_support_s, config.machine.initialize_s},
                config.machine.emergency.limits),
       lqg_x_(dynamics_, config.walk.lqg),
@@ -213,6 +214,12 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   }
   measure_in_plan_frame();                                         // COM and torso lean in the plan frame
   const WalkPhase& phase = machine_.step(machine_input(), kCycle_s);  // state machine
+  telemetry_.heading_rad = measured_heading_rad();
+  if (phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport)
+    heading_.advance(planning::turn_rate_for_step_angle(telemetry_.command.step_angle_rad, zmp_params_.step_period_s()),
+                     telemetry_.heading_rad, kCycle_s);
+  else
+    heading_.hold(telemetry_.heading_rad, phase.state == WalkState::Emergency);
   plan(phase);                                                     // footstep -> ZMP -> swing -> sinusoids -> hip
   if (phase.entered) measure_in_plan_frame();                      // a new step: the plan frame moved
   control(phase);                                                  // LQG
@@ -220,6 +227,7 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   apply_policy(perception);                                        // residual policy
   servo(perception);                                               // joint servo -> EffectorCommand
   telemetry_.phase = phase;
+  telemetry_.heading_reference_rad = heading_.reference_rad();
   ++telemetry_.ticks;
   return command_;
 }
@@ -293,13 +301,20 @@ MachineInput WalkEngine::machine_input() {
 }
 
 void WalkEngine::begin_step(const WalkPhase& phase) {
-  if (recovery_steps_left_ > 0) --recovery_steps_left_;  // this step plans with the zero command
+  const bool recovering = recovery_steps_left_ > 0;
+  if (recovering) --recovery_steps_left_;  // this step plans with the zero command
   const planning::Side support = phase.support;
   const planning::Side swing = planning::other(support);
   feet_.foot(support).role = planning::FootRole::Support;
   feet_.foot(swing).role = planning::FootRole::Swing;
   step_swing_start_ = feet_.foot(swing).pose;
-  const planning::FootstepOutput out = planning::plan_footstep({feet_, telemetry_.command}, config_.walk.planners.footsteps);
+  // The steps in place after an Emergency plan with the zero command; the others turn as the
+  // heading tracker asks.
+  WalkCommand command = telemetry_.command;
+  if (!recovering)
+    command.step_angle_rad = heading_.step_angle(command.step_angle_rad, zmp_params_.step_period_s(), kCycle_s);
+  telemetry_.step_angle_rad = command.step_angle_rad;
+  const planning::FootstepOutput out = planning::plan_footstep({feet_, command}, config_.walk.planners.footsteps);
   step_support_ = out.support;
   step_target_ = out.target;
   feet_ = out.next;
@@ -532,6 +547,16 @@ void WalkEngine::servo(const protocol::Perception& p) {
   }
   const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, servo);
   for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
+}
+
+double WalkEngine::measured_heading_rad() const {
+  const Eigen::Matrix3d& world_R_torso = telemetry_.estimate.world_R_torso;
+  const auto yaw = [&](Side side) {
+    const Eigen::Matrix3d r = world_R_torso * fk_measured_.sole(side).torso_R_body;
+    return std::atan2(r(1, 0), r(0, 0));
+  };
+  const double left = yaw(Side::Left);
+  return wrap_angle(left + 0.5 * wrap_angle(yaw(Side::Right) - left));
 }
 
 // ---- Frames --------------------------------------------------------------------------------

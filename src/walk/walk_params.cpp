@@ -51,6 +51,8 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
   c.real("time_constant_s", p.command_time_constant_s,
          {.unit = kSeconds, .def = 0.3, .min = 0, .max = 5,
           .doc = "First-order lag on (X, Y, alpha); 0 passes the command through."});
+  Block h = m.block("heading", "Closed-loop turning: the step angle corrected from the IMU's heading (walk/heading_tracker.hpp).");
+  declare_block(h, p.heading);
 
   Block lqg = m.block("lqg_output", "Bounds on the LQG's correction of the planned targets (per axis).");
   lqg.boolean("enabled", p.lqg_enabled,

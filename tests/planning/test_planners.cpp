@@ -293,6 +293,29 @@ TEST(FootstepPlanner, ForwardSidewaysAndTurningCommands) {
   EXPECT_NEAR(h.right.pose.theta_rad, deg_to_rad(20), 1e-12);
 }
 
+TEST(FootstepPlanner, TurningShortensBothStepsOfThePair) {
+  FootstepParams p;
+  p.max_step_angle_rad = deg_to_rad(20);
+  p.turn_shortening_angle_rad = deg_to_rad(40);
+  FeetState s;
+  s.left = FootState{{0.0, 0.05, 0.0}, FootRole::Swing};
+  s.right = FootState{{0.0, -0.05, 0.0}, FootRole::Support};
+  // alpha = 10 deg of 40: X scaled by 0.75 on the opening (left) and the closing (right) step.
+  const WalkCommand c{0.08, 0.0, deg_to_rad(10)};
+  EXPECT_NEAR(step_action(c, Side::Left, p).dx_m, 0.06, 1e-15);
+  EXPECT_NEAR(step_action(c, Side::Right, p).dx_m, 0.06, 1e-15);
+  EXPECT_NEAR(step_action(c, Side::Left, p).dtheta_rad, deg_to_rad(10), 1e-15);
+  // The limited angle counts (max_step_angle_rad 20 deg: alpha 50 deg scales by 1 - 20/40).
+  EXPECT_NEAR(step_action({0.08, 0.0, deg_to_rad(50)}, Side::Left, p).dx_m, 0.04, 1e-15);
+  // At or past the shortening angle the walk turns in place; backwards steps shorten alike.
+  p.max_step_angle_rad = deg_to_rad(60);
+  EXPECT_EQ(step_action({0.08, 0.0, deg_to_rad(45)}, Side::Left, p).dx_m, 0.0);
+  EXPECT_NEAR(step_action({-0.08, 0.0, deg_to_rad(-10)}, Side::Right, p).dx_m, -0.06, 1e-15);
+  // 0 disables.
+  p.turn_shortening_angle_rad = 0.0;
+  EXPECT_NEAR(step_action(c, Side::Left, p).dx_m, 0.08, 1e-15);
+}
+
 TEST(FootstepPlanner, ComposeIsARigidTransform) {
   const FootPose support{0.3, -0.2, 0.7};
   const StepAction a{0.04, 0.1, 0.1};

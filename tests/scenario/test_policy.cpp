@@ -21,6 +21,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "open_loop_walk.hpp"
 #include "scenario_support.hpp"
 #include "strider/common/units.hpp"
 #include "strider/policy/layout.hpp"
@@ -409,8 +410,9 @@ TEST(ScenarioPolicy, StabilityComparisonArmsAreTheSeparateRuns) {
 TEST(ScenarioPolicy, StabilityCanEndWhereTheWalkEntersItsEmergency) {
   RunOptions o = short_options(0.1);  // cap 6 s
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
-  // At the full 0.1 m step instead of its own 0.083 m the walk reaches its emergency state within
-  // the cap (at its own, in 8.5 s on average).
+  // Open loop at the full 0.1 m step instead of its own 0.083 m the walk reaches its emergency
+  // state within the cap (at its own, in 8.5 s on average; closed loop it does not fall).
+  strider::testing::make_open_loop_as_tuned(o.walk);
   o.walk.walk.planners.default_command = {};
   o.episodes = 2;
   const ScenarioResult plain = run_scenario("stability", embedded(), o);

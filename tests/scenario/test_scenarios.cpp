@@ -14,6 +14,7 @@
 
 #include "strider/policy/policy_file.hpp"
 
+#include "open_loop_walk.hpp"
 #include "scenario_support.hpp"
 #include "strider/common/params.hpp"
 #include "strider/common/units.hpp"
@@ -111,9 +112,11 @@ TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesJoints) {
   // the embedded rule left the arms' boxes out; under the server's rule its arm swing meets a
   // thigh (measured: every episode ends frozen, 10 joints, most at 0.96 s, as on rcssserver3d
   // within 2.2 s). The episode ends there, with the torso still up, and its last cycle is its
-  // first with frozen joints. The walk alone never freezes on the same seeds.
+  // first with frozen joints. The walk alone never freezes on the same seeds. (The walk as the
+  // policy was trained on it: open loop, as tuned.)
   RunOptions o = short_options(1.0);
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  strider::testing::make_open_loop_as_tuned(o.walk);
   o.walk.machine.emergency.limits.enabled = false;
   o.episodes = 4;
   o.stability_cap_s = 10.0;

@@ -149,7 +149,7 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   EXPECT_TRUE(first.wait_exit(20.0).has_value());
 }
 
-// --walk 0.05 0 0 (X = 0.05 m per 0.2 s step: 0.25 m/s): the agent stands in BeforeKickOff
+// --walk 0.5 0 0 (half the largest step, X = 0.05 m per 0.2 s step: 0.25 m/s): the agent stands in BeforeKickOff
 // and walks once the play mode is PlayOn. In the embedded simulator the same walk covers 2.8 m in
 // 12 s (tests/scenario/test_walking.cpp, 0.23 m/s); over 8 s, less the Initialize phase and the
 // command filter's ramp (0.4 s + 0.3 s), that is 1.7 m (measured here: 1.71-1.80 m). The test
@@ -161,7 +161,7 @@ TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
   ChildProcess sim(sim_command());
   const Ports ports = start_sim(sim);
   Monitor monitor(ports.monitor);
-  ChildProcess agent(agent_command(ports, 1, {"--walk", "0.05", "0", "0"}));
+  ChildProcess agent(agent_command(ports, 1, {"--walk", "0.5", "0", "0"}));
   wait_for_robots(monitor, 1);
   // BeforeKickOff (the game clock stands still, so count monitor messages, one per cycle):
   // beamed; the engine crouches from the spawn posture (straight legs) and settles.

@@ -11,6 +11,7 @@
 #include "strider/train/stability_env.hpp"
 #include "strider/control/walk_params.hpp"
 #include "strider/common/params.hpp"
+#include "open_loop_walk.hpp"
 #include "strider_test_paths.hpp"
 
 namespace strider::train {
@@ -76,13 +77,15 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
   }
 }
 
-// Robot type 0 on the GA's fast two-mass walk (params/walk_ga_two_mass.yaml over params/).
+// Robot type 0 on the GA's fast two-mass walk (params/walk_ga_two_mass.yaml over params/), open
+// loop as it was tuned: it falls within the cap (closed loop it walks the 120 s).
 struct GaWalk {
   robot::RobotModel model =
       robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
   walk::WalkEngineConfig config = [] {
     walk::WalkEngineConfig c = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
     c.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+    strider::testing::make_open_loop_as_tuned(c);
     return c;
   }();
 };

@@ -18,6 +18,9 @@
 // The paper's polar form a = (R, sigma) is R = |(dx, dy)|, sigma = atan2(dy, dx).
 // Limits (FootstepParams), applied in this order:
 //   |X| <= max_step_length_m, |Y| <= max_step_width_m, |alpha| <= max_step_angle_rad;
+//   X scaled by max(0, 1 - |alpha| / turn_shortening_angle_rad) (when that is > 0): a walk that
+//   is stable straight ahead at full length falls when it also turns hard, so it steps shorter
+//   the more it turns, on both steps of the pair (docs/walk_tracking.md);
 //   the soles do not overlap: a step that turns the swing foot by dtheta relative to the support
 //   foot needs the lateral distance |dy| >= W/2 + (W/2) cos(dtheta) + (L/2) |sin(dtheta)| +
 //   sole_clearance_m (L, W the sole's length and width: the rotated sole's half extent across,
@@ -70,6 +73,7 @@ struct FootstepParams {
   double max_step_angle_rad = 0.35;
   double min_foot_distance_m = 0.08;
   double max_foot_distance_m = 0.20;
+  double turn_shortening_angle_rad = 0.0;  // X scaled by 1 - |alpha| / this; 0: never
   double sole_clearance_m = 0.02;  // least planned gap between the soles of a turning step
                                    // (0.01 let the feet meet in 62 of 100 stability episodes of
                                    // the GA two-mass walk, 0.02 in none)

@@ -20,6 +20,10 @@
 //                   episodes and over the successful ones (the paper's Figures 10 and 11), and
 //                   per 1 m section of the path (successful episodes); tables episodes.csv and
 //                   sections.csv.
+//   turn            constant turn rates (15 to 90 deg/s, both ways) at the walk's forward speed,
+//                   half of it and in place, one trial an episode: 2 s straight, then 10 s of the
+//                   turn, the achieved rate measured from the torso's yaw over its last 8 s.
+//                   Achieved against commanded rate, falls; table turn.csv.
 //   controller-noise
 //                   the paper's Figures 4 and 5: the LQG (estimator, integral action, gains) of
 //                   each axis on the dynamics model itself, tracking the references of a forward

@@ -70,6 +70,7 @@
 #include "strider/robot/leg_ik.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/walk/command.hpp"
+#include "strider/walk/heading_tracker.hpp"
 #include "strider/walk/state_machine.hpp"
 #include "strider/walk/walk_params.hpp"
 
@@ -119,6 +120,9 @@ struct WalkTelemetry {
   JointArray<double> analytical_target_rad{};               // after IK and arm targets
   JointArray<double> joint_target_rad{};                    // after the policy
   double policy_com_height_m = 0.0;                         // for the next cycle
+  double heading_rad = 0.0;            // measured (heading_tracker.hpp), world frame of the IMU
+  double heading_reference_rad = 0.0;  // the tracker's reference
+  double step_angle_rad = 0.0;         // the step angle the footstep planner got at the last step start
   std::uint64_t ticks = 0;
   std::uint64_t ik_clamped = 0;        // cycles with a leg IK reach or limit clamp
   std::uint64_t lqg_rejected = 0;      // measurements the LQG refused
@@ -163,6 +167,7 @@ class WalkEngine {
   planning::FootPose to_odometry(const PlanFoot& f) const;
   PlanFoot to_plan(const planning::FootPose& f) const;
   void measure_in_plan_frame();
+  double measured_heading_rad() const;  // mean yaw of both soles, attitude filter's world frame
 
   // Constants.
   WalkEngineConfig config_;
@@ -180,6 +185,7 @@ class WalkEngine {
 
   // Stages with state.
   CommandFilter command_filter_;
+  HeadingTracker heading_;
   WalkStateMachine machine_;
   estimation::EstimatorWorkspace estimator_ws_;
   control::LqgController lqg_x_;

@@ -12,6 +12,7 @@
 #include "strider/common/params.hpp"
 #include "strider/control/joint_servo.hpp"
 #include "strider/estimation/state_estimator.hpp"
+#include "strider/walk/heading_tracker.hpp"
 #include "strider/walk/state_machine.hpp"
 
 namespace strider::walk {
@@ -29,6 +30,7 @@ struct WalkMachineParams {
                                            // the feet's midpoint to the first support foot
   EmergencyParams emergency;
   double command_time_constant_s = 0.3;
+  HeadingTrackerParams heading;  // closed-loop turning (heading_tracker.hpp)
   std::string policy_file;  // empty: no policy, zero residuals; relative paths from the repo root
   double min_com_height_m = 0.15;  // bounds on the COM height the policy may set
   double max_com_height_m = 0.35;

@@ -23,7 +23,7 @@ bool walk_allowed(PlayMode mode) {
 }
 
 AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
-                     policy::ResidualPolicy policy, std::optional<planning::WalkCommand> fixed,
+                     policy::ResidualPolicy policy, std::optional<walk::SteeringMessage> fixed,
                      net::UdpCommandListener* steering)
     : engine_(model, config, std::move(policy)),
       footstep_limits_(config.walk.planners.footsteps),
@@ -46,11 +46,10 @@ void AgentTick::drain_steering() {
 }
 
 void AgentTick::update_request() {
-  if (const std::optional<walk::SteeringMessage>& m = inbox_.latest()) {
+  const std::optional<walk::SteeringMessage>& steered = inbox_.latest();
+  if (const std::optional<walk::SteeringMessage>& m = steered ? steered : fixed_) {
     request_.command = walk::command_from_steering(*m, footstep_limits_, step_period_s_);
     request_.walk = m->verb == walk::SteeringVerb::Walk;
-  } else if (fixed_) {
-    request_ = {*fixed_, true};
   } else {
     request_ = {};
   }

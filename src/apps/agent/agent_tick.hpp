@@ -8,7 +8,7 @@
 //   1. the latest well-formed steering datagram (walk/steering.hpp), once one has arrived:
 //      "walk VX VY TURN_RATE" walks with walk::command_from_steering's (X, Y, alpha) (scaled by
 //      the footstep limits and the step period of params/walk.yaml); "stop" stands;
-//   2. else the fixed command of --walk, if given: walk with it;
+//   2. else the fixed command of --walk, if given (the same message as a datagram): walk with it;
 //   3. else stand.
 // Play-mode gate: the robot walks only in play modes that let it move (walk_allowed below);
 // in BeforeKickOff, after a goal, at game over and before the first game state it stands (the
@@ -48,7 +48,7 @@ class AgentTick {
   // `fixed` is the --walk command (nullopt: stand until steered). `steering` may be null (no
   // socket); it must outlive the tick. Throws what WalkEngine's constructor throws.
   AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config, policy::ResidualPolicy policy,
-            std::optional<planning::WalkCommand> fixed, net::UdpCommandListener* steering);
+            std::optional<walk::SteeringMessage> fixed, net::UdpCommandListener* steering);
 
   // One cycle. No heap allocation.
   const protocol::EffectorCommand& step(const protocol::Perception& perception, protocol::PlayMode mode);
@@ -71,7 +71,7 @@ class AgentTick {
   walk::WalkEngine engine_;
   planning::FootstepParams footstep_limits_;
   double step_period_s_ = 0.0;
-  std::optional<planning::WalkCommand> fixed_;
+  std::optional<walk::SteeringMessage> fixed_;
   net::UdpCommandListener* listener_ = nullptr;
   walk::SteeringInbox inbox_;
   std::uint64_t oversized_ = 0;

@@ -26,6 +26,7 @@
 #include "strider/control/walk_params.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/net/udp_command.hpp"
+#include "strider/planning/walk_params.hpp"
 #include "strider/policy/policy_file.hpp"
 #include "strider/protocol/effector_command.hpp"
 #include "strider/robot/robot_model.hpp"
@@ -56,9 +57,9 @@ void install_stop_handlers() {
   sigaction(SIGINT, &sa, nullptr);
 }
 
-// "--walk X Y ALPHA_DEG" as one token "--walk=X Y ALPHA_DEG", so that negative numbers are not
+// "--walk VX VY TURN_RATE" as one token "--walk=VX VY TURN_RATE", so that negative numbers are not
 // taken for options: up to three words after --walk, up to the next "--" option (so a quoted
-// "--walk 'X Y A'" is taken as well; the count is checked by parse_walk_flag).
+// "--walk 'VX VY T'" is taken as well; the count is checked by parse_walk_flag).
 std::vector<std::string> join_walk_flag(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
   std::vector<std::string> out;
@@ -107,8 +108,9 @@ int run(int argc, char** argv) {
     ("cycles", po::value<long long>(), "stop after N cycles (exit 0)")
     ("seconds", po::value<double>(), "stop after S seconds of server time (exit 0)")
     ("read-timeout-s", po::value<double>(), "give up when the server is silent this long")
-    ("walk", po::value<std::string>(), "X Y ALPHA_DEG: walk with this step (m, m, deg per step; limits in "
-                                       "walk.footstep of the walk file) whenever the play mode allows; default: stand")
+    ("walk", po::value<std::string>(), "VX VY TURN_RATE: walk at this velocity whenever the play mode allows (VX, VY "
+                                       "in [-1, 1] of the fastest forward and sideways speed, TURN_RATE rad/s); "
+                                       "default: stand")
     ("steer-port", po::value<int>(), "listen for steering datagrams on this UDP port (0: any free port, printed); "
                                      "'walk VX VY TURN_RATE [GAME_TIME]' or 'stop', the latest wins over --walk")
     ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
@@ -184,9 +186,10 @@ int run(int argc, char** argv) {
     stop.seconds = vm["seconds"].as<double>();
   }
 
-  std::optional<planning::WalkCommand> fixed;
+  std::optional<walk::SteeringMessage> fixed;
   if (vm.count("walk"))
-    fixed = agent::parse_walk_flag(vm["walk"].as<std::string>(), walk_config.walk.planners.footsteps, walk_file.string());
+    fixed = agent::parse_walk_flag(vm["walk"].as<std::string>(), walk_config.walk.planners.footsteps,
+                                   planning::step_period_s(walk_config.walk.planners), walk_file.string());
   std::optional<net::UdpCommandConfig> steer;
   if (vm.count("steer-port")) {
     const int p = vm["steer-port"].as<int>();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "strider/common/units.hpp"
+#include "strider/planning/walk_params.hpp"
 
 namespace strider::agent {
 
@@ -20,22 +21,21 @@ std::string number_text(double v) {
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == ','; }
 
-// Checks |value| <= limit (both in the flag's unit; the relative slack absorbs the round trip of
-// a limit through radians, so "--walk 0 0 20" passes a 20 deg limit).
-void check_range(std::string_view field, double value, double limit, std::string_view unit, std::string_view key,
-                 std::string_view walk_file) {
+void check_range(std::string_view field, double value, double limit, std::string_view unit, const std::string& why) {
+  // The relative slack absorbs a limit's round trip through other units.
   if (std::abs(value) <= limit * (1.0 + 1e-12)) return;
-  throw UsageError("--walk " + std::string(field) + " = " + number_text(value) + " " + std::string(unit) +
-                   " is outside [" + number_text(-limit) + ", " + number_text(limit) + "] " + std::string(unit) +
-                   " (walk.footstep." + std::string(key) + " in " + std::string(walk_file) + ")");
+  throw UsageError("--walk " + std::string(field) + " = " + number_text(value) + (unit.empty() ? "" : " ") +
+                   std::string(unit) + " is outside [" + number_text(-limit) + ", " + number_text(limit) + "]" +
+                   (unit.empty() ? "" : " ") + std::string(unit) + why);
 }
 
 }  // namespace
 
-planning::WalkCommand parse_walk_flag(std::string_view text, const planning::FootstepParams& limits,
-                                      std::string_view walk_file) {
+walk::SteeringMessage parse_walk_flag(std::string_view text, const planning::FootstepParams& limits,
+                                      double step_period_s, std::string_view walk_file) {
   const auto usage = [&text]() {
-    return UsageError("--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '" + std::string(text) + "'");
+    return UsageError("--walk takes three numbers VX VY TURN_RATE (fractions of the fastest forward and sideways "
+                      "speed, rad/s), got '" + std::string(text) + "'");
   };
   std::array<double, 3> v{};
   std::size_t count = 0;
@@ -53,10 +53,19 @@ planning::WalkCommand parse_walk_flag(std::string_view text, const planning::Foo
     ++count;
   }
   if (count != v.size()) throw usage();
-  check_range("X", v[0], limits.max_step_length_m, "m", "max_step_length_m", walk_file);
-  check_range("Y", v[1], limits.max_step_width_m, "m", "max_step_width_m", walk_file);
-  check_range("ALPHA_DEG", v[2], rad_to_deg(limits.max_step_angle_rad), "deg", "max_step_angle_deg", walk_file);
-  return {v[0], v[1], deg_to_rad(v[2])};
+  check_range("VX", v[0], 1.0, "", "");
+  check_range("VY", v[1], 1.0, "", "");
+  char why[160];
+  std::snprintf(why, sizeof why, " (walk.footstep.max_step_angle_deg = %g deg every 2 steps of %.3g s in ",
+                rad_to_deg(limits.max_step_angle_rad), step_period_s);
+  check_range("TURN_RATE", v[2], planning::turn_rate_for_step_angle(limits.max_step_angle_rad, step_period_s), "rad/s",
+              why + std::string(walk_file) + ")");
+  walk::SteeringMessage m;
+  m.verb = walk::SteeringVerb::Walk;
+  m.vx_fraction = v[0];
+  m.vy_fraction = v[1];
+  m.turn_rate_rad_s = v[2];
+  return m;
 }
 
 }  // namespace strider::agent

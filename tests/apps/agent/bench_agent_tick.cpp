@@ -4,7 +4,7 @@
 // IK, residual policy: the 67-64-64-9 network of params/policy/zero.policy, servo), encode the
 // effector text. Reports the median and the 99th percentile of the per-cycle time, measured
 // cycle by cycle (counters median_us, p99_us; target p99 <= 50 us, the cycle is 20 ms).
-//   walking:  PlayOn with --walk 0.05 0 0.1 rad and the emergency triggers off (a recorded
+//   walking:  PlayOn with --walk 0.5 0 0.25 and the emergency triggers off (a recorded
 //             standing robot does not follow the targets; with the triggers on the controller
 //             error would stop the walk), so every stage runs in every cycle;
 //   shipped:  the shipped parameters as they are (the walk may end up in Emergency).
@@ -51,7 +51,7 @@ void BM_AgentCycle(benchmark::State& state, bool loose) {
   }
   net::UdpCommandListener listener({"127.0.0.1", 0});
   agent::AgentTick tick(model, config, policy::ResidualPolicy::from_file(root / "params/policy/zero.policy"),
-                        planning::WalkCommand{0.05, 0.0, 0.1}, &listener);
+                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.25, std::nullopt}, &listener);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;

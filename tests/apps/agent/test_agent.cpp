@@ -121,14 +121,14 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
   // The same tick in-process, fed the same perceptions: the process must answer with its command
   // (the recorded game is in BeforeKickOff, so with --walk the engine still stands).
   const robot::RobotModel model = nao();
-  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0},
-                             nullptr);
+  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(),
+                             walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
 
   net::FrameServer server;
   const fs::path dir = temp_dir("handshake");
-  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync", "--walk", "0.05", "0", "0"}), dir);
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync", "--walk", "0.5", "0", "0"}), dir);
   const auto id = accept_agent(server);
   ASSERT_TRUE(id.has_value()) << agent.err();
 
@@ -407,55 +407,56 @@ TEST(Agent, ConfigurationErrorNamesFileKeyValueAndRange) {
 
 TEST(Agent, WalkFlagOutOfRangeNamesTheFlagValueAndRange) {
   const fs::path dir = temp_dir("badwalk");
-  ChildProcess agent = start_agent(agent_args(1, {"--walk", "0.2", "0", "0"}), dir);
+  ChildProcess agent = start_agent(agent_args(1, {"--walk", "1.2", "0", "0"}), dir);
   const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
-  EXPECT_EQ(agent.err(), "strider-agent: --walk X = 0.2 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m "
-                         "in " + (source("params") / "walk.yaml").string() + ")\n");
-  // With --walk-params the limits, and the file named, are that file's.
+  EXPECT_EQ(agent.err(), "strider-agent: --walk VX = 1.2 is outside [-1, 1]\n");
+  // The turn rate's limit, and the file named, are the walk file's (--walk-params).
   const fs::path ga = source("params/walk_ga_two_mass.yaml");
-  ChildProcess other = start_agent(agent_args(1, {"--walk-params", ga.string(), "--walk", "0 0 25"}), dir);
+  ChildProcess other = start_agent(agent_args(1, {"--walk-params", ga.string(), "--walk", "0 0 2.5"}), dir);
   const auto other_status = other.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(other_status.has_value());
   EXPECT_EQ(*other_status, 2);
-  EXPECT_EQ(other.err(), "strider-agent: --walk ALPHA_DEG = 25 deg is outside [-20, 20] deg "
-                         "(walk.footstep.max_step_angle_deg in " + ga.string() + ")\n");
+  EXPECT_EQ(other.err(), "strider-agent: --walk TURN_RATE = 2.5 rad/s is outside [-2.29085, 2.29085] rad/s "
+                         "(walk.footstep.max_step_angle_deg = 28 deg every 2 steps of 0.107 s in " + ga.string() + ")\n");
 }
 
-TEST(WalkFlag, TakesTheStepInMetresAndDegreesWithinTheFootstepLimits) {
-  const planning::FootstepParams limits = walk_config(false).walk.planners.footsteps;
-  ASSERT_DOUBLE_EQ(limits.max_step_length_m, 0.1);  // params/walk.yaml, the messages below
-  ASSERT_DOUBLE_EQ(limits.max_step_width_m, 0.05);
-  ASSERT_NEAR(limits.max_step_angle_rad, deg_to_rad(20.0), 1e-12);
+TEST(WalkFlag, TakesTheSteeringVelocitiesWithinTheWalksReach) {
+  const walk::WalkEngineConfig config = walk_config(false);
+  const planning::FootstepParams limits = config.walk.planners.footsteps;
+  const double period = planning::step_period_s(config.walk.planners);
+  ASSERT_NEAR(limits.max_step_angle_rad, deg_to_rad(20.0), 1e-12);  // params/walk.yaml, the messages below
+  ASSERT_DOUBLE_EQ(period, 0.2);
 
-  planning::WalkCommand c = agent::parse_walk_flag("0.05 -0.04 -10", limits, "params/walk.yaml");
-  EXPECT_DOUBLE_EQ(c.step_length_m, 0.05);
-  EXPECT_DOUBLE_EQ(c.step_width_m, -0.04);
-  EXPECT_NEAR(c.step_angle_rad, -10.0 * 3.14159265358979323846 / 180.0, 1e-15);
-  c = agent::parse_walk_flag("+0.1,0.05,20", limits, "params/walk.yaml");  // the limits themselves; commas
-  EXPECT_DOUBLE_EQ(c.step_length_m, 0.1);
-  EXPECT_NEAR(c.step_angle_rad, limits.max_step_angle_rad, 1e-15);
+  walk::SteeringMessage m = agent::parse_walk_flag("0.5 -0.4 -0.3", limits, period, "params/walk.yaml");
+  EXPECT_EQ(m.verb, walk::SteeringVerb::Walk);
+  EXPECT_DOUBLE_EQ(m.vx_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(m.vy_fraction, -0.4);
+  EXPECT_DOUBLE_EQ(m.turn_rate_rad_s, -0.3);
+  EXPECT_FALSE(m.game_time_s.has_value());
+  // The limits themselves (20 deg every two steps of 0.2 s: 0.872665 rad/s); commas.
+  m = agent::parse_walk_flag("+1,1,-0.8726646", limits, period, "params/walk.yaml");
+  EXPECT_DOUBLE_EQ(m.vx_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(m.vy_fraction, 1.0);
 
-  const auto message = [&limits](const std::string& text, const char* walk_file = "params/walk.yaml") {
+  const auto message = [&](const std::string& text) {
     try {
-      (void)agent::parse_walk_flag(text, limits, walk_file);
+      (void)agent::parse_walk_flag(text, limits, period, "params/walk.yaml");
     } catch (const agent::UsageError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(message("0 0.051 0"),
-            "--walk Y = 0.051 m is outside [-0.05, 0.05] m (walk.footstep.max_step_width_m in params/walk.yaml)");
-  EXPECT_EQ(message("0 0 -20.5"),
-            "--walk ALPHA_DEG = -20.5 deg is outside [-20, 20] deg (walk.footstep.max_step_angle_deg in params/walk.yaml)");
-  // The file the limits came from (--walk-params) is the one named.
-  EXPECT_EQ(message("0.11 0 0", "params/walk_ga_two_mass.yaml"),
-            "--walk X = 0.11 m is outside [-0.1, 0.1] m (walk.footstep.max_step_length_m in params/walk_ga_two_mass.yaml)");
-  EXPECT_EQ(message("0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0'");
-  EXPECT_EQ(message("0 0 0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0 0 0'");
-  EXPECT_EQ(message("0 0x 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got '0 0x 0'");
-  EXPECT_EQ(message("nan 0 0"), "--walk takes three numbers X Y ALPHA_DEG (m, m, deg), got 'nan 0 0'");
+  EXPECT_EQ(message("0 -1.01 0"), "--walk VY = -1.01 is outside [-1, 1]");
+  EXPECT_EQ(message("0 0 0.9"), "--walk TURN_RATE = 0.9 rad/s is outside [-0.872665, 0.872665] rad/s "
+                                "(walk.footstep.max_step_angle_deg = 20 deg every 2 steps of 0.2 s in params/walk.yaml)");
+  const std::string usage = "--walk takes three numbers VX VY TURN_RATE (fractions of the fastest forward and sideways "
+                            "speed, rad/s), got ";
+  EXPECT_EQ(message("0 0"), usage + "'0 0'");
+  EXPECT_EQ(message("0 0 0 0"), usage + "'0 0 0 0'");
+  EXPECT_EQ(message("0 0x 0"), usage + "'0 0x 0'");
+  EXPECT_EQ(message("nan 0 0"), usage + "'nan 0 0'");
 }
 
 TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
@@ -473,7 +474,8 @@ TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
   const walk::WalkEngineConfig config = walk_config(false);
   const auto before = static_cast<std::size_t>(std::lround(config.machine.startup_s / kCycle_s)) + 10;
   ASSERT_LT(before, lines.size());
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0}, nullptr);
+  const walk::SteeringMessage half{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt};
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), half, nullptr);
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   for (std::size_t k = 0; k < before; ++k) {
@@ -493,7 +495,8 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   const robot::RobotModel model = nao();
   const walk::WalkEngineConfig config = walk_config(true);
   net::UdpCommandListener listener({"127.0.0.1", 0});
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), planning::WalkCommand{0.02, 0.0, 0.0}, &listener);
+  const walk::SteeringMessage slow{walk::SteeringVerb::Walk, 0.2, 0.0, 0.0, std::nullopt};
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), slow, &listener);
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   std::size_t k = 0;
@@ -503,7 +506,7 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   };
   cycle();
   EXPECT_TRUE(tick.request().walk);
-  EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.02);  // --walk until a datagram comes
+  EXPECT_NEAR(tick.request().command.step_length_m, 0.02, 1e-15);  // --walk (0.2 of 0.1 m) until a datagram comes
 
   // X = VX * max_step_length_m, Y = VY * max_step_width_m, alpha = TURN_RATE * 2 * (T_ss + T_ds),
   // with the numbers of params/walk.yaml: 0.1 m, 0.05 m, 0.2 s + 0 s, 20 deg.
@@ -601,9 +604,9 @@ TEST(Agent, PolicyAndWalkParamsFlagsReplaceTheParameterFolderFiles) {
   EXPECT_NE(a.err().find((dir / "none.policy").string()), std::string::npos) << a.err();
   // --walk-params: its values are checked like walk.yaml's, naming that file and the key.
   std::string text = strider::testing::read_text(source("params/walk_ga_two_mass.yaml"));
-  const auto pos = text.find("max_step_length_m: 0.1");
+  const auto pos = text.find("max_step_length_m: ");
   ASSERT_NE(pos, std::string::npos);
-  text.replace(pos, 22, "max_step_length_m: 0.9");
+  text.replace(pos, text.find('\n', pos) - pos, "max_step_length_m: 0.9");
   std::ofstream(dir / "walk.yaml") << text;
   ChildProcess b = start_agent({"--config", source("config/agent.yaml").string(), "--walk-params",
                                 (dir / "walk.yaml").string(), "--port", "1"}, dir / "b");
@@ -618,8 +621,8 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   const auto lines = capture_lines();
   const robot::RobotModel model = nao();
   net::UdpCommandListener listener({"127.0.0.1", 0});
-  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(), planning::WalkCommand{0.05, 0.0, 0.0},
-                        &listener);
+  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(),
+                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, &listener);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;
