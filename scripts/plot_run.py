@@ -2,6 +2,7 @@
 """Plots of one strider-scenario run: reads run.csv (and metrics.json) and writes PNGs.
 
   /usr/bin/python3 scripts/plot_run.py RUN.csv [--metrics metrics.json] [--out DIR]
+  /usr/bin/python3 scripts/plot_run.py --turn-table turn.csv --out DIR   (scripts/steer_on_server.py's)
 
 Writes: path.png (torso path on the field; for omni coloured by command segment, with the
 segment's command and achieved velocity), com_zmp.png (reference and estimated COM and ZMP in the
@@ -188,10 +189,18 @@ def plot_turn(t, out):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("csv")
+    p.add_argument("csv", nargs="?")
     p.add_argument("--metrics")
     p.add_argument("--out")
+    p.add_argument("--turn-table", help="plot this turn table alone (turn.png)")
     a = p.parse_args()
+    if a.turn_table:
+        out = a.out or os.path.dirname(os.path.abspath(a.turn_table))
+        os.makedirs(out, exist_ok=True)
+        plot_turn(read_csv(a.turn_table), out)
+        return 0
+    if not a.csv:
+        p.error("RUN.csv or --turn-table is required")
     out = a.out or os.path.dirname(os.path.abspath(a.csv))
     os.makedirs(out, exist_ok=True)
     c = read_csv(a.csv)

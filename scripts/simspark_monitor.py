@@ -68,3 +68,74 @@ class Monitor:
             if "(RSG 0 1)" not in m: continue
             t = re.search(r"\(time ([\d.e+-]+)\)", m)
             return (float(t.group(1)) if t else 0.0), [Torso(*g) for g in _TORSO.findall(m)]
+
+
+def player(mon, unum=1, side="matLeft"):
+    """Game time and one player's torso (None before the server has numbered it)."""
+    t, robots = mon.full_state()
+    return t, next((r for r in robots if r.unum == unum and r.side == side), None)
+
+
+class Session:
+    """A fresh sync-mode server (rcssserver3d-sync or strider-sim) on free loopback ports and one
+    strider-agent as player 1 with the given flags, until it is numbered; close() ends both.
+    steer_port is the agent's steering port when its flags ask for one (--steer-port 0)."""
+
+    def __init__(self, server, agent, agent_flags, log_dir, config=None):
+        os.makedirs(log_dir, exist_ok=True)
+        self.agent_port, self.monitor_port = free_port(), free_port()
+        if server == "rcssserver3d":
+            cmd = [os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port", str(self.agent_port),
+                   "--server-port", str(self.monitor_port)]
+            env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
+        else:
+            cmd = [os.path.join(ROOT, "build/release/src/apps/sim/strider-sim"), "--sync", "--no-noise",
+                   "--agent-port", str(self.agent_port), "--server-port", str(self.monitor_port)]
+            env = dict(os.environ)
+        self.server = subprocess.Popen(cmd, env=env, stdout=open(os.path.join(log_dir, "server.log"), "w"),
+                                       stderr=subprocess.STDOUT)
+        self.agent = None
+        self.agent_log = os.path.join(log_dir, "agent.log")
+        try:
+            self.mon = Monitor(self.monitor_port)
+            wait_for_port(self.agent_port)
+            self.agent = subprocess.Popen([agent, "--sync", "--port", str(self.agent_port), "--unum", "1", "--config",
+                                           config or os.path.join(ROOT, "config/agent.yaml")] + agent_flags,
+                                          stdout=open(self.agent_log, "w"), stderr=subprocess.STDOUT)
+            while player(self.mon)[1] is None:  # numbered: the monitor shows matNum1
+                if self.agent.poll() is not None:
+                    raise RuntimeError("the agent ended: " + open(self.agent_log).read())
+            self.steer_port = None
+            if "--steer-port" in agent_flags:
+                end = time.time() + 10.0
+                while self.steer_port is None and time.time() < end:
+                    m = re.search(r"steering on udp [\d.]+:(\d+)", open(self.agent_log).read())
+                    if m: self.steer_port = int(m.group(1))
+                    else: time.sleep(0.01)
+                if self.steer_port is None: raise RuntimeError("the agent printed no steering port")
+                self.udp = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        except Exception:
+            self.close()
+            raise
+
+    def steer(self, text):
+        self.udp.sendto(text.encode(), ("127.0.0.1", self.steer_port))
+
+    def place(self, x, y, yaw, cycles=10):
+        """The trainer's move (BeforeKickOff): torso at (x, y), facing yaw (0: +x), repeated over a few cycles."""
+        for _ in range(cycles):
+            self.mon.send(f"(agent (unum 1) (team Left) (move {x:.4f} {y:.4f} 0.385 {math.degrees(yaw) - 90.0:.3f}))")
+            player(self.mon)
+
+    def close(self):
+        if self.agent and self.agent.poll() is None:
+            self.agent.terminate()
+            try: self.agent.wait(5)
+            except subprocess.TimeoutExpired: self.agent.kill()
+        try: self.mon.send("(killsim)")
+        except Exception: pass
+        try: self.server.wait(3)
+        except subprocess.TimeoutExpired:
+            self.server.send_signal(2)
+            try: self.server.wait(3)
+            except subprocess.TimeoutExpired: self.server.kill()

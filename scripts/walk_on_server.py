@@ -10,71 +10,32 @@ game time passed. Repeats --runs times (a fresh server each) and prints one line
 mean: time, speed, lateral deviation, heading change, falls.
 
   scripts/walk_on_server.py [--server rcssserver3d|strider-sim] [--runs 3] [--distance-m 10]
-      -- AGENT FLAGS (e.g. --walk-params params/walk_ga_two_mass.yaml --walk 0.0826 -0.0294 -0.88)
+      -- AGENT FLAGS (e.g. --walk-params params/walk_ga_two_mass.yaml --walk 1 0 0)
 """
-import argparse, math, os, subprocess, sys
+import argparse, math, os, sys
 
-from simspark_monitor import ROOT, Monitor, free_port, rcssserver3d_prefix, wait_for_port
-
-
-def torso(mon):
-    """Game time and player 1's torso (Torso, or None before it has its number)."""
-    t, robots = mon.full_state()
-    return t, next((r for r in robots if r.unum == 1 and r.side == "matLeft"), None)
+from simspark_monitor import ROOT, Session, player
 
 
 def one_run(a, agent_flags, run):
-    agent_port, monitor_port = free_port(), free_port()
-    log_dir = os.path.join(a.log_dir, f"run{run}"); os.makedirs(log_dir, exist_ok=True)
-    if a.server == "rcssserver3d":
-        cmd = [os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port", str(agent_port),
-               "--server-port", str(monitor_port)]
-        env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
-    else:
-        cmd = [os.path.join(ROOT, "build/release/src/apps/sim/strider-sim"), "--sync", "--no-noise",
-               "--agent-port", str(agent_port), "--server-port", str(monitor_port)]
-        env = dict(os.environ)
-    server = subprocess.Popen(cmd, env=env, stdout=open(os.path.join(log_dir, "server.log"), "w"),
-                              stderr=subprocess.STDOUT)
-    agent = None
+    session = Session(a.server, a.agent, agent_flags, os.path.join(a.log_dir, f"run{run}"), a.config)
     try:
-        mon = Monitor(monitor_port)
-        wait_for_port(agent_port)
-        agent = subprocess.Popen([a.agent, "--sync", "--port", str(agent_port), "--unum", "1",
-                                  "--config", a.config] + agent_flags,
-                                 stdout=open(os.path.join(log_dir, "agent.log"), "w"), stderr=subprocess.STDOUT)
-        while True:  # numbered: the monitor shows matNum1
-            _, p = torso(mon)
-            if p: break
-            if agent.poll() is not None: raise RuntimeError("the agent ended: " + open(os.path.join(log_dir, "agent.log")).read())
-        settle_cycles = int(a.settle_s / 0.02)
-        for i in range(settle_cycles):
-            if a.move and i < 10: mon.send("(agent (unum 1) (team Left) (move -10 0 0.385 -90))")
-            torso(mon)
+        mon = session.mon
+        if a.move: session.place(-10.0, 0.0, 0.0)
+        for _ in range(int(a.settle_s / 0.02)): player(mon)
         mon.send("(playMode PlayOn)")
-        t0, start = torso(mon)
+        t0, start = player(mon)
         x0, y0, yaw0 = start.x, start.y, start.yaw
-        result = None
         while True:
-            t, p = torso(mon)
-            x, y, z, yaw = p.x, p.y, p.z, p.yaw
-            if z < 0.25:
-                result = dict(fell=True, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0); break
-            if x - x0 >= a.distance_m:
-                result = dict(fell=False, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0); break
+            t, p = player(mon)
+            result = dict(fell=p.z < 0.25, time=t - t0, dx=p.x - x0, dy=p.y - y0, dyaw=p.yaw - yaw0)
+            if result["fell"] or result["dx"] >= a.distance_m: break
             if t - t0 > a.timeout_s:
-                result = dict(fell=False, time=t - t0, dx=x - x0, dy=y - y0, dyaw=yaw - yaw0, timeout=True); break
+                result["timeout"] = True; break
         result["dyaw"] = math.degrees(math.atan2(math.sin(result["dyaw"]), math.cos(result["dyaw"])))
         return result
     finally:
-        if agent and agent.poll() is None: agent.terminate(); agent.wait(5)
-        try: mon.send("(killsim)")
-        except Exception: pass
-        try: server.wait(3)
-        except subprocess.TimeoutExpired:
-            server.send_signal(2)
-            try: server.wait(3)
-            except subprocess.TimeoutExpired: server.kill()
+        session.close()
 
 
 def main():

@@ -275,6 +275,15 @@ ScenarioResult run_omni(const WorldFactory& make_world, const RunOptions& o) {
 // ---------------------------------------------------------------------------------------------
 // turn
 
+// How often the walk entered its Emergency state in the rows.
+int emergency_entries(std::span<const CycleRow> rows) {
+  const int emergency = static_cast<int>(walk::WalkState::Emergency);
+  int n = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    n += rows[i].walk_state == emergency && (i == 0 || rows[i - 1].walk_state != emergency) ? 1 : 0;
+  return n;
+}
+
 // Constant turn rates, each at three forward speeds (the walk's forward command, half of it,
 // in place): one trial an episode.
 constexpr std::array<double, 5> kTurnRates_deg_s{15, 30, 45, 60, 90};
@@ -287,6 +296,7 @@ struct TurnEpisode {
   RunLog log;
   double forward_fraction = 0, cmd_rate_rad_s = 0, achieved_rate_rad_s = 0, forward_m_s = 0;
   double covered_s = 0, fall_time_s = -1;
+  int emergencies = 0;  // entries into the walk's Emergency state
   bool fell = false;
 };
 
@@ -316,6 +326,7 @@ ScenarioResult run_turn(const WorldFactory& make_world, const RunOptions& o) {
     const std::size_t fall = first_fall(rows);
     r.fell = fall < rows.size();
     r.fall_time_s = r.fell ? rows[fall].time_s : -1.0;
+    r.emergencies = emergency_entries(rows);
     const Velocity a = achieved_velocity(std::span<const CycleRow>(rows.data(), fall), lead_s + skip_s, lead_s + hold_s);
     r.achieved_rate_rad_s = a.yaw_rate_rad_s;
     r.forward_m_s = a.forward_m_s;
@@ -325,14 +336,18 @@ ScenarioResult run_turn(const WorldFactory& make_world, const RunOptions& o) {
   });
   ScenarioResult res;
   res.name = "turn";
-  Table t{"turn", {"forward_fraction", "cmd_rate_deg_s", "achieved_rate_deg_s", "ratio", "forward_m_s", "covered_s", "fell", "fall_time_s"}, {}};
-  res.summary.push_back(line("%-8s %9s %10s %7s %9s %9s  %s", "forward", "cmd deg/s", "got deg/s", "ratio", "fwd m/s",
-                             "measured", "fall"));
-  int falls = 0, in_band = 0, measured = 0;
+  Table t{"turn",
+          {"forward_fraction", "cmd_rate_deg_s", "achieved_rate_deg_s", "ratio", "forward_m_s", "covered_s", "fell",
+           "fall_time_s", "emergencies"},
+          {}};
+  res.summary.push_back(line("%-8s %9s %10s %7s %9s %9s %4s  %s", "forward", "cmd deg/s", "got deg/s", "ratio", "fwd m/s",
+                             "measured", "emrg", "fall"));
+  int falls = 0, in_band = 0, measured = 0, emergencies = 0;
   double ratio_min = std::numeric_limits<double>::infinity(), ratio_max = -ratio_min;
   for (const TurnEpisode& r : eps) {
     const double ratio = r.achieved_rate_rad_s / r.cmd_rate_rad_s;
     falls += r.fell ? 1 : 0;
+    emergencies += r.emergencies;
     if (r.covered_s > 0.0) {
       ++measured;
       in_band += ratio >= 0.9 && ratio <= 1.1 ? 1 : 0;
@@ -341,15 +356,18 @@ ScenarioResult run_turn(const WorldFactory& make_world, const RunOptions& o) {
     }
     t.rows.push_back({r.forward_fraction, rad_to_deg(r.cmd_rate_rad_s), rad_to_deg(r.achieved_rate_rad_s),
                       r.covered_s > 0.0 ? ratio : std::numeric_limits<double>::quiet_NaN(), r.forward_m_s, r.covered_s,
-                      r.fell ? 1.0 : 0.0, r.fall_time_s});
-    res.summary.push_back(line("%-8.2f %9.1f %10.1f %7.2f %9.3f %8.1fs  %s", r.forward_fraction, rad_to_deg(r.cmd_rate_rad_s),
-                               rad_to_deg(r.achieved_rate_rad_s), r.covered_s > 0.0 ? ratio : 0.0, r.forward_m_s,
-                               r.covered_s, r.fell ? line("fell at %.1f s", r.fall_time_s).c_str() : "-"));
+                      r.fell ? 1.0 : 0.0, r.fall_time_s, static_cast<double>(r.emergencies)});
+    res.summary.push_back(line("%-8.2f %9.1f %10.1f %7.2f %9.3f %8.1fs %4d  %s", r.forward_fraction,
+                               rad_to_deg(r.cmd_rate_rad_s), rad_to_deg(r.achieved_rate_rad_s), r.covered_s > 0.0 ? ratio : 0.0,
+                               r.forward_m_s, r.covered_s, r.emergencies,
+                               r.fell ? line("fell at %.1f s", r.fall_time_s).c_str() : "-"));
   }
-  res.summary.push_back(line("%d trials: %d falls; achieved/commanded rate within 0.9-1.1 in %d of %d measured, range %.2f to %.2f",
-                             n, falls, in_band, measured, measured ? ratio_min : 0.0, measured ? ratio_max : 0.0));
+  res.summary.push_back(line("%d trials: %d falls, %d emergencies; achieved/commanded rate within 0.9-1.1 in %d of %d "
+                             "measured, range %.2f to %.2f",
+                             n, falls, emergencies, in_band, measured, measured ? ratio_min : 0.0, measured ? ratio_max : 0.0));
   res.metrics.push_back({"trials", static_cast<double>(n), ""});
   res.metrics.push_back({"falls", static_cast<double>(falls), ""});
+  res.metrics.push_back({"emergencies", static_cast<double>(emergencies), ""});
   res.metrics.push_back({"in_band", static_cast<double>(in_band), ""});
   res.metrics.push_back({"ratio_min", measured ? ratio_min : 0.0, ""});
   res.metrics.push_back({"ratio_max", measured ? ratio_max : 0.0, ""});
