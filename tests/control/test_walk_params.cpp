@@ -20,8 +20,8 @@ WalkParams load_file(const char* name) {
   return params::load<WalkParams>(strider::testing::source_dir() / "params" / name);
 }
 
-TEST(WalkParams, DefaultFileHoldsTheSchemaDefaults) {
-  const WalkParams file = load_file("walk.yaml");
+TEST(WalkParams, HandTunedFileHoldsTheSchemaDefaults) {
+  const WalkParams file = load_file("walk_hand_tuned.yaml");
   const WalkParams def = params::defaults<WalkParams>();
   EXPECT_EQ(file.planners.model, def.planners.model);
   EXPECT_EQ(file.planners.single_support_s, def.planners.single_support_s);
@@ -55,6 +55,21 @@ TEST(WalkParams, PaperBestFileHoldsThePapersTable) {
 
 // The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
 // the GA-tuned walk with a longer step, every other value the same.
+// The default walk is the GA-tuned walk, value for value (params/walk_ga_two_mass.yaml holds its
+// history and is the name the training scripts use).
+TEST(WalkParams, DefaultFileIsTheGaTunedWalk) {
+  const auto values = [](const char* name) {
+    std::ifstream in(strider::testing::source_dir() / "params" / name);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+      const std::string value = line.substr(0, line.find('#'));
+      if (value.find_first_not_of(' ') != std::string::npos) lines.push_back(value);
+    }
+    return lines;
+  };
+  EXPECT_EQ(values("walk.yaml"), values("walk_ga_two_mass.yaml"));
+}
+
 TEST(WalkParams, FastFileIsTheTunedWalkWithALongerStep) {
   const auto values = [](const char* name) {
     std::ifstream in(strider::testing::source_dir() / "params" / name);
@@ -75,7 +90,7 @@ TEST(WalkParams, FastFileIsTheTunedWalkWithALongerStep) {
 }
 
 TEST(WalkParams, BothFilesBuildEveryModelsController) {
-  for (const char* file : {"walk.yaml", "walk_paper_best.yaml"}) {
+  for (const char* file : {"walk.yaml", "walk_hand_tuned.yaml", "walk_paper_best.yaml"}) {
     const WalkParams p = load_file(file);
     for (DynamicsModelKind kind : {DynamicsModelKind::Lipm, DynamicsModelKind::LipmVerticalCom,
                                    DynamicsModelKind::TwoMass}) {

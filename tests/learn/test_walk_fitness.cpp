@@ -23,7 +23,7 @@ namespace strider::learn {
 namespace {
 
 std::string base_yaml() {
-  std::ifstream in(strider::testing::source_dir() / "params/walk.yaml");
+  std::ifstream in(strider::testing::source_dir() / "params/walk_hand_tuned.yaml");  // the tests' base walk
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -32,7 +32,7 @@ std::string base_yaml() {
 const WalkFitnessSetup& setup() {
   static const WalkFitnessSetup s{strider::testing::source_dir() / "params",
                                   robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0),
-                                  4.0};
+                                  4.0, base_yaml()};
   return s;
 }
 

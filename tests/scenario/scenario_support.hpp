@@ -25,7 +25,10 @@ inline RunOptions short_options(double time_scale) {
   RunOptions o;
   o.time_scale = time_scale;
   o.progress = false;
-  o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  // The hand-tuned walk: the scenario tests measure the scenarios on it (the default walk has
+  // tests of its own).
+  o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params",
+                                         strider::testing::source_dir() / "params/walk_hand_tuned.yaml");
   return o;
 }
 

@@ -149,12 +149,12 @@ TEST(SimAndAgentOverTcp, TwoAgentsAtOnceAndAKilledOneDoesNotStopTheServer) {
   EXPECT_TRUE(first.wait_exit(20.0).has_value());
 }
 
-// --walk 0.5 0 0 (half the largest step, X = 0.05 m per 0.2 s step: 0.25 m/s): the agent stands in BeforeKickOff
-// and walks once the play mode is PlayOn. In the embedded simulator the same walk covers 2.8 m in
-// 12 s (tests/scenario/test_walking.cpp, 0.23 m/s); over 8 s, less the Initialize phase and the
-// command filter's ramp (0.4 s + 0.3 s), that is 1.7 m (measured here: 1.71-1.80 m). The test
-// asks for 1.0-2.2 m straight ahead (|dy| < 0.3 m) without falling: a walk that stops in an
-// emergency after its first steps fails it.
+// --walk 0.5 0 0 (half the default walk's fastest: X = 0.041 m per 0.107 s step, 0.39 m/s): the
+// agent stands in BeforeKickOff and walks once the play mode is PlayOn. Over 8 s, less the
+// Initialize phase and the command filter's ramp (0.4 s + 0.3 s), the command asks 2.8 m; the
+// walk makes about 83 % of its commanded speed (measured here: 2.34 m). The test asks for
+// 1.8-2.8 m straight ahead (|dy| < 0.3 m) without falling: a walk that stops in an emergency
+// after its first steps fails it.
 TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
   // (Before the sync catch-up 1 of 20 runs failed; with it 0 of 100.)
   constexpr double kWalk_s = 8.0;
@@ -174,8 +174,8 @@ TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
   const double wall_s = hold(monitor, kWalk_s, 1);
   const Eigen::Vector2d moved = torso_xy(monitor) - start;
   std::printf("walked dx %.3f m, dy %.3f m in %.1f s of game time (%.1f s wall)\n", moved.x(), moved.y(), kWalk_s, wall_s);
-  EXPECT_GT(moved.x(), 1.0);
-  EXPECT_LT(moved.x(), 2.2);
+  EXPECT_GT(moved.x(), 1.8);
+  EXPECT_LT(moved.x(), 2.8);
   EXPECT_LT(std::abs(moved.y()), 0.3);
   agent.signal(SIGTERM);  // finishes the cycle and exits 0
   EXPECT_EQ(agent.wait_exit(20.0), 0);
@@ -183,7 +183,7 @@ TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
 }
 
 // Steered over UDP: standing in PlayOn without a command; "walk 0 1 0" (VY = 1: Y = 0.05 m, the
-// largest step width, per two 0.2 s steps, 0.125 m/s to the left), then "stop": the walk finishes
+// largest step width, per two 0.107 s steps, 0.23 m/s to the left), then "stop": the walk finishes
 // its step and stands. The server runs in sync mode as fast as the agent answers, and this test
 // reads the monitor stream behind it, so a datagram lands at no fixed game time: the test waits
 // for outcomes rather than timing them. Expected: 0.2 m to the left within 10 s of game time

@@ -81,11 +81,11 @@ ChildProcess start_agent(std::vector<std::string> args, const fs::path& dir) {
 
 robot::RobotModel nao() { return robot::load_robot_model(source("config/robots/nao.yaml"), 0); }
 
-// The shipped parameters; with `loose` the emergency triggers are off (a recorded standing robot
+// The shipped parameters with the hand-tuned walk (the numbers below are its); with `loose` the emergency triggers are off (a recorded standing robot
 // does not follow the walk's targets, so the controller error would stop the walk at once), so
 // that every stage of the walking tick runs in every cycle.
 walk::WalkEngineConfig walk_config(bool loose) {
-  walk::WalkEngineConfig c = walk::load_walk_engine_config(source("params"));
+  walk::WalkEngineConfig c = walk::load_walk_engine_config(source("params"), source("params/walk_hand_tuned.yaml"));
   if (loose) {
     c.machine.emergency.limits.max_controller_error_m = 10.0;
     c.machine.emergency.limits.max_com_outside_support_m = 10.0;
@@ -121,7 +121,7 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
   // The same tick in-process, fed the same perceptions: the process must answer with its command
   // (the recorded game is in BeforeKickOff, so with --walk the engine still stands).
   const robot::RobotModel model = nao();
-  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(),
+  agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(),
                              walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
@@ -200,7 +200,8 @@ TEST(Agent, SyncModeAnswersOnlyTheNewestOfTheServersFirstPerceptions) {
   const auto config = params::load<agent::AgentConfig>(source("config/agent.yaml"));
   ASSERT_GT(config.server.sync_catch_up_s, 0.0);
   const robot::RobotModel model = nao();
-  agent::AgentTick reference(model, walk_config(false), policy::ResidualPolicy(), std::nullopt, nullptr);
+  agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(), std::nullopt,
+                             nullptr);  // the process's own: the shipped parameters
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   const auto expect_engine_command = [&](const std::string& reply, std::size_t line) {
