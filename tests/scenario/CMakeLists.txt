@@ -9,6 +9,8 @@ if(TARGET test_scenario_policy)
 endif()
 # The walking scenarios of the walking engine in the embedded simulator (label "walking").
 strider_add_test(scenario_walking SOURCES test_walking.cpp DEPS strider::scenario strider::robot LABELS walking)
+# The turn scenario on the default walk, closed and open loop.
+strider_add_test(scenario_turn SOURCES test_turn.cpp DEPS strider::scenario strider::robot LABELS walking)
 # The server path: the monitor reader on recorded server messages, and scenarios on strider-sim
 # started as a process.
 if(TARGET strider-sim)

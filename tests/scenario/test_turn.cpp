@@ -1,0 +1,72 @@
+// The turn scenario on the default walk (params/walk.yaml: the GA walk, closed loop), in the
+// embedded simulator on the wire perception: every rate up to 60 deg/s at full, half and no
+// forward speed, and 90 deg/s at half speed, is achieved within 0.9-1.1 of the command without a
+// fall; open loop (the heading tracker off) the same walk turns at half the rate or less at
+// speed. The scenario's trials: 2 s straight, 10 s of the turn, its last 8 s measured (shorter
+// ones end before the integral has taken up the walk's loss at the larger rates).
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "scenario_support.hpp"
+#include "strider/common/units.hpp"
+
+using namespace strider;
+using namespace strider::scenario;
+
+namespace {
+
+RunOptions default_walk() {
+  RunOptions o;
+  o.time_scale = 1.0;
+  o.progress = false;
+  o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  return o;
+}
+
+WorldFactory wire() {
+  return [](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<EmbeddedWorld>(strider::scenario::testing::nao(), seed, false, PerceptionPath::Wire);
+  };
+}
+
+struct Trial {
+  double forward = 0, cmd_deg_s = 0, got_deg_s = 0, ratio = 0, fell = 0;
+};
+
+std::vector<Trial> trials(const ScenarioResult& r) {
+  const Table& t = r.tables.front();
+  EXPECT_EQ(t.name, "turn");
+  std::vector<Trial> out;
+  for (const auto& row : t.rows) out.push_back({row[0], row[1], row[2], row[3], row[6]});
+  return out;
+}
+
+TEST(Turn, TheDefaultWalkTurnsAtTheCommandedRate) {
+  const ScenarioResult r = run_scenario("turn", wire(), default_walk());
+  const std::vector<Trial> all = trials(r);
+  ASSERT_EQ(all.size(), 30u);
+  EXPECT_EQ(r.value("falls"), 0.0);
+  for (const Trial& t : all) {
+    const bool reachable = std::abs(t.cmd_deg_s) <= 60.0 || t.forward == 0.5;
+    if (!reachable) continue;
+    EXPECT_GE(t.ratio, 0.9) << "forward " << t.forward << ", " << t.cmd_deg_s << " deg/s: got " << t.got_deg_s;
+    EXPECT_LE(t.ratio, 1.1) << "forward " << t.forward << ", " << t.cmd_deg_s << " deg/s: got " << t.got_deg_s;
+  }
+}
+
+TEST(Turn, OpenLoopTheSameWalkLosesMostOfTheTurn) {
+  RunOptions o = default_walk();
+  o.walk.machine.heading.enabled = false;
+  o.episodes = 4;  // full speed, +-15 and +-30 deg/s
+  const std::vector<Trial> open = trials(run_scenario("turn", wire(), o));
+  ASSERT_EQ(open.size(), 4u);
+  for (const Trial& t : open) {
+    EXPECT_EQ(t.fell, 0.0);
+    if (std::abs(t.cmd_deg_s) < 30.0) continue;  // at 15 deg/s it keeps 0.8 of the turn
+    EXPECT_LT(t.ratio, 0.75) << t.cmd_deg_s << " deg/s: got " << t.got_deg_s;
+  }
+}
+
+}  // namespace
