@@ -18,6 +18,7 @@
 #include "strider/scenario/server_world.hpp"
 #include "strider/sim/monitor.hpp"
 #include "strider/sim/world.hpp"
+#include "strider/walk/walk_engine.hpp"
 
 using namespace strider;
 using namespace strider::scenario;
@@ -221,6 +222,30 @@ TEST(ServerWorld, MaxSpeedOnRcssserver3dAgreesWithTheEmbeddedWorld) {
   EXPECT_LT(path, 0.08);
   EXPECT_NEAR(on_server.value("speed_mean"), in_process.value("speed_mean"), 0.02 * in_process.value("speed_mean"));
   EXPECT_GT(on_server.log.rows().back().com_z_m, 0.15);
+}
+
+// The default walk turning on rcssserver3d-sync as in-process: the first four trials of the turn
+// scenario (full forward speed, 15 and 30 deg/s both ways, 10 s each) reach 0.9-1.1 of the
+// commanded rate without a fall.
+TEST(ServerWorld, TheDefaultWalkTurnsAtTheCommandedRateOnRcssserver3d) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  strider::testing::RealServer server;
+  ServerWorldOptions so;
+  so.agent_port = server.agent_port();
+  so.monitor_port = server.monitor_port();
+  RunOptions o;
+  o.progress = false;
+  o.threads = 1;
+  o.episodes = 4;
+  o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  const WorldFactory real = [so](std::uint64_t) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<ServerWorld>(nao(), so);
+  };
+  const ScenarioResult r = run_scenario("turn", real, o);
+  for (const std::string& l : r.summary) std::printf("[ figures  ] %s\n", l.c_str());
+  EXPECT_EQ(r.value("falls"), 0.0);
+  EXPECT_GE(r.value("ratio_min"), 0.9);
+  EXPECT_LE(r.value("ratio_max"), 1.1);
 }
 
 TEST(ServerWorld, PlacesTheRobotAndRefusesToPush) {

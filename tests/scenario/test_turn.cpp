@@ -70,3 +70,22 @@ TEST(Turn, OpenLoopTheSameWalkLosesMostOfTheTurn) {
 }
 
 }  // namespace
+
+namespace {
+
+// Random steering commands (forward and back, sideways, turns up to 90 deg/s, stops), 5
+// episodes of 60 s on the wire perception: no fall, and the turn rate followed to a few deg/s on
+// average over the segments.
+TEST(CommandTracking, TheDefaultWalkFollowsRandomCommandsWithoutAFall) {
+  RunOptions o = default_walk();
+  o.episodes = 5;
+  const ScenarioResult r = run_scenario("command-tracking", wire(), o);
+  EXPECT_EQ(r.value("falls"), 0.0);
+  EXPECT_GE(r.value("segments"), 60.0);
+  EXPECT_LT(rad_to_deg(r.value("turn_error")), 5.0);
+  EXPECT_LT(r.value("lateral_error"), 0.05);
+  ASSERT_EQ(r.tables.size(), 1u);
+  EXPECT_EQ(r.tables.front().name, "segments");
+}
+
+}  // namespace

@@ -24,6 +24,11 @@
 //                   half of it and in place, one trial an episode: 2 s straight, then 10 s of the
 //                   turn, the achieved rate measured from the torso's yaw over its last 8 s.
 //                   Achieved against commanded rate, falls; table turn.csv.
+//   command-tracking
+//                   60 s episodes of random steering commands (as strider-agent's UDP steering
+//                   gives them: VX in [-0.3, 1], VY, turn rates up to 90 deg/s, stops), each held
+//                   2-5 s: commanded against achieved velocity per segment (its first second
+//                   skipped), falls, emergencies; table segments.csv.
 //   controller-noise
 //                   the paper's Figures 4 and 5: the LQG (estimator, integral action, gains) of
 //                   each axis on the dynamics model itself, tracking the references of a forward
