@@ -11,7 +11,7 @@ walk_machine:
     enabled: true              # false: no trigger is checked and the walk never enters Emergency
     max_torso_tilt_deg: 30     # trigger: torso tilt from vertical above this
     max_com_outside_support_m: 0.03  # trigger: COM projection this far outside the support polygon
-    max_controller_error_m: 0.06     # trigger: |LQG estimated COM - reference| (x, y) above this
+    max_controller_error_m: 0.1      # trigger: |LQG estimated COM - reference| (x, y) above this (0.06 stopped turning walks upright)
     settle_tilt_deg: 8         # settled: tilt below this ...
     settle_rate_deg_s: 30      # ... torso angular speed below this ...
     settle_time_s: 0.5         # ... for this long without a break -> Idle

@@ -114,6 +114,11 @@ WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir
   return c;
 }
 
+std::filesystem::path walk_file_for_type(const std::filesystem::path& params_dir, int robot_type) {
+  const std::filesystem::path own = params_dir / ("walk_type" + std::to_string(robot_type) + ".yaml");
+  return std::filesystem::exists(own) ? own : params_dir / "walk.yaml";
+}
+
 namespace {
 
 // The standing posture: both soles flat, the feet d_0 apart, the COM over their midpoint at the

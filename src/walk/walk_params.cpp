@@ -29,7 +29,7 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
          {.unit = kMeters, .def = 0.03, .min = 0, .max = 0.3,
           .doc = "Trigger: estimated COM ground projection this far outside the support polygon."});
   e.real("max_controller_error_m", l.max_controller_error_m,
-         {.unit = kMeters, .def = 0.06, .min = 0.001, .max = 1,
+         {.unit = kMeters, .def = 0.1, .min = 0.001, .max = 1,
           .doc = "Trigger: norm of the LQG's estimated COM minus its reference (x, y) above this."});
   e.real("settle_tilt_deg", l.settle_tilt_rad,
          {.unit = kDegrees, .def = 8, .min = 0.5, .max = 45,

@@ -70,6 +70,25 @@ TEST(WalkParams, DefaultFileIsTheGaTunedWalk) {
   EXPECT_EQ(values("walk.yaml"), values("walk_ga_two_mass.yaml"));
 }
 
+// Robot type 2's walk is the default walk with a shorter step, every other value the same; it is
+// the one the agent and the scenarios load for type 2 (tests/walk: walk_file_for_type).
+TEST(WalkParams, TypeTwoWalksTheDefaultWalkWithAShorterStep) {
+  const auto values = [](const char* name) {
+    std::ifstream in(strider::testing::source_dir() / "params" / name);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) {
+      const std::string value = line.substr(0, line.find('#'));
+      if (value.find_first_not_of(' ') != std::string::npos && value.find("step_length_m") == std::string::npos)
+        lines.push_back(value);
+    }
+    return lines;
+  };
+  EXPECT_EQ(values("walk_type2.yaml"), values("walk.yaml"));
+  const WalkParams two = load_file("walk_type2.yaml");
+  EXPECT_DOUBLE_EQ(two.planners.footsteps.max_step_length_m, 0.06);
+  EXPECT_DOUBLE_EQ(two.planners.default_command.step_length_m, 0.06);
+}
+
 TEST(WalkParams, FastFileIsTheTunedWalkWithALongerStep) {
   const auto values = [](const char* name) {
     std::ifstream in(strider::testing::source_dir() / "params" / name);

@@ -244,6 +244,9 @@ TEST(Scenarios, PushShort) {
 TEST(Scenarios, PushedWalkWalksOnAfterItsEmergencyStops) {
   RunOptions o = short_options(1.0);  // 2 s walking, push, 3 s
   o.walk.walk = params::load<control::WalkParams>(strider::testing::source_dir() / "params/walk_ga_two_mass.yaml");
+  // The controller-error trigger at 0.06 m (the shipped 0.1 m rides through more of the pushes
+  // without a stop) so that the stops this test is about happen.
+  o.walk.machine.emergency.limits.max_controller_error_m = 0.06;
   o.episodes = 8;  // 0.25 to 2.0 N s
   const ScenarioResult r = run_scenario("push", embedded(), o);
   double stops = 0.0;

@@ -89,3 +89,23 @@ TEST(CommandTracking, TheDefaultWalkFollowsRandomCommandsWithoutAFall) {
 }
 
 }  // namespace
+
+namespace {
+
+// Robot type 2 walks its own file (params/walk_type2.yaml, a shorter step): random commands
+// without a fall.
+TEST(CommandTracking, TypeTwoFollowsRandomCommandsOnItsOwnWalkWithoutAFall) {
+  RunOptions o = default_walk();
+  const std::filesystem::path dir = strider::testing::source_dir() / "params";
+  o.walk = walk::load_walk_engine_config(dir, walk::walk_file_for_type(dir, 2));
+  o.episodes = 3;
+  const robot::RobotModel type2 = robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 2);
+  const WorldFactory world = [&type2](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
+    return std::make_unique<EmbeddedWorld>(type2, seed, false, PerceptionPath::Wire);
+  };
+  const ScenarioResult r = run_scenario("command-tracking", world, o);
+  EXPECT_EQ(r.value("falls"), 0.0);
+  EXPECT_LT(rad_to_deg(r.value("turn_error")), 5.0);
+}
+
+}  // namespace

@@ -4,11 +4,20 @@
 
 #include <cmath>
 
+#include "strider/walk/walk_engine.hpp"
 #include "strider/walk/walk_params.hpp"
 #include "strider_test_paths.hpp"
 
 namespace strider::walk {
 namespace {
+
+// A robot type's own walk file where the folder has one (params/: type 2), else walk.yaml.
+TEST(WalkFiles, ATypeWalksItsOwnFileWhereThereIsOne) {
+  const std::filesystem::path dir = strider::testing::source_dir() / "params";
+  EXPECT_EQ(walk_file_for_type(dir, 2), dir / "walk_type2.yaml");
+  for (const int type : {0, 1, 3, 4}) EXPECT_EQ(walk_file_for_type(dir, type), dir / "walk.yaml") << type;
+  EXPECT_EQ(walk_file_for_type("/nonexistent", 2), std::filesystem::path("/nonexistent") / "walk.yaml");
+}
 
 TEST(WalkMachineParams, ShippedFileLoads) {
   const auto p = params::load<WalkMachineParams>(strider::testing::source_dir() / "params/walk_machine.yaml");

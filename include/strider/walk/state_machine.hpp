@@ -59,7 +59,7 @@ struct EmergencyLimits {
                         // episode ends at the fall instead)
   double max_torso_tilt_rad = 0.5;
   double max_com_outside_support_m = 0.03;
-  double max_controller_error_m = 0.06;
+  double max_controller_error_m = 0.1;
   double settle_tilt_rad = 0.15;
   double settle_rate_rad_s = 0.5;
   double settle_time_s = 0.5;

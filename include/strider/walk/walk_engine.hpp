@@ -92,6 +92,11 @@ WalkEngineConfig default_walk_engine_config();
 WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir,
                                          const std::optional<std::filesystem::path>& walk_file = std::nullopt);
 
+// The walk file of a robot type: params_dir/walk_type<T>.yaml where the folder has one (a type
+// whose body does not carry the default walk, e.g. type 2's longer legs at the default step),
+// else params_dir/walk.yaml.
+std::filesystem::path walk_file_for_type(const std::filesystem::path& params_dir, int robot_type);
+
 // A pose on the ground plus height, in the plan frame.
 struct PlanFoot {
   double x_m = 0.0;

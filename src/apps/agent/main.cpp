@@ -151,9 +151,6 @@ int run(int argc, char** argv) {
   agent::AgentConfig config = params::load<agent::AgentConfig>(config_file);
   const fs::path config_dir = config_file.parent_path().empty() ? fs::path(".") : config_file.parent_path();
   const fs::path params_dir = vm.count("params") ? fs::path(vm["params"].as<std::string>()) : config_dir / ".." / "params";
-  const fs::path walk_file = vm.count("walk-params") ? fs::path(vm["walk-params"].as<std::string>()) : params_dir / "walk.yaml";
-  const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(
-      params_dir, vm.count("walk-params") ? std::optional<fs::path>(walk_file) : std::nullopt);
 
   if (vm.count("host")) config.server.host = vm["host"].as<std::string>();
   if (vm.count("port")) config.server.port = vm["port"].as<int>();
@@ -172,6 +169,10 @@ int run(int argc, char** argv) {
   if (config.server.port < 1 || config.server.port > 65535) throw UsageError("--port must be in [1, 65535]");
   if (config.unum < 0 || config.unum > 11) throw UsageError("--unum must be in [0, 11]");
   if (config.robot_type < 0 || config.robot_type > 4) throw UsageError("--type must be in [0, 4]");
+  // The walk: --walk-params, else the type's own file in the parameter folder, else its walk.yaml.
+  const fs::path walk_file = vm.count("walk-params") ? fs::path(vm["walk-params"].as<std::string>())
+                                                     : walk::walk_file_for_type(params_dir, config.robot_type);
+  const walk::WalkEngineConfig walk_config = walk::load_walk_engine_config(params_dir, walk_file);
   if (!(config.server.read_timeout_s > 0.0)) throw UsageError("--read-timeout-s must be positive");
   if (!team_name_valid(config.team))
     throw UsageError("team name '" + config.team + "' must be 1-32 characters without spaces or parentheses");

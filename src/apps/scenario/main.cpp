@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
     // A folder, or a walk.yaml-like file with the walk machine of the default parameters.
     const bool folder = fs::is_directory(p);
     const fs::path params_dir = folder ? p : fs::path(STRIDER_DEFAULT_PARAMS);
-    o.walk = walk::load_walk_engine_config(params_dir, folder ? std::nullopt : std::optional<fs::path>(p));
+    o.walk = walk::load_walk_engine_config(params_dir, folder ? walk::walk_file_for_type(params_dir, robot_type) : p);
     if (no_emergency) o.walk.machine.emergency.limits.enabled = false;
     // The residual policy: --compare-policy's file for the comparison's policy arm, else --policy,
     // else walk_machine.policy.file (relative to the parameter folder's parent).
