@@ -76,7 +76,8 @@ OptimizeConfig parse(const YAML::Node& root, const std::string& file) {
   r.check_keys(root, "(top)", {"optimize"});
   const YAML::Node o = root["optimize"];
   if (!o) r.fail("optimize", "missing");
-  r.check_keys(o, "optimize", {"method", "fitness", "seed", "generations", "repeats", "threads", "ga", "cmaes", "parameters"});
+  // course: the command-course fitness's weights, read by learn/walk_fitness (load_course_weights).
+  r.check_keys(o, "optimize", {"method", "fitness", "seed", "generations", "repeats", "threads", "ga", "cmaes", "parameters", "course"});
   r.opt(o, "optimize", "method", [&](const YAML::Node& n, const std::string& k) {
     const std::string m = r.text(n, k);
     if (m == "ga") c.method = Method::Ga;

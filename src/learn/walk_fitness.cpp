@@ -1,5 +1,6 @@
 #include "strider/learn/walk_fitness.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <condition_variable>
@@ -17,9 +18,11 @@
 #include "strider/common/params.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
+#include "strider/planning/walk_params.hpp"
 #include "strider/scenario/embedded_world.hpp"
 #include "strider/scenario/metrics.hpp"
 #include "strider/scenario/scenario.hpp"
+#include "strider/walk/command.hpp"
 #include "strider/walk/walk_params.hpp"
 
 namespace strider::learn {
@@ -117,12 +120,74 @@ struct ServerLease {
   ServerLease& operator=(const ServerLease&) = delete;
 };
 
-double objective_value(const WalkOutcome& o, WalkObjective objective) {
+// command-course: the steering messages and how long each is held.
+struct CourseSegment {
+  double vx, vy, turn_deg_s, duration_s;
+};
+constexpr std::array<CourseSegment, 7> kCourse{{{1.0, 0.0, 0.0, 4.0},
+                                                {1.0, 0.0, 45.0, 3.0},
+                                                {1.0, 0.0, -45.0, 3.0},
+                                                {0.0, 1.0, 0.0, 2.0},
+                                                {0.5, 0.0, 90.0, 3.0},
+                                                {1.0, 0.0, -60.0, 3.0},
+                                                {1.0, 0.0, 0.0, 3.0}}};
+constexpr double kCourseSkip_s = 1.0;  // of each segment: the command's transition
+
+// Runs the course and fills the outcome's course terms, displacement and fall.
+void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& config, double x, double y, double yaw,
+                WalkOutcome& o) {
+  planning::FootstepParams limits = config.walk.planners.footsteps;
+  if (config.walk.planners.default_command.step_length_m > 0.0)  // VX = 1: the candidate's own step
+    limits.max_step_length_m = config.walk.planners.default_command.step_length_m;
+  const double period = planning::step_period_s(config.walk.planners);
+  std::vector<scenario::CommandSegment> segments;
+  for (const CourseSegment& c : kCourse) {
+    walk::SteeringMessage m;
+    m.verb = walk::SteeringVerb::Walk;
+    m.vx_fraction = c.vx;
+    m.vy_fraction = c.vy;
+    m.turn_rate_rad_s = deg_to_rad(c.turn_deg_s);
+    segments.push_back({c.duration_s, walk::command_from_steering(m, limits, period), true});
+  }
+  const scenario::RunLog log = scenario::run_command_sequence(world, config, segments, x, y, yaw);
+  const auto& rows = log.rows();
+  if (rows.empty()) return;
+  const std::size_t fall = scenario::first_fall(rows);
+  o.fell = fall < rows.size();
+  const std::span<const scenario::CycleRow> upright(rows.data(), fall);
+  double t = 0.0, speed = 0.0, turn = 0.0, lateral = 0.0;
+  int full = 0, turning = 0, sideways = 0;
+  for (std::size_t k = 0; k < kCourse.size(); ++k) {
+    const CourseSegment& c = kCourse[k];
+    const planning::WalkCommand& w = segments[k].command;
+    const scenario::Velocity want = scenario::commanded_velocity(w.step_length_m, w.step_width_m, w.step_angle_rad, period);
+    // A segment the walk did not reach (it fell before) counts as standing still.
+    const scenario::Velocity got = scenario::achieved_velocity(upright, t + kCourseSkip_s, t + c.duration_s);
+    if (c.vx == 1.0) speed += got.forward_m_s, ++full;
+    if (c.turn_deg_s != 0.0) turn += std::abs(got.yaw_rate_rad_s - deg_to_rad(c.turn_deg_s)), ++turning;
+    if (c.vy != 0.0) lateral += std::abs(got.lateral_m_s - want.lateral_m_s), ++sideways;
+    t += c.duration_s;
+  }
+  o.course_speed_m_s = speed / std::max(full, 1);
+  o.course_turn_error_rad_s = turn / std::max(turning, 1);
+  o.course_lateral_error_m_s = lateral / std::max(sideways, 1);
+  const int emergency = static_cast<int>(walk::WalkState::Emergency);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    o.emergencies += rows[i].walk_state == emergency && (i == 0 || rows[i - 1].walk_state != emergency) ? 1 : 0;
+  o.forward_m = rows.back().torso_x_m - rows.front().torso_x_m;
+  o.lateral_m = rows.back().torso_y_m - rows.front().torso_y_m;
+}
+
+double objective_value(const WalkOutcome& o, WalkObjective objective, const CourseWeights& w) {
   double f = 0.0;
   switch (objective) {
     case WalkObjective::Forward: f = -std::abs(o.forward_m) + std::abs(o.lateral_m); break;   // eq. (10)
     case WalkObjective::Sideways: f = -std::abs(o.lateral_m) + std::abs(o.forward_m); break;
     case WalkObjective::Turn: f = -std::abs(o.yaw_rad) + std::hypot(o.forward_m, o.lateral_m); break;
+    case WalkObjective::Course:
+      f = -w.speed * o.course_speed_m_s + w.turn * o.course_turn_error_rad_s + w.lateral * o.course_lateral_error_m_s +
+          w.emergency * o.emergencies;
+      break;
   }
   return f + (o.fell ? kFallPenalty : 0.0);
 }
@@ -202,8 +267,12 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
     }
     scenario::ScenarioWorld& world = *world_owner;
     try {
-      const scenario::RunLog log = scenario::run_command_sequence(
-          world, config, {{setup.duration_s, config.walk.planners.default_command, true}}, x, y, yaw);
+      const scenario::RunLog log =
+          objective == WalkObjective::Course
+              ? scenario::RunLog()
+              : scenario::run_command_sequence(world, config, {{setup.duration_s, config.walk.planners.default_command, true}},
+                                               x, y, yaw);
+      if (objective == WalkObjective::Course) run_course(world, config, x, y, yaw, o);
       const auto& rows = log.rows();
       if (!rows.empty()) {
         const double dx = rows.back().torso_x_m - rows.front().torso_x_m;
@@ -225,7 +294,7 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
     o.rejected = true;
     o.fell = true;
   }
-  o.fitness = objective_value(o, objective);
+  o.fitness = objective_value(o, objective, setup.course);
   return o;
 }
 
@@ -267,7 +336,33 @@ std::vector<scenario::ServerWorldOptions> parse_server_list(std::string_view lis
 }
 
 bool is_walk_fitness(std::string_view name) {
-  return name == "max-speed" || name == "sideways-speed" || name == "turn-rate";
+  return name == "max-speed" || name == "sideways-speed" || name == "turn-rate" || name == "command-course";
+}
+
+CourseWeights load_course_weights(const std::string& optimize_file) {
+  CourseWeights w;
+  const YAML::Node root = YAML::LoadFile(optimize_file);
+  const YAML::Node course = root["optimize"] ? root["optimize"]["course"] : YAML::Node();
+  if (!course) return w;
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw std::runtime_error(optimize_file + ": optimize.course" + (key.empty() ? "" : "." + key) + " " + what);
+  };
+  if (!course.IsMap()) fail("", "is not a block of keys (speed, turn, lateral, emergency)");
+  for (const auto& kv : course) {
+    const std::string key = kv.first.as<std::string>();
+    double* field = key == "speed" ? &w.speed : key == "turn" ? &w.turn : key == "lateral" ? &w.lateral
+                    : key == "emergency" ? &w.emergency : nullptr;
+    if (field == nullptr) fail(key, "is not a key of it (allowed: speed, turn, lateral, emergency)");
+    double v = 0.0;
+    try {
+      v = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(key, "= " + kv.second.as<std::string>("?") + " is not a number");
+    }
+    if (!(v >= 0.0 && v <= 1000.0)) fail(key, "= " + kv.second.as<std::string>("?") + " is outside [0, 1000]");
+    *field = v;
+  }
+  return w;
 }
 
 void register_walk_fitnesses(const WalkFitnessSetup& setup) {
@@ -292,6 +387,8 @@ void register_walk_fitnesses(const WalkFitnessSetup& setup) {
       WalkObjective::Forward);
   add("sideways-speed", "-|dy| + |dx| + 100 if fallen, over the same walk", WalkObjective::Sideways);
   add("turn-rate", "-|turn| (rad) + |displacement| + 100 if fallen, over the same walk", WalkObjective::Turn);
+  add("command-course", "the steered course: -speed + turn and sideways errors + emergencies (weighted) + 100 if fallen",
+      WalkObjective::Course);
 }
 
 }  // namespace strider::learn

@@ -113,6 +113,51 @@ TEST(WalkFitness, TheShippedOptimisationFileLoadsAgainstTheRegisteredFitness) {
   EXPECT_FALSE(is_walk_fitness("sphere"));
 }
 
+// The default walk (params/walk.yaml) through the steered course: no fall, its speed at full
+// command, the turn followed; the fitness is the weighted sum of its terms.
+TEST(WalkFitness, TheCommandCourseJudgesTheDefaultWalk) {
+  WalkFitnessSetup s = setup();
+  s.base_yaml = read_walk_yaml(strider::testing::source_dir() / "params");
+  s.course = {.speed = 1.0, .turn = 2.0, .lateral = 3.0, .emergency = 4.0};
+  const WalkOutcome o = evaluate_walk(s, s.base_yaml, {.names = {}, .values = {}, .seed = 7}, WalkObjective::Course);
+  ASSERT_FALSE(o.rejected);
+  EXPECT_FALSE(o.fell);
+  EXPECT_GT(o.course_speed_m_s, 0.4);
+  EXPECT_LT(o.course_speed_m_s, 0.8);
+  EXPECT_LT(o.course_turn_error_rad_s, deg_to_rad(10.0));
+  EXPECT_LT(o.course_lateral_error_m_s, 0.1);
+  EXPECT_DOUBLE_EQ(o.fitness, -o.course_speed_m_s + 2.0 * o.course_turn_error_rad_s + 3.0 * o.course_lateral_error_m_s +
+                                  4.0 * o.emergencies);
+  // A walk that cannot turn (the heading tracker off, no shortening) scores worse.
+  const std::vector<std::string> names{"walk.footstep.turn_shortening_angle_deg"};
+  const WalkOutcome worse =
+      evaluate_walk(s, s.base_yaml, {.names = names, .values = std::vector<double>{0.0}, .seed = 7}, WalkObjective::Course);
+  EXPECT_GT(worse.fitness, o.fitness);
+}
+
+TEST(WalkFitness, CourseWeightsComeFromTheOptimisationFile) {
+  const auto dir = strider::testing::source_dir() / "params/optimize";
+  const CourseWeights w = load_course_weights((dir / "walk_command_course.yaml").string());
+  EXPECT_DOUBLE_EQ(w.speed, 1.0);
+  EXPECT_DOUBLE_EQ(w.emergency, 0.5);
+  const CourseWeights none = load_course_weights((dir / "walk_max_speed.yaml").string());  // no block: defaults
+  EXPECT_DOUBLE_EQ(none.emergency, CourseWeights{}.emergency);
+  const auto bad = std::filesystem::temp_directory_path() / "strider_course_weights.yaml";
+  std::ofstream(bad) << "optimize:\n  course:\n    speed: -1\n";
+  try {
+    (void)load_course_weights(bad.string());
+    ADD_FAILURE() << "a negative weight loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), bad.string() + ": optimize.course.speed = -1 is outside [0, 1000]");
+  }
+  std::ofstream(bad) << "optimize:\n  course:\n    speeed: 1\n";
+  EXPECT_THROW((void)load_course_weights(bad.string()), std::runtime_error);
+  register_walk_fitnesses(setup());
+  const OptimizeConfig c = load_optimize_config((dir / "walk_command_course.yaml").string());
+  EXPECT_EQ(c.fitness, "command-course");
+  EXPECT_TRUE(is_walk_fitness("command-course"));
+}
+
 TEST(WalkFitness, ServerListsAreParsedOrRefusedByEntry) {
   const auto servers = parse_server_list("127.0.0.1:3100:3200,sim.local:3101:3201");
   ASSERT_EQ(servers.size(), 2u);

@@ -7,6 +7,17 @@
 //   sideways-speed   the same walk judged sideways: f = -|dy| + |dx| + 100 if fallen.
 //   turn-rate        the same walk judged by the turn: f = -|dyaw| (rad) + |(dx, dy)| + 100 if
 //                    fallen (a turn on the spot).
+//   command-course   the walk steered through a fixed course of velocity commands, as the agent's
+//                    steering gives them (VX = 1: the candidate's own step, walk.command; the
+//                    heading tracker of walk_machine.yaml closes the loop): straight, turning
+//                    +-45 deg/s and -60 deg/s at full speed, 90 deg/s at half speed, sideways,
+//                    straight again (kCourse in walk_fitness.cpp, 21 s). Each segment is judged
+//                    after its first second:
+//                      f = -speed x (mean forward speed of the full-speed segments, m/s)
+//                          + turn x (mean |achieved - commanded turn rate|, rad/s)
+//                          + lateral x (|achieved - commanded sideways speed|, m/s)
+//                          + emergency x (entries into the walk's Emergency) + 100 if fallen
+//                    with the weights of the optimisation file's optimize.course block.
 // A candidate is the base parameter file (params_dir/walk.yaml) with the candidate's values put
 // at their key paths (the names of the optimisation file, e.g. walk.swing.height_m; degrees in
 // _deg keys as in the file); params_dir/walk_machine.yaml is used as it is. A candidate the walk
@@ -29,6 +40,18 @@
 
 namespace strider::learn {
 
+// command-course's weights (optimize.course of the optimisation file; load_course_weights).
+struct CourseWeights {
+  double speed = 1.0;      // per m/s of forward speed (a reward: subtracted)
+  double turn = 1.0;       // per rad/s of turn-rate error
+  double lateral = 1.0;    // per m/s of sideways-speed error
+  double emergency = 5.0;  // per Emergency the walk enters
+};
+
+// The optimize.course block of an optimisation file, or the defaults where the file has none.
+// Throws std::runtime_error naming the file and key for an unknown key or a value outside [0, 1000].
+CourseWeights load_course_weights(const std::string& optimize_file);
+
 struct WalkFitnessSetup {
   std::filesystem::path params_dir{};  // walk.yaml (the base) and walk_machine.yaml
   robot::RobotModel robot{};
@@ -38,6 +61,7 @@ struct WalkFitnessSetup {
   // embedded worlds: one evaluation per server at a time, each on a fresh connection (its own
   // robot); an evaluation waits for a free server. Empty: embedded worlds.
   std::vector<scenario::ServerWorldOptions> servers{};
+  CourseWeights course{};            // command-course's weights
 };
 
 // "HOST:AGENT_PORT:MONITOR_PORT[,HOST:AGENT_PORT:MONITOR_PORT...]"; throws std::invalid_argument
@@ -50,7 +74,7 @@ std::string read_walk_yaml(const std::filesystem::path& params_dir);
 // params::Error naming the value and the choices if the walk's schema refuses it.
 std::string with_walk_model(std::string_view base_yaml, std::string_view model);
 
-enum class WalkObjective { Forward, Sideways, Turn };
+enum class WalkObjective { Forward, Sideways, Turn, Course };
 
 struct WalkOutcome {
   double forward_m = 0.0;   // along the start heading
@@ -58,6 +82,11 @@ struct WalkOutcome {
   double yaw_rad = 0.0;     // accumulated turn
   bool fell = false;
   bool rejected = false;    // the walk refused the parameters
+  // command-course: its terms (see above)
+  double course_speed_m_s = 0.0;
+  double course_turn_error_rad_s = 0.0;
+  double course_lateral_error_m_s = 0.0;
+  int emergencies = 0;
   double fitness = 0.0;
 };
 
@@ -77,7 +106,7 @@ WalkOutcome evaluate_walk(const WalkFitnessSetup& setup, std::string_view base_y
 // True for the names register_walk_fitnesses adds.
 bool is_walk_fitness(std::string_view name);
 
-// Registers max-speed, sideways-speed and turn-rate (register_fitness). Reads the base file now;
+// Registers max-speed, sideways-speed, turn-rate and command-course (register_fitness). Reads the base file now;
 // throws params::Error or std::runtime_error naming it if it cannot be read.
 void register_walk_fitnesses(const WalkFitnessSetup& setup);
 

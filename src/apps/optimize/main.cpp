@@ -101,7 +101,8 @@ int main(int argc, char** argv) {
     register_walk_fitnesses({.params_dir = params_dir,
                              .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type)),
                              .base_yaml = base,
-                             .servers = server_list});
+                             .servers = server_list,
+                             .course = load_course_weights(config_path)});
     OptimizeConfig config = load_optimize_config(config_path);
     if (!server_list.empty()) config.threads = static_cast<int>(server_list.size());  // one evaluation per server
     if (!start_path.empty()) apply_start_file(config, start_path);
