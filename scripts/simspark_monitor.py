@@ -70,6 +70,21 @@ class Monitor:
             return (float(t.group(1)) if t else 0.0), [Torso(*g) for g in _TORSO.findall(m)]
 
 
+def split_agent_flags(argv):
+    """A measuring script's own arguments and, after "--", the agent's flags."""
+    if "--" not in argv: return argv, []
+    i = argv.index("--")
+    return argv[:i], argv[i + 1:]
+
+
+def add_session_arguments(ap):
+    """The arguments every measuring script's Session takes: server, agent binary, its config, settle time."""
+    ap.add_argument("--server", choices=["rcssserver3d", "strider-sim"], default="rcssserver3d")
+    ap.add_argument("--settle-s", type=float, default=3.0)
+    ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
+    ap.add_argument("--config", default=os.path.join(ROOT, "config/agent.yaml"))
+
+
 def player(mon, unum=1, side="matLeft"):
     """Game time and one player's torso (None before the server has numbered it)."""
     t, robots = mon.full_state()

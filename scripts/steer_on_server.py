@@ -21,7 +21,7 @@ matplotlib, DIR/turn.png (achieved against commanded rate).
 """
 import argparse, csv, math, os, random, subprocess, sys, time
 
-from simspark_monitor import ROOT, Session, player
+from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
 
 FALL_Z = 0.3   # the course's end (the paper's, as strider-scenario stability)
 TURN_FALL_Z = 0.25  # a fall in the turn trials (as strider-scenario turn; an Emergency crouch is not one)
@@ -144,21 +144,15 @@ def write(a, name, rows):
 
 
 def main():
-    argv = sys.argv[1:]
-    agent_flags = []
-    if "--" in argv:
-        i = argv.index("--"); agent_flags = argv[i + 1:]; argv = argv[:i]
+    argv, agent_flags = split_agent_flags(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_session_arguments(ap)
     ap.add_argument("what", choices=["turn", "course"])
-    ap.add_argument("--server", choices=["rcssserver3d", "strider-sim"], default="rcssserver3d")
     ap.add_argument("--forward", type=float, nargs="+", default=[1.0, 0.5, 0.0])
     ap.add_argument("--rates-deg-s", type=float, nargs="+", default=[15, 30, 45, 60, 90])
     ap.add_argument("--episodes", type=int, default=30)
     ap.add_argument("--cap-s", type=float, default=120.0)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--settle-s", type=float, default=3.0)
-    ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
-    ap.add_argument("--config", default=os.path.join(ROOT, "config/agent.yaml"))
     ap.add_argument("--out", default=None)
     a = ap.parse_args(argv)
     a.out = a.out or os.path.join(ROOT, "runs/steer_on_server", a.what)

@@ -14,7 +14,7 @@ mean: time, speed, lateral deviation, heading change, falls.
 """
 import argparse, math, os, sys
 
-from simspark_monitor import ROOT, Session, player
+from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
 
 
 def one_run(a, agent_flags, run):
@@ -39,18 +39,12 @@ def one_run(a, agent_flags, run):
 
 
 def main():
-    argv = sys.argv[1:]
-    agent_flags = []
-    if "--" in argv:
-        i = argv.index("--"); agent_flags = argv[i + 1:]; argv = argv[:i]
+    argv, agent_flags = split_agent_flags(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--server", choices=["rcssserver3d", "strider-sim"], default="rcssserver3d")
+    add_session_arguments(ap)
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--distance-m", type=float, default=10.0)
-    ap.add_argument("--settle-s", type=float, default=3.0)
     ap.add_argument("--timeout-s", type=float, default=60.0)
-    ap.add_argument("--agent", default=os.path.join(ROOT, "build/release/src/apps/agent/strider-agent"))
-    ap.add_argument("--config", default=os.path.join(ROOT, "config/agent.yaml"))
     ap.add_argument("--move", action="store_true",
                     help="place the robot at (-10, 0) with the trainer (default: where it beams, player 1's pose)")
     ap.add_argument("--log-dir", default=os.path.join(ROOT, "runs/walk_on_server"))

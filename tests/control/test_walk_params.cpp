@@ -53,54 +53,39 @@ TEST(WalkParams, PaperBestFileHoldsThePapersTable) {
   EXPECT_LE(p.planners.default_command.step_length_m, p.planners.footsteps.max_step_length_m);
 }
 
-// The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
-// the GA-tuned walk with a longer step, every other value the same.
+// A parameter file's values line by line (comments and blank lines dropped), without the step
+// length lines if asked.
+std::vector<std::string> file_values(const char* name, bool without_step_length = false) {
+  std::ifstream in(strider::testing::source_dir() / "params" / name);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    const std::string value = line.substr(0, line.find('#'));
+    if (value.find_first_not_of(' ') == std::string::npos) continue;
+    if (without_step_length && value.find("step_length_m") != std::string::npos) continue;
+    lines.push_back(value);
+  }
+  return lines;
+}
+
 // The default walk is the GA-tuned walk, value for value (params/walk_ga_two_mass.yaml holds its
 // history and is the name the training scripts use).
 TEST(WalkParams, DefaultFileIsTheGaTunedWalk) {
-  const auto values = [](const char* name) {
-    std::ifstream in(strider::testing::source_dir() / "params" / name);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) {
-      const std::string value = line.substr(0, line.find('#'));
-      if (value.find_first_not_of(' ') != std::string::npos) lines.push_back(value);
-    }
-    return lines;
-  };
-  EXPECT_EQ(values("walk.yaml"), values("walk_ga_two_mass.yaml"));
+  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_two_mass.yaml"));
 }
 
 // Robot type 2's walk is the default walk with a shorter step, every other value the same; it is
 // the one the agent and the scenarios load for type 2 (tests/walk: walk_file_for_type).
 TEST(WalkParams, TypeTwoWalksTheDefaultWalkWithAShorterStep) {
-  const auto values = [](const char* name) {
-    std::ifstream in(strider::testing::source_dir() / "params" / name);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) {
-      const std::string value = line.substr(0, line.find('#'));
-      if (value.find_first_not_of(' ') != std::string::npos && value.find("step_length_m") == std::string::npos)
-        lines.push_back(value);
-    }
-    return lines;
-  };
-  EXPECT_EQ(values("walk_type2.yaml"), values("walk.yaml"));
+  EXPECT_EQ(file_values("walk_type2.yaml", true), file_values("walk.yaml", true));
   const WalkParams two = load_file("walk_type2.yaml");
   EXPECT_DOUBLE_EQ(two.planners.footsteps.max_step_length_m, 0.06);
   EXPECT_DOUBLE_EQ(two.planners.default_command.step_length_m, 0.06);
 }
 
+// The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
+// the GA-tuned walk with a longer step, every other value the same.
 TEST(WalkParams, FastFileIsTheTunedWalkWithALongerStep) {
-  const auto values = [](const char* name) {
-    std::ifstream in(strider::testing::source_dir() / "params" / name);
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) {
-      const std::string value = line.substr(0, line.find('#'));
-      if (value.find_first_not_of(' ') != std::string::npos && value.find("step_length_m") == std::string::npos)
-        lines.push_back(value);
-    }
-    return lines;
-  };
-  EXPECT_EQ(values("walk_ga_two_mass_fast.yaml"), values("walk_ga_two_mass.yaml"));
+  EXPECT_EQ(file_values("walk_ga_two_mass_fast.yaml", true), file_values("walk_ga_two_mass.yaml", true));
   const WalkParams tuned = load_file("walk_ga_two_mass.yaml");
   const WalkParams fast = load_file("walk_ga_two_mass_fast.yaml");
   EXPECT_DOUBLE_EQ(fast.planners.default_command.step_length_m, 0.09);

@@ -192,18 +192,25 @@ TEST(ServerWorld, MaxSpeedOnStriderSimAgreesWithTheEmbeddedWorld) {
 // The same on the league's server, rcssserver3d-sync: the scenario runs through ServerWorld as
 // on strider-sim, and the walk agrees with the embedded world's (torso path over the 3 s run,
 // speed within 2 %).
-TEST(ServerWorld, MaxSpeedOnRcssserver3dAgreesWithTheEmbeddedWorld) {
-  STRIDER_REQUIRE_REAL_SERVER();
-  strider::testing::RealServer server;
+namespace {
+
+// Fresh robots on the running real server, one per episode.
+WorldFactory on(const strider::testing::RealServer& server) {
   ServerWorldOptions so;
   so.agent_port = server.agent_port();
   so.monitor_port = server.monitor_port();
+  return [so](std::uint64_t) -> std::unique_ptr<ScenarioWorld> { return std::make_unique<ServerWorld>(nao(), so); };
+}
+
+}  // namespace
+
+TEST(ServerWorld, MaxSpeedOnRcssserver3dAgreesWithTheEmbeddedWorld) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  strider::testing::RealServer server;
   RunOptions o = short_options(0.1);
   o.episodes = 1;
   o.threads = 1;
-  const WorldFactory real = [so](std::uint64_t) -> std::unique_ptr<ScenarioWorld> {
-    return std::make_unique<ServerWorld>(nao(), so);
-  };
+  const WorldFactory real = on(server);
   const ScenarioResult on_server = run_scenario("max-speed", real, o);
   const WorldFactory wire = [](std::uint64_t seed) -> std::unique_ptr<ScenarioWorld> {
     return std::make_unique<EmbeddedWorld>(nao(), seed, false, PerceptionPath::Wire);
@@ -230,18 +237,12 @@ TEST(ServerWorld, MaxSpeedOnRcssserver3dAgreesWithTheEmbeddedWorld) {
 TEST(ServerWorld, TheDefaultWalkTurnsAtTheCommandedRateOnRcssserver3d) {
   STRIDER_REQUIRE_REAL_SERVER();
   strider::testing::RealServer server;
-  ServerWorldOptions so;
-  so.agent_port = server.agent_port();
-  so.monitor_port = server.monitor_port();
   RunOptions o;
   o.progress = false;
   o.threads = 1;
   o.episodes = 4;
   o.walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  const WorldFactory real = [so](std::uint64_t) -> std::unique_ptr<ScenarioWorld> {
-    return std::make_unique<ServerWorld>(nao(), so);
-  };
-  const ScenarioResult r = run_scenario("turn", real, o);
+  const ScenarioResult r = run_scenario("turn", on(server), o);
   for (const std::string& l : r.summary) std::printf("[ figures  ] %s\n", l.c_str());
   EXPECT_EQ(r.value("falls"), 0.0);
   EXPECT_GE(r.value("ratio_min"), 0.9);
