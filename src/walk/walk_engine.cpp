@@ -240,25 +240,9 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
 // ---- Stages --------------------------------------------------------------------------------
 
 void WalkEngine::perceive(const protocol::Perception& p) {
-  robot::forward_kinematics(kinematics_, p.joint_angle_rad, fk_measured_);
-  estimation::EstimatorInput& in = estimator_in_;
-  in.torso_gyro_rad_s = p.gyro_rad_s;
-  in.has_gyro = p.has_gyro;
-  in.torso_accel_m_s2 = p.accel_m_s2;
-  in.has_accel = p.has_accel;
-  const auto load = [&p](protocol::FootSensor foot, protocol::FootSensor toe) {
-    double n = 0.0;
-    for (const protocol::FootSensor s : {foot, toe})
-      if (p.foot_contact(s).contact) n += std::max(0.0, p.foot_contact(s).force_n.z());
-    return n;
-  };
-  in.left_load_n = load(protocol::FootSensor::LeftFoot, protocol::FootSensor::LeftToe);
-  in.right_load_n = load(protocol::FootSensor::RightFoot, protocol::FootSensor::RightToe);
-  in.torso_p_com_m = fk_measured_.torso_p_com_m;
-  for (const Side side : {Side::Left, Side::Right}) {
-    in.torso_R_foot[side_index(side)] = fk_measured_.sole(side).torso_R_body;
-    in.torso_p_sole_m[side_index(side)] = fk_measured_.sole(side).torso_p_body_m;
-  }
+  // The estimator's input, as the estimation stage builds it (absent or non-finite joints count
+  // as 0, non-finite foot forces as no load); fk_measured_ keeps every body's measured pose.
+  estimator_in_ = estimation::make_estimator_input(kinematics_, p, fk_measured_);
 }
 
 void WalkEngine::measure_in_plan_frame() {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <array>
 
 #include "allocation_counter.hpp"
@@ -443,6 +444,23 @@ TEST(WalkEngine, ShippedParameterFilesLoad) {
   engine.set_command({0.02, 0.0, 0.0}, true);
   for (int k = 0; k < 30; ++k) plant.apply(engine.tick(plant.perception()));
   EXPECT_EQ(engine.telemetry().ticks, 30u);
+}
+
+// The estimate reads the perception as the estimation stage does: a joint the message lacks,
+// or one that is not a number, counts as 0 for the kinematics, so the estimate stays finite.
+TEST(WalkEngine, AnAbsentOrNonFiniteJointLeavesTheEstimateFinite) {
+  KinematicPlant plant(nao());
+  WalkEngine engine(nao(), load_walk_engine_config(strider::testing::source_dir() / "params"));
+  for (int k = 0; k < 10; ++k) plant.apply(engine.tick(plant.perception()));
+  protocol::Perception p = plant.perception();
+  p.joint_angle_rad[index(JointId::LKnee)] = std::numeric_limits<double>::quiet_NaN();
+  p.joint_present[index(JointId::RAnklePitch)] = false;
+  p.joint_angle_rad[index(JointId::RAnklePitch)] = std::numeric_limits<double>::infinity();
+  (void)engine.tick(p);
+  const estimation::EstimatedState& e = engine.telemetry().estimate;
+  EXPECT_TRUE(e.support_p_com_m.allFinite());
+  EXPECT_TRUE(e.torso_p_com_m.allFinite());
+  EXPECT_TRUE(std::isfinite(engine.telemetry().heading_rad));
 }
 
 }  // namespace
