@@ -17,6 +17,7 @@ optimize:
     turn: 1.0                   # per rad/s of turn-rate error
     lateral: 1.0                # per m/s of sideways-speed error
     emergency: 0.5              # per Emergency
+    laps: 1                     # the 21 s course this many times in a row
   ga:
     population: 40
     elites: 2

@@ -134,14 +134,16 @@ constexpr std::array<CourseSegment, 7> kCourse{{{1.0, 0.0, 0.0, 4.0},
 constexpr double kCourseSkip_s = 1.0;  // of each segment: the command's transition
 
 // Runs the course and fills the outcome's course terms, displacement and fall.
-void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& config, double x, double y, double yaw,
-                WalkOutcome& o) {
+void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& config, int laps, double x, double y,
+                double yaw, WalkOutcome& o) {
   planning::FootstepParams limits = config.walk.planners.footsteps;
   if (config.walk.planners.default_command.step_length_m > 0.0)  // VX = 1: the candidate's own step
     limits.max_step_length_m = config.walk.planners.default_command.step_length_m;
   const double period = planning::step_period_s(config.walk.planners);
+  std::vector<CourseSegment> course;
+  for (int lap = 0; lap < laps; ++lap) course.insert(course.end(), kCourse.begin(), kCourse.end());
   std::vector<scenario::CommandSegment> segments;
-  for (const CourseSegment& c : kCourse) {
+  for (const CourseSegment& c : course) {
     walk::SteeringMessage m;
     m.verb = walk::SteeringVerb::Walk;
     m.vx_fraction = c.vx;
@@ -157,8 +159,8 @@ void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& co
   const std::span<const scenario::CycleRow> upright(rows.data(), fall);
   double t = 0.0, speed = 0.0, turn = 0.0, lateral = 0.0;
   int full = 0, turning = 0, sideways = 0;
-  for (std::size_t k = 0; k < kCourse.size(); ++k) {
-    const CourseSegment& c = kCourse[k];
+  for (std::size_t k = 0; k < course.size(); ++k) {
+    const CourseSegment& c = course[k];
     const planning::WalkCommand& w = segments[k].command;
     const scenario::Velocity want = scenario::commanded_velocity(w.step_length_m, w.step_width_m, w.step_angle_rad, period);
     // A segment the walk did not reach (it fell before) counts as standing still.
@@ -272,7 +274,7 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
               ? scenario::RunLog()
               : scenario::run_command_sequence(world, config, {{setup.duration_s, config.walk.planners.default_command, true}},
                                                x, y, yaw);
-      if (objective == WalkObjective::Course) run_course(world, config, x, y, yaw, o);
+      if (objective == WalkObjective::Course) run_course(world, config, setup.course.laps, x, y, yaw, o);
       const auto& rows = log.rows();
       if (!rows.empty()) {
         const double dx = rows.back().torso_x_m - rows.front().torso_x_m;
@@ -347,12 +349,19 @@ CourseWeights load_course_weights(const std::string& optimize_file) {
   const auto fail = [&](const std::string& key, const std::string& what) {
     throw std::runtime_error(optimize_file + ": optimize.course" + (key.empty() ? "" : "." + key) + " " + what);
   };
-  if (!course.IsMap()) fail("", "is not a block of keys (speed, turn, lateral, emergency)");
+  if (!course.IsMap()) fail("", "is not a block of keys (speed, turn, lateral, emergency, laps)");
   for (const auto& kv : course) {
     const std::string key = kv.first.as<std::string>();
+    if (key == "laps") {
+      const double laps = kv.second.as<double>(0.0);
+      if (!(laps >= 1.0 && laps <= 20.0 && laps == std::floor(laps)))
+        fail(key, "= " + kv.second.as<std::string>("?") + " is not a whole number in [1, 20]");
+      w.laps = static_cast<int>(laps);
+      continue;
+    }
     double* field = key == "speed" ? &w.speed : key == "turn" ? &w.turn : key == "lateral" ? &w.lateral
                     : key == "emergency" ? &w.emergency : nullptr;
-    if (field == nullptr) fail(key, "is not a key of it (allowed: speed, turn, lateral, emergency)");
+    if (field == nullptr) fail(key, "is not a key of it (allowed: speed, turn, lateral, emergency, laps)");
     double v = 0.0;
     try {
       v = kv.second.as<double>();

@@ -152,6 +152,10 @@ TEST(WalkFitness, CourseWeightsComeFromTheOptimisationFile) {
   }
   std::ofstream(bad) << "optimize:\n  course:\n    speeed: 1\n";
   EXPECT_THROW((void)load_course_weights(bad.string()), std::runtime_error);
+  std::ofstream(bad) << "optimize:\n  course:\n    laps: 2.5\n";
+  EXPECT_THROW((void)load_course_weights(bad.string()), std::runtime_error);
+  std::ofstream(bad) << "optimize:\n  course:\n    laps: 3\n";
+  EXPECT_EQ(load_course_weights(bad.string()).laps, 3);
   register_walk_fitnesses(setup());
   const OptimizeConfig c = load_optimize_config((dir / "walk_command_course.yaml").string());
   EXPECT_EQ(c.fitness, "command-course");

@@ -11,7 +11,8 @@
 //                    steering gives them (VX = 1: the candidate's own step, walk.command; the
 //                    heading tracker of walk_machine.yaml closes the loop): straight, turning
 //                    +-45 deg/s and -60 deg/s at full speed, 90 deg/s at half speed, sideways,
-//                    straight again (kCourse in walk_fitness.cpp, 21 s). Each segment is judged
+//                    straight again (kCourse in walk_fitness.cpp, 21 s), laps times over. Each
+//                    segment is judged
 //                    after its first second:
 //                      f = -speed x (mean forward speed of the full-speed segments, m/s)
 //                          + turn x (mean |achieved - commanded turn rate|, rad/s)
@@ -46,10 +47,12 @@ struct CourseWeights {
   double turn = 1.0;       // per rad/s of turn-rate error
   double lateral = 1.0;    // per m/s of sideways-speed error
   double emergency = 5.0;  // per Emergency the walk enters
+  int laps = 1;            // the course driven this many times in a row (the falls of a longer walk)
 };
 
 // The optimize.course block of an optimisation file, or the defaults where the file has none.
-// Throws std::runtime_error naming the file and key for an unknown key or a value outside [0, 1000].
+// Throws std::runtime_error naming the file and key for an unknown key or a value outside its
+// range ([0, 1000]; laps a whole number in [1, 20]).
 CourseWeights load_course_weights(const std::string& optimize_file);
 
 struct WalkFitnessSetup {
