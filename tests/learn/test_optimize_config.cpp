@@ -146,11 +146,13 @@ bool is_walk_yaml_key(const std::string& dotted) {
 TEST(OptimizeConfig, ShippedFilesLoad) {
   // The walk fitness is registered by the scenario stage; here a stand-in with the same
   // parameter check (keys of params/walk.yaml) so the shipped walk file is checked too.
-  try {
-    find_fitness("max-speed");
-  } catch (const std::invalid_argument&) {
-    register_fitness({"max-speed", "stand-in", [](const FitnessInput&) { return 0.0; }, is_walk_yaml_key,
-                      "scalar keys of params/walk.yaml"});
+  for (const char* name : {"max-speed", "command-course"}) {
+    try {
+      find_fitness(name);
+    } catch (const std::invalid_argument&) {
+      register_fitness({name, "stand-in", [](const FitnessInput&) { return 0.0; }, is_walk_yaml_key,
+                        "scalar keys of params/walk.yaml"});
+    }
   }
   EXPECT_FALSE(is_walk_yaml_key("walk.swing"));
   EXPECT_FALSE(is_walk_yaml_key("walk.swing.apex_m"));
