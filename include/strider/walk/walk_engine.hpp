@@ -5,6 +5,7 @@
 //
 //   Perception -> estimate (FK of the measured joints + IMU + foot loads)
 //     -> state machine (Idle, Initialize, SingleSupport, DoubleSupport, Emergency)
+//     -> heading tracker (heading_tracker.hpp) -> the step angle, closed loop on the IMU
 //     -> planners: footstep -> ZMP (eq. 7) -> swing -> sinusoids (eq. 3) -> hip (eq. 9)
 //     -> LQG per axis (section 4)  -> corrected COM / torso targets
 //     -> leg IK + arm targets      -> the analytical joint targets
@@ -28,8 +29,9 @@
 //   Initialize     COM moved smoothly (cosine blend) initialize_shift_fraction of the way from
 //                  the midpoint to the first support foot.
 //   SingleSupport  on entry: the footstep planner places the swing foot from the filtered walk
-//   DoubleSupport  command. Then ZMP, swing spline, sinusoids and the hip trajectory (x_0 = the
-//                  COM reference at the step start, x_f midway between the feet), tracked by the LQG.
+//   DoubleSupport  command, its step angle corrected by the heading tracker. Then ZMP, swing
+//                  spline, sinusoids and the hip trajectory (x_0 = the COM reference at the step
+//                  start, x_f midway between the feet), tracked by the LQG.
 //   Emergency      stop stepping: the other foot is lowered to the ground where it is (over the
 //                  crouch time), the COM moves to the middle of the feet and is lowered by
 //                  crouch_depth_m, or less where the leg IK clamps a joint (the COM then rises
