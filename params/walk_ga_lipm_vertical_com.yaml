@@ -10,6 +10,7 @@ walk:
   footstep:
     nominal_foot_distance_m: 0.1
     max_step_length_m: 0.1
+    max_backward_step_length_m: 0.1
     max_step_width_m: 0.05
     max_step_angle_deg: 20.0
     turn_shortening_angle_deg: 0.0   # step length x (1 - |alpha| / this); 0: never

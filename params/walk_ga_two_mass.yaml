@@ -13,6 +13,7 @@ walk:
   footstep:
     nominal_foot_distance_m: 0.1
     max_step_length_m: 0.082628807249689337   # the tuned step: VX = 1 of the steering
+    max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
     max_step_width_m: 0.05
     max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
     turn_shortening_angle_deg: 32.0  # step length x (1 - |alpha| / this): 60 deg/s at 0.35 m/s, no fall (docs/walk_tracking.md)

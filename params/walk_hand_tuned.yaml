@@ -18,6 +18,7 @@ walk:
     nominal_foot_distance_m: 0.1
     # Limit on |X|. (real in [0.0, 0.3] m, default 0.1)
     max_step_length_m: 0.1
+    max_backward_step_length_m: 0.1
     # Limit on |Y|. (real in [0.0, 0.2] m, default 0.05)
     max_step_width_m: 0.05
     # Limit on |alpha|. (real in [0.0, 60.0] deg, default 20.0)

@@ -13,7 +13,7 @@ StepAction step_action(const WalkCommand& command, Side swing, const FootstepPar
   // A turning walk steps shorter, on both steps of the pair.
   const double shortening =
       p.turn_shortening_angle_rad > 0.0 ? std::max(0.0, 1.0 - std::abs(a) / p.turn_shortening_angle_rad) : 1.0;
-  const double x = std::clamp(command.step_length_m, -p.max_step_length_m, p.max_step_length_m) * shortening;
+  const double x = std::clamp(command.step_length_m, -p.max_backward_step_length_m, p.max_step_length_m) * shortening;
   StepAction s;
   // Turn: open towards the swing side, close to parallel otherwise.
   s.dtheta_rad = (side * a > 0.0) ? a : 0.0;

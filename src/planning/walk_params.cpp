@@ -26,7 +26,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
          {.unit = kMeters, .def = 0.10, .min = 0.04, .max = 0.3,
           .doc = "Lateral distance of the feet when walking in place."});
   f.real("max_step_length_m", fp.max_step_length_m,
-         {.unit = kMeters, .def = 0.10, .min = 0.0, .max = 0.3, .doc = "Limit on |X|."});
+         {.unit = kMeters, .def = 0.10, .min = 0.0, .max = 0.3, .doc = "Limit on X forward."});
+  f.real("max_backward_step_length_m", fp.max_backward_step_length_m,
+         {.unit = kMeters, .def = 0.10, .min = 0.0, .max = 0.3, .doc = "Limit on X backward (-X)."});
   f.real("max_step_width_m", fp.max_step_width_m,
          {.unit = kMeters, .def = 0.05, .min = 0.0, .max = 0.2, .doc = "Limit on |Y|."});
   f.real("max_step_angle_deg", fp.max_step_angle_rad,

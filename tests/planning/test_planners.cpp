@@ -316,6 +316,15 @@ TEST(FootstepPlanner, TurningShortensBothStepsOfThePair) {
   EXPECT_NEAR(step_action(c, Side::Left, p).dx_m, 0.08, 1e-15);
 }
 
+TEST(FootstepPlanner, BackwardStepsHaveTheirOwnLimit) {
+  FootstepParams p;
+  p.max_step_length_m = 0.08;
+  p.max_backward_step_length_m = 0.05;
+  EXPECT_NEAR(step_action({-0.08, 0.0, 0.0}, Side::Left, p).dx_m, -0.05, 1e-15);
+  EXPECT_NEAR(step_action({-0.03, 0.0, 0.0}, Side::Right, p).dx_m, -0.03, 1e-15);
+  EXPECT_NEAR(step_action({0.1, 0.0, 0.0}, Side::Left, p).dx_m, 0.08, 1e-15);
+}
+
 TEST(FootstepPlanner, ComposeIsARigidTransform) {
   const FootPose support{0.3, -0.2, 0.7};
   const StepAction a{0.04, 0.1, 0.1};

@@ -5,12 +5,17 @@
 // speed. The scenario's trials: 2 s straight, 10 s of the turn, its last 8 s measured (shorter
 // ones end before the integral has taken up the walk's loss at the larger rates).
 #include <cmath>
+#include <vector>
+#include <array>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "scenario_support.hpp"
 #include "strider/common/units.hpp"
+#include "strider/planning/walk_params.hpp"
+#include "strider/walk/command.hpp"
+#include "strider/scenario/metrics.hpp"
 
 using namespace strider;
 using namespace strider::scenario;
@@ -106,6 +111,29 @@ TEST(CommandTracking, TypeTwoFollowsRandomCommandsOnItsOwnWalkWithoutAFall) {
   const ScenarioResult r = run_scenario("command-tracking", world, o);
   EXPECT_EQ(r.value("falls"), 0.0);
   EXPECT_LT(rad_to_deg(r.value("turn_error")), 5.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The extremes of the steering held for 20 s each (wire perception): full speed back, back and
+// sideways, sideways while turning at full rate, forward while turning at full rate. No fall.
+TEST(CommandTracking, TheDefaultWalkHoldsTheExtremesOfItsRange) {
+  const RunOptions o = default_walk();
+  const planning::FootstepParams& limits = o.walk.walk.planners.footsteps;
+  const double period = planning::step_period_s(o.walk.walk.planners);
+  for (const auto& [vx, vy, turn] : std::vector<std::array<double, 3>>{{-1, 0, 0}, {-1, 1, 0}, {0, -1, 2.2}, {1, 0, -2.2}}) {
+    walk::SteeringMessage m;
+    m.verb = walk::SteeringVerb::Walk;
+    m.vx_fraction = vx;
+    m.vy_fraction = vy;
+    m.turn_rate_rad_s = turn;
+    EmbeddedWorld world(strider::scenario::testing::nao(), 3, false, PerceptionPath::Wire);
+    const RunLog log =
+        run_command_sequence(world, o.walk, {{20.0, walk::command_from_steering(m, limits, period), true}}, 0.0, 0.0, 0.0);
+    EXPECT_EQ(first_fall(log.rows()), log.rows().size()) << "walk " << vx << " " << vy << " " << turn;
+  }
 }
 
 }  // namespace

@@ -17,7 +17,8 @@
 //            the robot turns by alpha every two steps.
 // The paper's polar form a = (R, sigma) is R = |(dx, dy)|, sigma = atan2(dy, dx).
 // Limits (FootstepParams), applied in this order:
-//   |X| <= max_step_length_m, |Y| <= max_step_width_m, |alpha| <= max_step_angle_rad;
+//   -max_backward_step_length_m <= X <= max_step_length_m, |Y| <= max_step_width_m,
+//   |alpha| <= max_step_angle_rad;
 //   X scaled by max(0, 1 - |alpha| / turn_shortening_angle_rad) (when that is > 0): a walk that
 //   is stable straight ahead at full length falls when it also turns hard, so it steps shorter
 //   the more it turns, on both steps of the pair (docs/walk_tracking.md);
@@ -69,6 +70,7 @@ struct WalkCommand {
 struct FootstepParams {
   double nominal_foot_distance_m = 0.10;  // d_0: lateral distance of the feet in place
   double max_step_length_m = 0.10;
+  double max_backward_step_length_m = 0.10;  // a walk falls stepping back as far as forward
   double max_step_width_m = 0.05;
   double max_step_angle_rad = 0.35;
   double min_foot_distance_m = 0.08;
