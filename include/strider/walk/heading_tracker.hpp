@@ -32,8 +32,8 @@ struct HeadingTrackerParams {
   double heading_gain = 0.5;          // step angle per rad of heading error (1 = all in one pair)
   double integral_gain_per_s = 1.0;   // step angle per rad of heading error and second
   double max_error_rad = 0.35;        // the reference stays this close to the measurement
-  double max_integral_rad = 0.28;      // bound on the integral's share of the step angle
-  double max_correction_rad = 0.28;    // bound on the whole correction of the step angle
+  double max_integral_rad = 0.28;     // bound on the integral's share of the step angle
+  double max_correction_rad = 0.28;   // bound on the whole correction of the step angle
 };
 
 void declare_block(params::Block& block, HeadingTrackerParams& p);
