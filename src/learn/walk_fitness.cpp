@@ -173,9 +173,7 @@ void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& co
   o.course_speed_m_s = speed / std::max(full, 1);
   o.course_turn_error_rad_s = turn / std::max(turning, 1);
   o.course_lateral_error_m_s = lateral / std::max(sideways, 1);
-  const int emergency = static_cast<int>(walk::WalkState::Emergency);
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    o.emergencies += rows[i].walk_state == emergency && (i == 0 || rows[i - 1].walk_state != emergency) ? 1 : 0;
+  o.emergencies = scenario::emergency_entries(rows);
   o.forward_m = rows.back().torso_x_m - rows.front().torso_x_m;
   o.lateral_m = rows.back().torso_y_m - rows.front().torso_y_m;
 }
@@ -269,21 +267,21 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
     }
     scenario::ScenarioWorld& world = *world_owner;
     try {
-      const scenario::RunLog log =
-          objective == WalkObjective::Course
-              ? scenario::RunLog()
-              : scenario::run_command_sequence(world, config, {{setup.duration_s, config.walk.planners.default_command, true}},
-                                               x, y, yaw);
-      if (objective == WalkObjective::Course) run_course(world, config, setup.course.laps, x, y, yaw, o);
-      const auto& rows = log.rows();
-      if (!rows.empty()) {
-        const double dx = rows.back().torso_x_m - rows.front().torso_x_m;
-        const double dy = rows.back().torso_y_m - rows.front().torso_y_m;
-        o.forward_m = std::cos(yaw) * dx + std::sin(yaw) * dy;
-        o.lateral_m = -std::sin(yaw) * dx + std::cos(yaw) * dy;
-        for (std::size_t i = 1; i < rows.size(); ++i)
-          o.yaw_rad += scenario::angle_difference(rows[i].torso_yaw_rad, rows[i - 1].torso_yaw_rad);
-        o.fell = scenario::first_fall(rows) < rows.size();
+      if (objective == WalkObjective::Course) {
+        run_course(world, config, setup.course.laps, x, y, yaw, o);
+      } else {
+        const scenario::RunLog log = scenario::run_command_sequence(
+            world, config, {{setup.duration_s, config.walk.planners.default_command, true}}, x, y, yaw);
+        const auto& rows = log.rows();
+        if (!rows.empty()) {
+          const double dx = rows.back().torso_x_m - rows.front().torso_x_m;
+          const double dy = rows.back().torso_y_m - rows.front().torso_y_m;
+          o.forward_m = std::cos(yaw) * dx + std::sin(yaw) * dy;
+          o.lateral_m = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+          for (std::size_t i = 1; i < rows.size(); ++i)
+            o.yaw_rad += scenario::angle_difference(rows[i].torso_yaw_rad, rows[i - 1].torso_yaw_rad);
+          o.fell = scenario::first_fall(rows) < rows.size();
+        }
       }
     } catch (const std::invalid_argument&) {
       o.rejected = true;  // the engine's own checks (timings, COM motion, reach)

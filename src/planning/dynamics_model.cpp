@@ -8,6 +8,18 @@
 #include "strider/common/units.hpp"
 
 namespace strider::planning {
+
+std::string_view dynamics_model_name(DynamicsModelKind kind) {
+  for (const DynamicsModelName& n : kDynamicsModelNames)
+    if (n.kind == kind) return n.name;
+  return "unknown";
+}
+
+std::optional<DynamicsModelKind> dynamics_model_kind(std::string_view name) {
+  for (const DynamicsModelName& n : kDynamicsModelNames)
+    if (n.name == name) return n.kind;
+  return std::nullopt;
+}
 namespace {
 
 void require_positive(double v, const char* what) {

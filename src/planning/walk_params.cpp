@@ -6,12 +6,11 @@ namespace strider::planning {
 
 void declare_block(params::Block& walk, WalkPlannerParams& p) {
   using namespace strider::params;
+  std::array<Choice<DynamicsModelKind>, kDynamicsModelNames.size()> models;
+  std::transform(kDynamicsModelNames.begin(), kDynamicsModelNames.end(), models.begin(),
+                 [](const DynamicsModelName& n) { return Choice<DynamicsModelKind>{n.name, n.kind}; });
   walk.choice<DynamicsModelKind>(
-      "model", p.model,
-      {{"lipm", DynamicsModelKind::Lipm},
-       {"lipm_vertical_com", DynamicsModelKind::LipmVerticalCom},
-       {"two_mass", DynamicsModelKind::TwoMass}},
-      DynamicsModelKind::TwoMass,
+      "model", p.model, std::span<const Choice<DynamicsModelKind>>(models), DynamicsModelKind::TwoMass,
       "Dynamics model: lipm (eq. 2), lipm_vertical_com (eq. 2 + eq. 3), two_mass (eq. 4 + eq. 3).");
   walk.real("single_support_s", p.single_support_s,
             {.unit = kSeconds, .def = 0.2, .min = 0.06, .max = 1.0,

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "strider/planning/walk_params.hpp"
+#include "strider/walk/state_machine.hpp"
 
 namespace strider::scenario {
 
@@ -17,6 +18,14 @@ std::size_t first_fall(std::span<const CycleRow> rows) {
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (rows[i].fallen) return i;
   return rows.size();
+}
+
+int emergency_entries(std::span<const CycleRow> rows) {
+  const int emergency = static_cast<int>(walk::WalkState::Emergency);
+  int n = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    n += rows[i].walk_state == emergency && (i == 0 || rows[i - 1].walk_state != emergency) ? 1 : 0;
+  return n;
 }
 
 double angle_difference(double a_rad, double b_rad) {

@@ -33,14 +33,7 @@ inline planning::VerticalComMotion paper_best_com_motion() {
   return planning::VerticalComMotion{0.24, -0.004, 0.0, 0.1274};
 }
 
-inline std::string kind_name(planning::DynamicsModelKind k) {
-  switch (k) {
-    case planning::DynamicsModelKind::Lipm: return "Lipm";
-    case planning::DynamicsModelKind::LipmVerticalCom: return "LipmVerticalCom";
-    case planning::DynamicsModelKind::TwoMass: return "TwoMass";
-  }
-  return "unknown";
-}
+inline std::string kind_name(planning::DynamicsModelKind k) { return std::string(planning::dynamics_model_name(k)); }
 
 // Fine RK4 of dX/dt = A(mu(t)) X + B(mu(t)) u (u held) over [t0, t0 + dt]. With
 // `frozen_mu` > 0, mu is held at that value instead (the cycle-averaged model).

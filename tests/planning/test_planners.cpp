@@ -136,6 +136,13 @@ INSTANTIATE_TEST_SUITE_P(AllModels, HipPlanner,
 
 // ---------------------------------------------------------------- ZMP planner, eq. (7)
 
+TEST(DynamicsModelNames, EveryModelHasOneNameBothWays) {
+  for (const auto k : {DynamicsModelKind::Lipm, DynamicsModelKind::LipmVerticalCom, DynamicsModelKind::TwoMass})
+    EXPECT_EQ(dynamics_model_kind(dynamics_model_name(k)), k) << dynamics_model_name(k);
+  EXPECT_EQ(dynamics_model_name(DynamicsModelKind::LipmVerticalCom), "lipm_vertical_com");
+  EXPECT_FALSE(dynamics_model_kind("lipm-vertical").has_value());
+}
+
 TEST(ZmpPlanner, HoldsTheSupportFootThenMovesLinearlyInDoubleSupport) {
   ZmpParams p{0.16, 0.04};
   ZmpInput in{0.0, {0.10, -0.05}, {0.15, 0.05}};

@@ -1,4 +1,4 @@
-strider_add_test(scenario_metrics SOURCES test_metrics.cpp DEPS strider::scenario)
+strider_add_test(scenario_metrics SOURCES test_metrics.cpp test_random_steering.cpp DEPS strider::scenario)
 strider_add_test(scenario_runs SOURCES test_scenarios.cpp DEPS strider::scenario strider::robot)
 # The residual policy in the scenarios: the stability course, a policy's effect on the walk, the
 # baseline-vs-policy comparison and strider-scenario's policy options (runs the binary).

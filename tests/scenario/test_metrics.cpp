@@ -9,6 +9,7 @@
 
 #include "strider/common/units.hpp"
 #include "strider/scenario/metrics.hpp"
+#include "strider/walk/state_machine.hpp"
 
 using namespace strider;
 using namespace strider::scenario;
@@ -179,6 +180,17 @@ TEST(Metrics, FallDetection) {
   EXPECT_EQ(first_fall(rows), 4u);
   rows[2].fallen = rows[3].fallen = true;
   EXPECT_EQ(first_fall(rows), 2u);
+}
+
+TEST(Metrics, EmergencyEntriesCountsEachEntryOnce) {
+  const int e = static_cast<int>(walk::WalkState::Emergency);
+  const int s = static_cast<int>(walk::WalkState::SingleSupport);
+  std::vector<CycleRow> rows(7);
+  const int states[] = {e, e, s, s, e, s, e};  // entries at rows 0, 4 and 6
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].walk_state = states[i];
+  EXPECT_EQ(emergency_entries(rows), 3);
+  EXPECT_EQ(emergency_entries(std::span<const CycleRow>(rows).subspan(1, 3)), 1);
+  EXPECT_EQ(emergency_entries(std::span<const CycleRow>(rows).subspan(2, 2)), 0);
 }
 
 TEST(Metrics, AngleDifferenceWraps) {

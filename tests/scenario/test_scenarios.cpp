@@ -264,7 +264,7 @@ TEST(Scenarios, ModelsShort) {
   const ScenarioResult r = run_scenario("models", embedded(), o);
   expect_finite(r);
   expect_log_consistent(r.log);
-  for (const char* m : {"lipm", "lipm-vertical", "two-mass"}) {
+  for (const char* m : {"lipm", "lipm_vertical_com", "two_mass"}) {
     const std::string k = std::string(m) + "_";
     EXPECT_GE(r.value(k + "time_mean"), 0.0) << m;
     EXPECT_LT(std::abs(r.value(k + "speed_mean")), 1.5) << m;

@@ -39,6 +39,7 @@
 #include <functional>
 #include <initializer_list>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -162,6 +163,10 @@ class Block {
   template <typename E>
   void choice(std::string_view key, E& dest, std::initializer_list<Choice<E>> choices, E def,
               std::string_view doc) {
+    choice(key, dest, std::span<const Choice<E>>(choices.begin(), choices.size()), def, doc);
+  }
+  template <typename E>
+  void choice(std::string_view key, E& dest, std::span<const Choice<E>> choices, E def, std::string_view doc) {
     std::vector<std::string> names;
     std::vector<E> values;
     std::size_t def_index = choices.size();

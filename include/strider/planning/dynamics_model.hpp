@@ -31,6 +31,10 @@
 //   Lipm, LipmVerticalCom: the torso states drop out, X = [x_c, x_c'], u = [p], C = I.
 // The masses and lengths come from the robot stage (TwoMassSplit), never typed in here.
 
+#include <array>
+#include <optional>
+#include <string_view>
+
 #include <Eigen/Core>
 
 #include "strider/planning/sinusoid_planner.hpp"
@@ -47,6 +51,19 @@ using StateMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMa
 using InputMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStates, kMaxInputs>;
 
 enum class DynamicsModelKind { Lipm, LipmVerticalCom, TwoMass };
+
+// The models' names, one spelling for the parameter files, the flags and the scenarios' tables.
+struct DynamicsModelName {
+  DynamicsModelKind kind;
+  std::string_view name;
+};
+inline constexpr std::array<DynamicsModelName, 3> kDynamicsModelNames{{
+    {DynamicsModelKind::Lipm, "lipm"},
+    {DynamicsModelKind::LipmVerticalCom, "lipm_vertical_com"},
+    {DynamicsModelKind::TwoMass, "two_mass"},
+}};
+std::string_view dynamics_model_name(DynamicsModelKind kind);
+std::optional<DynamicsModelKind> dynamics_model_kind(std::string_view name);  // nullopt: no such model
 
 // The robot's two-mass split (computed by the robot stage from its mass data).
 struct TwoMassSplit {

@@ -18,6 +18,9 @@ bool is_fallen(double torso_z_m, double torso_tilt_rad);
 // Index of the first fallen row, or rows.size().
 std::size_t first_fall(std::span<const CycleRow> rows);
 
+// How often the walk entered its Emergency state in the rows (a row in Emergency after one not).
+int emergency_entries(std::span<const CycleRow> rows);
+
 // Velocity achieved over the rows with time in [t0_s, t1_s): each cycle's torso displacement
 // projected on the torso heading of that cycle (forward) and its left normal (lateral), summed
 // and divided by the time covered; yaw rate = unwrapped heading change / time.

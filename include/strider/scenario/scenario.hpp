@@ -130,9 +130,6 @@ void write_table_csv(const Table& table, const std::filesystem::path& file);
 
 inline constexpr double kPushStep_n_s = 0.25;  // push: impulse levels J = k * step, k = 1..N
 
-// The name the scenarios use for a dynamics model: lipm, lipm-vertical, two-mass.
-std::string_view model_name(planning::DynamicsModelKind kind);
-
 struct ScenarioResult {
   std::string name;
   std::vector<Metric> metrics;
@@ -156,8 +153,10 @@ RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& 
                             const std::vector<CommandSegment>& segments, double x_m, double y_m,
                             double yaw_rad, const std::optional<policy::Mlp>& policy = std::nullopt);
 
+// The scenarios of registry.hpp's table, in its order.
 std::vector<std::string> scenario_names();
-// Throws std::invalid_argument for an unknown name.
+// Runs the scenario of that table called `name` (RunOptions::episodes 0: its default episodes).
+// Throws std::invalid_argument for a time_scale outside (0, 1] or an unknown name.
 ScenarioResult run_scenario(std::string_view name, const WorldFactory& make_world, const RunOptions& options);
 
 // Writes metrics.json (name, metrics, segments) into dir.

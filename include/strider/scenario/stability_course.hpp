@@ -5,8 +5,8 @@
 // alpha, planning::forward_command; a walk without one takes the full step); when it is outside the
 // square and does not face the square's centre (within 15 deg) it turns at a random rate
 // |alpha_dot| in [30, 60] deg/s, in either direction, until it faces the centre or is back inside.
-// The stability scenario (scenario.cpp) and the PPO trainer's environment (train/stability_env)
-// run it, so both see the same course.
+// The stability scenario (src/scenario/scenarios/stability.cpp) and the PPO trainer's
+// environment (train/stability_env) run it, so both see the same course.
 //
 // Turn rate to step angle: the footstep planner turns by alpha per two steps
 // (footstep_planner.hpp), so alpha = rate * 2 * step_period_s; the walk's forward alpha plus

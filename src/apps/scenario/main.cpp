@@ -3,7 +3,7 @@
 //
 //   strider-scenario NAME [--world embedded | --server HOST --port P --monitor-port M]
 //                    [--episodes N] [--seed S] [--params FILE|DIR]
-//                    [--model lipm|lipm-vertical|two-mass] [--out DIR] [--time-scale F]
+//                    [--model lipm|lipm_vertical_com|two_mass] [--out DIR] [--time-scale F]
 //                    [--policy FILE | --compare-policy FILE] [--stability-cap-s S]
 //                    [--stability-end-at-emergency] [--no-emergency] [--log-episode K]
 //
@@ -41,13 +41,6 @@ namespace fs = std::filesystem;
 using namespace strider;
 
 namespace {
-
-std::optional<planning::DynamicsModelKind> model_kind(const std::string& name) {
-  for (const auto k : {planning::DynamicsModelKind::Lipm, planning::DynamicsModelKind::LipmVerticalCom,
-                       planning::DynamicsModelKind::TwoMass})
-    if (scenario::model_name(k) == name) return k;
-  return std::nullopt;
-}
 
 bool has_matplotlib() {
   return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
@@ -89,7 +82,7 @@ int main(int argc, char** argv) {
       ("episodes", po::value(&episodes)->default_value(0), "episodes (0: the scenario's default)")
       ("seed", po::value(&seed)->default_value(seed), "random seed")
       ("params", po::value(&params), "walk parameters: a directory with walk.yaml and walk_machine.yaml, or a walk.yaml-like file")
-      ("model", po::value(&model_name), "dynamics model: lipm, lipm-vertical, two-mass (overrides the parameters)")
+      ("model", po::value(&model_name), "dynamics model: lipm, lipm_vertical_com, two_mass (overrides the parameters)")
       ("out", po::value(&out_dir), "output directory (default runs/scenario/NAME)")
       ("time-scale", po::value(&time_scale)->default_value(1.0), "shorten every duration and distance by this factor")
       ("policy", po::value(&policy_file), "residual-policy weights file (default: walk_machine.policy.file of the parameters)")
@@ -158,20 +151,17 @@ int main(int argc, char** argv) {
     else policy_path = walk::resolve_policy_path(o.walk.machine.policy_file, params_dir);
     if (policy_path) o.policy = load_policy(*policy_path);
     if (!model_name.empty()) {
-      const auto kind = model_kind(model_name);
-      if (!kind) throw std::invalid_argument("--model must be lipm, lipm-vertical or two-mass");
+      const auto kind = planning::dynamics_model_kind(model_name);
+      if (!kind) throw std::invalid_argument("--model must be lipm, lipm_vertical_com or two_mass");
       o.walk.walk.planners.model = *kind;
     }
     // models: a parameter directory may hold per-model walk parameters: the GA's
-    // walk_ga_<model>.yaml (model as the parameter files spell it: lipm, lipm_vertical_com,
-    // two_mass), else walk_<model>.yaml (lipm, lipm-vertical, two-mass); the other models use the
-    // common parameters with the model switched.
+    // walk_ga_<model>.yaml, else walk_<model>.yaml (planning::kDynamicsModelNames); the other models
+    // use the common parameters with the model switched.
     if (fs::is_directory(p))
-      for (const auto& [kind, key] : {std::pair{planning::DynamicsModelKind::Lipm, "lipm"},
-                                      std::pair{planning::DynamicsModelKind::LipmVerticalCom, "lipm_vertical_com"},
-                                      std::pair{planning::DynamicsModelKind::TwoMass, "two_mass"}}) {
+      for (const auto& [kind, key] : planning::kDynamicsModelNames) {
         fs::path f = p / ("walk_ga_" + std::string(key) + ".yaml");
-        if (!fs::exists(f)) f = p / ("walk_" + std::string(scenario::model_name(kind)) + ".yaml");
+        if (!fs::exists(f)) f = p / ("walk_" + std::string(key) + ".yaml");
         if (!fs::exists(f)) continue;
         scenario::ModelConfig m{kind, o.walk, f.filename().string()};
         m.walk.walk = params::load<control::WalkParams>(f);

@@ -1,0 +1,118 @@
+// command-tracking: random steering commands held 2-5 s, commanded against achieved velocity per
+// segment, falls, emergencies; table segments.csv.
+#include "scenarios/scenarios.hpp"
+
+#include <random>
+#include <span>
+
+#include "strider/scenario/random_steering.hpp"
+#include "strider/walk/command.hpp"
+
+#include "scenarios/runner.hpp"
+
+namespace strider::scenario::detail {
+
+namespace {
+
+constexpr double kTrackingEpisode_s = 60.0;
+constexpr double kTrackingSkip_s = 1.0;  // of each segment: the filter's and the gait's transition
+
+struct TrackingSegment {
+  int episode = 0;
+  double t0_s = 0, t1_s = 0;
+  walk::SteeringMessage message;
+  Velocity commanded, achieved;
+};
+
+struct TrackingEpisode {
+  RunLog log;
+  std::vector<TrackingSegment> segments;
+  Incidents incidents;
+};
+
+}  // namespace
+
+ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOptions& o, int episodes) {
+  const double s = o.time_scale;
+  const double end_s = kTrackingEpisode_s * s, skip_s = kTrackingSkip_s * s;
+  const int n = episodes;
+  const planning::FootstepParams& limits = o.walk.walk.planners.footsteps;
+  auto eps = run_episodes<TrackingEpisode>(n, o, "command-tracking", [&](int e) {
+    TrackingEpisode r;
+    std::mt19937_64 rng(episode_seed(o, e));
+    for (const SteeringSegment& q : random_steering_sequence(rng, end_s, 2.0 * s, 5.0 * s)) {
+      TrackingSegment g;
+      g.episode = e;
+      g.t0_s = q.t0_s;
+      g.t1_s = q.t1_s;
+      g.message = q.message;
+      r.segments.push_back(g);
+    }
+    auto world = make_world(episode_seed(o, e));
+    Episode ep(*world, o.walk, o.policy, e, cycles_for(end_s));
+    ep.start(0.0, 0.0, 0.0);
+    std::size_t k = 0;
+    while (ep.time_s() < end_s - 1e-9) {
+      while (k + 1 < r.segments.size() && ep.time_s() >= r.segments[k].t1_s - 1e-9) ++k;
+      const walk::SteeringMessage& m = r.segments[k].message;
+      if (ep.cycle(walk::command_from_steering(m, limits, step_period(o)), m.verb == walk::SteeringVerb::Walk)) break;
+    }
+    const auto& rows = ep.log().rows();
+    r.incidents = incidents_of(rows);
+    const std::span<const CycleRow> upright(rows.data(), r.incidents.first_fall);
+    for (TrackingSegment& g : r.segments) {
+      const planning::WalkCommand c = walk::command_from_steering(g.message, limits, step_period(o));
+      g.commanded = commanded_velocity(c.step_length_m, c.step_width_m, c.step_angle_rad, step_period(o));
+      if (g.message.verb == walk::SteeringVerb::Walk)  // the turn asked, not the clamped step angle's
+        g.commanded.yaw_rate_rad_s = g.message.turn_rate_rad_s;
+      g.achieved = achieved_velocity(upright, g.t0_s + skip_s, g.t1_s);
+    }
+    r.log = std::move(ep.log());
+    return r;
+  });
+  ScenarioResult res;
+  res.name = "command-tracking";
+  Table t{"segments",
+          {"episode", "t0_s", "t1_s", "walk", "vx", "vy", "cmd_turn_deg_s", "cmd_forward_m_s", "cmd_lateral_m_s",
+           "forward_m_s", "lateral_m_s", "turn_deg_s", "covered_s"},
+          {}};
+  int falls = 0, emergencies = 0, measured = 0;
+  double turn_error = 0.0, forward_error = 0.0, lateral_error = 0.0, walked = 0.0;
+  for (const TrackingEpisode& r : eps) {
+    const Incidents& i = r.incidents;
+    falls += i.fell ? 1 : 0;
+    emergencies += i.emergencies;
+    walked += i.fell ? i.fall_time_s : end_s;
+    for (const TrackingSegment& g : r.segments) {
+      const bool walks = g.message.verb == walk::SteeringVerb::Walk;
+      t.rows.push_back({static_cast<double>(g.episode), g.t0_s, g.t1_s, walks ? 1.0 : 0.0, g.message.vx_fraction,
+                        g.message.vy_fraction, rad_to_deg(g.commanded.yaw_rate_rad_s), g.commanded.forward_m_s,
+                        g.commanded.lateral_m_s, g.achieved.forward_m_s, g.achieved.lateral_m_s,
+                        rad_to_deg(g.achieved.yaw_rate_rad_s), g.achieved.duration_s});
+      if (g.achieved.duration_s <= 0.0) continue;
+      ++measured;
+      turn_error += std::abs(g.achieved.yaw_rate_rad_s - g.commanded.yaw_rate_rad_s);
+      forward_error += std::abs(g.achieved.forward_m_s - g.commanded.forward_m_s);
+      lateral_error += std::abs(g.achieved.lateral_m_s - g.commanded.lateral_m_s);
+    }
+  }
+  const double m = std::max(measured, 1);
+  res.summary.push_back(line("%d episodes of %.0f s, %zu segments of random commands (%d measured): %d falls, %d emergencies",
+                             n, end_s, t.rows.size(), measured, falls, emergencies));
+  res.summary.push_back(line("mean |achieved - commanded| per segment: turn %.1f deg/s, forward %.3f m/s, sideways %.3f m/s",
+                             rad_to_deg(turn_error / m), forward_error / m, lateral_error / m));
+  res.summary.push_back(falls > 0 ? line("%.0f s of walking per fall", walked / falls)
+                                  : line("no fall in %.0f s", walked));
+  res.metrics.push_back({"episodes", static_cast<double>(n), ""});
+  res.metrics.push_back({"falls", static_cast<double>(falls), ""});
+  res.metrics.push_back({"emergencies", static_cast<double>(emergencies), ""});
+  res.metrics.push_back({"segments", static_cast<double>(measured), ""});
+  res.metrics.push_back({"turn_error", turn_error / m, "rad/s"});
+  res.metrics.push_back({"forward_error", forward_error / m, "m/s"});
+  res.metrics.push_back({"lateral_error", lateral_error / m, "m/s"});
+  res.tables.push_back(std::move(t));
+  res.log = take_logged_episode(eps, o);
+  return res;
+}
+
+}  // namespace strider::scenario::detail
