@@ -1,4 +1,4 @@
-# strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 1: the arms.
+# strider-train: PPO on the stability course and random commands (paper, sections 6 and 8.3), stage 1: the arms.
 # The ppo block holds the paper's settings but for target_kl. Measured when the estimator's
 # attitude estimate still drifted over an episode (500 episodes of strider-scenario stability,
 # seed 1, ending as in training, cap 60 s; the walk alone 8.49 s then):
@@ -7,12 +7,11 @@
 # - at target_kl 0.05 the whole budget gave 29.98 s in one run and 15.25 s in a second, whose only
 #   difference was the last observation of the episodes that end at an Emergency;
 # - at 0.02 (this file) 31.29 s; the exploration std ended at 0.29 (0.16 at 0.05).
-# The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/, on the
-# drift-free estimate: 4.9M steps in 2483 s on 2 cores. The evaluations of the mean action (every
-# 40 updates, 24 episodes, cap 120 s) rise from 15.87 s at 0.16M steps to 77.00 s at 1.97M and
-# 88.82 s at 4.1M (the best, at 2080 s), and swing between 45 and 83 s around it. The evaluations leave the training as it was (the last policy is
-# the same, weight for weight). Its results are in the policy file's header and the README.
-# scripts/train.sh runs this stage on the GA-tuned walk, then ppo_stage2.yaml from its best/.
+# The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/ on the
+# default walk (closed loop), trained on the course and on random commands: 2.46M steps in 1083 s
+# on 2 cores, its best evaluation at update 160 (0.66M steps, 341 s); the runs and their
+# results: docs/residual_policies.md.
+# scripts/train.sh runs this stage on the default walk, then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -34,13 +33,13 @@ ppo:
   target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 4915200     # 120 checkpoint intervals of 10 updates x 4096 steps (41 min on 2 cores)
+  total_steps: 2457600     # 60 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
   evaluate_every_updates: 40   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
   evaluate_episodes: 24
-  evaluate_cap_s: 120.0
+  evaluate_cap_s: 60.0
 stability:
   stage: arms               # arms (stage 1) | arms_com_height (stage 2)
   arm_residual_scale_rad: 0.2
@@ -48,6 +47,9 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
+  command_fraction: 0.5      # half the episodes steered by random commands (the command-tracking scenario's), half the course
+  wire_perception: true     # the perception as a server sends it (two decimals)
+  noise: true               # the server's beam and vision noise
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start;
                             # 40 s for 0.98M steps on from best/ did no better, see README)
   com_height_init_log_std: -1.0  # stage 2 only (the COM output is off in stage 1 and keeps its start)

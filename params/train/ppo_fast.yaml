@@ -44,6 +44,9 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: false     # episodes end at a fall or a freeze only (the paper); true: also where the walk enters Emergency
+  command_fraction: 0.0      # the stability course alone (as this walk's policies were trained)
+  wire_perception: false
+  noise: false
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start;
                             # 40 s for 0.98M steps on from best/ did no better, see README)
   com_height_init_log_std: -1.0  # stage 2 only (the COM output is off in stage 1 and keeps its start)

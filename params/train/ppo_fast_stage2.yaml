@@ -41,5 +41,8 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: false     # episodes end at a fall or a freeze only (the paper); true: also where the walk enters Emergency
+  command_fraction: 0.0      # the stability course alone (as this walk's policies were trained)
+  wire_perception: false
+  noise: false
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start)
   com_height_init_log_std: -2.0  # the COM output's exploration at the start (stage 1 left it at -1)

@@ -1,4 +1,4 @@
-# strider-train: PPO on the stability scenario (paper, sections 6 and 8.3), stage 2: arms and COM height,
+# strider-train: PPO on the stability course and random commands (paper, sections 6 and 8.3), stage 2: arms and COM height,
 # started from stage 1's network (strider-train --from STAGE1/best).
 # The ppo block holds the paper's settings but for target_kl, and the COM step is 0.01 m per output
 # unit. Stage 1 leaves the COM output at its starting log std of -1 (0.37 units, 3.7 mm per step),
@@ -8,9 +8,8 @@
 # target_kl 0.01 (this file), 25.82 s at 0.02 and 22.69 s at 0.05; later evaluations of a run
 # fell below its first ones, so the stage is short.
 # The shipped policy (params/policy/stability_two_mass.policy) is this file's best/ from stage 1's
-# best/, on the drift-free estimate: 0.49M steps in 333 s on 2 cores, evaluations every 20 updates
-# (24 episodes, cap 120 s) of 103.10, 83.97, 71.02, 108.83 (the best, at update 80: 0.33M steps,
-# 232 s), 60.27 and 95.47 s.
+# best/ on the default walk: 0.49M steps in 256 s on 2 cores, its best evaluation at update 40
+# (0.16M steps, 55 s); docs/residual_policies.md.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -38,7 +37,7 @@ run:
   checkpoint_every_updates: 10
   evaluate_every_updates: 20   # the mean action's evaluation; the best is kept in OUT/best (scripts/train.sh ships it)
   evaluate_episodes: 24
-  evaluate_cap_s: 120.0
+  evaluate_cap_s: 60.0
 stability:
   stage: arms_com_height    # arms (stage 1) | arms_com_height (stage 2)
   arm_residual_scale_rad: 0.2
@@ -46,5 +45,8 @@ stability:
   episode_cap_s: 30.0
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
+  command_fraction: 0.5      # half the episodes steered by random commands (the command-tracking scenario's), half the course
+  wire_perception: true     # the perception as a server sends it (two decimals)
+  noise: true               # the server's beam and vision noise
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start)
   com_height_init_log_std: -2.0  # the COM output's exploration at the start (stage 1 left it at -1)

@@ -63,7 +63,8 @@ void declare_params(params::Block& root, TrainConfig& c) {
            {.unit = params::kSeconds, .def = 0.0, .min = 0.0, .max = 1e5,
             .doc = "Time cap of an evaluation episode (0: the environment's own, stability.episode_cap_s)."});
 
-  params::Block env = root.block("stability", "The stability scenario on the embedded simulator (section 8.3).");
+  params::Block env = root.block(
+      "stability", "The environment on the embedded simulator: the stability course (section 8.3) and random commands.");
   StabilityEnvParams& e = c.stability;
   env.choice("stage", e.stage, {{"arms", TrainStage::Arms}, {"arms_com_height", TrainStage::ArmsComHeight}},
              TrainStage::Arms, "Stage 1: the 8 arm residuals; stage 2: arms and the COM height.");
@@ -81,6 +82,13 @@ void declare_params(params::Block& root, TrainConfig& c) {
            {.unit = params::kSeconds, .def = 0.0, .min = 0.0, .max = 600.0,
             .doc = "Training episodes start after the robot has walked the course for a time drawn uniformly from [0, this] "
                    "with the policy's mean action (not counted as steps; 0: from the start, as evaluations always do)."});
+  env.real("command_fraction", e.command_fraction,
+           {.def = 0.0, .min = 0.0, .max = 1.0,
+            .doc = "Share of episodes steered by random command sequences (forward and back, sideways, turns to 90 deg/s, "
+                   "stops; 2-5 s each, as the command-tracking scenario draws them) instead of the stability course."});
+  env.boolean("wire_perception", e.wire_perception,
+              {.def = false, .doc = "The perception as a server sends it: its wire text (two decimals) decoded again."});
+  env.boolean("noise", e.noise, {.def = false, .doc = "The server's beam and vision noise."});
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});

@@ -5,17 +5,29 @@
 #include <random>
 
 #include "strider/policy/residual_policy.hpp"
+#include "strider/scenario/metrics.hpp"
+#include "strider/walk/command.hpp"
 
 namespace strider::train {
 
 namespace {
-constexpr double kSettle_s = 1.0;  // standing after placement, before the episode
+// Standing after placement, before the episode: 1 s, or with command episodes on (the agent's
+// start) a time drawn from [1, 3] s, as a robot stands between its beam and the kick-off.
+constexpr double kSettle_s = 1.0, kSettleMax_s = 3.0;
 constexpr std::uint64_t kWarmUpSalt = 0x3A7B11C0FFEEULL;  // the warm-up's length from the episode seed
+constexpr std::uint64_t kSteeringSalt = 0x51EE41A6ULL;     // the course or steering choice, and the steering
+constexpr double kSegmentMin_s = 2.0, kSegmentMax_s = 5.0;  // as the command-tracking scenario's
 }  // namespace
 
 double stability_reward(double dx_m, double dy_m, double yaw_rad) {
   // eq. (11): r = max(v . o, 0) + k
   return std::max(dx_m * std::cos(yaw_rad) + dy_m * std::sin(yaw_rad), 0.0) + kAliveBonus;
+}
+
+double command_reward(double dx_m, double dy_m, double yaw_rad, double forward, double lateral) {
+  const double n = std::hypot(forward, lateral);
+  if (!(n > 1e-9)) return kAliveBonus;
+  return stability_reward(dx_m, dy_m, yaw_rad + std::atan2(lateral, forward));
 }
 
 ActionSpec stability_action_spec(const StabilityEnvParams& p) {
@@ -30,7 +42,8 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
-    : model_(model), config_(config), params_(params), course_(config_.walk.planners) {
+    : model_(model), config_(config), params_(params), course_(config_.walk.planners),
+      steering_(kSegmentMin_s, kSegmentMax_s) {
   config_.machine.emergency.limits.enabled = config_.machine.emergency.limits.enabled && params_.walk_emergency;
 }
 
@@ -62,8 +75,17 @@ void StabilityEnvironment::reset(std::uint64_t seed) {
 void StabilityEnvironment::reset_for_evaluation(std::uint64_t seed) { start_episode(seed); }
 
 void StabilityEnvironment::cycle() {
-  engine_->set_command(course_.command(world_->truth()), true);
+  bool walking = true;
+  if (steered_) {
+    const walk::SteeringMessage& m = steering_.at(course_time_s_ + 1e-9);
+    command_ = walk::command_from_steering(m, config_.walk.planners.footsteps, planning::step_period_s(config_.walk.planners));
+    walking = m.verb == walk::SteeringVerb::Walk;
+  } else {
+    command_ = course_.command(world_->truth());
+  }
+  engine_->set_command(command_, walking);
   world_->step(engine_->tick(world_->perception()));
+  course_time_s_ += kCycle_s;
 }
 
 bool StabilityEnvironment::ended() const {
@@ -74,14 +96,22 @@ bool StabilityEnvironment::ended() const {
 
 void StabilityEnvironment::start_episode(std::uint64_t seed) {
   const scenario::CourseStart start = course_.reset(seed);
+  std::mt19937_64 pick(seed ^ kSteeringSalt);
+  steered_ = std::bernoulli_distribution(params_.command_fraction)(pick);
+  steering_.reset(pick());
+  course_time_s_ = 0.0;
+  command_ = {};
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,
                                                net_ ? policy::ResidualPolicy(*net_) : policy::ResidualPolicy());
-  world_ = std::make_unique<scenario::EmbeddedWorld>(model_, seed, false);
+  world_ = std::make_unique<scenario::EmbeddedWorld>(
+      model_, seed, params_.noise, params_.wire_perception ? scenario::PerceptionPath::Wire : scenario::PerceptionPath::Exact);
   world_->place(start.x_m, start.y_m, start.yaw_rad);
   world_->set_play_mode(protocol::PlayMode::PlayOn);
   engine_->set_command({}, false);
   engine_->policy().set_exploration(policy::Action::Zero());
-  const int n = static_cast<int>(std::lround(kSettle_s / kCycle_s));
+  const double settle_s =
+      params_.command_fraction > 0.0 ? std::uniform_real_distribution<double>(kSettle_s, kSettleMax_s)(pick) : kSettle_s;
+  const int n = static_cast<int>(std::lround(settle_s / kCycle_s));
   for (int i = 0; i < n; ++i) world_->step(engine_->tick(world_->perception()));
   elapsed_s_ = 0.0;
 }
@@ -99,7 +129,13 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   const scenario::GroundTruth& now = world_->truth();
   const double dx = now.world_p_torso_m.x() - px, dy = now.world_p_torso_m.y() - py;
   StepResult r;
-  r.reward = stability_reward(dx, dy, now.yaw_rad());
+  if (steered_) {
+    const scenario::Velocity c = scenario::commanded_velocity(command_.step_length_m, command_.step_width_m,
+                                                              command_.step_angle_rad, planning::step_period_s(config_.walk.planners));
+    r.reward = command_reward(dx, dy, now.yaw_rad(), c.forward_m_s, c.lateral_m_s);
+  } else {
+    r.reward = stability_reward(dx, dy, now.yaw_rad());
+  }
   r.forward_m = r.reward - kAliveBonus;
   elapsed_s_ += kCycle_s;
   if (ended())

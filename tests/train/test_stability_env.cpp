@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "strider/policy/layout.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/metrics.hpp"
+#include "strider/planning/walk_params.hpp"
 #include "strider/train/stability_env.hpp"
 #include "strider/control/walk_params.hpp"
 #include "strider/common/params.hpp"
@@ -31,6 +33,17 @@ TEST(StabilityReward, SumsToTheScenarioReturnOfEq11) {
   EXPECT_NEAR(sum, scenario::ppo_return(rows), 1e-15);
   // Backwards is floored at 0: only the alive bonus is left.
   EXPECT_DOUBLE_EQ(stability_reward(-0.02, 0.0, 0.0), kAliveBonus);
+}
+
+TEST(StabilityReward, AlongTheCommandedDirection) {
+  // Forward: eq. (11) itself; sideways to the left at heading 90 deg: travel along -x.
+  EXPECT_DOUBLE_EQ(command_reward(0.01, 0.003, 0.4, 2.0, 0.0), stability_reward(0.01, 0.003, 0.4));
+  EXPECT_NEAR(command_reward(-0.01, 0.0, std::numbers::pi / 2, 0.0, 0.5), 0.01 + kAliveBonus, 1e-15);
+  EXPECT_NEAR(command_reward(0.0, 0.01, std::numbers::pi / 2, 0.0, 0.5), kAliveBonus, 1e-15);
+  // Backward and to the right, 45 deg off the heading 0.
+  EXPECT_NEAR(command_reward(-0.01, -0.01, 0.0, -1.0, -1.0), std::sqrt(2.0) * 0.01 + kAliveBonus, 1e-15);
+  // No translation asked (a stop, a turn in place): the alive bonus alone.
+  EXPECT_DOUBLE_EQ(command_reward(0.02, 0.01, 0.0, 0.0, 0.0), kAliveBonus);
 }
 
 TEST(StabilityActionSpec, StageOneLeavesTheComHeightOut) {
@@ -179,6 +192,72 @@ TEST(StabilityEnvironment, AWarmUpStartsTrainingEpisodesLaterOnTheCourse) {
   EXPECT_DOUBLE_EQ(env.time_s(), kCycle_s);
   env.reset_for_evaluation(seed);
   EXPECT_EQ(env.truth().time_s, start_s);
+}
+
+TEST(StabilityEnvironment, CommandEpisodesFollowRandomSteeringAndTheMixFollowsTheSeed) {
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  const planning::WalkCommand forward = planning::forward_command(config.walk.planners);
+  StabilityEnvParams p;
+  p.episode_cap_s = 12.0;
+  p.command_fraction = 0.5;
+  StabilityEnvironment env(model, config, p);
+  int steered = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    env.reset_for_evaluation(seed);
+    steered += env.steered() ? 1 : 0;
+  }
+  EXPECT_GE(steered, 10);
+  EXPECT_LE(steered, 30);
+  // A steered episode's commands change every 2-5 s and leave the course's forward command.
+  std::uint64_t seed = 1;
+  for (env.reset(seed); !env.steered(); env.reset(++seed)) {}
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  int changes = 0, off_course = 0;
+  planning::WalkCommand last = env.command();
+  for (int i = 0; i < 500; ++i) {
+    if (env.step(none, obs, act).end != StepEnd::Continue) break;
+    const planning::WalkCommand& c = env.command();
+    changes += i > 0 && (c.step_length_m != last.step_length_m || c.step_width_m != last.step_width_m ||
+                         c.step_angle_rad != last.step_angle_rad) ? 1 : 0;
+    off_course += c.step_length_m != forward.step_length_m ? 1 : 0;
+    last = c;
+  }
+  EXPECT_GE(changes, 2) << "seed " << seed;  // 10 s: at least two new segments
+  EXPECT_GT(off_course, 0) << "seed " << seed;
+  // The same seed: the same choice and the same first command.
+  env.reset(seed);
+  EXPECT_TRUE(env.steered());
+}
+
+TEST(StabilityEnvironment, TheWirePerceptionHasTheServersTwoDecimals) {
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  const auto joint = static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::JointAngle, 10));
+  const auto hundredths_off = [](double rad) {  // distance of the angle in 0.01 deg from a whole number
+    const double h = rad * 180.0 / std::numbers::pi * 100.0;
+    return std::abs(h - std::round(h));
+  };
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  double exact_off = 0.0, wire_off = 0.0;
+  for (bool wire : {false, true}) {
+    StabilityEnvParams p;
+    p.wire_perception = wire;
+    StabilityEnvironment env(model, config, p);
+    env.reset(7);
+    for (int i = 0; i < 20; ++i) {
+      env.step(none, obs, act);
+      (wire ? wire_off : exact_off) += hundredths_off(obs[joint]);
+    }
+  }
+  EXPECT_LT(wire_off, 1e-6);
+  EXPECT_GT(exact_off, 1.0);  // 20 exact angles: about 0.25 each off the grid
 }
 
 }  // namespace

@@ -8,8 +8,8 @@
 // The file has three blocks:
 //   ppo        the algorithm (network shape, optimiser, GAE, clipping)
 //   run        seed, budget, environments and threads, checkpoint and evaluation intervals
-//   stability  the environment: the stability scenario on the embedded simulator (stage, action
-//              scales, episode cap)
+//   stability  the environment on the embedded simulator: the stability course and random
+//              command sequences (stage, action scales, episode cap, their mix, the perception)
 
 #include <cstdint>
 #include <filesystem>
@@ -63,6 +63,11 @@ struct StabilityEnvParams {
   int robot_type = 0;
   bool walk_emergency = true;  // false: the walk's Emergency trigger is off in the episodes
   double warm_up_max_s = 0.0;  // training episodes start after up to this long of the mean action
+  // Share of episodes steered by random commands (scenario/random_steering.hpp) instead of the
+  // stability course; which one an episode gets follows from its seed.
+  double command_fraction = 0.0;
+  bool wire_perception = false;  // the perception decoded from the server's wire text (two decimals)
+  bool noise = false;            // the server's beam and vision noise
 };
 
 struct TrainConfig {

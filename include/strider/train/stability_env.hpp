@@ -26,10 +26,19 @@
 // warm-up starts the episode over without one. Evaluations (reset_for_evaluation) always start
 // at the start.
 //
+// With StabilityEnvParams::command_fraction > 0 that share of the episodes (chosen by the
+// episode's seed, evaluations alike) starts the same way but is steered by random commands
+// (scenario/random_steering.hpp: the command-tracking scenario's distribution, 2-5 s each) as
+// the agent's steering gives them, instead of the course, and every episode then stands 1-3 s
+// before it starts. wire_perception and noise give the perception a server would send.
+//
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
 // Reward, eq. (11): r = max(v . o, 0) + k, v = P_t - P_{t-1} the torso's displacement on the
-// ground over the cycle, o the torso's heading unit vector after it, k = 0.01.
+// ground over the cycle, o the torso's heading unit vector after it, k = 0.01. In a command
+// episode o is the commanded direction of travel instead (the commanded forward and sideways
+// velocity turned by the torso's heading); a command without translation (a stop, a turn in
+// place) earns k alone.
 
 #include <cstddef>
 #include <cstdint>
@@ -39,6 +48,7 @@
 #include "strider/policy/mlp.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/embedded_world.hpp"
+#include "strider/scenario/random_steering.hpp"
 #include "strider/scenario/stability_course.hpp"
 #include "strider/train/ppo.hpp"
 #include "strider/walk/walk_engine.hpp"
@@ -49,6 +59,9 @@ inline constexpr double kAliveBonus = 0.01;         // eq. (11): k
 
 // eq. (11) for one cycle: displacement (dx, dy) on the ground, heading yaw_rad.
 double stability_reward(double dx_m, double dy_m, double yaw_rad);
+// eq. (11) along the commanded direction of travel: (forward, lateral) in the robot frame (any
+// scale; k alone when both are 0).
+double command_reward(double dx_m, double dy_m, double yaw_rad, double forward, double lateral);
 
 // The action scales of a stage (ActionSpec for the trainer): arm slots arm_residual_scale_rad,
 // the COM slot com_height_scale_m in stage 2 and 0 (inactive) in stage 1.
@@ -72,10 +85,12 @@ class StabilityEnvironment final : public Environment {
   double torso_height_m() const { return world_->truth().world_p_torso_m.z(); }
   const scenario::GroundTruth& truth() const { return world_->truth(); }
   std::size_t frozen_joints() const { return world_->truth().frozen_joints; }
+  bool steered() const { return steered_; }  // this episode follows random commands
+  const planning::WalkCommand& command() const { return command_; }  // the last cycle's
 
  private:
-  void start_episode(std::uint64_t seed);  // place, stand kSettle_s, episode time 0
-  void cycle();                            // one cycle of the course: its command, the walk, the world
+  void start_episode(std::uint64_t seed);  // place, stand (1 s, or 1-3 s), episode time 0
+  void cycle();                            // one cycle: the course's or the steering's command, the walk, the world
   bool ended() const;                      // the episode's Terminal condition holds now
 
   const robot::RobotModel& model_;
@@ -85,6 +100,10 @@ class StabilityEnvironment final : public Environment {
   std::optional<policy::Mlp> net_;
   std::unique_ptr<walk::WalkEngine> engine_;
   scenario::StabilityCourse course_;
+  scenario::RandomSteering steering_;
+  bool steered_ = false;         // this episode follows steering_, not course_
+  planning::WalkCommand command_;  // this cycle's
+  double course_time_s_ = 0.0;   // since the start, the warm-up included
   policy::Action exploration_ = policy::Action::Zero();
   double elapsed_s_ = 0.0;
 };
