@@ -108,10 +108,10 @@ TEST(Scenarios, StabilityShort) {
 }
 
 TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesJoints) {
-  // The stage-2 policy that ships (params/policy/stability_two_mass.policy) was trained while
-  // the embedded rule left the arms' boxes out; under the server's rule its arm swing meets a
-  // thigh (measured: every episode ends frozen, 10 joints, most at 0.96 s, as on rcssserver3d
-  // within 2.2 s). The episode ends there, with the torso still up, and its last cycle is its
+  // A stage-2 policy trained while the embedded rule left the arms' boxes out (it shipped until
+  // the policies were retrained, tests/scenario/data/arm_meets_thigh.policy); under the server's
+  // rule its arm swing meets a thigh (measured: every episode ends frozen, 10 joints, most at
+  // 0.96 s, as on rcssserver3d within 2.2 s). The episode ends there, with the torso still up, and its last cycle is its
   // first with frozen joints. The walk alone never freezes on the same seeds. (The walk as the
   // policy was trained on it: open loop, as tuned.)
   RunOptions o = short_options(1.0);
@@ -122,7 +122,7 @@ TEST(Scenarios, StabilityEndsWhereTheSelfCollisionRuleFreezesJoints) {
   o.stability_cap_s = 10.0;
   const ScenarioResult alone = run_scenario("stability", embedded(), o);
   EXPECT_EQ(alone.value("ended_frozen"), 0.0);
-  o.policy = policy::load_policy_file(strider::testing::source_dir() / "params/policy/stability_two_mass.policy");
+  o.policy = policy::load_policy_file(strider::testing::source_dir() / "tests/scenario/data/arm_meets_thigh.policy");
   const ScenarioResult touching = run_scenario("stability", embedded(), o);
   ASSERT_GE(touching.value("ended_frozen"), 1.0);
   EXPECT_EQ(touching.value("ended_frozen") + touching.value("ended_low") + touching.value("reached_cap"), 4.0);

@@ -1,11 +1,13 @@
 // strider-agent on the league's server (rcssserver3d-sync), as scripts/start.sh starts a team:
 // a full team of 11 gets every number and beams to its formation (the server fields at most 7
 // robots of one type per team: agent.robot_types gives unums 8-11 types 2 and 4), and an agent
-// the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1.
+// the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1; each
+// residual policy that ships in params/policy/ walks 10 m on the default walk without a fall.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -110,4 +112,42 @@ TEST(AgentOnRcssserver3d, AFullTeamIsElevenPlayersAndARefusedRobotEndsTheAgent) 
   EXPECT_NE(server.log().find("cannot insert robot of type 0"), std::string::npos);
   EXPECT_EQ(numbered(monitor, "matRight"), 7u);
   EXPECT_TRUE(server.running());
+}
+
+TEST(AgentOnRcssserver3d, EachShippedPolicyWalksTenMetresOnTheDefaultWalk) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  std::vector<fs::path> policies;
+  for (const auto& e : fs::directory_iterator(source("params/policy")))
+    if (e.path().extension() == ".policy" && e.path().stem() != "zero") policies.push_back(e.path());
+  std::sort(policies.begin(), policies.end());
+  ASSERT_FALSE(policies.empty());
+  for (const fs::path& policy : policies) {
+    SCOPED_TRACE(policy.filename().string());
+    const fs::path dir = fs::temp_directory_path() /
+                         ("strider_policy_walk_" + std::to_string(::getpid()) + "_" + policy.stem().string());
+    RealServer server(RealServer::Mode::Sync, dir / "server");
+    server_test::Monitor monitor(server.monitor_port());
+    auto agent = start_agent(server.agent_port(), "Strider", 1,
+                             {"--policy", policy.string(), "--walk", "1", "0", "0"}, dir / "agent");
+    ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matLeft") == 1u; }, 20000)) << agent->err();
+    for (int i = 0; i < 150; ++i) monitor.next();  // beamed, standing (3 s, as scripts/walk_on_server.py)
+    monitor.send("(playMode PlayOn)");
+    monitor.next();
+    const auto torso = [&] { return monitor.robots().at(0).world_T_torso.block<3, 1>(0, 3).cast<double>().eval(); };
+    const Eigen::Vector3d start = torso();
+    const double t0 = monitor.game_time_s();
+    double lowest = start.z();
+    // 10 m at the walk's 0.6 m/s takes about 17 s: 30 s of game time is ample.
+    const bool reached = follow(monitor, [&] {
+      const Eigen::Vector3d p = torso();
+      lowest = std::min(lowest, p.z());
+      return p.x() - start.x() >= 10.0 || p.z() < 0.25 || monitor.game_time_s() - t0 > 30.0;
+    }, 200000) && torso().x() - start.x() >= 10.0;
+    std::printf("%s: %.2f m forward in %.2f s, %.2f m to the side, lowest torso %.3f m\n", policy.filename().c_str(),
+                torso().x() - start.x(), monitor.game_time_s() - t0, torso().y() - start.y(), lowest);
+    EXPECT_TRUE(reached) << "after " << monitor.game_time_s() - t0 << " s at x " << torso().x() << ": " << agent->err();
+    EXPECT_GT(lowest, 0.25) << "it fell";
+    EXPECT_LT(std::abs(torso().y() - start.y()), 2.0) << "lateral drift";
+    EXPECT_TRUE(agent->running()) << agent->err();
+  }
 }
