@@ -35,6 +35,36 @@ double smooth_blend(double s) { return 0.5 - 0.5 * std::cos(kPi * std::clamp(s, 
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 
+bool stepping(const WalkPhase& p) { return p.state == WalkState::SingleSupport || p.state == WalkState::DoubleSupport; }
+// The first cycle of a step: the footstep planner places the swing foot, the LQGs restart.
+bool starts_step(const WalkPhase& p) { return p.entered && p.state == WalkState::SingleSupport; }
+// Time since the step began (its double support follows its single support).
+double step_time_s(const WalkPhase& p, double single_support_s) {
+  return p.state == WalkState::DoubleSupport ? single_support_s + p.time_s : p.time_s;
+}
+
+// A pose of the odometry frame in the plan frame whose origin is `plan_origin`, and back.
+PlanFoot to_plan(const planning::FootPose& plan_origin, const planning::FootPose& f) {
+  const double c = std::cos(plan_origin.theta_rad), s = std::sin(plan_origin.theta_rad);
+  const double dx = f.x_m - plan_origin.x_m, dy = f.y_m - plan_origin.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, 0.0, wrap_angle(f.theta_rad - plan_origin.theta_rad)};
+}
+planning::FootPose to_odometry(const planning::FootPose& plan_origin, const PlanFoot& f) {
+  const double c = std::cos(plan_origin.theta_rad), s = std::sin(plan_origin.theta_rad);
+  return {plan_origin.x_m + c * f.x_m - s * f.y_m, plan_origin.y_m + s * f.x_m + c * f.y_m,
+          wrap_angle(plan_origin.theta_rad + f.yaw_rad)};
+}
+
+// The robot's heading: the mean yaw of both soles in the attitude filter's world frame.
+double measured_heading_rad(const Eigen::Matrix3d& world_R_torso, const std::array<Eigen::Matrix3d, 2>& torso_R_foot) {
+  const auto yaw = [&](Side side) {
+    const Eigen::Matrix3d r = world_R_torso * torso_R_foot[side_index(side)];
+    return std::atan2(r(1, 0), r(0, 0));
+  };
+  const double left = yaw(Side::Left);
+  return wrap_angle(left + 0.5 * wrap_angle(yaw(Side::Right) - left));
+}
+
 // The torso orientation in the plan frame: yaw, then the sagittal lean (pitch), then the frontal
 // lean to the left (minus the roll), see sinusoid_planner.hpp.
 Eigen::Matrix3d plan_R_torso(double yaw_rad, double lean_x_rad, double lean_y_rad) {
@@ -176,26 +206,27 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       sole_length_m_(foot_box(model).size_m.x()),
       sole_width_m_(foot_box(model).size_m.y()),
       command_filter_(config.machine.command_time_constant_s),
-      heading_(config.machine.heading),
       machine_(PhaseTimings{zmp_params_.single_support_s, zmp_params_.double_support_s, config.machine.initialize_s},
                config.machine.emergency.limits),
-      lqg_x_(dynamics_, config.walk.lqg),
-      lqg_y_(dynamics_, config.walk.lqg),
+      heading_(config.machine.heading),
+      controller_{control::LqgController(dynamics_, config.walk.lqg), control::LqgController(dynamics_, config.walk.lqg)},
       policy_(std::move(policy)) {
   config_.walk.planners.footsteps.sole_length_m = sole_length_m_;
   config_.walk.planners.footsteps.sole_width_m = sole_width_m_;
   const double d0 = config_.walk.planners.footsteps.nominal_foot_distance_m;
-  feet_.left = {{0.0, 0.5 * d0, 0.0}, planning::FootRole::Support};
-  feet_.right = {{0.0, -0.5 * d0, 0.0}, planning::FootRole::Swing};
-  support_pose_ = feet_.left.pose;
-  odometry_p_com_reference_m_ = {0.0, 0.0, sinusoid_params_.com.height_m};
-  telemetry_.other_foot = to_plan(feet_.right.pose);
+  planner_.feet.left = {{0.0, 0.5 * d0, 0.0}, planning::FootRole::Support};
+  planner_.feet.right = {{0.0, -0.5 * d0, 0.0}, planning::FootRole::Swing};
+  planner_.support_pose = planner_.feet.left.pose;
+  // Standing on the left foot, the COM over the feet's midpoint at the walking height.
+  WalkReference& r = previous_.reference;
+  r.other_foot = r.polygon_foot = to_plan(planner_.support_pose, planner_.feet.right.pose);
+  r.odometry_p_com_m = {0.0, 0.0, sinusoid_params_.com.height_m};
+  r.nominal_com_height_m = sinusoid_params_.com.height_m;
+  telemetry_.reference = r;
   const Stance stance = standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_);
-  telemetry_.analytical_target_rad = stance.q_rad;
-  robot::forward_kinematics(kinematics_, stance.q_rad, fk_target_);
-  ref_x_ = {planning::StateVector::Zero(lqg_x_.state_dim()), planning::InputVector::Zero(lqg_x_.input_dim())};
-  ref_y_ = ref_x_;
-  nominal_com_height_m_ = sinusoid_params_.com.height_m;
+  targets_.angle_rad = stance.q_rad;
+  robot::forward_kinematics(kinematics_, stance.q_rad, targets_.fk);
+  telemetry_.targets.angle_rad = stance.q_rad;
 }
 
 void WalkEngine::set_command(const WalkCommand& command, bool walk) {
@@ -206,145 +237,172 @@ void WalkEngine::set_command(const WalkCommand& command, bool walk) {
 // ---- The tick ------------------------------------------------------------------------------
 
 const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& perception) {
-  perceive(perception);                                            // Perception -> estimator input (FK, IMU, loads)
-  telemetry_.estimate = estimation::step(estimator_in_, config_.machine.estimator, estimator_ws_);  // estimate
-  telemetry_.command = command_filter_.step(command_target_, kCycle_s);                       // walk command, smoothed
-  if (recovery_steps_left_ > 0) {
-    // From the Emergency's entry to the second step after it. The crouch leaves the feet where
-    // the fall caught them, often a step apart: the walk after an Emergency first steps in place
-    // (zero command) to bring them back side by side, then the smoothed command rises from zero
-    // as at the first start, not from the speed it fell at.
-    command_filter_.reset({});
-    telemetry_.command = {};
-  }
-  measure_in_plan_frame();                                         // COM and torso lean in the plan frame
-  const WalkPhase& phase = machine_.step(machine_input(), kCycle_s);  // state machine
-  telemetry_.heading_rad = measured_heading_rad();
-  if (phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport)
-    heading_.advance(planning::turn_rate_for_step_angle(telemetry_.command.step_angle_rad, zmp_params_.step_period_s()),
-                     telemetry_.heading_rad, kCycle_s);
-  else
-    heading_.hold(telemetry_.heading_rad, phase.state == WalkState::Emergency);
-  plan(phase);                                                     // footstep -> ZMP -> swing -> sinusoids -> hip
-  if (phase.entered) measure_in_plan_frame();                      // a new step: the plan frame moved
-  control(phase);                                                  // LQG
-  solve_targets();                                                 // leg IK + arm targets
-  apply_policy(perception);                                        // residual policy
-  servo(perception);                                               // joint servo -> EffectorCommand
-  telemetry_.phase = phase;
-  telemetry_.heading_reference_rad = heading_.reference_rad();
-  ++telemetry_.ticks;
+  WalkTelemetry& t = telemetry_;
+  const PreviousCycle& last = previous_;
+  const bool starting = startup_elapsed_s_ < config_.machine.startup_s;  // no walk, the soft servo gain
+  const bool recovering = last.reference.recovery_steps_left > 0;        // the steps in place after an Emergency
+
+  // The estimator's input as the estimation stage builds it (absent or non-finite joints count
+  // as 0, non-finite foot forces as no load), then the estimate.
+  t.sensed = estimation::make_estimator_input(kinematics_, perception, fk_measured_);
+  t.estimate = estimation::step(t.sensed, config_.machine.estimator, estimator_);
+  const Eigen::Vector3d& gyro = t.sensed.torso_gyro_rad_s;
+  t.command = filter_command({command_target_, recovering}, command_filter_);
+  t.measured = measure({t.estimate, gyro, last.phase.support, last.reference.other_foot});
+  const MachineInput machine_in = machine_input({walk_requested_ && !starting, t.command, t.estimate, gyro, t.measured, last});
+  t.safety = machine_in.safety;
+  t.phase = machine_.step(machine_in, kCycle_s);
+  t.heading = track_heading({t.phase, t.command, t.estimate, t.sensed, recovering}, heading_);
+  t.reference = plan({t.phase, t.command, t.heading.step_angle_rad, recovering, last}, planner_);
+  if (t.phase.entered)  // a new step: the plan frame moved
+    t.measured = measure({t.estimate, gyro, t.phase.support, t.reference.other_foot});
+  t.control = control({t.phase, t.reference, t.measured}, controller_);
+  t.targets = solve_targets({t.phase.support, t.reference, t.control}, targets_);
+  t.policy = apply_policy({perception, t.command, t.targets, t.reference.nominal_com_height_m, last}, policy_);
+  servo({perception.joint_angle_rad, t.policy.joint_target_rad, starting, last}, command_);
+
+  if (t.control.rejected) ++t.lqg_rejected;
+  if (!t.targets.ik_exact) ++t.ik_clamped;
+  ++t.ticks;
+  if (starting) startup_elapsed_s_ += kCycle_s;
+  // What the next cycle reads of this one.
+  previous_.phase = t.phase;
+  previous_.reference = t.reference;
+  previous_.com_height_offset_m = t.policy.com_height_m - t.reference.nominal_com_height_m;
+  previous_.controller_error_m = t.control.error_m;
+  previous_.ik_exact = t.targets.ik_exact;
+  previous_.joint_angle_rad = perception.joint_angle_rad;
+  previous_.has_joint_angle = true;
+  previous_.hinge_speed_rad_s = command_.hinge_speed_rad_s;
   return command_;
 }
 
 // ---- Stages --------------------------------------------------------------------------------
 
-void WalkEngine::perceive(const protocol::Perception& p) {
-  // The estimator's input, as the estimation stage builds it (absent or non-finite joints count
-  // as 0, non-finite foot forces as no load); fk_measured_ keeps every body's measured pose.
-  estimator_in_ = estimation::make_estimator_input(kinematics_, p, fk_measured_);
+WalkCommand WalkEngine::filter_command(const CommandInput& in, CommandFilter& filter) {
+  const WalkCommand& smoothed = filter.step(in.target, kCycle_s);
+  if (!in.recovering) return smoothed;
+  // From the Emergency's entry to the second step after it. The crouch leaves the feet where
+  // the fall caught them, often a step apart: the walk after an Emergency first steps in place
+  // (zero command) to bring them back side by side, then the smoothed command rises from zero
+  // as at the first start, not from the speed it fell at.
+  filter.reset({});
+  return {};
 }
 
-void WalkEngine::measure_in_plan_frame() {
-  const estimation::EstimatedState& est = telemetry_.estimate;
+PlanMeasurement WalkEngine::measure(const MeasureInput& in) {
+  const estimation::EstimatedState& est = in.estimate;
   Eigen::Vector3d p = est.support_p_com_m;
   Eigen::Vector3d v = est.support_v_com_m_s;
-  if (est.support_side != machine_.phase().support) {
+  if (est.support_side != in.plan_support) {
     // The estimator stands on the other foot: place its frame where that foot is planned.
-    const PlanFoot& o = telemetry_.other_foot;
+    const PlanFoot& o = in.plan_other_foot;
     const Eigen::Matrix3d r = rot_z(o.yaw_rad);
     p = Eigen::Vector3d(o.x_m, o.y_m, 0.0) + r * p;
     v = r * v;
   }
-  telemetry_.plan_p_com_measured_m = p;
-  plan_v_com_measured_m_s_ = v;
+  PlanMeasurement m;
+  m.plan_p_com_m = p;
+  m.plan_v_com_m_s = v;
   const Eigen::Matrix3d& r = est.support_R_torso;
-  measured_lean_x_rad_ = std::atan2(r(0, 2), r(2, 2));
-  measured_lean_y_rad_ = std::atan2(r(1, 2), r(2, 2));
-  measured_lean_x_rate_rad_s_ = estimator_in_.torso_gyro_rad_s.y();
-  measured_lean_y_rate_rad_s_ = -estimator_in_.torso_gyro_rad_s.x();
+  m.torso_lean_x_rad = std::atan2(r(0, 2), r(2, 2));
+  m.torso_lean_y_rad = std::atan2(r(1, 2), r(2, 2));
+  m.torso_lean_x_rate_rad_s = in.torso_gyro_rad_s.y();
+  m.torso_lean_y_rate_rad_s = -in.torso_gyro_rad_s.x();
+  return m;
 }
 
-MachineInput WalkEngine::machine_input() {
-  MachineInput in;
-  in.walk_requested = walk_requested_ && startup_elapsed_s_ >= config_.machine.startup_s;
-  const WalkCommand& c = telemetry_.command;
+MachineInput WalkEngine::machine_input(const SafetyInput& in) const {
+  MachineInput m;
+  m.walk_requested = in.walk_requested;
+  const WalkCommand& c = in.command;
   // Moving or turning to the left: the left foot swings first, so the right one supports.
   const bool leftwards = c.step_width_m > 0.0 || (c.step_width_m == 0.0 && c.step_angle_rad > 0.0);
-  in.first_support = leftwards ? Side::Right : Side::Left;
+  m.first_support = leftwards ? Side::Right : Side::Left;
 
-  const estimation::EstimatedState& est = telemetry_.estimate;
-  SafetySignals& s = in.safety;
-  s.torso_tilt_rad = std::acos(std::clamp(est.support_R_torso(2, 2), -1.0, 1.0));
-  s.torso_rate_rad_s = estimator_in_.torso_gyro_rad_s.norm();
+  SafetySignals& s = m.safety;
+  s.torso_tilt_rad = std::acos(std::clamp(in.estimate.support_R_torso(2, 2), -1.0, 1.0));
+  s.torso_rate_rad_s = in.torso_gyro_rad_s.norm();
   std::array<SoleRect, 2> soles{};
   soles[0] = {Eigen::Vector2d::Zero(), 0.0, sole_length_m_, sole_width_m_};
-  // The other sole: where it is, or in single support where it lands (the walk's COM passes
-  // between the feet at every step boundary, so the stance sole alone is no bound for it).
-  const PlanFoot o = machine_.phase().state == WalkState::SingleSupport ? to_plan(step_target_) : telemetry_.other_foot;
+  const PlanFoot& o = in.previous.reference.polygon_foot;
   soles[1] = {Eigen::Vector2d(o.x_m, o.y_m), o.yaw_rad, sole_length_m_, sole_width_m_};
-  s.com_outside_support_m = distance_outside_support(telemetry_.plan_p_com_measured_m.head<2>(), soles);
-  s.controller_error_m = controller_error_m_;
-  telemetry_.safety = s;
-  return in;
+  s.com_outside_support_m = distance_outside_support(in.measured.plan_p_com_m.head<2>(), soles);
+  s.controller_error_m = in.previous.controller_error_m;
+  return m;
 }
 
-void WalkEngine::begin_step(const WalkPhase& phase) {
-  const bool recovering = recovery_steps_left_ > 0;
-  if (recovering) --recovery_steps_left_;  // this step plans with the zero command
-  const planning::Side support = phase.support;
+HeadingOutput WalkEngine::track_heading(const HeadingInput& in, HeadingTracker& tracker) const {
+  HeadingOutput out;
+  out.heading_rad = measured_heading_rad(in.estimate.world_R_torso, in.sensed.torso_R_foot);
+  const double step_s = zmp_params_.step_period_s();
+  if (stepping(in.phase))
+    tracker.advance(planning::turn_rate_for_step_angle(in.command.step_angle_rad, step_s), out.heading_rad, kCycle_s);
+  else
+    tracker.hold(out.heading_rad, in.phase.state == WalkState::Emergency);
+  // A new step turns as the tracker asks; the steps in place after an Emergency do not turn.
+  out.step_angle_rad = starts_step(in.phase) && !in.recovering
+                           ? tracker.step_angle(in.command.step_angle_rad, step_s, kCycle_s)
+                           : in.command.step_angle_rad;
+  out.reference_rad = tracker.reference_rad();
+  return out;
+}
+
+void WalkEngine::begin_step(const PlanInput& in, PlannerState& s) const {
+  if (in.recovering) --s.recovery_steps_left;  // this step plans with the zero command
+  const planning::Side support = in.phase.support;
   const planning::Side swing = planning::other(support);
-  feet_.foot(support).role = planning::FootRole::Support;
-  feet_.foot(swing).role = planning::FootRole::Swing;
-  step_swing_start_ = feet_.foot(swing).pose;
-  // The steps in place after an Emergency plan with the zero command; the others turn as the
-  // heading tracker asks.
-  WalkCommand command = telemetry_.command;
-  if (!recovering)
-    command.step_angle_rad = heading_.step_angle(command.step_angle_rad, zmp_params_.step_period_s(), kCycle_s);
-  telemetry_.step_angle_rad = command.step_angle_rad;
-  const planning::FootstepOutput out = planning::plan_footstep({feet_, command}, config_.walk.planners.footsteps);
-  step_support_ = out.support;
-  step_target_ = out.target;
-  feet_ = out.next;
-  support_pose_ = step_support_;
-  step_offset_from_m_ = applied_com_height_offset_m_;
-  step_offset_to_m_ = com_height_offset_m_;
+  s.feet.foot(support).role = planning::FootRole::Support;
+  s.feet.foot(swing).role = planning::FootRole::Swing;
+  s.step.swing_start = s.feet.foot(swing).pose;
+  WalkCommand command = in.command;
+  command.step_angle_rad = in.step_angle_rad;
+  s.step.step_angle_rad = command.step_angle_rad;
+  const planning::FootstepOutput out = planning::plan_footstep({s.feet, command}, config_.walk.planners.footsteps);
+  s.step.target = out.target;
+  s.feet = out.next;
+  s.support_pose = out.support;
+  s.step.com_offset_from_m = in.previous.reference.com_height_offset_m;
+  s.step.com_offset_to_m = in.previous.com_height_offset_m;
   // x_0 of eq. (9): the previous step's x_f (its value at t_f, the instant this step starts), or
   // the COM reference where Initialize left it.
-  const Eigen::Vector2d start = step_end_valid_ ? odometry_step_end_m_ : odometry_p_com_reference_m_.head<2>();
-  const PlanFoot x0 = to_plan({start.x(), start.y(), 0.0});
-  step_x0_m_ = {x0.x_m, x0.y_m};
-  lqg_active_ = false;  // the plan frame changed: restart the LQGs in the new frame
+  const Eigen::Vector2d start = stepping(in.previous.phase) ? in.previous.reference.odometry_p_step_end_m
+                                                            : in.previous.reference.odometry_p_com_m.head<2>();
+  const PlanFoot x0 = to_plan(s.support_pose, {start.x(), start.y(), 0.0});
+  s.step.plan_x0_m = {x0.x_m, x0.y_m};
 }
 
-void WalkEngine::plan(const WalkPhase& phase) {
-  const bool walking = phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport;
-  if (phase.entered && phase.state == WalkState::SingleSupport) begin_step(phase);
-  if (!walking) {
-    support_pose_ = feet_.foot(phase.support).pose;
-    step_end_valid_ = false;
-  } else {
-    step_end_valid_ = true;  // set below from this step's x_f
-  }
+WalkReference WalkEngine::plan(const PlanInput& in, PlannerState& s) const {
+  const WalkPhase& phase = in.phase;
+  const bool walking = stepping(phase);
+  if (starts_step(phase)) begin_step(in, s);
+  if (!walking) s.support_pose = s.feet.foot(phase.support).pose;
 
+  WalkReference r;
+  r.step_angle_rad = s.step.step_angle_rad;
   const planning::Side swing_side = planning::other(phase.support);
-  const double t_step = phase.state == WalkState::DoubleSupport ? zmp_params_.single_support_s + phase.time_s : phase.time_s;
+  const double t_step = step_time_s(phase, zmp_params_.single_support_s);
   if (walking) {
     // This cycle's share of the way: the step's last cycle reaches the setpoint.
     const double f = std::clamp((t_step + kCycle_s) / zmp_params_.single_support_s, 0.0, 1.0);
-    applied_com_height_offset_m_ = step_offset_from_m_ + f * (step_offset_to_m_ - step_offset_from_m_);
+    r.com_height_offset_m = s.step.com_offset_from_m + f * (s.step.com_offset_to_m - s.step.com_offset_from_m);
   } else {
-    applied_com_height_offset_m_ = com_height_offset_m_;  // Idle/Initialize: rate-limited below
+    r.com_height_offset_m = in.previous.com_height_offset_m;  // Idle/Initialize: rate-limited below
   }
-  sinusoids_ = planning::plan_sinusoids({walking ? t_step : 0.0, swing_side, applied_com_height_offset_m_}, sinusoid_params_);
-  nominal_com_height_m_ = sinusoids_.com_height_m.value - applied_com_height_offset_m_;
+  const planning::SinusoidOutput sinusoids =
+      planning::plan_sinusoids({walking ? t_step : 0.0, swing_side, r.com_height_offset_m}, sinusoid_params_);
+  r.nominal_com_height_m = sinusoids.com_height_m.value - r.com_height_offset_m;
+  if (walking) {
+    r.left_arm_swing_rad = sinusoids.left_arm_swing_rad;
+    r.right_arm_swing_rad = sinusoids.right_arm_swing_rad;
+  }
 
+  const Eigen::Vector3d& previous_odometry_com = in.previous.reference.odometry_p_com_m;
   const Eigen::Vector3d previous_com = [&] {
-    const PlanFoot c = to_plan({odometry_p_com_reference_m_.x(), odometry_p_com_reference_m_.y(), 0.0});
-    return Eigen::Vector3d(c.x_m, c.y_m, odometry_p_com_reference_m_.z());
+    const PlanFoot c = to_plan(s.support_pose, {previous_odometry_com.x(), previous_odometry_com.y(), 0.0});
+    return Eigen::Vector3d(c.x_m, c.y_m, previous_odometry_com.z());
   }();
-  const double standing_height_m = sinusoid_params_.com.height_m + com_height_offset_m_;
+  const double standing_height_m = sinusoid_params_.com.height_m + in.previous.com_height_offset_m;
   const double max_dz = kMaxIdleHeightRate_m_s * kCycle_s;
   const auto idle_height = [&] { return std::clamp(standing_height_m, previous_com.z() - max_dz, previous_com.z() + max_dz); };
 
@@ -356,210 +414,187 @@ void WalkEngine::plan(const WalkPhase& phase) {
 
   switch (phase.state) {
     case WalkState::Idle: {
-      other = to_plan(feet_.foot(swing_side).pose);
+      other = to_plan(s.support_pose, s.feet.foot(swing_side).pose);
       com = {0.5 * other.x_m, 0.5 * other.y_m, idle_height()};
       zmp = com.head<2>();
       break;
     }
     case WalkState::Initialize: {
-      other = to_plan(feet_.foot(swing_side).pose);
-      if (phase.entered) initialize_start_m_ = previous_com.head<2>();
+      other = to_plan(s.support_pose, s.feet.foot(swing_side).pose);
+      if (phase.entered) s.initialize_start_m = previous_com.head<2>();
       const Eigen::Vector2d mid(0.5 * other.x_m, 0.5 * other.y_m);
       const Eigen::Vector2d goal = (1.0 - config_.machine.initialize_shift_fraction) * mid;  // towards the support sole (origin)
-      const double s = smooth_blend(phase.time_s / phase.duration_s);
-      com.head<2>() = initialize_start_m_ + s * (goal - initialize_start_m_);
+      const double blend = smooth_blend(phase.time_s / phase.duration_s);
+      com.head<2>() = s.initialize_start_m + blend * (goal - s.initialize_start_m);
       com.z() = idle_height();
       zmp = com.head<2>();
       break;
     }
     case WalkState::SingleSupport:
     case WalkState::DoubleSupport: {
-      const PlanFoot start = to_plan(step_swing_start_);
-      const PlanFoot target = to_plan(step_target_);
+      const PlanFoot start = to_plan(s.support_pose, s.step.swing_start);
+      const PlanFoot target = to_plan(s.support_pose, s.step.target);
       const planning::Point2 r_zmp = planning::plan_zmp({t_step, {0.0, 0.0}, {target.x_m, target.y_m}}, zmp_params_);  // eq. (7)
       const planning::SwingOutput sw = planning::plan_swing(
           {t_step, {start.x_m, start.y_m, start.yaw_rad}, {target.x_m, target.y_m, target.yaw_rad}, 0.0, 0.0}, swing_params_);
       other = {sw.pose.x_m, sw.pose.y_m, sw.z_m, sw.pose.theta_rad};
       // eq. (9) per axis, with the single-support ZMP f_i (the plan frame's origin).
+      const Eigen::Vector2d& x0 = s.step.plan_x0_m;
       const planning::HipAxisOutput hx = planning::plan_hip_axis(
-          {t_step, step_x0_m_.x(), 0.0, target.x_m, 0.0, sinusoid_params_.torso_lean_x_rad, swing_side}, hip_model_);
+          {t_step, x0.x(), 0.0, target.x_m, 0.0, sinusoid_params_.torso_lean_x_rad, swing_side}, hip_model_);
       const planning::HipAxisOutput hy = planning::plan_hip_axis(
-          {t_step, step_x0_m_.y(), 0.0, target.y_m, 0.0, sinusoid_params_.torso_lean_y_rad, swing_side}, hip_model_);
-      const planning::FootPose end = to_odometry({hx.xf_m, hy.xf_m, 0.0, 0.0});
-      odometry_step_end_m_ = {end.x_m, end.y_m};
-      ref_x_ = {hx.reference, hx.reference_input};
-      ref_y_ = {hy.reference, hy.reference_input};
-      com = {hx.com_m, hy.com_m, sinusoids_.com_height_m.value};
-      lean_x = sinusoids_.torso_lean_x_rad.value;
-      lean_y = sinusoids_.torso_lean_y_rad.value;
+          {t_step, x0.y(), 0.0, target.y_m, 0.0, sinusoid_params_.torso_lean_y_rad, swing_side}, hip_model_);
+      const planning::FootPose end = to_odometry(s.support_pose, {hx.xf_m, hy.xf_m, 0.0, 0.0});
+      r.odometry_p_step_end_m = {end.x_m, end.y_m};
+      r.x = {hx.reference, hx.reference_input};
+      r.y = {hy.reference, hy.reference_input};
+      com = {hx.com_m, hy.com_m, sinusoids.com_height_m.value};
+      lean_x = sinusoids.torso_lean_x_rad.value;
+      lean_y = sinusoids.torso_lean_y_rad.value;
       zmp = {r_zmp.x_m, r_zmp.y_m};
       break;
     }
     case WalkState::Emergency: {
+      EmergencyStart& e = s.emergency;
       if (phase.entered) {
-        recovery_steps_left_ = kRecoverySteps;
-        emergency_other_start_ = telemetry_.other_foot;
-        emergency_com_start_m_ = previous_com;
+        s.recovery_steps_left = kRecoverySteps;
+        e.other_foot = in.previous.reference.other_foot;
+        e.plan_p_com_m = previous_com;
         // The other foot stays where it is now, not where the interrupted step would have put it.
-        feet_.foot(swing_side).pose = to_odometry(emergency_other_start_);
+        s.feet.foot(swing_side).pose = to_odometry(s.support_pose, e.other_foot);
       }
       const double crouch_s = config_.machine.emergency.limits.crouch_time_s;
-      const double s = crouch_s > 0.0 ? smooth_blend(phase.time_s / crouch_s) : 1.0;
-      other = emergency_other_start_;
-      other.z_m = (1.0 - s) * emergency_other_start_.z_m;
+      const double blend = crouch_s > 0.0 ? smooth_blend(phase.time_s / crouch_s) : 1.0;
+      other = e.other_foot;
+      other.z_m = (1.0 - blend) * e.other_foot.z_m;
       const Eigen::Vector2d mid(0.5 * other.x_m, 0.5 * other.y_m);
-      com.head<2>() = emergency_com_start_m_.head<2>() + s * (mid - emergency_com_start_m_.head<2>());
+      com.head<2>() = e.plan_p_com_m.head<2>() + blend * (mid - e.plan_p_com_m.head<2>());
       // The crouch goes no deeper than the legs reach: once the IK clamps a joint (a deep gait's
       // front ankle at its limit over a long stance), the COM rises at the Idle rate until the
       // legs reach it again and then stays there. A clamped crouch holds the torso tilted past
       // the settle bound, and the walk would never leave Emergency.
       if (phase.entered) {
-        emergency_depth_m_ = 0.0;
-        emergency_depth_capped_ = false;
-      } else if (!telemetry_.ik_exact) {
-        emergency_depth_capped_ = true;
-        emergency_depth_m_ -= max_dz;
+        e.depth_m = 0.0;
+        e.depth_capped = false;
+      } else if (!in.previous.ik_exact) {
+        e.depth_capped = true;
+        e.depth_m -= max_dz;
       }
-      if (!emergency_depth_capped_) emergency_depth_m_ = s * config_.machine.emergency.crouch_depth_m;
-      com.z() = std::min(emergency_com_start_m_.z() - emergency_depth_m_, standing_height_m);
+      if (!e.depth_capped) e.depth_m = blend * config_.machine.emergency.crouch_depth_m;
+      com.z() = std::min(e.plan_p_com_m.z() - e.depth_m, standing_height_m);
       zmp = com.head<2>();
       break;
     }
   }
 
-  telemetry_.other_foot = other;
-  telemetry_.plan_p_com_reference_m = com;
-  telemetry_.plan_p_zmp_reference_m = zmp;
-  telemetry_.torso_lean_x_rad = lean_x;
-  telemetry_.torso_lean_y_rad = lean_y;
-  const planning::FootPose odo = to_odometry({com.x(), com.y(), 0.0, 0.0});
-  odometry_p_com_reference_m_ = {odo.x_m, odo.y_m, com.z()};
-  telemetry_.odometry_p_com_reference_m = odometry_p_com_reference_m_;
+  r.recovery_steps_left = s.recovery_steps_left;
+  r.other_foot = other;
+  // The other sole of the support polygon: in single support where it lands (the walk's COM
+  // passes between the feet at every step boundary, so the stance sole alone is no bound for it).
+  r.polygon_foot = phase.state == WalkState::SingleSupport ? to_plan(s.support_pose, s.step.target) : other;
+  r.plan_p_com_m = com;
+  r.plan_p_zmp_m = zmp;
+  r.torso_lean_x_rad = lean_x;
+  r.torso_lean_y_rad = lean_y;
+  const planning::FootPose odo = to_odometry(s.support_pose, {com.x(), com.y(), 0.0, 0.0});
+  r.odometry_p_com_m = {odo.x_m, odo.y_m, com.z()};
+  return r;
 }
 
-void WalkEngine::control(const WalkPhase& phase) {
-  telemetry_.plan_p_com_target_m = telemetry_.plan_p_com_reference_m;
-  telemetry_.plan_p_zmp_commanded_m = telemetry_.plan_p_zmp_reference_m;
-  const bool walking = phase.state == WalkState::SingleSupport || phase.state == WalkState::DoubleSupport;
-  if (!walking || !config_.machine.lqg_enabled) {
-    lqg_active_ = false;
-    controller_error_m_ = 0.0;
-    telemetry_.lqg_active = false;
-    return;
+CorrectedTargets WalkEngine::control(const ControlInput& in, ControllerState& s) const {
+  const WalkReference& ref = in.reference;
+  CorrectedTargets out;
+  out.plan_p_com_m = ref.plan_p_com_m;
+  out.torso_lean_x_rad = ref.torso_lean_x_rad;
+  out.torso_lean_y_rad = ref.torso_lean_y_rad;
+  out.plan_p_zmp_m = ref.plan_p_zmp_m;
+  if (!stepping(in.phase) || !config_.machine.lqg_enabled) {
+    s.active = false;
+    return out;
   }
-  const int n = lqg_x_.state_dim();
+  const int n = s.x.state_dim();
+  const PlanMeasurement& m = in.measured;
   planning::StateVector mx(n), my(n);
-  const Eigen::Vector3d& p = telemetry_.plan_p_com_measured_m;
-  mx[0] = p.x();
-  mx[1] = plan_v_com_measured_m_s_.x();
-  my[0] = p.y();
-  my[1] = plan_v_com_measured_m_s_.y();
+  mx[0] = m.plan_p_com_m.x();
+  mx[1] = m.plan_v_com_m_s.x();
+  my[0] = m.plan_p_com_m.y();
+  my[1] = m.plan_v_com_m_s.y();
   if (n == 4) {
-    mx[2] = measured_lean_x_rad_;
-    mx[3] = measured_lean_x_rate_rad_s_;
-    my[2] = measured_lean_y_rad_;
-    my[3] = measured_lean_y_rate_rad_s_;
+    mx[2] = m.torso_lean_x_rad;
+    mx[3] = m.torso_lean_x_rate_rad_s;
+    my[2] = m.torso_lean_y_rad;
+    my[3] = m.torso_lean_y_rate_rad_s;
   }
-  if (!lqg_active_) {
-    lqg_x_.reset(mx);
-    lqg_y_.reset(my);
-    lqg_active_ = true;
+  if (!s.active || starts_step(in.phase)) {  // the plan frame changed: restart in the new frame
+    s.x.reset(mx);
+    s.y.reset(my);
+    s.active = true;
   }
-  const double t_step = phase.state == WalkState::DoubleSupport ? zmp_params_.single_support_s + phase.time_s : phase.time_s;
-  const control::LqgOutput ox = lqg_x_.step({t_step, mx, ref_x_.state, ref_x_.input});
-  const control::LqgOutput oy = lqg_y_.step({t_step, my, ref_y_.state, ref_y_.input});
-  if (ox.status != control::LqgStatus::Ok || oy.status != control::LqgStatus::Ok) ++telemetry_.lqg_rejected;
+  const double t_step = step_time_s(in.phase, zmp_params_.single_support_s);
+  const control::LqgOutput ox = s.x.step({t_step, mx, ref.x.state, ref.x.input});
+  const control::LqgOutput oy = s.y.step({t_step, my, ref.y.state, ref.y.input});
+  out.rejected = ox.status != control::LqgStatus::Ok || oy.status != control::LqgStatus::Ok;
   // The LQG's corrected state for the next cycle is what IK realises (lqg.hpp): the planned
   // next state (target - correction) plus the feedback correction, bounded.
   const auto bounded = [](const control::LqgOutput& o, int i, double bound) {
     return o.target[i] - o.correction[i] + std::clamp(o.correction[i], -bound, bound);
   };
   const double com_bound = config_.machine.max_com_correction_m;
-  telemetry_.plan_p_com_target_m.x() = bounded(ox, 0, com_bound);
-  telemetry_.plan_p_com_target_m.y() = bounded(oy, 0, com_bound);
+  out.plan_p_com_m.x() = bounded(ox, 0, com_bound);
+  out.plan_p_com_m.y() = bounded(oy, 0, com_bound);
   if (n == 4) {
-    telemetry_.torso_lean_x_rad = bounded(ox, 2, config_.machine.max_lean_correction_rad);
-    telemetry_.torso_lean_y_rad = bounded(oy, 2, config_.machine.max_lean_correction_rad);
+    out.torso_lean_x_rad = bounded(ox, 2, config_.machine.max_lean_correction_rad);
+    out.torso_lean_y_rad = bounded(oy, 2, config_.machine.max_lean_correction_rad);
   }
-  telemetry_.plan_p_zmp_commanded_m = {ox.input[0], oy.input[0]};
-  controller_error_m_ = std::hypot(ox.estimate[0] - ref_x_.state[0], oy.estimate[0] - ref_y_.state[0]);
-  telemetry_.lqg_active = true;
+  out.plan_p_zmp_m = {ox.input[0], oy.input[0]};
+  out.error_m = std::hypot(ox.estimate[0] - ref.x.state[0], oy.estimate[0] - ref.y.state[0]);
+  out.active = true;
+  return out;
 }
 
-void WalkEngine::solve_targets() {
-  JointArray<double>& q = telemetry_.analytical_target_rad;
-  const PlanFoot& other = telemetry_.other_foot;
-  const Eigen::Matrix3d r = plan_R_torso(0.5 * other.yaw_rad, telemetry_.torso_lean_x_rad, telemetry_.torso_lean_y_rad);
-  const bool walking = machine_.phase().state == WalkState::SingleSupport || machine_.phase().state == WalkState::DoubleSupport;
-  set_arms(arms_, config_.left_arm_posture, walking ? sinusoids_.left_arm_swing_rad : 0.0,
-           walking ? sinusoids_.right_arm_swing_rad : 0.0, q);
+JointTargets WalkEngine::solve_targets(const TargetsInput& in, TargetState& s) const {
+  JointArray<double>& q = s.angle_rad;
+  const PlanFoot& other = in.reference.other_foot;
+  const Eigen::Matrix3d r = plan_R_torso(0.5 * other.yaw_rad, in.corrected.torso_lean_x_rad, in.corrected.torso_lean_y_rad);
+  set_arms(arms_, config_.left_arm_posture, in.reference.left_arm_swing_rad, in.reference.right_arm_swing_rad, q);
   q[index(JointId::HeadYaw)] = 0.0;
   q[index(JointId::HeadPitch)] = 0.0;
   // The COM's offset in the torso depends on the posture being solved for: start from the FK of
   // the last targets, solve, and solve again with the offset of the new posture.
   bool exact = true;
   for (int pass = 0; pass < kComOffsetPasses; ++pass) {
-    exact = solve_legs(leg_ik_, r, telemetry_.plan_p_com_target_m, fk_target_.torso_p_com_m, machine_.phase().support, other, q);
-    robot::forward_kinematics(kinematics_, q, fk_target_);
+    exact = solve_legs(leg_ik_, r, in.corrected.plan_p_com_m, s.fk.torso_p_com_m, in.support, other, q);
+    robot::forward_kinematics(kinematics_, q, s.fk);
   }
-  telemetry_.ik_exact = exact;
-  if (!exact) ++telemetry_.ik_clamped;
+  return {q, exact};
 }
 
-void WalkEngine::apply_policy(const protocol::Perception& p) {
-  policy::PolicyInput& in = policy_in_;
-  in.turn_rate_rad_s =
-      planning::turn_rate_for_step_angle(telemetry_.command.step_angle_rad, zmp_params_.step_period_s());
-  in.torso_gyro_rad_s = p.gyro_rad_s;
-  in.torso_accel_m_s2 = p.accel_m_s2;
-  in.joint_angle_rad = p.joint_angle_rad;
+policy::PolicyOutput WalkEngine::apply_policy(const ResidualInput& in, policy::ResidualPolicy& policy) const {
+  const protocol::Perception& p = in.perception;
+  policy::PolicyInput pin;
+  pin.turn_rate_rad_s = planning::turn_rate_for_step_angle(in.command.step_angle_rad, zmp_params_.step_period_s());
+  pin.torso_gyro_rad_s = p.gyro_rad_s;
+  pin.torso_accel_m_s2 = p.accel_m_s2;
+  pin.joint_angle_rad = p.joint_angle_rad;
   for (std::size_t j = 0; j < kJointCount; ++j)
-    in.joint_speed_rad_s[j] = has_previous_angle_ ? (p.joint_angle_rad[j] - previous_angle_rad_[j]) / kCycle_s : 0.0;
-  previous_angle_rad_ = p.joint_angle_rad;
-  has_previous_angle_ = true;
-  in.joint_target_rad = telemetry_.analytical_target_rad;
-  in.nominal_com_height_m = nominal_com_height_m_;
-  policy_.step(in, {config_.machine.min_com_height_m, config_.machine.max_com_height_m}, policy_out_);
-  telemetry_.joint_target_rad = policy_out_.joint_target_rad;
-  telemetry_.policy_com_height_m = policy_out_.com_height_m;
-  com_height_offset_m_ = policy_out_.com_height_m - nominal_com_height_m_;  // read by the planners next cycle
+    pin.joint_speed_rad_s[j] =
+        in.previous.has_joint_angle ? (p.joint_angle_rad[j] - in.previous.joint_angle_rad[j]) / kCycle_s : 0.0;
+  pin.joint_target_rad = in.targets.angle_rad;
+  pin.nominal_com_height_m = in.nominal_com_height_m;
+  policy::PolicyOutput out;
+  policy.step(pin, {config_.machine.min_com_height_m, config_.machine.max_com_height_m}, out);
+  return out;
 }
 
-void WalkEngine::servo(const protocol::Perception& p) {
-  servo_in_.angle_rad = p.joint_angle_rad;
-  servo_in_.target_rad = policy_out_.joint_target_rad;
-  servo_in_.previous_speed_rad_s = command_.hinge_speed_rad_s;  // last cycle's, still acting
-  control::JointServoParams servo = config_.machine.servo;
-  if (startup_elapsed_s_ < config_.machine.startup_s) {
-    startup_elapsed_s_ += kCycle_s;
-    servo.gain_per_s = std::min(servo.gain_per_s, config_.machine.startup_servo_gain_per_s);
-  }
-  const control::JointServoOutput out = control::servo_step(servo_in_, servo_limits_, servo);
-  for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
-}
-
-double WalkEngine::measured_heading_rad() const {
-  const Eigen::Matrix3d& world_R_torso = telemetry_.estimate.world_R_torso;
-  const auto yaw = [&](Side side) {
-    const Eigen::Matrix3d r = world_R_torso * fk_measured_.sole(side).torso_R_body;
-    return std::atan2(r(1, 0), r(0, 0));
-  };
-  const double left = yaw(Side::Left);
-  return wrap_angle(left + 0.5 * wrap_angle(yaw(Side::Right) - left));
-}
-
-// ---- Frames --------------------------------------------------------------------------------
-
-PlanFoot WalkEngine::to_plan(const planning::FootPose& f) const {
-  const double c = std::cos(support_pose_.theta_rad), s = std::sin(support_pose_.theta_rad);
-  const double dx = f.x_m - support_pose_.x_m, dy = f.y_m - support_pose_.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, 0.0, wrap_angle(f.theta_rad - support_pose_.theta_rad)};
-}
-
-planning::FootPose WalkEngine::to_odometry(const PlanFoot& f) const {
-  const double c = std::cos(support_pose_.theta_rad), s = std::sin(support_pose_.theta_rad);
-  return {support_pose_.x_m + c * f.x_m - s * f.y_m, support_pose_.y_m + s * f.x_m + c * f.y_m,
-          wrap_angle(support_pose_.theta_rad + f.yaw_rad)};
+void WalkEngine::servo(const ServoInput& in, protocol::EffectorCommand& out) const {
+  control::JointServoInput joints;
+  joints.angle_rad = in.angle_rad;
+  joints.target_rad = in.target_rad;
+  joints.previous_speed_rad_s = in.previous.hinge_speed_rad_s;
+  control::JointServoParams params = config_.machine.servo;
+  if (in.starting) params.gain_per_s = std::min(params.gain_per_s, config_.machine.startup_servo_gain_per_s);
+  const control::JointServoOutput speeds = control::servo_step(joints, servo_limits_, params);
+  for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) out.set_speed(joint_at(j), speeds.speed_rad_s[j]);
 }
 
 }  // namespace strider::walk

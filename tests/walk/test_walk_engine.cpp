@@ -186,24 +186,24 @@ TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
     const WalkTelemetry& t = engine.telemetry();
     if (t.phase.state != WalkState::SingleSupport) continue;
     ++single_support_cycles;
-    if (!t.ik_exact) continue;  // a clamped solution is not the requested pose (counted below)
+    if (!t.targets.ik_exact) continue;  // a clamped solution is not the requested pose (counted below)
     ++exact_cycles;
     // FK of the commanded (analytical) targets: the other sole relative to the support sole.
-    robot::forward_kinematics(kin, t.analytical_target_rad, fk);
+    robot::forward_kinematics(kin, t.targets.angle_rad, fk);
     const Side support = t.phase.support;
     const Side swing = other(support);
     const robot::BodyPose& s = fk.sole(support);
     const Eigen::Vector3d support_p_other = s.torso_R_body.transpose() * (fk.sole(swing).torso_p_body_m - s.torso_p_body_m);
-    EXPECT_NEAR(support_p_other.z(), t.other_foot.z_m, 1e-6) << "cycle " << k;
-    EXPECT_NEAR(support_p_other.x(), t.other_foot.x_m, 1e-6) << "cycle " << k;
-    EXPECT_NEAR(support_p_other.y(), t.other_foot.y_m, 1e-6) << "cycle " << k;
+    EXPECT_NEAR(support_p_other.z(), t.reference.other_foot.z_m, 1e-6) << "cycle " << k;
+    EXPECT_NEAR(support_p_other.x(), t.reference.other_foot.x_m, 1e-6) << "cycle " << k;
+    EXPECT_NEAR(support_p_other.y(), t.reference.other_foot.y_m, 1e-6) << "cycle " << k;
     apex = std::max(apex, support_p_other.z());
     // The COM of the targets sits on the COM target (two IK passes: the COM offset of the new
     // posture, within what one pass changes).
     const Eigen::Vector3d support_p_com = s.torso_R_body.transpose() * (fk.torso_p_com_m - s.torso_p_body_m);
-    EXPECT_NEAR(support_p_com.z(), t.plan_p_com_target_m.z(), 2e-3) << "cycle " << k;
-    EXPECT_NEAR(support_p_com.x(), t.plan_p_com_target_m.x(), 2e-3) << "cycle " << k;
-    EXPECT_NEAR(support_p_com.y(), t.plan_p_com_target_m.y(), 2e-3) << "cycle " << k;
+    EXPECT_NEAR(support_p_com.z(), t.control.plan_p_com_m.z(), 2e-3) << "cycle " << k;
+    EXPECT_NEAR(support_p_com.x(), t.control.plan_p_com_m.x(), 2e-3) << "cycle " << k;
+    EXPECT_NEAR(support_p_com.y(), t.control.plan_p_com_m.y(), 2e-3) << "cycle " << k;
   }
   EXPECT_GT(single_support_cycles, 40);
   EXPECT_GT(exact_cycles, single_support_cycles * 9 / 10);
@@ -220,14 +220,14 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
   engine.set_command({0.05, 0.0, 0.15}, true);
-  Eigen::Vector3d last = engine.telemetry().odometry_p_com_reference_m;
+  Eigen::Vector3d last = engine.telemetry().reference.odometry_p_com_m;
   double largest = 0.0, previous_jump = 0.0;
   int boundaries = 0;
   for (int k = 0; k < 150; ++k) {
     if (k == 120) engine.set_command({}, false);
     plant.apply(engine.tick(plant.perception()));
     const WalkTelemetry& t = engine.telemetry();
-    const double jump = (t.odometry_p_com_reference_m - last).head<2>().norm();
+    const double jump = (t.reference.odometry_p_com_m - last).head<2>().norm();
     if (k > 0) largest = std::max(largest, jump);
     if (t.phase.entered && t.phase.state == WalkState::SingleSupport && t.phase.steps > 1) {
       // The COM moves fastest at the hand-over (LIPM); the cycle across it moves it as far as the
@@ -237,7 +237,7 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
       EXPECT_LT(jump, 1.3 * previous_jump) << "step boundary at cycle " << k;
     }
     previous_jump = jump;
-    last = t.odometry_p_com_reference_m;
+    last = t.reference.odometry_p_com_m;
   }
   EXPECT_GT(boundaries, 5);
   EXPECT_LT(largest, 0.01);  // < 0.5 m/s anywhere
@@ -277,7 +277,7 @@ TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
       continue;
     }
     if (changed_at_step < 0 || ta.phase.state != WalkState::SingleSupport) continue;
-    const double dz = tb.plan_p_com_reference_m.z() - ta.plan_p_com_reference_m.z();
+    const double dz = tb.reference.plan_p_com_m.z() - ta.reference.plan_p_com_m.z();
     const long long step = static_cast<long long>(ta.phase.steps) - changed_at_step;  // 0: the step of the change
     const double ramp = std::min((ta.phase.time_s + kCycle_s) / t_ss, 1.0);
     const double expected = step == 0 ? 0.0 : step == 1 ? kOffset_m * ramp : kOffset_m;
@@ -322,7 +322,7 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   // Tilt the torso beyond the bound (30 deg) at 3 rad/s.
   const int k = roll_into_emergency(engine, plant, 3.0);
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
-  const double height_before = engine.telemetry().plan_p_com_reference_m.z();  // where the crouch starts
+  const double height_before = engine.telemetry().reference.plan_p_com_m.z();  // where the crouch starts
   // Rolling the torso swings the estimated COM (about 0.26 m up) sideways by 0.26 sin(roll),
   // towards the landing place of the swing foot here, so it stays inside the support polygon
   // (the hull of both soles) and the tilt bound trips first, on the first cycle past 30 deg.
@@ -335,11 +335,11 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   for (int i = 0; i < crouch_cycles + 2; ++i) plant.apply(engine.tick(plant.perception()));
   const WalkTelemetry& t = engine.telemetry();
   EXPECT_EQ(t.phase.state, WalkState::Emergency);  // still tilted: not settled
-  EXPECT_NEAR(t.other_foot.z_m, 0.0, 1e-12);        // the other foot is down
-  EXPECT_NEAR(t.plan_p_com_reference_m.z(), height_before - c.machine.emergency.crouch_depth_m, 0.01);
-  EXPECT_NEAR(t.plan_p_com_reference_m.x(), 0.5 * t.other_foot.x_m, 1e-9);  // COM between the feet
-  EXPECT_NEAR(t.plan_p_com_reference_m.y(), 0.5 * t.other_foot.y_m, 1e-9);
-  EXPECT_FALSE(t.lqg_active);
+  EXPECT_NEAR(t.reference.other_foot.z_m, 0.0, 1e-12);  // the other foot is down
+  EXPECT_NEAR(t.reference.plan_p_com_m.z(), height_before - c.machine.emergency.crouch_depth_m, 0.01);
+  EXPECT_NEAR(t.reference.plan_p_com_m.x(), 0.5 * t.reference.other_foot.x_m, 1e-9);  // COM between the feet
+  EXPECT_NEAR(t.reference.plan_p_com_m.y(), 0.5 * t.reference.other_foot.y_m, 1e-9);
+  EXPECT_FALSE(t.control.active);
   // Back upright: settled for settle_time_s -> Idle; the walk request still stands -> Initialize.
   plant.set_attitude(0.0, 0.0);
   bool idle = false;
@@ -365,7 +365,7 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   }
   ASSERT_EQ(steps, 3);
   // The two steps in place left the feet side by side, the nominal distance apart.
-  const PlanFoot& o = engine.telemetry().other_foot;
+  const PlanFoot& o = engine.telemetry().reference.other_foot;
   EXPECT_NEAR(o.x_m, 0.0, 1e-9);
   EXPECT_NEAR(std::abs(o.y_m), c.walk.planners.footsteps.nominal_foot_distance_m, 1e-9);
   EXPECT_NEAR(o.yaw_rad, 0.0, 1e-9);
@@ -383,19 +383,19 @@ TEST(WalkEngine, EmergencyCrouchesNoDeeperThanTheLegsReach) {
   WalkEngine engine(nao(), c);
   roll_into_emergency(engine, plant, 3.0);
   ASSERT_EQ(engine.telemetry().phase.state, WalkState::Emergency);
-  const double height_before = engine.telemetry().plan_p_com_reference_m.z();  // where the crouch starts
+  const double height_before = engine.telemetry().reference.plan_p_com_m.z();  // where the crouch starts
   plant.set_attitude(0.0, 0.0);
   const std::uint64_t clamped_before = engine.telemetry().ik_clamped;
   double lowest = height_before;
   for (int i = 0; i < 100; ++i) {
     plant.apply(engine.tick(plant.perception()));
-    lowest = std::min(lowest, engine.telemetry().plan_p_com_reference_m.z());
+    lowest = std::min(lowest, engine.telemetry().reference.plan_p_com_m.z());
   }
   // The crouch went down until the IK clamped, then came back up to where the legs reach it.
   EXPECT_GT(engine.telemetry().ik_clamped, clamped_before);
   EXPECT_LT(lowest, height_before - 0.02);
   EXPECT_GT(lowest, height_before - c.machine.emergency.crouch_depth_m + 0.01);
-  EXPECT_TRUE(engine.telemetry().ik_exact);
+  EXPECT_TRUE(engine.telemetry().targets.ik_exact);
   // Upright and still over a reachable crouch: settled, back to Idle, then a new Initialize.
   EXPECT_NE(engine.telemetry().phase.state, WalkState::Emergency);
 }
@@ -460,7 +460,7 @@ TEST(WalkEngine, AnAbsentOrNonFiniteJointLeavesTheEstimateFinite) {
   const estimation::EstimatedState& e = engine.telemetry().estimate;
   EXPECT_TRUE(e.support_p_com_m.allFinite());
   EXPECT_TRUE(e.torso_p_com_m.allFinite());
-  EXPECT_TRUE(std::isfinite(engine.telemetry().heading_rad));
+  EXPECT_TRUE(std::isfinite(engine.telemetry().heading.heading_rad));
 }
 
 }  // namespace

@@ -3,14 +3,27 @@
 // (DESIGN.md, "The data flow of one 20 ms cycle"; paper, section 7 and its figure of the overall
 // architecture):
 //
-//   Perception -> estimate (FK of the measured joints + IMU + foot loads)
-//     -> state machine (Idle, Initialize, SingleSupport, DoubleSupport, Emergency)
-//     -> heading tracker (heading_tracker.hpp) -> the step angle, closed loop on the IMU
-//     -> planners: footstep -> ZMP (eq. 7) -> swing -> sinusoids (eq. 3) -> hip (eq. 9)
-//     -> LQG per axis (section 4)  -> corrected COM / torso targets
-//     -> leg IK + arm targets      -> the analytical joint targets
-//     -> residual policy           -> arm residuals; COM height for the next cycle's planners
-//     -> joint servo               -> EffectorCommand (hinge speeds)
+//   stage (state it keeps)                     -> its output (walk_stages.hpp)
+//   Perception -> FK of the measured joints, IMU, foot loads -> EstimatorInput
+//     -> estimate (filters)                    -> EstimatedState
+//     -> command lag filter (filter)           -> WalkCommand
+//     -> measure in the last plan frame        -> PlanMeasurement
+//     -> safety signals                        -> MachineInput
+//     -> state machine (its state)             -> WalkPhase (Idle, Initialize, Single/DoubleSupport, Emergency)
+//     -> heading tracker (heading_tracker.hpp) -> HeadingOutput: the step angle, closed loop on the IMU
+//     -> planners (feet, step start, Emergency start): footstep -> ZMP (eq. 7) -> swing
+//        -> sinusoids (eq. 3) -> hip (eq. 9)   -> WalkReference
+//        (a new step: measure again, in its plan frame)
+//     -> LQG per axis (section 4) (the LQGs)   -> CorrectedTargets: the COM / torso targets
+//     -> leg IK + arm targets (last targets)   -> JointTargets: the analytical joint targets
+//     -> residual policy (its network)         -> arm residuals; COM height for the next cycle
+//     -> joint servo                           -> EffectorCommand (hinge speeds)
+// Each stage is a function of its input struct (and of its own state, passed to it) returning
+// its output; WalkTelemetry holds every output of the last tick. The feedback from one cycle to
+// the next (the policy's COM height to the planners, the LQG's error to the safety signals, the
+// IK's clamp to the Emergency crouch, the last plan and its frame, the steps in place after an
+// Emergency, joint angles, hinge speeds) is PreviousCycle, written at the end of the tick: no
+// stage reads the last cycle any other way, its own state aside.
 //
 // Frames. Footsteps live in the odometry frame of the footstep planner (x, y on the ground, yaw;
 // its origin is the feet's midpoint at construction). Each cycle is planned and controlled in
@@ -48,6 +61,7 @@
 // Allocation: everything is built in the constructor (gains, IK constants, workspaces, the
 // command); tick() allocates nothing (a test counts operator new).
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -75,6 +89,7 @@
 #include "strider/walk/heading_tracker.hpp"
 #include "strider/walk/state_machine.hpp"
 #include "strider/walk/walk_params.hpp"
+#include "strider/walk/walk_stages.hpp"
 
 namespace strider::walk {
 
@@ -99,40 +114,23 @@ WalkEngineConfig load_walk_engine_config(const std::filesystem::path& params_dir
 // else params_dir/walk.yaml.
 std::filesystem::path walk_file_for_type(const std::filesystem::path& params_dir, int robot_type);
 
-// A pose on the ground plus height, in the plan frame.
-struct PlanFoot {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double z_m = 0.0;
-  double yaw_rad = 0.0;
-};
-
-// What the tick did, for logs and tests (copied, never allocated).
+// What the tick did, for logs and tests (copied, never allocated): each stage's output of the
+// last cycle, in the tick's order.
 struct WalkTelemetry {
-  WalkPhase phase;
-  estimation::EstimatedState estimate;
-  SafetySignals safety;
-  WalkCommand command;                                      // after the lag filter
-  Eigen::Vector3d plan_p_com_reference_m = Eigen::Vector3d::Zero();  // planners' COM
-  Eigen::Vector3d plan_p_com_target_m = Eigen::Vector3d::Zero();     // after the LQG (to IK)
-  Eigen::Vector3d plan_p_com_measured_m = Eigen::Vector3d::Zero();
-  Eigen::Vector3d odometry_p_com_reference_m = Eigen::Vector3d::Zero();  // planners' COM, odometry frame
-  Eigen::Vector2d plan_p_zmp_reference_m = Eigen::Vector2d::Zero();
-  Eigen::Vector2d plan_p_zmp_commanded_m = Eigen::Vector2d::Zero();  // LQG's u
-  PlanFoot other_foot;                                      // the non-support foot's target
-  double torso_lean_x_rad = 0.0;                            // targets
-  double torso_lean_y_rad = 0.0;
-  bool lqg_active = false;
-  bool ik_exact = true;                                     // both legs solved without clamping
-  JointArray<double> analytical_target_rad{};               // after IK and arm targets
-  JointArray<double> joint_target_rad{};                    // after the policy
-  double policy_com_height_m = 0.0;                         // for the next cycle
-  double heading_rad = 0.0;            // measured (heading_tracker.hpp), world frame of the IMU
-  double heading_reference_rad = 0.0;  // the tracker's reference
-  double step_angle_rad = 0.0;         // the step angle the footstep planner got at the last step start
+  estimation::EstimatorInput sensed;     // perception: FK of the measured joints, IMU, foot loads
+  estimation::EstimatedState estimate;   // estimation
+  WalkCommand command;                   // after the lag filter
+  PlanMeasurement measured;              // the estimate in the plan frame (a new step's, once planned)
+  SafetySignals safety;                  // the state machine's input
+  WalkPhase phase;                       // state machine
+  HeadingOutput heading;                 // heading tracker
+  WalkReference reference;               // planners
+  CorrectedTargets control;              // LQG
+  JointTargets targets;                  // leg IK + arm targets (the analytical targets)
+  policy::PolicyOutput policy;           // residual policy: the servo's targets, the next COM height
   std::uint64_t ticks = 0;
-  std::uint64_t ik_clamped = 0;        // cycles with a leg IK reach or limit clamp
-  std::uint64_t lqg_rejected = 0;      // measurements the LQG refused
+  std::uint64_t ik_clamped = 0;          // cycles with a leg IK reach or limit clamp
+  std::uint64_t lqg_rejected = 0;        // measurements the LQG refused
 };
 
 class WalkEngine {
@@ -150,33 +148,62 @@ class WalkEngine {
   const protocol::EffectorCommand& tick(const protocol::Perception& perception);
 
   const WalkTelemetry& telemetry() const { return telemetry_; }
-  const planning::FeetState& feet() const { return feet_; }
+  const planning::FeetState& feet() const { return planner_.feet; }
   // The residual policy the tick runs (a trainer swaps its network and sets its exploration
   // between ticks).
   policy::ResidualPolicy& policy() { return policy_; }
   const policy::ResidualPolicy& policy() const { return policy_; }
 
  private:
-  struct AxisReference {
-    planning::StateVector state;
-    planning::InputVector input;
+  // ---- Per-stage state, kept between cycles ----
+  // The current step's start values (begin_step's).
+  struct StepStart {
+    planning::FootPose target;       // f_{i+1}
+    planning::FootPose swing_start;  // the swing foot at lift-off
+    Eigen::Vector2d plan_x0_m = Eigen::Vector2d::Zero();  // x_0 of eq. (9), plan frame
+    // While walking the policy's offset is the setpoint of each step (paper, section 8.3: "one
+    // variable to define the setpoint of the COM height at each step"): taken at the step's
+    // start and approached linearly over its single support (reached in its last cycle), from
+    // the offset applied when it began.
+    double com_offset_from_m = 0.0, com_offset_to_m = 0.0;
+    double step_angle_rad = 0.0;     // the footstep planner's alpha (before its limits)
+  };
+  struct EmergencyStart {
+    PlanFoot other_foot;             // where the other foot was on entry
+    Eigen::Vector3d plan_p_com_m = Eigen::Vector3d::Zero();  // the COM reference on entry
+    double depth_m = 0.0;            // how far the crouch has lowered the COM (< 0: raised)
+    bool depth_capped = false;       // the IK clamped during this Emergency: no deeper
+  };
+  struct PlannerState {
+    planning::FeetState feet;        // the footstep planner's s (odometry frame)
+    planning::FootPose support_pose; // the plan frame's origin, odometry frame
+    StepStart step;
+    Eigen::Vector2d initialize_start_m = Eigen::Vector2d::Zero();  // COM when Initialize began
+    EmergencyStart emergency;
+    int recovery_steps_left = 0;     // steps in place still to come (set on entering Emergency)
+  };
+  struct ControllerState {
+    control::LqgController x, y;     // sagittal, frontal
+    bool active = false;             // running in this plan frame (restarted at each step)
+  };
+  struct TargetState {
+    JointArray<double> angle_rad{};  // the last targets: a joint given a non-finite target keeps its last
+    robot::FkResult fk;              // their FK: the COM offset the next IK starts from
   };
 
-  void perceive(const protocol::Perception& perception);
-  MachineInput machine_input();
-  void begin_step(const WalkPhase& phase);
-  void plan(const WalkPhase& phase);
-  void control(const WalkPhase& phase);
-  void solve_targets();
-  void apply_policy(const protocol::Perception& perception);
-  void servo(const protocol::Perception& perception);
+  // ---- Stages: each reads the constants below, its input and its own state ----
+  static WalkCommand filter_command(const CommandInput& in, CommandFilter& filter);
+  static PlanMeasurement measure(const MeasureInput& in);
+  MachineInput machine_input(const SafetyInput& in) const;
+  HeadingOutput track_heading(const HeadingInput& in, HeadingTracker& tracker) const;
+  WalkReference plan(const PlanInput& in, PlannerState& s) const;
+  void begin_step(const PlanInput& in, PlannerState& s) const;  // plan's footstep planner, at a step start
+  CorrectedTargets control(const ControlInput& in, ControllerState& s) const;
+  JointTargets solve_targets(const TargetsInput& in, TargetState& s) const;
+  policy::PolicyOutput apply_policy(const ResidualInput& in, policy::ResidualPolicy& policy) const;
+  void servo(const ServoInput& in, protocol::EffectorCommand& out) const;
 
-  planning::FootPose to_odometry(const PlanFoot& f) const;
-  PlanFoot to_plan(const planning::FootPose& f) const;
-  void measure_in_plan_frame();
-  double measured_heading_rad() const;  // mean yaw of both soles, attitude filter's world frame
-
-  // Constants.
+  // ---- Constants ----
   WalkEngineConfig config_;
   planning::ZmpParams zmp_params_;        // derived from config_.walk.planners
   planning::SwingParams swing_params_;
@@ -190,59 +217,24 @@ class WalkEngine {
   double sole_length_m_ = 0.0;
   double sole_width_m_ = 0.0;
 
-  // Stages with state.
+  // ---- State ----
+  estimation::EstimatorWorkspace estimator_;  // the estimator's filters
+  robot::FkResult fk_measured_;               // make_estimator_input's scratch
   CommandFilter command_filter_;
-  HeadingTracker heading_;
   WalkStateMachine machine_;
-  estimation::EstimatorWorkspace estimator_ws_;
-  control::LqgController lqg_x_;
-  control::LqgController lqg_y_;
+  HeadingTracker heading_;
+  PlannerState planner_;
+  ControllerState controller_;
+  TargetState targets_;
   policy::ResidualPolicy policy_;
+  double startup_elapsed_s_ = 0.0;  // time since the first tick, up to startup_s
 
-  // Caller's request.
+  // The caller's request.
   WalkCommand command_target_;
   bool walk_requested_ = false;
 
-  // Per-cycle data (preallocated members; nothing is created in tick()).
-  robot::FkResult fk_measured_;
-  robot::FkResult fk_target_;
-  estimation::EstimatorInput estimator_in_;
-  planning::FeetState feet_;
-  planning::FootPose support_pose_;      // plan frame origin, odometry frame
-  planning::FootPose step_support_;      // f_i of the current step
-  planning::FootPose step_target_;       // f_{i+1}
-  planning::FootPose step_swing_start_;  // the swing foot at lift-off
-  Eigen::Vector2d step_x0_m_ = Eigen::Vector2d::Zero();  // COM at the step start, plan frame
-  Eigen::Vector2d odometry_step_end_m_ = Eigen::Vector2d::Zero();  // x_f of the step, odometry frame
-  bool step_end_valid_ = false;          // the last cycle was a step (its x_f starts the next one)
-  Eigen::Vector3d odometry_p_com_reference_m_ = Eigen::Vector3d::Zero();
-  Eigen::Vector2d initialize_start_m_ = Eigen::Vector2d::Zero();
-  PlanFoot emergency_other_start_;
-  Eigen::Vector3d emergency_com_start_m_ = Eigen::Vector3d::Zero();
-  double emergency_depth_m_ = 0.0;       // how far Emergency has lowered the COM (< 0: raised)
-  bool emergency_depth_capped_ = false;  // the IK clamped during this Emergency: no deeper
-  int recovery_steps_left_ = 0;          // steps in place still to come (set on entering Emergency)
-  Eigen::Vector3d plan_v_com_measured_m_s_ = Eigen::Vector3d::Zero();
-  double measured_lean_x_rad_ = 0.0, measured_lean_y_rad_ = 0.0;
-  double measured_lean_x_rate_rad_s_ = 0.0, measured_lean_y_rate_rad_s_ = 0.0;
-  double nominal_com_height_m_ = 0.0;   // this cycle's planned height before the policy offset
-  double com_height_offset_m_ = 0.0;    // the policy's output of the last cycle
-  // While walking the policy's offset is the setpoint of each step (paper, section 8.3: "one
-  // variable to define the setpoint of the COM height at each step"): taken at the step's start
-  // and approached linearly over its single support (reached in its last cycle), from the offset
-  // applied when it began.
-  double step_offset_from_m_ = 0.0, step_offset_to_m_ = 0.0;
-  double applied_com_height_offset_m_ = 0.0;  // in this cycle's plan
-  double controller_error_m_ = 0.0;     // the last cycle's LQG COM estimate - reference
-  AxisReference ref_x_, ref_y_;
-  planning::SinusoidOutput sinusoids_;
-  bool lqg_active_ = false;
-  double startup_elapsed_s_ = 0.0;  // time since the first tick
-  JointArray<double> previous_angle_rad_{};
-  bool has_previous_angle_ = false;
-  policy::PolicyInput policy_in_;
-  policy::PolicyOutput policy_out_;
-  control::JointServoInput servo_in_;
+  // ---- The cycle's data ----
+  PreviousCycle previous_;           // what the next cycle reads of this one
   protocol::EffectorCommand command_;
   WalkTelemetry telemetry_;
 };
