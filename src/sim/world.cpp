@@ -21,12 +21,9 @@
 //   stops (otherwise dropped: the old velocity stays), and wakes the child body if non-zero. The
 //   command is a float on the server; so is the comparison of the angle (degrees) with the stops.
 // Latency: the command answering the perception stamped t drives the step t+0.02 -> t+0.04.
-// Accelerometer: (v - v_last) / dt - g in the torso frame, sampled before the step (so one step
-//   late); GYR: R^T w after the step; HJ: the ODE hinge angle after the step.
-// FRP (TouchPerceptorHandler, ForceResistancePerceptor): the contact joints of a foot (toe)
-//   collider carry feedback; the sensor sums f1 (force on the foot) and weights the contact
-//   points (from collision, before the step) by |f1|; both are expressed in the foot body's frame
-//   after the step. While the foot is frozen (feedback all zero) it repeats its last values.
+// Perceptors (perceptors.hpp; the camera in vision.hpp): the accelerometer sampled in
+//   PrePhysicsUpdate, before the step; the FRP contacts gathered during collision; every
+//   perceptor written after the step and the self-collision rule.
 // Beam (BeamEffector): noise uniform +-0.05 m, +-10 deg, then the Referee's rule (when, the
 //   clamping, the right team's mirror, the angle) and MoveAndRotateAgent.
 // Move (SoccerBase::MoveAndRotateAgent): every body rotated about the torso centre by
@@ -69,6 +66,8 @@
 #include "strider/sim/referee.hpp"
 #include "strider/sim/vision.hpp"
 
+#include "perceptors.hpp"
+
 namespace strider::sim {
 namespace {
 
@@ -83,11 +82,9 @@ const double kWorldCfm = static_cast<double>(1e-5f);
 const double kSurfaceLayer_m = static_cast<double>(0.001f);
 constexpr int kMaxContactsPerPair = 4;
 constexpr std::size_t kMaxWorldContacts = 512;
-constexpr std::size_t kMaxFrpContacts = 32;
 // naosoccersim.rb's BeamNoiseXY and BeamNoiseAngle.
 constexpr double kBeamNoiseXY_m = 0.05;
 constexpr double kBeamNoiseAngle_deg = 10.0;
-constexpr double kHearDistance_m = 50.0;
 const Vec3 kCreationTorso_m(0.0, -1.0, 1.5);  // nao_hetero.rsg $TorsoInit
 // ball.rsg: the ball's body, drag (with the "stillness" decelerator) and contact handler.
 constexpr double kBallMass_kg = 0.026;
@@ -129,14 +126,6 @@ void ensure_ode() {
 
 Mat3 rot_z(double a) {
   return Eigen::AngleAxisd(a, Vec3::UnitZ()).toRotationMatrix();
-}
-
-Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
-
-Mat3 to_mat(const dReal* r) {
-  Mat3 m;
-  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-  return m;
 }
 
 void set_rotation(dBodyID b, const Mat3& m) {
@@ -257,14 +246,6 @@ Actions actions_from(const protocol::EffectorCommand& c) {
   return a;
 }
 
-struct FrpAccumulator {
-  std::array<Vec3, kMaxFrpContacts> pos{};
-  std::array<const dJointFeedback*, kMaxFrpContacts> feedback{};
-  std::size_t count = 0;
-  Vec3 last_center_ss = Vec3::Zero();
-  Vec3 last_force_ss = Vec3::Zero();
-};
-
 struct ContactRecord {
   std::size_t robot = 0;
   BodyId body = BodyId::Torso;
@@ -273,11 +254,6 @@ struct ContactRecord {
   double depth = 0.0;
   std::size_t joint = 0;  // index of the contact joint's feedback
   bool on_body2 = false;  // the robot body is ODE's body2 of the joint (robot-robot contacts)
-};
-
-struct Said {
-  std::size_t robot = 0;
-  protocol::SayText text;
 };
 
 }  // namespace
@@ -297,8 +273,7 @@ struct RobotSim {
   Actions pending;
   bool has_incoming = false;
   bool has_pending = false;
-  Vec3 last_torso_vel = Vec3::Zero();
-  Vec3 acc_ss = Vec3::Zero();  // torso frame, SimSpark axes
+  AccelerometerState accelerometer;
   std::array<FrpAccumulator, protocol::kFootSensorCount> frp{};
   std::array<bool, protocol::kFootSensorCount> has_frp{};
   JointArray<bool> joint_disabled{};  // HingeEffector disabled by the self-collision rule
@@ -345,6 +320,7 @@ struct World::Impl {
   std::array<Said, kMaxRobots> said{};
   std::size_t said_count = 0;
   std::array<VisiblePlayer, kMaxRobots> visible_players{};
+  std::array<Speaker, kMaxRobots> speakers{};
   protocol::EffectorReader reader;
   protocol::PerceptionWriter writer;
 
@@ -537,6 +513,7 @@ struct World::Impl {
 
     robots.push_back(std::move(sim));
     const RobotIndex index_of = robots.size() - 1;
+    fill_speakers();
     sense(index_of, false);
     return index_of;
   }
@@ -592,8 +569,7 @@ struct World::Impl {
     for (std::size_t j = 0; j < kJointCount; ++j)
       if (r.hinge[j]) dJointSetHingeParam(r.hinge[j], dParamVel, 0.0);
     r.has_incoming = r.has_pending = false;
-    r.last_torso_vel = Vec3::Zero();
-    r.acc_ss = Vec3::Zero();
+    r.accelerometer = AccelerometerState{};
     // A fresh start (Strider's episode reset, not a server operation): no freeze, no memory.
     r.joint_disabled.fill(false);
     referee.forget_self_collisions(r.side, r.unum);
@@ -669,15 +645,12 @@ struct World::Impl {
       RobotSim& r = *rp;
       dBodyID torso = r.body[index(BodyId::Torso)];
       add_drag(r, BodyId::Torso, torso);
-      const Vec3 v = to_vec(dBodyGetLinearVel(torso));
-      const Vec3 acc_world = (v - r.last_torso_vel) / kStep_s - Vec3(0.0, 0.0, kGravityZ_m_s2);
-      r.acc_ss = torso_rotation(r).transpose() * acc_world;
-      r.last_torso_vel = v;
+      accelerometer_sample(torso, kStep_s, Vec3(0.0, 0.0, kGravityZ_m_s2), r.accelerometer);
       if (r.has_pending && r.pending.beam) realize_beam(r, *r.pending.beam);
       for_each_body(r, [&](BodyId id, dBodyID b) {
         if (id != BodyId::Torso) add_drag(r, id, b);
       });
-      for (auto& f : r.frp) f.count = 0;
+      for (auto& f : r.frp) f.clear();
       // The command that answered this cycle's perception is next.
       r.pending = r.incoming;
       r.has_pending = r.has_incoming;
@@ -707,14 +680,7 @@ struct World::Impl {
     dJointSetFeedback(j, fb);
     contacts[contact_count++] = {robot_index, c.body, to_vec(contact.geom.pos), to_vec(contact.geom.normal),
                                  contact.geom.depth, joint_count, false};
-    if (c.frp) {
-      FrpAccumulator& acc = r.frp[static_cast<std::size_t>(*c.frp)];
-      if (acc.count < kMaxFrpContacts) {
-        acc.pos[acc.count] = to_vec(contact.geom.pos);
-        acc.feedback[acc.count] = fb;
-        ++acc.count;
-      }
-    }
+    if (c.frp) r.frp[static_cast<std::size_t>(*c.frp)].add(contact.geom.pos, fb);
     ++joint_count;
   }
 
@@ -820,6 +786,7 @@ struct World::Impl {
     self_collision_rule();
     const bool see = options.vision && cycle % 3 == 0;
     fill_visible_players();
+    fill_speakers();
     for (std::size_t i = 0; i < robots.size(); ++i) sense(i, see);
     dJointGroupEmpty(contact_group);
   }
@@ -850,7 +817,7 @@ struct World::Impl {
     contact_count = 0;
     joint_count = 0;
     for (auto& r : robots) {
-      for (auto& f : r->frp) f.count = 0;
+      for (auto& f : r->frp) f.clear();
       r->truth_dirty = true;
     }
   }
@@ -868,69 +835,25 @@ struct World::Impl {
     }
   }
 
+  void fill_speakers() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const RobotSim& r = *robots[i];
+      speakers[i] = {&r.team, r.side, r.body[index(BodyId::Head)]};
+    }
+  }
+
+  // One perception, perceptor by perceptor (perceptors.hpp); the camera every third cycle.
   void sense(std::size_t i, bool see) {
     RobotSim& r = *robots[i];
     protocol::Perception& p = r.perception;
-    p.has_time = true;
-    p.sim_time_s = now();
-    p.has_game_state = true;
-    p.game.game_time_s = game_time;
-    p.game.play_mode = play_mode;
-    p.game.score_left = score_left;
-    p.game.score_right = score_right;
-    if (r.announce) {
-      p.game.unum = r.unum;
-      p.game.team_side = r.side;
-      r.announce = false;
-    } else {
-      p.game.unum.reset();
-      p.game.team_side.reset();
-    }
+    game_state_perceptor({now(), game_time, play_mode, score_left, score_right}, r.announce, r.unum, r.side, p);
+    r.announce = false;
 
-    const Mat3 torso_R = torso_rotation(r);
-    dBodyID torso = r.body[index(BodyId::Torso)];
-    p.has_gyro = true;
-    p.gyro_rad_s = from_simspark_body(torso_R.transpose() * to_vec(dBodyGetAngularVel(torso)));
-    p.has_accel = true;
-    p.accel_m_s2 = from_simspark_body(r.acc_ss);
-
-    p.joint_present.fill(false);
-    for (std::size_t j = 0; j < kJointCount; ++j) {
-      if (!r.hinge[j]) continue;
-      p.joint_present[j] = true;
-      p.joint_angle_rad[j] = dJointGetHingeAngle(r.hinge[j]);
-    }
-
-    for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k) {
-      protocol::FootContact& fc = p.foot[k];
-      FrpAccumulator& acc = r.frp[k];
-      if (!r.has_frp[k] || acc.count == 0) {
-        acc.last_center_ss.setZero();
-        acc.last_force_ss.setZero();
-        fc = protocol::FootContact{};
-        continue;
-      }
-      Vec3 force = Vec3::Zero();
-      Vec3 center = Vec3::Zero();
-      double sum = 0.0;
-      for (std::size_t c = 0; c < acc.count; ++c) {
-        const Vec3 f = to_vec(acc.feedback[c]->f1);
-        force += f;
-        const double len = f.norm();
-        center += acc.pos[c] * len;
-        sum += len;
-      }
-      if (sum != 0.0) {  // zero while the body is disabled: keep the last values
-        const BodyId foot = k == 0 ? BodyId::LFoot : k == 1 ? BodyId::RFoot : k == 2 ? BodyId::LToe : BodyId::RToe;
-        dBodyID fb = r.body[index(foot)];
-        const Mat3 foot_R = to_mat(dBodyGetRotation(fb));
-        acc.last_center_ss = foot_R.transpose() * (center / sum - to_vec(dBodyGetPosition(fb)));
-        acc.last_force_ss = foot_R.transpose() * force;
-      }
-      fc.contact = true;
-      fc.foot_p_contact_m = from_simspark_body(acc.last_center_ss);
-      fc.force_n = from_simspark_body(acc.last_force_ss);
-    }
+    gyro_rate_perceptor(r.body[index(BodyId::Torso)], p);
+    accelerometer_perceptor(r.accelerometer, p);
+    hinge_perceptors(r.hinge, p);
+    for (std::size_t k = 0; k < protocol::kFootSensorCount; ++k)
+      force_resistance_perceptor(r.has_frp[k], r.body[index(kFrpBody[k])], r.frp[k], p.foot[k]);
 
     if (see) {
       dBodyID head = r.body[index(BodyId::Head)];
@@ -944,35 +867,9 @@ struct World::Impl {
       p.vision.present = false;
     }
 
-    hear(i, p);
+    hear_perceptor(i, std::span<const Said>(said.data(), said_count),
+                   std::span<const Speaker>(speakers.data(), robots.size()), game_time, p);
     r.truth_dirty = true;
-  }
-
-  void hear(std::size_t listener, protocol::Perception& p) {
-    p.heard_count = 0;
-    const RobotSim& me = *robots[listener];
-    std::array<bool, 2> team_heard{};
-    for (std::size_t s = 0; s < said_count && p.heard_count < p.heard.size(); ++s) {
-      const RobotSim& speaker = *robots[said[s].robot];
-      const std::size_t team_slot = speaker.side == protocol::TeamSide::Right ? 1 : 0;
-      protocol::HeardMessage m;
-      m.team = speaker.team;
-      m.game_time_s = game_time;
-      m.message.assign(said[s].text.view());
-      if (said[s].robot == listener) {
-        m.direction_rad.reset();
-      } else {
-        if (team_heard[team_slot]) continue;  // one message per team and cycle
-        const Vec3 rel = to_vec(dBodyGetPosition(speaker.body[index(BodyId::Head)])) -
-                         to_vec(dBodyGetPosition(me.body[index(BodyId::Head)]));
-        if (rel.norm() > kHearDistance_m) continue;
-        const Vec3 local = to_mat(dBodyGetRotation(me.body[index(BodyId::Head)])).transpose() * rel;
-        m.direction_rad = std::atan2(local.y(), local.x()) - std::numbers::pi / 2.0;
-        if (*m.direction_rad <= -std::numbers::pi) *m.direction_rad += 2.0 * std::numbers::pi;
-        team_heard[team_slot] = true;
-      }
-      p.heard[p.heard_count++] = m;
-    }
   }
 
   const RobotTruth& truth(const RobotSim& rc) const {
