@@ -43,7 +43,7 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
     : model_(model), config_(config), params_(params), course_(config_.walk.planners),
-      steering_(kSegmentMin_s, kSegmentMax_s) {
+      step_period_s_(planning::step_period_s(config_.walk.planners)), steering_(kSegmentMin_s, kSegmentMax_s) {
   config_.machine.emergency.limits.enabled = config_.machine.emergency.limits.enabled && params_.walk_emergency;
 }
 
@@ -78,7 +78,7 @@ void StabilityEnvironment::cycle() {
   bool walking = true;
   if (steered_) {
     const walk::SteeringMessage& m = steering_.at(course_time_s_ + 1e-9);
-    command_ = walk::command_from_steering(m, config_.walk.planners.footsteps, planning::step_period_s(config_.walk.planners));
+    command_ = walk::command_from_steering(m, config_.walk.planners.footsteps, step_period_s_);
     walking = m.verb == walk::SteeringVerb::Walk;
   } else {
     command_ = course_.command(world_->truth());
@@ -130,8 +130,8 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   const double dx = now.world_p_torso_m.x() - px, dy = now.world_p_torso_m.y() - py;
   StepResult r;
   if (steered_) {
-    const scenario::Velocity c = scenario::commanded_velocity(command_.step_length_m, command_.step_width_m,
-                                                              command_.step_angle_rad, planning::step_period_s(config_.walk.planners));
+    const scenario::Velocity c =
+        scenario::commanded_velocity(command_.step_length_m, command_.step_width_m, command_.step_angle_rad, step_period_s_);
     r.reward = command_reward(dx, dy, now.yaw_rad(), c.forward_m_s, c.lateral_m_s);
   } else {
     r.reward = stability_reward(dx, dy, now.yaw_rad());

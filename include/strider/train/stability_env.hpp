@@ -100,6 +100,7 @@ class StabilityEnvironment final : public Environment {
   std::optional<policy::Mlp> net_;
   std::unique_ptr<walk::WalkEngine> engine_;
   scenario::StabilityCourse course_;
+  double step_period_s_;          // the walk's, for the steering's commands and their velocity
   scenario::RandomSteering steering_;
   bool steered_ = false;         // this episode follows steering_, not course_
   planning::WalkCommand command_;  // this cycle's

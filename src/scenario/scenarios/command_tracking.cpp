@@ -40,27 +40,23 @@ ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOpt
   auto eps = run_episodes<TrackingEpisode>(n, o, "command-tracking", [&](int e) {
     TrackingEpisode r;
     std::mt19937_64 rng(episode_seed(o, e));
-    for (const SteeringSegment& q : random_steering_sequence(rng, end_s, 2.0 * s, 5.0 * s)) {
-      TrackingSegment g;
-      g.episode = e;
-      g.t0_s = q.t0_s;
-      g.t1_s = q.t1_s;
-      g.message = q.message;
-      r.segments.push_back(g);
-    }
+    const std::vector<SteeringSegment> steering = random_steering_sequence(rng, end_s, 2.0 * s, 5.0 * s);
     auto world = make_world(episode_seed(o, e));
     Episode ep(*world, o.walk, o.policy, e, cycles_for(end_s));
     ep.start(0.0, 0.0, 0.0);
-    std::size_t k = 0;
     while (ep.time_s() < end_s - 1e-9) {
-      while (k + 1 < r.segments.size() && ep.time_s() >= r.segments[k].t1_s - 1e-9) ++k;
-      const walk::SteeringMessage& m = r.segments[k].message;
+      const walk::SteeringMessage& m = segment_at(steering, ep.time_s() + 1e-9).message;
       if (ep.cycle(walk::command_from_steering(m, limits, step_period(o)), m.verb == walk::SteeringVerb::Walk)) break;
     }
     const auto& rows = ep.log().rows();
     r.incidents = incidents_of(rows);
     const std::span<const CycleRow> upright(rows.data(), r.incidents.first_fall);
-    for (TrackingSegment& g : r.segments) {
+    for (const SteeringSegment& q : steering) {
+      TrackingSegment& g = r.segments.emplace_back();
+      g.episode = e;
+      g.t0_s = q.t0_s;
+      g.t1_s = q.t1_s;
+      g.message = q.message;
       const planning::WalkCommand c = walk::command_from_steering(g.message, limits, step_period(o));
       g.commanded = commanded_velocity(c.step_length_m, c.step_width_m, c.step_angle_rad, step_period(o));
       if (g.message.verb == walk::SteeringVerb::Walk)  // the turn asked, not the clamped step angle's
