@@ -178,6 +178,16 @@ void run_course(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& co
   o.lateral_m = rows.back().torso_y_m - rows.front().torso_y_m;
 }
 
+// The stability course after the command course: its path speed, falls and emergencies.
+void run_stability(scenario::ScenarioWorld& world, const walk::WalkEngineConfig& config, double seconds,
+                   std::uint64_t seed, WalkOutcome& o) {
+  const scenario::StabilityRun run = scenario::run_stability_course(world, config, seed, seconds, false);
+  const auto& rows = run.log.rows();
+  o.fell = o.fell || !run.reached_cap() || scenario::first_fall(rows) < rows.size();
+  o.stability_speed_m_s = scenario::path_length_m(rows) / seconds;
+  o.emergencies += scenario::emergency_entries(rows);
+}
+
 double objective_value(const WalkOutcome& o, WalkObjective objective, const CourseWeights& w) {
   double f = 0.0;
   switch (objective) {
@@ -186,7 +196,7 @@ double objective_value(const WalkOutcome& o, WalkObjective objective, const Cour
     case WalkObjective::Turn: f = -std::abs(o.yaw_rad) + std::hypot(o.forward_m, o.lateral_m); break;
     case WalkObjective::Course:
       f = -w.speed * o.course_speed_m_s + w.turn * o.course_turn_error_rad_s + w.lateral * o.course_lateral_error_m_s +
-          w.emergency * o.emergencies;
+          w.emergency * o.emergencies - w.stability * o.stability_speed_m_s;
       break;
   }
   return f + (o.fell ? kFallPenalty : 0.0);
@@ -260,7 +270,8 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
     std::unique_ptr<scenario::ScenarioWorld> world_owner;
     std::optional<ServerLease> lease;
     if (setup.servers.empty()) {
-      world_owner = std::make_unique<scenario::EmbeddedWorld>(setup.robot, in.seed, true);
+      // The server's noise and its two-decimal wire text, as the agent meets them on a server.
+      world_owner = std::make_unique<scenario::EmbeddedWorld>(setup.robot, in.seed, true, scenario::PerceptionPath::Wire);
     } else {
       lease.emplace(*pool);  // a connection failure is the run's error, not the candidate's
       world_owner = std::make_unique<scenario::ServerWorld>(setup.robot, lease->pool.options(lease->index));
@@ -269,6 +280,8 @@ WalkOutcome evaluate_walk_on(const WalkFitnessSetup& setup, const walk::WalkMach
     try {
       if (objective == WalkObjective::Course) {
         run_course(world, config, setup.course.laps, x, y, yaw, o);
+        // The same world, the robot placed anew.
+        if (setup.course.stability_s > 0.0 && !o.fell) run_stability(world, config, setup.course.stability_s, in.seed, o);
       } else {
         const scenario::RunLog log = scenario::run_command_sequence(
             world, config, {{setup.duration_s, config.walk.planners.default_command, true}}, x, y, yaw);
@@ -347,7 +360,7 @@ CourseWeights load_course_weights(const std::string& optimize_file) {
   const auto fail = [&](const std::string& key, const std::string& what) {
     throw std::runtime_error(optimize_file + ": optimize.course" + (key.empty() ? "" : "." + key) + " " + what);
   };
-  if (!course.IsMap()) fail("", "is not a block of keys (speed, turn, lateral, emergency, laps)");
+  if (!course.IsMap()) fail("", "is not a block of keys (speed, turn, lateral, emergency, laps, stability_s, stability)");
   for (const auto& kv : course) {
     const std::string key = kv.first.as<std::string>();
     if (key == "laps") {
@@ -358,8 +371,10 @@ CourseWeights load_course_weights(const std::string& optimize_file) {
       continue;
     }
     double* field = key == "speed" ? &w.speed : key == "turn" ? &w.turn : key == "lateral" ? &w.lateral
-                    : key == "emergency" ? &w.emergency : nullptr;
-    if (field == nullptr) fail(key, "is not a key of it (allowed: speed, turn, lateral, emergency, laps)");
+                    : key == "emergency" ? &w.emergency : key == "stability" ? &w.stability
+                    : key == "stability_s" ? &w.stability_s : nullptr;
+    if (field == nullptr)
+      fail(key, "is not a key of it (allowed: speed, turn, lateral, emergency, laps, stability_s, stability)");
     double v = 0.0;
     try {
       v = kv.second.as<double>();

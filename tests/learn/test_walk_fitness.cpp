@@ -135,6 +135,26 @@ TEST(WalkFitness, TheCommandCourseJudgesTheDefaultWalk) {
   EXPECT_GT(worse.fitness, o.fitness);
 }
 
+// The stability course after the command course: the default walk walks its minute without a
+// fall; its path speed is rewarded with the course's weight, and a walk that falls there scores
+// the fall.
+TEST(WalkFitness, TheStabilityCourseFollowsTheCommandCourse) {
+  WalkFitnessSetup s = setup();
+  s.base_yaml = read_walk_yaml(strider::testing::source_dir() / "params");
+  s.course = {.speed = 1.0, .turn = 2.0, .lateral = 3.0, .emergency = 4.0, .laps = 1, .stability_s = 30.0, .stability = 5.0};
+  const WalkOutcome o = evaluate_walk(s, s.base_yaml, {.names = {}, .values = {}, .seed = 7}, WalkObjective::Course);
+  ASSERT_FALSE(o.rejected);
+  EXPECT_FALSE(o.fell);
+  EXPECT_GT(o.stability_speed_m_s, 0.3);
+  EXPECT_LT(o.stability_speed_m_s, 0.8);
+  EXPECT_DOUBLE_EQ(o.fitness, -o.course_speed_m_s + 2.0 * o.course_turn_error_rad_s + 3.0 * o.course_lateral_error_m_s +
+                                  4.0 * o.emergencies - 5.0 * o.stability_speed_m_s);
+  s.course.stability_s = 0.0;  // off: the command course alone
+  const WalkOutcome alone = evaluate_walk(s, s.base_yaml, {.names = {}, .values = {}, .seed = 7}, WalkObjective::Course);
+  EXPECT_EQ(alone.stability_speed_m_s, 0.0);
+  EXPECT_DOUBLE_EQ(alone.course_speed_m_s, o.course_speed_m_s);
+}
+
 TEST(WalkFitness, CourseWeightsComeFromTheOptimisationFile) {
   const auto dir = strider::testing::source_dir() / "params/optimize";
   const CourseWeights w = load_course_weights((dir / "walk_command_course.yaml").string());
@@ -156,6 +176,10 @@ TEST(WalkFitness, CourseWeightsComeFromTheOptimisationFile) {
   EXPECT_THROW((void)load_course_weights(bad.string()), std::runtime_error);
   std::ofstream(bad) << "optimize:\n  course:\n    laps: 3\n";
   EXPECT_EQ(load_course_weights(bad.string()).laps, 3);
+  const CourseWeights stability = load_course_weights((dir / "walk_stability_course.yaml").string());
+  EXPECT_DOUBLE_EQ(stability.stability_s, 60.0);
+  EXPECT_DOUBLE_EQ(stability.stability, 1.0);
+  EXPECT_DOUBLE_EQ(w.stability_s, 0.0);  // the command course alone
   register_walk_fitnesses(setup());
   const OptimizeConfig c = load_optimize_config((dir / "walk_command_course.yaml").string());
   EXPECT_EQ(c.fitness, "command-course");

@@ -18,14 +18,19 @@
 //                          + turn x (mean |achieved - commanded turn rate|, rad/s)
 //                          + lateral x (|achieved - commanded sideways speed|, m/s)
 //                          + emergency x (entries into the walk's Emergency) + 100 if fallen
-//                    with the weights of the optimisation file's optimize.course block.
+//                          - stability x (path length / stability_s on the stability course,
+//                            m/s, its falls and emergencies counted as above)
+//                    with the weights of the optimisation file's optimize.course block; the
+//                    stability course (scenario/stability_course.hpp, the seed's start) runs
+//                    stability_s seconds after the course (the robot placed anew), unless it fell.
 // A candidate is the base parameter file (params_dir/walk.yaml) with the candidate's values put
 // at their key paths (the names of the optimisation file, e.g. walk.swing.height_m; degrees in
 // _deg keys as in the file); params_dir/walk_machine.yaml is used as it is. A candidate the walk
 // rejects at start-up (its schema, or the engine's checks such as |A_z| (2 pi / T)^2 >= g)
 // scores as a fall with no displacement (100).
 // Repeats: the embedded world is deterministic, so each seeded repeat starts from its own pose
-// (heading uniform in +-5 deg, position in a 0.2 m square) with the server's beam noise on; the
+// (heading uniform in +-5 deg, position in a 0.2 m square) with the server's beam noise on and the
+// agent perceiving the wire text (two decimals, scenario::PerceptionPath::Wire); the
 // fitness is their mean (evaluate_candidates).
 
 #include <cstdint>
@@ -48,6 +53,8 @@ struct CourseWeights {
   double lateral = 1.0;    // per m/s of sideways-speed error
   double emergency = 5.0;  // per Emergency the walk enters
   int laps = 1;            // the course driven this many times in a row (the falls of a longer walk)
+  double stability_s = 0.0;  // then this long on the stability course (0: not), from the repeat's seeded start
+  double stability = 1.0;    // per m/s of its path speed over that time (a reward: subtracted)
 };
 
 // The optimize.course block of an optimisation file, or the defaults where the file has none.
@@ -90,6 +97,7 @@ struct WalkOutcome {
   double course_turn_error_rad_s = 0.0;
   double course_lateral_error_m_s = 0.0;
   int emergencies = 0;
+  double stability_speed_m_s = 0.0;  // path length / stability_s
   double fitness = 0.0;
 };
 

@@ -69,6 +69,7 @@
 #include "strider/planning/dynamics_model.hpp"
 #include "strider/policy/mlp.hpp"
 #include "strider/scenario/run_log.hpp"
+#include "strider/scenario/stability_course.hpp"
 #include "strider/scenario/world.hpp"
 #include "strider/walk/walk_engine.hpp"
 
@@ -152,6 +153,20 @@ struct CommandSegment {
 RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& config,
                             const std::vector<CommandSegment>& segments, double x_m, double y_m,
                             double yaw_rad, const std::optional<policy::Mlp>& policy = std::nullopt);
+
+// One episode of the stability course (stability_course.hpp) with the walk's own course
+// parameters: the course's start for `seed`, the robot placed there, 1 s standing, then the
+// course's command every cycle until the torso is low, a joint freeze, the cap or (end_at_emergency)
+// the walk's Emergency. The log's time starts after the stand; its rows carry `episode`.
+struct StabilityRun {
+  RunLog log;
+  CourseStart start;
+  bool ended_low = false, ended_emergency = false, ended_frozen = false;
+  bool reached_cap() const { return !ended_low && !ended_emergency && !ended_frozen; }
+};
+StabilityRun run_stability_course(ScenarioWorld& world, const walk::WalkEngineConfig& config, std::uint64_t seed,
+                                  double cap_s, bool end_at_emergency,
+                                  const std::optional<policy::Mlp>& policy = std::nullopt, int episode = 0);
 
 // The scenarios of registry.hpp's table, in its order.
 std::vector<std::string> scenario_names();

@@ -7,6 +7,7 @@
 
 #include "strider/common/threads.hpp"
 #include "strider/common/units.hpp"
+#include "strider/walk/state_machine.hpp"
 
 namespace strider::scenario {
 
@@ -143,6 +144,33 @@ RunLog run_command_sequence(ScenarioWorld& world, const walk::WalkEngineConfig& 
       if (ep.cycle(s.command, s.walk)) return std::move(ep.log());
   }
   return std::move(ep.log());
+}
+
+StabilityRun run_stability_course(ScenarioWorld& world, const walk::WalkEngineConfig& config, std::uint64_t seed,
+                                  double cap_s, bool end_at_emergency, const std::optional<policy::Mlp>& policy,
+                                  int episode) {
+  StabilityCourse course(config.walk.planners);
+  StabilityRun r;
+  r.start = course.reset(seed);
+  detail::Episode ep(world, config, policy, episode, detail::cycles_for(cap_s));
+  ep.start(r.start.x_m, r.start.y_m, r.start.yaw_rad);
+  while (ep.time_s() < cap_s) {
+    if (stability_fell(ep.truth()) && ep.time_s() > 0.0) {
+      r.ended_low = true;
+      break;
+    }
+    ep.cycle(course.command(ep.truth()), true);
+    if (end_at_emergency && ep.log().rows().back().walk_state == static_cast<int>(walk::WalkState::Emergency)) {
+      r.ended_emergency = true;
+      break;
+    }
+    if (stability_frozen(ep.truth())) {
+      r.ended_frozen = true;
+      break;
+    }
+  }
+  r.log = std::move(ep.log());
+  return r;
 }
 
 }  // namespace strider::scenario

@@ -55,29 +55,17 @@ ScenarioRun<StabilityFigures> run_stability(const WorldFactory& make_world, cons
   if (!(o.stability_cap_s > 0.0)) throw std::invalid_argument("stability_cap_s must be > 0");
   const double cap_s = o.stability_cap_s * o.time_scale;
   const int n = episodes;
-  const StabilityCourseParams course_params = stability_course_params(o.walk.walk.planners);
   auto eps = run_episodes<StabilityEpisode>(n, o, "stability", [&](int e) {
-    StabilityCourse course(course_params);
     StabilityEpisode r;
-    r.start = course.reset(episode_seed(o, e));
     auto world = make_world(episode_seed(o, e));
-    Episode ep(*world, o.walk, o.policy, e, cycles_for(cap_s));
-    ep.start(r.start.x_m, r.start.y_m, r.start.yaw_rad);
-    while (ep.time_s() < cap_s) {
-      if (stability_fell(ep.truth()) && ep.time_s() > 0.0) { r.ended_low = true; break; }
-      ep.cycle(course.command(ep.truth()), true);
-      if (o.stability_end_at_emergency &&
-          ep.log().rows().back().walk_state == static_cast<int>(walk::WalkState::Emergency)) {
-        r.ended_emergency = true;
-        break;
-      }
-      if (stability_frozen(ep.truth())) {
-        r.ended_frozen = true;
-        break;
-      }
-    }
-    const auto& rows = ep.log().rows();
-    r.length_s = ep.time_s();
+    StabilityRun run = run_stability_course(*world, o.walk, episode_seed(o, e), cap_s, o.stability_end_at_emergency, o.policy, e);
+    r.start = run.start;
+    r.ended_low = run.ended_low;
+    r.ended_emergency = run.ended_emergency;
+    r.ended_frozen = run.ended_frozen;
+    r.log = std::move(run.log);
+    const auto& rows = r.log.rows();
+    r.length_s = rows.empty() ? 0.0 : rows.back().time_s;
     r.speed_m_s = path_length_m(rows) / std::max(r.length_s, kCycle_s);
     r.ret = ppo_return(rows);
     for (const CycleRow& row : rows) {
@@ -87,7 +75,6 @@ ScenarioRun<StabilityFigures> run_stability(const WorldFactory& make_world, cons
                           : 0.0;
       r.emergency_s += row.walk_state == static_cast<int>(walk::WalkState::Emergency) ? kCycle_s : 0.0;
     }
-    r.log = std::move(ep.log());
     return r;
   });
   ScenarioRun<StabilityFigures> run;
