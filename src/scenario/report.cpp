@@ -164,8 +164,10 @@ void write_csv(const RunLog& log, const std::filesystem::path& file) {
       for (double v : {r.torso_x_m, r.torso_y_m, r.torso_z_m, r.torso_yaw_rad, r.torso_tilt_rad,
                        r.com_x_m, r.com_y_m, r.com_z_m})
         std::fprintf(out, ",%.5f", v);
-      std::fprintf(out, ",%d,%zu,%.5f,%.5f,%d\n", r.fallen ? 1 : 0, r.frozen_joints, r.tilt_error_x_rad,
+      std::fprintf(out, ",%d,%zu,%.5f,%.5f,%d", r.fallen ? 1 : 0, r.frozen_joints, r.tilt_error_x_rad,
                    r.tilt_error_y_rad, r.attitude_corrected ? 1 : 0);
+      for (double v : {r.left_foot_x_m, r.left_foot_y_m, r.right_foot_x_m, r.right_foot_y_m}) std::fprintf(out, ",%.5f", v);
+      std::fprintf(out, "\n");
     }
   });
 }

@@ -14,6 +14,7 @@ std::string csv_header() {
   for (const auto& n : kJointNames) h += ",angle_" + std::string(n.label) + "_rad";
   h += ",torso_x_m,torso_y_m,torso_z_m,torso_yaw_rad,torso_tilt_rad,com_x_m,com_y_m,com_z_m,fallen,frozen_joints";
   h += ",tilt_error_x_rad,tilt_error_y_rad,attitude_corrected";
+  h += ",left_foot_x_m,left_foot_y_m,right_foot_x_m,right_foot_y_m";
   return h;
 }
 

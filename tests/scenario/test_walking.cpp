@@ -110,3 +110,30 @@ INSTANTIATE_TEST_SUITE_P(AllModels, WalkingModels,
                              default: return std::string("TwoMass");
                            }
                          });
+
+// The log's true feet: they start beside the torso, one each side, advance with it, and each
+// rests on the ground while it supports (the walk's support foot of the row).
+TEST(Walking, TheLogsTrueFeetWalkWithTheTorso) {
+  EmbeddedWorld world(strider::scenario::testing::nao(), 1, false);
+  const RunOptions o = strider::scenario::testing::short_options(1.0);
+  const RunLog log = run_command_sequence(world, o.walk, {{6.0, {0.05, 0.0, 0.0}, true}}, 0.0, 0.0, 0.0);
+  const auto& rows = log.rows();
+  ASSERT_GT(rows.size(), 250u);
+  ASSERT_EQ(first_fall(rows), rows.size());
+  const CycleRow& a = rows.front();
+  const CycleRow& b = rows.back();
+  EXPECT_GT(a.left_foot_y_m - a.torso_y_m, 0.02);  // the left foot on the left (facing +x)
+  EXPECT_LT(a.right_foot_y_m - a.torso_y_m, -0.02);
+  const double feet_advance = 0.5 * (b.left_foot_x_m + b.right_foot_x_m - a.left_foot_x_m - a.right_foot_x_m);
+  EXPECT_GT(b.torso_x_m - a.torso_x_m, 0.8);
+  EXPECT_NEAR(feet_advance, b.torso_x_m - a.torso_x_m, 0.1);
+  // A support foot moves less than a swing foot, cycle for cycle, over the walk.
+  double support = 0.0, swing = 0.0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double left = std::abs(rows[i].left_foot_x_m - rows[i - 1].left_foot_x_m);
+    const double right = std::abs(rows[i].right_foot_x_m - rows[i - 1].right_foot_x_m);
+    support += rows[i].support_left ? left : right;
+    swing += rows[i].support_left ? right : left;
+  }
+  EXPECT_LT(support, 0.5 * swing);
+}

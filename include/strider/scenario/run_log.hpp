@@ -44,6 +44,9 @@ struct CycleRow {
   // further left than estimated; +y: further forward.
   double tilt_error_x_rad = 0.0, tilt_error_y_rad = 0.0;
   bool attitude_corrected = false;  // EstimatedState::attitude_corrected
+  // Ground truth of the feet bodies' centres (field frame); NaN where the world knows only the
+  // torso (GroundTruth::body_count 0).
+  double left_foot_x_m = 0.0, left_foot_y_m = 0.0, right_foot_x_m = 0.0, right_foot_y_m = 0.0;
 };
 
 class RunLog {

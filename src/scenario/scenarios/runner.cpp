@@ -2,6 +2,7 @@
 #include "scenarios/runner.hpp"
 
 #include <atomic>
+#include <limits>
 #include <chrono>
 #include <mutex>
 
@@ -88,6 +89,14 @@ void Episode::record(const WalkCommand& command, bool walk, const Eigen::Matrix3
   r.tilt_error_x_rad = tilt_error.x();
   r.tilt_error_y_rad = tilt_error.y();
   r.attitude_corrected = tm.estimate.attitude_corrected;
+  const bool has_feet = gt.body_count > 0;
+  const auto foot = [&](robot::BodyId b, int axis) {
+    return has_feet ? gt.world_p_body_m[static_cast<std::size_t>(b)][axis] : std::numeric_limits<double>::quiet_NaN();
+  };
+  r.left_foot_x_m = foot(robot::BodyId::LFoot, 0);
+  r.left_foot_y_m = foot(robot::BodyId::LFoot, 1);
+  r.right_foot_x_m = foot(robot::BodyId::RFoot, 0);
+  r.right_foot_y_m = foot(robot::BodyId::RFoot, 1);
   log_.push(r);
 }
 
