@@ -1,39 +1,40 @@
-# The default walk: the GA-tuned two-mass walk for robot type 0, closed loop, exactly as
-# params/walk_ga_two_mass.yaml (where its history is; a test keeps the two the same). The
-# hand-tuned set is params/walk_hand_tuned.yaml, the paper's params/walk_paper_best.yaml.
+# The default walk: the course-tuned two-mass walk for robot type 0, closed loop, exactly as
+# params/walk_ga_course.yaml (where its history is; a test keeps the two the same). The GA's
+# eq. (10) walk is params/walk_ga_two_mass.yaml, the hand-tuned set params/walk_hand_tuned.yaml,
+# the paper's params/walk_paper_best.yaml.
 # `strider-agent --describe-params` lists every key with its range; every key is required.
 walk:
   model: two_mass
-  single_support_s: 0.10666196219193735
+  single_support_s: 0.10666669139068988
   double_support_s: 0.0
   footstep:
-    nominal_foot_distance_m: 0.1
-    max_step_length_m: 0.082628807249689337   # the tuned step: VX = 1 of the steering
+    nominal_foot_distance_m: 0.1024974154676887
+    max_step_length_m: 0.084040958691018922   # the tuned step: VX = 1 of the steering
     max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
     max_step_width_m: 0.05
     max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 32.0  # step length x (1 - |alpha| / this): 60 deg/s at 0.35 m/s, no fall (docs/walk_tracking.md)
+    turn_shortening_angle_deg: 42.193431779037354  # step length x (1 - |alpha| / this); 32 before the course tuning (docs/walk_tracking.md)
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
-    sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
+    sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
-    height_m: 0.030770951815108652
+    height_m: 0.029719067887524098
   com:
-    height_m: 0.24
-    amplitude_m: 0.00054692943361857142
+    height_m: 0.24009351311610633
+    amplitude_m: 0.00052513196451223253
     phase_deg: 0.0
   torso:
-    inclination_deg: 0.97698868890524526
-    amplitude_deg: -1.0998886901537444
+    inclination_deg: 0.63561912195183479
+    amplitude_deg: -1.1501550813152097
     phase_deg: 90.0
     sway_amplitude_deg: 0.0
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 0.0
+    amplitude_deg: 2.2711940654002887
     phase_deg: 0.0
   command:
-    step_length_m: 0.082628807249689337
+    step_length_m: 0.084040958691018922
     step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
     step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:

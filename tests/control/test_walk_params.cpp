@@ -67,10 +67,15 @@ std::vector<std::string> file_values(const char* name, bool without_step_length 
   return lines;
 }
 
-// The default walk is the GA-tuned walk, value for value (params/walk_ga_two_mass.yaml holds its
-// history and is the name the training scripts use).
-TEST(WalkParams, DefaultFileIsTheGaTunedWalk) {
-  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_two_mass.yaml"));
+// The default walk is the course-tuned walk, value for value (params/walk_ga_course.yaml holds
+// its history).
+TEST(WalkParams, DefaultFileIsTheCourseTunedWalk) {
+  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_course.yaml"));
+}
+
+// Robot type 3 walks the GA's eq. (10) walk, value for value (its file says why).
+TEST(WalkParams, TypeThreeWalksTheEquationTenWalk) {
+  EXPECT_EQ(file_values("walk_type3.yaml"), file_values("walk_ga_two_mass.yaml"));
 }
 
 // Robot type 2's walk is the default walk with a shorter step, every other value the same; it is
