@@ -1,8 +1,8 @@
 # Tuning the walk on what a player asks of it: the command-course fitness (learn/walk_fitness.hpp)
 # steers each candidate through straight walking, turns of 45 and 60 deg/s at full speed and 90
 # deg/s at half speed, and a sideways walk, closed loop (walk_machine.heading), and rewards
-# forward speed against turn and sideways errors, emergencies and falls. Starts from the default
-# walk (params/walk.yaml, the GA's eq. (10) walk) and tunes its timing, step, swing, torso, COM
+# forward speed against turn and sideways errors, emergencies and falls. Its start values are
+# the GA's eq. (10) walk (params/walk_ga_two_mass.yaml) and it tunes its timing, step, swing, torso, COM
 # height and the turn shortening; the command's trims are the heading tracker's, not tuned.
 #   strider-optimize --config params/optimize/walk_command_course.yaml --out runs/optimize/course
 optimize:

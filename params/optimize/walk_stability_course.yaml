@@ -1,8 +1,10 @@
 # Tuning the walk on the command course and then a minute of the stability course
 # (learn/walk_fitness.hpp, command-course with optimize.course.stability_s): the course's turns,
 # sideways walk and changes of command, then the paper's stability course from each repeat's own
-# start, with falls at 100. Starts from the default walk (params/walk.yaml) and tunes its timing
-# (double support too), step, swing, torso, COM height, arm swing and the turn shortening.
+# start, with falls at 100. Its start values are the eq. (10) walk (params/walk_ga_two_mass.yaml), from
+# which it made the default walk (params/walk_ga_course.yaml, 17 min on 2 threads, over the
+# base file of the time: params/walk.yaml was the eq. (10) walk then); it tunes the
+# timing (double support too), step, swing, torso, COM height, arm swing and the turn shortening.
 #   strider-optimize --config params/optimize/walk_stability_course.yaml --out runs/optimize/stability-course
 optimize:
   method: ga

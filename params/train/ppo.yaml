@@ -8,9 +8,10 @@
 #   difference was the last observation of the episodes that end at an Emergency;
 # - at 0.02 (this file) 31.29 s; the exploration std ended at 0.29 (0.16 at 0.05).
 # The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/ on the
-# default walk (closed loop), trained on the course and on random commands: 2.46M steps in 1083 s
-# on 2 cores, its best evaluation at update 160 (0.66M steps, 341 s); the runs and their
-# results: docs/residual_policies.md.
+# default walk (the course-tuned walk, closed loop), trained on the course and on random
+# commands: 0.82M steps in 202 s on 2 cores, its best evaluation at update 120 (0.49M steps,
+# 131 s); on the walk before, 2.46M steps peaked at 0.66M; the runs and their results:
+# docs/residual_policies.md.
 # scripts/train.sh runs this stage on the default walk, then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
@@ -33,7 +34,7 @@ ppo:
   target_kl: 0.02           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 2457600     # 60 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 819200      # 20 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10

@@ -8,8 +8,8 @@
 # target_kl 0.01 (this file), 25.82 s at 0.02 and 22.69 s at 0.05; later evaluations of a run
 # fell below its first ones, so the stage is short.
 # The shipped policy (params/policy/stability_two_mass.policy) is this file's best/ from stage 1's
-# best/ on the default walk: 0.49M steps in 256 s on 2 cores, its best evaluation at update 40
-# (0.16M steps, 55 s); docs/residual_policies.md.
+# best/ on the default walk (the course-tuned walk): 0.25M steps in 58 s on 2 cores, its best
+# evaluation at update 40 (0.16M steps, 38 s); docs/residual_policies.md.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)
@@ -31,7 +31,7 @@ ppo:
   target_kl: 0.01           # 0: every epoch runs (the paper); > 0: an update stops once the KL passes 1.5 x this
 run:
   seed: 1
-  total_steps: 491520      # 12 checkpoint intervals of 10 updates x 4096 steps
+  total_steps: 245760      # 6 checkpoint intervals of 10 updates x 4096 steps
   environments: 8
   threads: 2
   checkpoint_every_updates: 10
