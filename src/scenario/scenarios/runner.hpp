@@ -109,9 +109,9 @@ MeanSd mean_sd_of(const std::vector<E>& episodes, double E::*field, bool E::*onl
   return mean_sd(v);
 }
 
-// How many episodes have the flag set.
-template <typename E>
-int count_of(const std::vector<E>& episodes, bool E::*flag) {
+// How many episodes have the flag set (a flag of E or of a base of E).
+template <typename E, typename Owner>
+int count_of(const std::vector<E>& episodes, bool Owner::*flag) {
   return static_cast<int>(std::count_if(episodes.begin(), episodes.end(), [&](const E& e) { return e.*flag; }));
 }
 

@@ -17,15 +17,10 @@ constexpr double kEndRateBin_s = 10.0;
 constexpr double kEndRateEarly_s = 20.0;
 constexpr double kEndRateLate_s = 30.0;
 
-struct StabilityEpisode {
-  RunLog log;
-  CourseStart start;
+// The course's run (its log, start and end) with the figures taken from its log.
+struct StabilityEpisode : StabilityRun {
   double length_s = 0, speed_m_s = 0, ret = 0;
   double stepping_s = 0, emergency_s = 0;  // time in the walk's single/double support, Emergency
-  bool ended_low = false;
-  bool ended_emergency = false;  // RunOptions::stability_end_at_emergency only
-  bool ended_frozen = false;     // the server's self-collision freeze stopped joints
-  bool reached_cap() const { return !ended_low && !ended_emergency && !ended_frozen; }
 };
 
 }  // namespace
@@ -58,12 +53,8 @@ ScenarioRun<StabilityFigures> run_stability(const WorldFactory& make_world, cons
   auto eps = run_episodes<StabilityEpisode>(n, o, "stability", [&](int e) {
     StabilityEpisode r;
     auto world = make_world(episode_seed(o, e));
-    StabilityRun run = run_stability_course(*world, o.walk, episode_seed(o, e), cap_s, o.stability_end_at_emergency, o.policy, e);
-    r.start = run.start;
-    r.ended_low = run.ended_low;
-    r.ended_emergency = run.ended_emergency;
-    r.ended_frozen = run.ended_frozen;
-    r.log = std::move(run.log);
+    static_cast<StabilityRun&>(r) =
+        run_stability_course(*world, o.walk, episode_seed(o, e), cap_s, o.stability_end_at_emergency, o.policy, e);
     const auto& rows = r.log.rows();
     r.length_s = rows.empty() ? 0.0 : rows.back().time_s;
     r.speed_m_s = path_length_m(rows) / std::max(r.length_s, kCycle_s);
