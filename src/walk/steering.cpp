@@ -65,6 +65,24 @@ SteeringParse parse_steering_datagram(std::string_view datagram) {
   } else if (fields[0] == "stop") {
     out.message.verb = SteeringVerb::Stop;
     numbers_required = 0;
+  } else if (fields[0] == "fall") {
+    out.message.verb = SteeringVerb::Fall;
+    if (n < 2) {
+      out.error = SteeringError::MissingField;
+      return out;
+    }
+    const std::string_view d = fields[1];
+    if (d == "front") out.message.fall = FallSide::Front;
+    else if (d == "back") out.message.fall = FallSide::Back;
+    else if (d == "left") out.message.fall = FallSide::Left;
+    else if (d == "right") out.message.fall = FallSide::Right;
+    else {
+      out.error = SteeringError::BadDirection;
+      return out;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) fields[i] = fields[i + 1];  // the rest: [GAME_TIME]
+    --n;
+    numbers_required = 0;
   } else {
     out.error = SteeringError::UnknownVerb;
     return out;
@@ -116,6 +134,11 @@ void SteeringInbox::receive(std::string_view datagram) {
   if (latest_ && latest_->game_time_s && p.message.game_time_s &&
       *p.message.game_time_s < *latest_->game_time_s) {
     ++stale_;
+    return;
+  }
+  if (p.message.verb == SteeringVerb::Fall) {
+    fall_ = p.message.fall;
+    ++accepted_;
     return;
   }
   latest_ = p.message;

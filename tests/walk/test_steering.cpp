@@ -54,6 +54,13 @@ TEST(SteeringParser, MalformedMessagesGiveTheirError) {
       {"walk 0 -1.01 0", SteeringError::OutOfRange},
       {"walk 0 0 0 -1", SteeringError::OutOfRange},
       {"walk 0 0 0\n walk 1 0 0", SteeringError::BadCharacter},
+      {"fall", SteeringError::MissingField},
+      {"fall up", SteeringError::BadDirection},
+      {"fall Front", SteeringError::BadDirection},
+      {"fall 1", SteeringError::BadDirection},
+      {"fall front 1 2", SteeringError::TooManyFields},
+      {"fall front -1", SteeringError::OutOfRange},
+      {"fall front x", SteeringError::BadNumber},
       {std::string("walk 0 0\0 0", 11), SteeringError::BadCharacter},
   };
   for (const auto& [text, error] : cases) {
@@ -80,6 +87,34 @@ TEST(SteeringInbox, LatestWinsMalformedCountedStaleDropped) {
   EXPECT_EQ(inbox.latest()->verb, SteeringVerb::Stop);
   EXPECT_EQ(inbox.accepted(), 4u);
   EXPECT_EQ(inbox.malformed(), 1u);
+}
+
+TEST(SteeringParser, FallTakesADirectionAndAnOptionalGameTime) {
+  const std::pair<std::string, FallSide> cases[] = {
+      {"fall front", FallSide::Front}, {"fall back\n", FallSide::Back},
+      {"fall\tleft", FallSide::Left}, {"fall right 7.5", FallSide::Right}};
+  for (const auto& [text, side] : cases) {
+    const SteeringParse p = parse_steering_datagram(text);
+    ASSERT_TRUE(p.ok()) << text;
+    EXPECT_EQ(p.message.verb, SteeringVerb::Fall);
+    EXPECT_EQ(p.message.fall, side) << text;
+  }
+  EXPECT_EQ(parse_steering_datagram("fall right 7.5").message.game_time_s, 7.5);
+  EXPECT_FALSE(parse_steering_datagram("fall right").message.game_time_s.has_value());
+}
+
+TEST(SteeringInbox, AFallIsHandedOutOnceAndLeavesTheWalkRequestAsItWas) {
+  SteeringInbox inbox;
+  inbox.receive("walk 0.5 0 0");
+  inbox.receive("fall back");
+  EXPECT_EQ(inbox.latest()->verb, SteeringVerb::Walk);
+  EXPECT_EQ(inbox.latest()->vx_fraction, 0.5);
+  EXPECT_EQ(inbox.take_fall(), FallSide::Back);
+  EXPECT_FALSE(inbox.take_fall().has_value());
+  inbox.receive("fall left");
+  inbox.receive("fall right");  // the later one wins
+  EXPECT_EQ(inbox.take_fall(), FallSide::Right);
+  EXPECT_EQ(inbox.accepted(), 4u);
 }
 
 }  // namespace

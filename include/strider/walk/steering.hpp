@@ -7,12 +7,16 @@
 // "\r\n" is allowed; nothing else may follow):
 //   walk VX VY TURN_RATE [GAME_TIME]
 //   stop [GAME_TIME]
+//   fall DIRECTION [GAME_TIME]
 //   VX, VY     in [-1, 1]: fractions of the largest step forward / to the left
 //   TURN_RATE  rad/s, counter-clockwise positive, finite
 //   GAME_TIME  s, finite, >= 0: the sender's clock, used only to drop datagrams that arrive out
 //              of order (see SteeringInbox)
 // Numbers are decimal (std::from_chars syntax, optional leading '+'); inf and nan are refused.
 // "stop" is Strider's extension: it asks the walk to finish the current step and stand (Idle).
+// "fall" (Strider's too) asks for a deliberate fall, DIRECTION one of front, back, left, right:
+// get-up trials (motion/motion_stage.hpp). It is an event, not a walk request: the inbox hands it
+// out once (take_fall) and the held walk request stays as it was.
 
 #include <cstdint>
 #include <optional>
@@ -20,7 +24,8 @@
 
 namespace strider::walk {
 
-enum class SteeringVerb : std::uint8_t { Walk, Stop };
+enum class SteeringVerb : std::uint8_t { Walk, Stop, Fall };
+enum class FallSide : std::uint8_t { Front, Back, Left, Right };
 
 struct SteeringMessage {
   SteeringVerb verb = SteeringVerb::Stop;
@@ -28,6 +33,7 @@ struct SteeringMessage {
   double vy_fraction = 0.0;
   double turn_rate_rad_s = 0.0;
   std::optional<double> game_time_s;
+  FallSide fall = FallSide::Front;  // Fall only
 
   friend bool operator==(const SteeringMessage&, const SteeringMessage&) = default;
 };
@@ -35,7 +41,8 @@ struct SteeringMessage {
 enum class SteeringError : std::uint8_t {
   None,
   Empty,          // nothing but white space
-  UnknownVerb,    // the first word is not walk or stop
+  UnknownVerb,    // the first word is not walk, stop or fall
+  BadDirection,   // fall's direction is not front, back, left or right
   MissingField,   // fewer numbers than the verb needs
   BadNumber,      // a field is not a finite decimal number
   OutOfRange,     // |VX| or |VY| > 1, or GAME_TIME < 0
@@ -59,6 +66,12 @@ class SteeringInbox {
   void receive(std::string_view datagram);
 
   const std::optional<SteeringMessage>& latest() const { return latest_; }
+  // The fall asked for since the last call, if any (a later one replaces an earlier one).
+  std::optional<FallSide> take_fall() {
+    const std::optional<FallSide> f = fall_;
+    fall_.reset();
+    return f;
+  }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t malformed() const { return malformed_; }
   std::uint64_t stale() const { return stale_; }
@@ -66,6 +79,7 @@ class SteeringInbox {
 
  private:
   std::optional<SteeringMessage> latest_;
+  std::optional<FallSide> fall_;
   std::uint64_t accepted_ = 0;
   std::uint64_t malformed_ = 0;
   std::uint64_t stale_ = 0;

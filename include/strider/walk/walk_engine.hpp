@@ -148,6 +148,7 @@ class WalkEngine {
   const protocol::EffectorCommand& tick(const protocol::Perception& perception);
 
   const WalkTelemetry& telemetry() const { return telemetry_; }
+  const WalkEngineConfig& config() const { return config_; }
   const planning::FeetState& feet() const { return planner_.feet; }
   // The residual policy the tick runs (a trainer swaps its network and sets its exploration
   // between ticks).

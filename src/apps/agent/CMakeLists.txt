@@ -4,7 +4,7 @@ add_library(strider_agent_core STATIC agent_config.cpp walk_flag.cpp agent_tick.
 add_library(strider::agent_core ALIAS strider_agent_core)
 target_include_directories(strider_agent_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strider_agent_core PUBLIC strider::common strider::protocol strider::net strider::robot
-                                                strider::policy strider::walk)
+                                                strider::policy strider::walk strider::motion)
 
 add_executable(strider-agent main.cpp)
 target_link_libraries(strider-agent PRIVATE strider::agent_core Boost::program_options)

@@ -133,6 +133,11 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     const walk::WalkTelemetry& tm = tick.engine().telemetry();
     summary.walk_state = tm.phase.state;
     summary.steps = tm.phase.steps;
+    const motion::MotionTelemetry& m = tick.motion().telemetry();
+    summary.motion = m.kind;
+    summary.falls = m.falls;
+    summary.get_ups = m.get_ups;
+    summary.stood_up = m.stood_up;
     if (interrupted(stop)) summary.signal = static_cast<int>(*stop.interrupt);
     return summary;
   };

@@ -11,6 +11,7 @@
 
 #include "agent_config.hpp"
 #include "agent_tick.hpp"
+#include "strider/motion/motion_stage.hpp"
 #include "strider/walk/state_machine.hpp"
 
 namespace strider::agent {
@@ -63,6 +64,12 @@ struct SessionSummary {
   std::uint64_t emergencies = 0;
   walk::EmergencyCause last_emergency_cause = walk::EmergencyCause::None;
   double last_emergency_time_s = 0.0;  // server time of its first cycle (when emergencies > 0)
+  // The motion stage at the end: what it was doing, the falls it found, the get-ups it began
+  // and the hand-backs to the walk (motion/motion_stage.hpp).
+  motion::MotionKind motion = motion::MotionKind::Walk;
+  std::uint64_t falls = 0;
+  std::uint64_t get_ups = 0;
+  std::uint64_t stood_up = 0;
   std::optional<int> signal;     // the signal that ended the session, if one did
   std::optional<int> unum;       // the player number the server gave, once it did
   // Cycles the agent did not answer in time, once numbered: the gaps of more than a cycle between

@@ -24,8 +24,11 @@ bool walk_allowed(PlayMode mode) {
 
 AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                      policy::ResidualPolicy policy, std::optional<walk::SteeringMessage> fixed,
-                     net::UdpCommandListener* steering)
+                     net::UdpCommandListener* steering, motion::GetUpMotions motions,
+                     const motion::MotionParams& motion_params)
     : engine_(model, config, std::move(policy)),
+      initial_engine_(engine_),
+      motion_(model, std::move(motions), motion_params, config.machine.servo),
       footstep_limits_(config.walk.planners.footsteps),
       step_period_s_(planning::step_period_s(config.walk.planners)),
       fixed_(fixed),
@@ -43,6 +46,8 @@ void AgentTick::drain_steering() {
     }
     inbox_.receive(d->text);
   }
+  if (const std::optional<walk::FallSide> f = inbox_.take_fall())
+    motion_.request_fall(static_cast<motion::FallDirection>(static_cast<int>(*f)));
 }
 
 void AgentTick::update_request() {
@@ -59,8 +64,12 @@ const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& per
   drain_steering();
   update_request();
   allowed_ = walk_allowed(mode);
-  engine_.set_command(request_.command, request_.walk && allowed_);
-  return engine_.tick(perception);
+  const bool walk = request_.walk && allowed_;
+  engine_.set_command(request_.command, walk);
+  return motion_.step(perception, engine_, [&] {
+    engine_ = initial_engine_;
+    engine_.set_command(request_.command, walk);
+  });
 }
 
 }  // namespace strider::agent

@@ -2,7 +2,9 @@
 // The agent's tick: Perception (+ the play mode) -> EffectorCommand, one call per 20 ms cycle.
 // It reads top to bottom like the cycle it runs:
 //   drain the steering socket (if any) -> the walk request -> gate it by the play mode
-//   -> the walking engine (estimate, state machine, planners, LQG, IK, policy, servo).
+//   -> the motion stage (motion/motion_stage.hpp): the walking engine (estimate, state machine,
+//      planners, LQG, IK, policy, servo) while the robot is up; fall detection, get-up and the
+//      walk's restart when it is down; the deliberate falls the `fall` datagram asks for.
 //
 // The walk request, in this order of precedence:
 //   1. the latest well-formed steering datagram (walk/steering.hpp), once one has arrived:
@@ -21,6 +23,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "strider/motion/motion_stage.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/footstep_planner.hpp"
 #include "strider/policy/residual_policy.hpp"
@@ -48,7 +51,8 @@ class AgentTick {
   // `fixed` is the --walk command (nullopt: stand until steered). `steering` may be null (no
   // socket); it must outlive the tick. Throws what WalkEngine's constructor throws.
   AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config, policy::ResidualPolicy policy,
-            std::optional<walk::SteeringMessage> fixed, net::UdpCommandListener* steering);
+            std::optional<walk::SteeringMessage> fixed, net::UdpCommandListener* steering,
+            motion::GetUpMotions motions, const motion::MotionParams& motion_params = {});
 
   // One cycle. No heap allocation.
   const protocol::EffectorCommand& step(const protocol::Perception& perception, protocol::PlayMode mode);
@@ -63,12 +67,15 @@ class AgentTick {
   std::uint64_t steering_malformed() const { return inbox_.malformed() + oversized_; }
 
   const walk::WalkEngine& engine() const { return engine_; }
+  const motion::MotionStage& motion() const { return motion_; }
 
  private:
   void drain_steering();
   void update_request();
 
   walk::WalkEngine engine_;
+  walk::WalkEngine initial_engine_;  // the engine as built: a get-up restarts the walk from it
+  motion::MotionStage motion_;
   planning::FootstepParams footstep_limits_;
   double step_period_s_ = 0.0;
   std::optional<walk::SteeringMessage> fixed_;

@@ -24,6 +24,7 @@
 #include "strider/common/units.hpp"
 #include "strider/control/dare.hpp"
 #include "strider/control/walk_params.hpp"
+#include "strider/motion/motion_stage.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -213,7 +214,8 @@ int run(int argc, char** argv) {
   }
   agent::AgentTick tick = [&] {
     try {
-      return agent::AgentTick(model, walk_config, std::move(policy), fixed, listener ? &*listener : nullptr);
+      return agent::AgentTick(model, walk_config, std::move(policy), fixed, listener ? &*listener : nullptr,
+                              motion::load_get_up_motions(params_dir, model));
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());  // inconsistent walk parameters
     }
@@ -234,13 +236,15 @@ int run(int argc, char** argv) {
                "strider-agent: %sdone after %lld cycles (%lld perceptions failed to decode, %zu skipped, "
                "%lld passed over in the sync catch-up); "
                "last perception: torso tilt %.1f deg, foot force %.1f N; walk: %s, %llu steps, %llu emergencies%s; "
-               "steering: %s; player %s, %lld late cycles, answer after %.2f / %.2f / %.2f ms (median / 99th "
+               "motion: %s, %llu falls, %llu get-ups, %llu stood up; steering: %s; player %s, %lld late cycles, answer after %.2f / %.2f / %.2f ms (median / 99th "
                "percentile / max)\n",
                why.c_str(), static_cast<long long>(s.cycles), static_cast<long long>(s.decode_failures),
                s.frames_skipped, static_cast<long long>(s.sync_passed_over), rad_to_deg(s.torso_tilt_rad),
                s.foot_force_z_n,
                std::string(walk::state_name(s.walk_state)).c_str(), static_cast<unsigned long long>(s.steps),
-               static_cast<unsigned long long>(s.emergencies), emergency.c_str(), steering.c_str(),
+               static_cast<unsigned long long>(s.emergencies), emergency.c_str(),
+               std::string(motion::motion_name(s.motion)).c_str(), static_cast<unsigned long long>(s.falls),
+               static_cast<unsigned long long>(s.get_ups), static_cast<unsigned long long>(s.stood_up), steering.c_str(),
                s.unum ? std::to_string(*s.unum).c_str() : "unnumbered", static_cast<long long>(s.late_cycles),
                1e3 * s.think.quantile_s(0.5), 1e3 * s.think.quantile_s(0.99), 1e3 * s.think.max_s());
   return 0;

@@ -30,6 +30,7 @@
 #include <string>
 
 #include "strider/learn/fitness.hpp"
+#include "strider/learn/get_up_fitness.hpp"
 #include "strider/learn/optimizer.hpp"
 #include "strider/learn/walk_fitness.hpp"
 #include "strider/ranks/ranks.hpp"
@@ -98,8 +99,10 @@ int main(int argc, char** argv) {
     std::string base = read_walk_yaml(params_dir);
     if (!model.empty()) base = with_walk_model(base, model);
     const auto server_list = servers.empty() ? std::vector<strider::scenario::ServerWorldOptions>{} : parse_server_list(servers);
+    const strider::robot::RobotModel robot = strider::robot::load_robot_model(robots, std::stoi(robot_type));
+    register_get_up_fitnesses({.params_dir = params_dir, .robot = robot});
     register_walk_fitnesses({.params_dir = params_dir,
-                             .robot = strider::robot::load_robot_model(robots, std::stoi(robot_type)),
+                             .robot = robot,
                              .base_yaml = base,
                              .servers = server_list,
                              .course = load_course_weights(config_path)});
@@ -125,6 +128,17 @@ int main(int argc, char** argv) {
     if (processes.size() > 1) std::cout << "evaluated on " << processes.size() << " MPI ranks\n";
     write_file(dir / "best.yaml", best_parameters_yaml(config, result));
     write_file(dir / "fitness.csv", fitness_csv(result));
+    if (is_get_up_fitness(config.fitness)) {
+      // The complete motion files of the best candidate, loadable as they are.
+      std::vector<std::string> names;
+      for (const auto& p : config.parameters) names.push_back(p.name);
+      std::filesystem::create_directories(dir / "motion");
+      for (const auto& [stem, text] : overlay_motion_parameters(params_dir, names, result.best_x)) {
+        write_file(dir / "motion" / (stem + ".yaml"), "# strider-optimize --config " + config_path + ": fitness " +
+                                                          config.fitness + " = " + std::to_string(result.best_f) + "\n" + text);
+      }
+      std::cout << "wrote " << (dir / "motion").string() << "/ (the motion files)\n";
+    }
     if (is_walk_fitness(config.fitness)) {
       // The complete walk parameter file of the best candidate, loadable as it is.
       std::vector<std::string> names;

@@ -29,6 +29,7 @@
 #include "loopback_udp.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
+#include "strider/motion/motion_stage.hpp"
 #include "strider/net/frame_server.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -122,7 +123,8 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
   // (the recorded game is in BeforeKickOff, so with --walk the engine still stands).
   const robot::RobotModel model = nao();
   agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(),
-                             walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr);
+                             walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr,
+                             motion::load_get_up_motions(source("params"), model));
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
 
@@ -201,7 +203,7 @@ TEST(Agent, SyncModeAnswersOnlyTheNewestOfTheServersFirstPerceptions) {
   ASSERT_GT(config.server.sync_catch_up_s, 0.0);
   const robot::RobotModel model = nao();
   agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(), std::nullopt,
-                             nullptr);  // the process's own: the shipped parameters
+                             nullptr, motion::load_get_up_motions(source("params"), model));  // the process's own: the shipped parameters
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   const auto expect_engine_command = [&](const std::string& reply, std::size_t line) {
@@ -304,7 +306,7 @@ TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   const std::string err = agent.err();
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_TRUE(err.starts_with("strider-agent: stopped by SIGTERM, done after 4 cycles")) << err;
-  EXPECT_NE(err.find("walk: Idle, 0 steps, 0 emergencies; steering: 0 accepted, 0 malformed, 0 stale"), std::string::npos)
+  EXPECT_NE(err.find("walk: Idle, 0 steps, 0 emergencies; motion: walk, 0 falls, 0 get-ups, 0 stood up; steering: 0 accepted, 0 malformed, 0 stale"), std::string::npos)
       << err;
   EXPECT_NE(agent.out().find("strider-agent: steering on udp 127.0.0.1:"), std::string::npos) << agent.out();
 }
@@ -476,7 +478,7 @@ TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
   const auto before = static_cast<std::size_t>(std::lround(config.machine.startup_s / kCycle_s)) + 10;
   ASSERT_LT(before, lines.size());
   const walk::SteeringMessage half{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt};
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), half, nullptr);
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), half, nullptr, motion::load_get_up_motions(source("params"), model));
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   for (std::size_t k = 0; k < before; ++k) {
@@ -497,7 +499,7 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   const walk::WalkEngineConfig config = walk_config(true);
   net::UdpCommandListener listener({"127.0.0.1", 0});
   const walk::SteeringMessage slow{walk::SteeringVerb::Walk, 0.2, 0.0, 0.0, std::nullopt};
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), slow, &listener);
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), slow, &listener, motion::load_get_up_motions(source("params"), model));
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   std::size_t k = 0;
@@ -623,7 +625,8 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   const robot::RobotModel model = nao();
   net::UdpCommandListener listener({"127.0.0.1", 0});
   agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(),
-                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, &listener);
+                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, &listener,
+                        motion::load_get_up_motions(source("params"), model));
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;

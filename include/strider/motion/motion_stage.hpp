@@ -1,0 +1,154 @@
+#pragma once
+// The motion stage: the one place that decides which motion drives the joints each cycle
+// (DESIGN.md, "The player around the walk"), as B-Human's MotionCombinator does:
+//
+//   Walk      the walking engine (walk/walk_engine.hpp) and its own servo;
+//   Fall      a deliberate fall in a chosen direction (the `fall` steering verb: get-up trials);
+//   Fallen    the robot is down: joints relaxed towards a lying pose until it has settled;
+//   GetUp     the get-up motion for the side it lies on; once it is over and the torso stands
+//             upright, the walk restarts from Idle (its gentle start-up servo takes the robot
+//             from the motion's last pose into its stance) and takes over.
+//
+// Fall detection: the accelerometer, low-passed, gives the direction of "up" in the torso frame
+// (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
+// fallen_tilt_deg from the torso's z axis; it lies on its front when up points along -x (the
+// back faces the sky), on its back along +x, on a side along -+y. A robot on its side first plays
+// the side motion (a roll onto its front), then the front get-up. A get-up that ends with the
+// robot still down is tried again, up to max_attempts times in a row.
+//
+// The tick allocates nothing: the motions are loaded at construction.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include "strider/control/joint_servo.hpp"
+#include "strider/motion/keyframes.hpp"
+#include "strider/protocol/effector_command.hpp"
+#include "strider/protocol/perception.hpp"
+#include "strider/robot/robot_model.hpp"
+#include "strider/walk/walk_engine.hpp"
+
+namespace strider::motion {
+
+enum class MotionKind : std::uint8_t { Walk, Fall, Fallen, GetUp };
+std::string_view motion_name(MotionKind k);
+
+enum class LyingOn : std::uint8_t { None, Front, Back, Left, Right };
+std::string_view lying_name(LyingOn l);
+
+// The deliberate falls the `fall` steering verb asks for.
+enum class FallDirection : std::uint8_t { Front, Back, Left, Right };
+
+struct FallDetectorParams {
+  double accel_time_constant_s = 0.1;  // low-pass on the accelerometer
+  double fallen_tilt_rad = 1.0;        // down: "up" this far from the torso's z axis (57 deg)
+  double settled_rate_rad_s = 1.0;     // settled: gyro below this ...
+  double settled_time_s = 0.3;         // ... for this long
+};
+
+// The accelerometer's low-passed "up" direction and what it says about the robot's posture.
+class FallDetector {
+ public:
+  explicit FallDetector(const FallDetectorParams& p = {}) : p_(p) {}
+  void reset() { has_up_ = false; settled_s_ = 0.0; }
+  void update(const protocol::Perception& perception, double dt_s);
+  double tilt_rad() const;          // angle between up and the torso's z axis
+  bool down() const { return tilt_rad() > p_.fallen_tilt_rad; }
+  bool settled() const { return settled_s_ >= p_.settled_time_s; }
+  LyingOn lying_on() const;         // None unless down()
+  const Eigen::Vector3d& up() const { return up_; }
+
+ private:
+  FallDetectorParams p_;
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ();
+  bool has_up_ = false;
+  double settled_s_ = 0.0;
+};
+
+struct GetUpMotions {
+  KeyframeMotion front;   // lying face down -> crouching on its feet
+  KeyframeMotion back;    // lying face up -> crouching on its feet
+  KeyframeMotion side;    // lying on the left side -> on its front (mirrored for the right side)
+  KeyframeMotion side_right;  // side, mirrored (built by load_get_up_motions)
+  std::array<KeyframeMotion, 4> falls;  // indexed by FallDirection
+};
+
+struct MotionParams {
+  FallDetectorParams fall;
+  int max_attempts = 5;             // get-ups in a row before the robot stays down
+  double fallen_timeout_s = 2.0;    // start the get-up after this even if never settled
+  double upright_tilt_rad = 0.35;   // after a get-up: upright enough to hand over to the walk
+  double rise_s = 1.2;              // the walk's start-up settling before it may step again
+  double limp_gain_per_s = 5.0;     // the servo's gain while falling and lying
+};
+
+// Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left}.yaml
+// (fall_right mirrors fall_left); params::Error names a bad file.
+GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model);
+
+// The mirror image of a motion (left and right joints swapped, roll and yaw signs flipped).
+KeyframeMotion mirrored(const KeyframeMotion& m);
+
+struct MotionTelemetry {
+  MotionKind kind = MotionKind::Walk;
+  LyingOn lying = LyingOn::None;
+  double tilt_rad = 0.0;
+  double in_kind_s = 0.0;           // time since this kind began
+  std::uint64_t falls = 0;          // times the robot was found down
+  std::uint64_t get_ups = 0;        // get-up motions begun
+  std::uint64_t stood_up = 0;       // hand-backs to the walk
+  double last_get_up_s = 0.0;       // duration of the last successful get-up (down -> walk)
+};
+
+class MotionStage {
+ public:
+  MotionStage(const robot::RobotModel& model, GetUpMotions motions, const MotionParams& params,
+              const control::JointServoParams& servo);
+
+  // Ask for a deliberate fall (takes effect while walking or standing).
+  void request_fall(FallDirection d);
+
+  // One cycle: the walk runs (and is listened to) only while kind() is Walk; `restart_walk` is
+  // called (once) when the walk must start afresh after a get-up.
+  template <typename RestartWalk>
+  const protocol::EffectorCommand& step(const protocol::Perception& perception, walk::WalkEngine& walk,
+                                        RestartWalk&& restart_walk) {
+    if (decide(perception)) restart_walk();
+    if (telemetry_.kind == MotionKind::Walk) {
+      command_ = walk.tick(perception);
+      last_speed_ = command_.hinge_speed_rad_s;
+      return command_;
+    }
+    return play(perception);
+  }
+
+  const MotionTelemetry& telemetry() const { return telemetry_; }
+  const FallDetector& detector() const { return detector_; }
+
+ private:
+  bool decide(const protocol::Perception& perception);  // true: restart the walk now
+  const protocol::EffectorCommand& play(const protocol::Perception& perception);
+  void begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception);
+
+  GetUpMotions motions_;
+  MotionParams params_;
+  control::JointServoParams servo_params_;
+  control::JointServoLimits limits_;
+  FallDetector detector_;
+  KeyframePlayer player_;
+  const KeyframeMotion* chain_next_ = nullptr;  // the front get-up after a side roll
+  bool fall_requested_ = false;
+  FallDirection fall_direction_ = FallDirection::Front;
+  int attempts_ = 0;
+  double down_since_s_ = 0.0;       // time since the robot was found down (for last_get_up_s)
+  bool counting_down_ = false;
+  MotionTelemetry telemetry_;
+  JointArray<double> last_speed_{};
+  protocol::EffectorCommand command_;
+};
+
+}  // namespace strider::motion

@@ -1,0 +1,232 @@
+#include "strider/motion/motion_stage.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "strider/common/units.hpp"
+
+namespace strider::motion {
+
+std::string_view motion_name(MotionKind k) {
+  switch (k) {
+    case MotionKind::Walk: return "walk";
+    case MotionKind::Fall: return "fall";
+    case MotionKind::Fallen: return "fallen";
+    case MotionKind::GetUp: return "get_up";
+  }
+  return "?";
+}
+
+std::string_view lying_name(LyingOn l) {
+  switch (l) {
+    case LyingOn::None: return "none";
+    case LyingOn::Front: return "front";
+    case LyingOn::Back: return "back";
+    case LyingOn::Left: return "left";
+    case LyingOn::Right: return "right";
+  }
+  return "?";
+}
+
+// ---- Fall detector -------------------------------------------------------------------------
+
+void FallDetector::update(const protocol::Perception& perception, double dt_s) {
+  if (perception.has_accel && perception.accel_m_s2.allFinite() && perception.accel_m_s2.norm() > 1e-6) {
+    const Eigen::Vector3d a = perception.accel_m_s2;
+    if (!has_up_) {
+      up_ = a;
+      has_up_ = true;
+    } else {
+      const double k = std::clamp(dt_s / std::max(p_.accel_time_constant_s, dt_s), 0.0, 1.0);
+      up_ += k * (a - up_);
+    }
+  }
+  const bool still = perception.has_gyro && perception.gyro_rad_s.allFinite() &&
+                     perception.gyro_rad_s.norm() < p_.settled_rate_rad_s;
+  settled_s_ = still ? settled_s_ + dt_s : 0.0;
+}
+
+double FallDetector::tilt_rad() const {
+  const double n = up_.norm();
+  if (n < 1e-9) return 0.0;
+  return std::acos(std::clamp(up_.z() / n, -1.0, 1.0));
+}
+
+LyingOn FallDetector::lying_on() const {
+  if (!down()) return LyingOn::None;
+  if (std::abs(up_.x()) >= std::abs(up_.y())) return up_.x() < 0.0 ? LyingOn::Front : LyingOn::Back;
+  return up_.y() < 0.0 ? LyingOn::Left : LyingOn::Right;
+}
+
+// ---- Motions -------------------------------------------------------------------------------
+
+KeyframeMotion mirrored(const KeyframeMotion& m) {
+  KeyframeMotion out = m;
+  out.name = m.name + "_mirrored";
+  for (Keyframe& f : out.frames) {
+    const Keyframe src = f;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      const JointId j = joint_at(i);
+      const JointId twin = mirror(j);
+      const double sign = mirror_sign(j);
+      f.sets[index(twin)] = src.sets[i];
+      f.target_rad[index(twin)] = sign * src.target_rad[i];
+    }
+  }
+  return out;
+}
+
+GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model) {
+  const std::filesystem::path d = params_dir / "motion";
+  GetUpMotions m;
+  m.front = load_keyframe_motion(d / "getup_front.yaml", model);
+  m.back = load_keyframe_motion(d / "getup_back.yaml", model);
+  m.side = load_keyframe_motion(d / "getup_side.yaml", model);
+  m.side_right = mirrored(m.side);
+  m.falls[static_cast<std::size_t>(FallDirection::Front)] = load_keyframe_motion(d / "fall_front.yaml", model);
+  m.falls[static_cast<std::size_t>(FallDirection::Back)] = load_keyframe_motion(d / "fall_back.yaml", model);
+  m.falls[static_cast<std::size_t>(FallDirection::Left)] = load_keyframe_motion(d / "fall_left.yaml", model);
+  m.falls[static_cast<std::size_t>(FallDirection::Right)] =
+      mirrored(m.falls[static_cast<std::size_t>(FallDirection::Left)]);
+  return m;
+}
+
+// ---- The stage -----------------------------------------------------------------------------
+
+namespace {
+
+control::JointServoLimits limits_of(const robot::RobotModel& model) {
+  control::JointServoLimits l;
+  l.joint_count = model.joint_count();
+  for (std::size_t j = 0; j < l.joint_count; ++j) {
+    const robot::Hinge& h = model.hinges[j];
+    l.lower_rad[j] = h.lower_rad;
+    l.upper_rad[j] = h.upper_rad;
+    l.max_speed_rad_s[j] = h.max_speed_rad_s;
+  }
+  return l;
+}
+
+}  // namespace
+
+MotionStage::MotionStage(const robot::RobotModel& model, GetUpMotions motions, const MotionParams& params,
+                         const control::JointServoParams& servo)
+    : motions_(std::move(motions)),
+      params_(params),
+      servo_params_(servo),
+      limits_(limits_of(model)),
+      detector_(params.fall) {
+  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), 0.0);
+}
+
+void MotionStage::request_fall(FallDirection d) {
+  fall_requested_ = true;
+  fall_direction_ = d;
+}
+
+void MotionStage::begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception) {
+  telemetry_.kind = k;
+  telemetry_.in_kind_s = 0.0;
+  if (m != nullptr) player_.start(*m, perception.joint_angle_rad);
+}
+
+bool MotionStage::decide(const protocol::Perception& perception) {
+  detector_.update(perception, kCycle_s);
+  MotionTelemetry& t = telemetry_;
+  t.tilt_rad = detector_.tilt_rad();
+  t.lying = detector_.lying_on();
+  t.in_kind_s += kCycle_s;
+  if (counting_down_) down_since_s_ += kCycle_s;
+
+  switch (t.kind) {
+    case MotionKind::Walk:
+      if (detector_.down()) {
+        ++t.falls;
+        counting_down_ = true;
+        down_since_s_ = 0.0;
+        attempts_ = 0;
+        begin(MotionKind::Fallen, nullptr, perception);
+      } else if (fall_requested_) {
+        fall_requested_ = false;
+        begin(MotionKind::Fall, &motions_.falls[static_cast<std::size_t>(fall_direction_)], perception);
+      }
+      return false;
+    case MotionKind::Fall:
+      fall_requested_ = false;
+      if (detector_.down()) {
+        ++t.falls;
+        counting_down_ = true;
+        down_since_s_ = 0.0;
+        attempts_ = 0;
+        begin(MotionKind::Fallen, nullptr, perception);
+      } else if (player_.done(t.in_kind_s) && t.in_kind_s > player_.motion()->duration_s() + 2.0) {
+        begin(MotionKind::Walk, nullptr, perception);  // it did not fall: the walk resumes
+        return true;
+      }
+      return false;
+    case MotionKind::Fallen:
+      if (!detector_.down()) {
+        if (detector_.settled()) {  // it came to rest upright (e.g. it sat back on its feet)
+          counting_down_ = false;
+          begin(MotionKind::Walk, nullptr, perception);
+          ++t.stood_up;
+          t.last_get_up_s = down_since_s_;
+          return true;
+        }
+        return false;
+      }
+      if ((detector_.settled() && t.in_kind_s >= 0.2) || t.in_kind_s >= params_.fallen_timeout_s) {
+        if (attempts_ >= params_.max_attempts) return false;  // stays down
+        ++attempts_;
+        ++t.get_ups;
+        const LyingOn on = detector_.lying_on();
+        const KeyframeMotion* m = on == LyingOn::Back    ? &motions_.back
+                                  : on == LyingOn::Left  ? &motions_.side
+                                  : on == LyingOn::Right ? &motions_.side_right
+                                                         : &motions_.front;
+        chain_next_ = (on == LyingOn::Left || on == LyingOn::Right) ? &motions_.front : nullptr;
+        begin(MotionKind::GetUp, m, perception);
+      }
+      return false;
+    case MotionKind::GetUp:
+      if (!player_.done(t.in_kind_s)) return false;
+      if (chain_next_ != nullptr && detector_.lying_on() == LyingOn::Front) {
+        const KeyframeMotion* next = chain_next_;
+        chain_next_ = nullptr;
+        begin(MotionKind::GetUp, next, perception);
+        return false;
+      }
+      chain_next_ = nullptr;
+      if (t.tilt_rad < params_.upright_tilt_rad) {
+        counting_down_ = false;
+        ++t.stood_up;
+        t.last_get_up_s = down_since_s_;
+        begin(MotionKind::Walk, nullptr, perception);
+        return true;
+      }
+      begin(MotionKind::Fallen, nullptr, perception);  // still down: settle and try again
+      return false;
+  }
+  return false;
+}
+
+const protocol::EffectorCommand& MotionStage::play(const protocol::Perception& perception) {
+  control::JointServoInput in;
+  in.angle_rad = perception.joint_angle_rad;
+  in.previous_speed_rad_s = last_speed_;
+  control::JointServoParams p = servo_params_;
+  if (telemetry_.kind == MotionKind::Fallen) {
+    in.target_rad = perception.joint_angle_rad;  // soft where it lies: each joint stops where it is
+    p.gain_per_s = params_.limp_gain_per_s;
+  } else {
+    in.target_rad = player_.targets(telemetry_.in_kind_s);
+    p.gain_per_s = player_.motion()->servo_gain_per_s;
+  }
+  const control::JointServoOutput out = control::servo_step(in, limits_, p);
+  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
+  last_speed_ = command_.hinge_speed_rad_s;
+  return command_;
+}
+
+}  // namespace strider::motion

@@ -1,0 +1,3 @@
+strider_add_test(motion
+  SOURCES test_keyframes.cpp
+  DEPS strider::motion)
