@@ -39,6 +39,7 @@ class Torso:
         self.unum = int(num[6:]) if len(num) > 6 and side in ("matLeft", "matRight") else 0
         self.x, self.y, self.z = v[12], v[13], v[14]
         self.yaw = math.atan2(v[5], v[4])  # the body's forward axis (SimSpark +y) is column 1
+        self.forward_z, self.up_z = v[6], v[10]  # z of the forward axis (column 1) and of the up axis (column 2)
 
 
 class Monitor:

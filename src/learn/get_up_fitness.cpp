@@ -20,7 +20,7 @@ namespace strider::learn {
 
 namespace {
 
-constexpr const char* kMotionFiles[] = {"getup_front", "getup_back", "getup_side", "fall_front", "fall_back", "fall_left"};
+constexpr const char* kMotionFiles[] = {"getup_front", "getup_back", "fall_front", "fall_back", "fall_left"};
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -68,11 +68,21 @@ struct Shared {
   std::map<std::string, std::string> files;
 };
 
-double score(const scenario::GetUpOutcome& o) {
-  if (!o.fell) return 10.0;
+double score(const scenario::GetUpOutcome& o, motion::LyingOn target_a, motion::LyingOn target_b) {
+  if (!o.fell || (o.lying != target_a && o.lying != target_b)) return 10.0;  // not the fall this fitness tunes
   if (o.stayed_up) return o.time_to_stand_s;
   if (o.stood) return 15.0 - 5.0 * o.progress;
   return 20.0 - 5.0 * o.progress;
+}
+
+motion::LyingOn lying_of(motion::FallDirection d) {
+  switch (d) {
+    case motion::FallDirection::Front: return motion::LyingOn::Front;
+    case motion::FallDirection::Back: return motion::LyingOn::Back;
+    case motion::FallDirection::Left: return motion::LyingOn::Left;
+    case motion::FallDirection::Right: return motion::LyingOn::Right;
+  }
+  return motion::LyingOn::None;
 }
 
 }  // namespace
@@ -81,11 +91,18 @@ bool is_get_up_fitness(const std::string& name) {
   return name == "get-up-front" || name == "get-up-back" || name == "get-up-side";
 }
 
-std::map<std::string, std::string> overlay_motion_parameters(const std::filesystem::path& params_dir,
-                                                             std::span<const std::string> names,
-                                                             std::span<const double> values) {
+namespace {
+
+std::map<std::string, std::string> read_motion_files(const std::filesystem::path& params_dir) {
+  std::map<std::string, std::string> files;
+  for (const char* f : kMotionFiles) files[f] = read_text(params_dir / "motion" / (std::string(f) + ".yaml"));
+  return files;
+}
+
+std::map<std::string, std::string> overlay(const std::map<std::string, std::string>& files,
+                                           std::span<const std::string> names, std::span<const double> values) {
   std::map<std::string, YAML::Node> roots;
-  for (const char* f : kMotionFiles) roots[f] = YAML::Load(read_text(params_dir / "motion" / (std::string(f) + ".yaml")));
+  for (const auto& [stem, text] : files) roots[stem] = YAML::Load(text);
   for (std::size_t k = 0; k < names.size(); ++k) {
     const std::vector<std::string> parts = split(names[k]);
     const auto it = roots.find(parts[0]);
@@ -103,6 +120,14 @@ std::map<std::string, std::string> overlay_motion_parameters(const std::filesyst
   return out;
 }
 
+}  // namespace
+
+std::map<std::string, std::string> overlay_motion_parameters(const std::filesystem::path& params_dir,
+                                                             std::span<const std::string> names,
+                                                             std::span<const double> values) {
+  return overlay(read_motion_files(params_dir), names, values);
+}
+
 void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
   auto shared = std::make_shared<Shared>();
   shared->setup = setup;
@@ -110,6 +135,7 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
                                                walk::walk_file_for_type(setup.params_dir, setup.robot.type.type));
   shared->engine = std::make_unique<walk::WalkEngine>(setup.robot, shared->walk);
   (void)motion::load_get_up_motions(setup.params_dir, setup.robot);  // valid as they are
+  shared->files = read_motion_files(setup.params_dir);
   const std::shared_ptr<const Shared> s = shared;
   const auto add = [&](const char* name, const char* doc, std::array<motion::FallDirection, 2> directions) {
     register_fitness(
@@ -118,14 +144,12 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
          .evaluate = [s, directions](const FitnessInput& in) {
            motion::GetUpMotions motions;
            try {
-             const auto files = overlay_motion_parameters(s->setup.params_dir, in.names, in.values);
+             const auto files = overlay(s->files, in.names, in.values);
              const auto parse = [&](const char* stem) {
                return motion::parse_keyframe_motion(files.at(stem), std::string(stem) + ".yaml", s->setup.robot);
              };
              motions.front = parse("getup_front");
              motions.back = parse("getup_back");
-             motions.side = parse("getup_side");
-             motions.side_right = motion::mirrored(motions.side);
              motions.falls[0] = parse("fall_front");
              motions.falls[1] = parse("fall_back");
              motions.falls[2] = parse("fall_left");
@@ -133,25 +157,34 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
            } catch (const params::Error&) {
              return 25.0;  // a candidate the motion files reject
            }
+           // Knocked over until it lies on the fitness's side (a push may throw it another way),
+           // at most four times.
            std::mt19937_64 rng(in.seed);
            std::uniform_real_distribution<double> u(0.0, 1.0);
-           scenario::GetUpTrial t;
-           t.direction = directions[in.seed % 2];
-           t.push = (in.seed / 2) % 2 == 0;
-           t.impulse_n_s = 5.0 + 5.0 * u(rng);
-           t.before_s = 0.5 + u(rng);
-           t.walking = u(rng) < 0.5;
-           t.yaw_rad = (2.0 * u(rng) - 1.0) * 3.14159;
-           scenario::EmbeddedWorld world(s->setup.robot, in.seed, true, scenario::PerceptionPath::Wire);
-           return score(scenario::run_get_up_trial(world, *s->engine, motions, motion::MotionParams{},
-                                                    s->walk.machine.servo, t));
+           scenario::GetUpOutcome o;
+           for (int attempt = 0; attempt < 4; ++attempt) {
+             scenario::GetUpTrial t;
+             t.direction = directions[(in.seed + static_cast<unsigned>(attempt)) % 2];
+             t.push = (in.seed / 2 + static_cast<unsigned>(attempt)) % 2 == 0;
+             t.impulse_n_s = 4.0 + 2.0 * u(rng);  // harder pushes throw the robot the other way
+             t.before_s = 0.5 + u(rng);
+             t.walking = u(rng) < 0.5;
+             t.yaw_rad = (2.0 * u(rng) - 1.0) * 3.14159;
+             t.want = lying_of(directions[0]);
+             t.or_want = lying_of(directions[1]);
+             scenario::EmbeddedWorld world(s->setup.robot, in.seed + 7919 * static_cast<unsigned>(attempt), true,
+                                           scenario::PerceptionPath::Wire);
+             o = scenario::run_get_up_trial(world, *s->engine, motions, motion::MotionParams{}, s->walk.machine.servo, t);
+             if (o.fell && (o.lying == t.want || o.lying == t.or_want)) break;
+           }
+           return score(o, lying_of(directions[0]), lying_of(directions[1]));
          },
          .knows_parameter =
              [s](const std::string& key) {
                const std::vector<std::string> parts = split(key);
                if (std::find(std::begin(kMotionFiles), std::end(kMotionFiles), parts[0]) == std::end(kMotionFiles))
                  return false;
-               const YAML::Node root = YAML::Load(read_text(s->setup.params_dir / "motion" / (parts[0] + ".yaml")));
+               const YAML::Node root = YAML::Load(s->files.at(parts[0]));
                const YAML::Node n = node_at(root, parts);
                return n.IsDefined() && n.IsScalar();
              },

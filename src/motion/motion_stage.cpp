@@ -82,8 +82,6 @@ GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const 
   GetUpMotions m;
   m.front = load_keyframe_motion(d / "getup_front.yaml", model);
   m.back = load_keyframe_motion(d / "getup_back.yaml", model);
-  m.side = load_keyframe_motion(d / "getup_side.yaml", model);
-  m.side_right = mirrored(m.side);
   m.falls[static_cast<std::size_t>(FallDirection::Front)] = load_keyframe_motion(d / "fall_front.yaml", model);
   m.falls[static_cast<std::size_t>(FallDirection::Back)] = load_keyframe_motion(d / "fall_back.yaml", model);
   m.falls[static_cast<std::size_t>(FallDirection::Left)] = load_keyframe_motion(d / "fall_left.yaml", model);
@@ -167,7 +165,7 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       return false;
     case MotionKind::Fallen:
       if (!detector_.down()) {
-        if (detector_.settled()) {  // it came to rest upright (e.g. it sat back on its feet)
+        if (detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) {  // it came to rest upright
           counting_down_ = false;
           begin(MotionKind::Walk, nullptr, perception);
           ++t.stood_up;
@@ -180,24 +178,15 @@ bool MotionStage::decide(const protocol::Perception& perception) {
         if (attempts_ >= params_.max_attempts) return false;  // stays down
         ++attempts_;
         ++t.get_ups;
+        // On a side: the get-up of the way it leans (its first frames roll it onto that side).
         const LyingOn on = detector_.lying_on();
-        const KeyframeMotion* m = on == LyingOn::Back    ? &motions_.back
-                                  : on == LyingOn::Left  ? &motions_.side
-                                  : on == LyingOn::Right ? &motions_.side_right
-                                                         : &motions_.front;
-        chain_next_ = (on == LyingOn::Left || on == LyingOn::Right) ? &motions_.front : nullptr;
+        const bool back = on == LyingOn::Back || ((on == LyingOn::Left || on == LyingOn::Right) && detector_.up().x() > 0.0);
+        const KeyframeMotion* m = back ? &motions_.back : &motions_.front;
         begin(MotionKind::GetUp, m, perception);
       }
       return false;
     case MotionKind::GetUp:
       if (!player_.done(t.in_kind_s)) return false;
-      if (chain_next_ != nullptr && detector_.lying_on() == LyingOn::Front) {
-        const KeyframeMotion* next = chain_next_;
-        chain_next_ = nullptr;
-        begin(MotionKind::GetUp, next, perception);
-        return false;
-      }
-      chain_next_ = nullptr;
       if (t.tilt_rad < params_.upright_tilt_rad) {
         counting_down_ = false;
         ++t.stood_up;
@@ -209,6 +198,16 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       return false;
   }
   return false;
+}
+
+void MotionStage::servo_head(const protocol::Perception& perception) {
+  for (const auto& [j, target] : {std::pair{JointId::HeadYaw, head_yaw_rad_}, std::pair{JointId::HeadPitch, head_pitch_rad_}}) {
+    const std::size_t i = index(j);
+    const control::JointSpeed s = control::servo_joint({perception.joint_angle_rad[i], target, last_speed_[i]},
+                                                       limits_.lower_rad[i], limits_.upper_rad[i],
+                                                       limits_.max_speed_rad_s[i], servo_params_);
+    command_.set_speed(j, s.speed_rad_s);
+  }
 }
 
 const protocol::EffectorCommand& MotionStage::play(const protocol::Perception& perception) {

@@ -3,7 +3,7 @@ strider_add_library(scenario
           registry.cpp report.cpp get_up.cpp
           scenarios/runner.cpp scenarios/omni.cpp scenarios/max_speed.cpp scenarios/stability.cpp
           scenarios/straight.cpp scenarios/turn.cpp scenarios/command_tracking.cpp scenarios/controller_noise.cpp
-          scenarios/push.cpp scenarios/models.cpp
+          scenarios/push.cpp scenarios/models.cpp scenarios/get_up.cpp
   DEPS strider::motion strider::walk strider::sim strider::net strider::robot strider::protocol strider::common Eigen3::Eigen
   PRIVATE_DEPS Threads::Threads)
 # The scenarios' internal headers (scenarios/runner.hpp, scenarios/scenarios.hpp).

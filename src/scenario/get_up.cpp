@@ -61,13 +61,14 @@ GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk
     if (!out.fell && m.falls > 0) {
       out.fell = true;
       out.lying = m.lying;
+      if (trial.want != motion::LyingOn::None && out.lying != trial.want && out.lying != trial.or_want) break;
     }
     if (!out.fell) continue;
     // Progress: the COM's height (the torso's where the world knows no COM) over the walk's,
-    // counted while the torso points upwards.
+    // counted while a get-up motion plays and the torso points upwards.
     const double up_z = g.world_R_torso(2, 2);
     const double height = g.has_com ? g.world_p_com_m.z() / kStandingCom_m : g.world_p_torso_m.z() / kStandingTorso_m;
-    if (up_z > 0.3) out.progress = std::max(out.progress, std::clamp(height, 0.0, 1.0));
+    if (m.kind == motion::MotionKind::GetUp && up_z > 0.3) out.progress = std::max(out.progress, std::clamp(height, 0.0, 1.0));
     out.get_ups = m.get_ups;
     if (m.stood_up == 0) continue;
     if (!out.stood) {

@@ -17,7 +17,7 @@ ScenarioResult result_of(const WorldFactory& make_world, const RunOptions& optio
   return run(make_world, options, episodes).result;
 }
 
-constexpr std::array<ScenarioEntry, 9> kScenarios{{
+constexpr std::array<ScenarioEntry, 10> kScenarios{{
     {"omni", 1, detail::run_omni},
     {"max-speed", 3, result_of<detail::run_max_speed>},
     {"stability", 4, result_of<detail::run_stability>},
@@ -27,6 +27,7 @@ constexpr std::array<ScenarioEntry, 9> kScenarios{{
     {"controller-noise", 1, detail::run_controller_noise},
     {"push", 12, detail::run_push},
     {"models", 3, detail::run_models},
+    {"get-up", 50, detail::run_get_up},
 }};
 
 }  // namespace

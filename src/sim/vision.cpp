@@ -147,26 +147,6 @@ std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); 
 
 }  // namespace
 
-const std::array<FieldLandmark, protocol::kLandmarkCount>& field_landmarks() {
-  using protocol::Landmark;
-  constexpr double hl = kFieldLength_m / 2.0;
-  constexpr double hw = kFieldWidth_m / 2.0;
-  constexpr double gw = kGoalWidth_m / 2.0;
-  constexpr double gh = kGoalHeight_m;
-  // goal.rsg: a goal's flags sit at its front corners, top of the posts; the right goal is the
-  // left one turned by 180 deg, so its first flag (G2R) is at -y.
-  static const std::array<FieldLandmark, protocol::kLandmarkCount> landmarks{{
-      {Landmark::G1L, {-hl, gw, gh}},
-      {Landmark::G2L, {-hl, -gw, gh}},
-      {Landmark::G2R, {hl, -gw, gh}},
-      {Landmark::G1R, {hl, gw, gh}},
-      {Landmark::F1L, {-hl, hw, 0.0}},
-      {Landmark::F2L, {-hl, -hw, 0.0}},
-      {Landmark::F1R, {hl, hw, 0.0}},
-      {Landmark::F2R, {hl, -hw, 0.0}},
-  }};
-  return landmarks;
-}
 
 const std::array<FieldLine, kFieldLineCount>& field_lines() {
   static const std::array<FieldLine, kFieldLineCount> lines = [] {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -261,6 +262,15 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   t.policy = apply_policy({perception, t.command, t.targets, t.reference.nominal_com_height_m, last}, policy_);
   servo({perception.joint_angle_rad, t.policy.joint_target_rad, starting, last}, command_);
 
+  {  // The odometry of this cycle (WalkTelemetry::odometry_delta).
+    const planning::FeetState& f = planner_.feet;
+    const double yaw = f.left.pose.theta_rad + 0.5 * std::remainder(f.right.pose.theta_rad - f.left.pose.theta_rad, 2.0 * std::numbers::pi);
+    const double last_yaw = previous_.odometry_yaw_rad;
+    const Eigen::Vector2d d = t.reference.odometry_p_com_m.head<2>() - last.reference.odometry_p_com_m.head<2>();
+    const double c = std::cos(last_yaw), sn = std::sin(last_yaw);
+    t.odometry_delta = {c * d.x() + sn * d.y(), -sn * d.x() + c * d.y(), std::remainder(yaw - last_yaw, 2.0 * std::numbers::pi)};
+    previous_.odometry_yaw_rad = yaw;
+  }
   if (t.control.rejected) ++t.lqg_rejected;
   if (!t.targets.ik_exact) ++t.ik_clamped;
   ++t.ticks;

@@ -165,7 +165,6 @@ TEST(ShippedMotions, LoadForEveryRobotType) {
     const GetUpMotions m = load_get_up_motions(strider::testing::source_dir() / "params", model(t));
     EXPECT_GT(m.front.duration_s(), 0.5) << t;
     EXPECT_GT(m.back.duration_s(), 0.5) << t;
-    EXPECT_EQ(m.side_right.frames.size(), m.side.frames.size());
     for (const KeyframeMotion& f : m.falls) EXPECT_GT(f.duration_s(), 0.1);
   }
 }

@@ -20,3 +20,6 @@ if(TARGET strider-sim)
     add_dependencies(test_scenario_server strider-sim)
   endif()
 endif()
+# The motion stage's falls and get-ups with the shipped motions (label "walking").
+strider_add_test(scenario_get_up SOURCES test_get_up.cpp DEPS strider::scenario strider::robot
+                 strider::test_allocation_counter LABELS walking)

@@ -4,14 +4,15 @@
 //
 //   get-up-front   falls onto the front (pushes from behind, the deliberate front fall);
 //   get-up-back    falls onto the back;
-//   get-up-side    falls onto either side (the side roll, then the front get-up).
+//   get-up-side    falls onto either side (the front or back get-up, by the way it leans).
 //
-// Per seeded repeat one trial: a push of 5-10 N s or the deliberate fall (every other repeat),
+// Per seeded repeat one trial (knocked over again, up to four times, until it lies on the
+// fitness's side): a push of 4-6 N s or the deliberate fall (alternating),
 // standing or walking forward for 0.5-1.5 s before it, a random heading. A trial scores the
 // time from down to the walk's hand-back (s) when the robot then stays upright for 2 s; else
 // 15 - 5 x progress if it got up and fell again, 20 - 5 x progress if it never got up
-// (progress: the highest COM over the walk's with the torso pointing up, 0..1); 10 if it did not
-// fall at all.
+// (progress: the highest COM over the walk's with the torso pointing up while the get-up plays,
+// 0..1); 10 if it did not fall, or fell onto another side than the fitness's.
 // Parameters are key paths into the motion files of params_dir/motion/, the file's stem first:
 // getup_front.servo_gain_per_s, getup_front.frames.1.duration_s,
 // getup_front.frames.2.joints_deg.LHipPitch (degrees, as in the file; a frame with mirror: true

@@ -12,9 +12,10 @@
 // Fall detection: the accelerometer, low-passed, gives the direction of "up" in the torso frame
 // (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
 // fallen_tilt_deg from the torso's z axis; it lies on its front when up points along -x (the
-// back faces the sky), on its back along +x, on a side along -+y. A robot on its side first plays
-// the side motion (a roll onto its front), then the front get-up. A get-up that ends with the
-// robot still down is tried again, up to max_attempts times in a row.
+// back faces the sky), on its back along +x, on a side along -+y. A robot on its side plays the
+// get-up of the way it leans (front where up points backwards of the torso's z axis, else back):
+// its first frames roll it over. A get-up that ends with the robot still down is tried again, up
+// to max_attempts times in a row, each time for the side it then lies on.
 //
 // The tick allocates nothing: the motions are loaded at construction.
 
@@ -72,8 +73,6 @@ class FallDetector {
 struct GetUpMotions {
   KeyframeMotion front;   // lying face down -> crouching on its feet
   KeyframeMotion back;    // lying face up -> crouching on its feet
-  KeyframeMotion side;    // lying on the left side -> on its front (mirrored for the right side)
-  KeyframeMotion side_right;  // side, mirrored (built by load_get_up_motions)
   std::array<KeyframeMotion, 4> falls;  // indexed by FallDirection
 };
 
@@ -86,7 +85,7 @@ struct MotionParams {
   double limp_gain_per_s = 5.0;     // the servo's gain while falling and lying
 };
 
-// Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left}.yaml
+// Loads params_dir/motion/{getup_front,getup_back,fall_front,fall_back,fall_left}.yaml
 // (fall_right mirrors fall_left); params::Error names a bad file.
 GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model);
 
@@ -111,6 +110,12 @@ class MotionStage {
 
   // Ask for a deliberate fall (takes effect while walking or standing).
   void request_fall(FallDirection d);
+  // The head's target while walking (head_control.hpp); without one the walk's own (straight).
+  void set_head(double yaw_rad, double pitch_rad) {
+    head_set_ = true;
+    head_yaw_rad_ = yaw_rad;
+    head_pitch_rad_ = pitch_rad;
+  }
 
   // One cycle: the walk runs (and is listened to) only while kind() is Walk; `restart_walk` is
   // called (once) when the walk must start afresh after a get-up.
@@ -120,6 +125,7 @@ class MotionStage {
     if (decide(perception)) restart_walk();
     if (telemetry_.kind == MotionKind::Walk) {
       command_ = walk.tick(perception);
+      if (head_set_) servo_head(perception);
       last_speed_ = command_.hinge_speed_rad_s;
       return command_;
     }
@@ -133,6 +139,7 @@ class MotionStage {
   bool decide(const protocol::Perception& perception);  // true: restart the walk now
   const protocol::EffectorCommand& play(const protocol::Perception& perception);
   void begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception);
+  void servo_head(const protocol::Perception& perception);
 
   GetUpMotions motions_;
   MotionParams params_;
@@ -140,13 +147,14 @@ class MotionStage {
   control::JointServoLimits limits_;
   FallDetector detector_;
   KeyframePlayer player_;
-  const KeyframeMotion* chain_next_ = nullptr;  // the front get-up after a side roll
   bool fall_requested_ = false;
   FallDirection fall_direction_ = FallDirection::Front;
   int attempts_ = 0;
   double down_since_s_ = 0.0;       // time since the robot was found down (for last_get_up_s)
   bool counting_down_ = false;
   MotionTelemetry telemetry_;
+  bool head_set_ = false;
+  double head_yaw_rad_ = 0.0, head_pitch_rad_ = 0.0;
   JointArray<double> last_speed_{};
   protocol::EffectorCommand command_;
 };

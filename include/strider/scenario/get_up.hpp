@@ -23,6 +23,8 @@ struct GetUpTrial {
   double after_s = 2.0;        // after the hand-back to the walk: it must stay upright this long
   double timeout_s = 15.0;     // from the knock: the trial ends unfinished after this
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;  // where it is placed
+  // If set: a fall onto another side ends the trial as soon as it is found (for tuning one get-up).
+  motion::LyingOn want = motion::LyingOn::None, or_want = motion::LyingOn::None;
 };
 
 struct GetUpOutcome {

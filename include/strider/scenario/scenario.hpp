@@ -47,6 +47,13 @@
 //   models          max-speed for each of the three dynamics models (the parameters given per
 //                   model in RunOptions::models, else the common ones with the model switched),
 //                   as one table.
+//   get-up          the robot knocked over onto its front, back, left and right side in turn
+//                   (a push, or the deliberate fall of the `fall` steering verb where the world
+//                   cannot push; standing or walking; knocked again, up to four times, until it
+//                   lies on the trial's side), then the motion stage (motion/motion_stage.hpp)
+//                   gets it up and hands it back to the walk (get_up.hpp): per side the trials,
+//                   how many were up and still standing 2 s later, the mean and longest time
+//                   from down to the walk; table get_up.csv. Episodes: trials per side.
 //
 // time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3);
 // push keeps at least 1 s of walking before and after the push, controller-noise 10 steps.
@@ -64,9 +71,9 @@
 #include <string_view>
 #include <vector>
 
-#include "strider/planning/footstep_planner.hpp"
-
+#include "strider/motion/motion_stage.hpp"
 #include "strider/planning/dynamics_model.hpp"
+#include "strider/planning/footstep_planner.hpp"
 #include "strider/policy/mlp.hpp"
 #include "strider/scenario/run_log.hpp"
 #include "strider/scenario/stability_course.hpp"
@@ -103,6 +110,10 @@ struct RunOptions {
   bool stability_end_at_emergency = false;
   // max-speed, stability, straight: the episode (0-based) whose cycles the result's log holds.
   int log_episode = 0;
+  // get-up: the motions (params/motion/, motion::load_get_up_motions) and the motion stage's
+  // parameters; the scenario refuses to run without motions.
+  std::optional<motion::GetUpMotions> get_up_motions;
+  motion::MotionParams motion;
 };
 
 struct Metric {

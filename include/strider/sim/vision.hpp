@@ -25,31 +25,28 @@
 #include <Eigen/Core>
 
 #include "strider/protocol/perception.hpp"
+#include "strider/world/field.hpp"
 
 namespace strider::sim {
 
-// Field dimensions (soccer.rsg / the server's Soccer namespace, NAO field).
-inline constexpr double kFieldLength_m = 30.0;
-inline constexpr double kFieldWidth_m = 20.0;
-inline constexpr double kGoalWidth_m = 2.1;
-inline constexpr double kGoalHeight_m = 0.8;
+// Field dimensions and landmarks: world/field.hpp.
+using world::kFieldLength_m;
+using world::kFieldWidth_m;
+using world::kGoalWidth_m;
+using world::kGoalHeight_m;
+using world::FieldLandmark;
+using world::field_landmarks;
 inline constexpr double kPenaltyLength_m = 1.8;
 inline constexpr double kPenaltyAreaWidth_m = 6.0;   // PenaltyWidth 3.9 + GoalWidth 2.1
 inline constexpr double kCentreCircleRadius_m = 2.0;  // FreeKickDistance
 inline constexpr double kBallRadius_m = 0.042;
 
-struct FieldLandmark {
-  protocol::Landmark id;
-  Eigen::Vector3d world_p_m;
-};
 inline constexpr std::size_t kFieldLineCount = 21;
 struct FieldLine {
   Eigen::Vector3d world_begin_m;
   Eigen::Vector3d world_end_m;
 };
 
-// The landmarks in the server's scene-graph order (G1L G2L G2R G1R F1L F2L F1R F2R).
-const std::array<FieldLandmark, protocol::kLandmarkCount>& field_landmarks();
 // The 21 line segments in scene-graph order: centre line, goal lines, side lines, the six
 // penalty-area lines, the ten segments of the centre circle.
 const std::array<FieldLine, kFieldLineCount>& field_lines();

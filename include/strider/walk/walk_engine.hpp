@@ -128,6 +128,11 @@ struct WalkTelemetry {
   CorrectedTargets control;              // LQG
   JointTargets targets;                  // leg IK + arm targets (the analytical targets)
   policy::PolicyOutput policy;           // residual policy: the servo's targets, the next COM height
+  // The walk's odometry of this cycle: the planned COM's displacement (dx, dy) in the frame of the
+  // robot's heading before it, and the heading's change (the mean yaw of the feet), from the
+  // reference in the footstep planner's odometry frame. Planned, not measured: the robot realises
+  // less of it.
+  Eigen::Vector3d odometry_delta = Eigen::Vector3d::Zero();
   std::uint64_t ticks = 0;
   std::uint64_t ik_clamped = 0;          // cycles with a leg IK reach or limit clamp
   std::uint64_t lqg_rejected = 0;        // measurements the LQG refused

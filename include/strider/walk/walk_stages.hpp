@@ -103,6 +103,7 @@ struct PreviousCycle {
   JointArray<double> joint_angle_rad{}; // measured: the policy's joint speeds are differences
   bool has_joint_angle = false;
   JointArray<double> hinge_speed_rad_s{};  // the servo's command, still acting this cycle
+  double odometry_yaw_rad = 0.0;        // the feet's mean yaw, odometry frame (the odometry's heading)
 };
 
 // ---- Inputs ---------------------------------------------------------------------------------

@@ -91,7 +91,7 @@ double ThinkTimes::quantile_s(double q) const {
   return max_s_;
 }
 
-SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop) {
+SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop, CycleLog* log) {
   net::ConnectionOptions options;
   options.connect_timeout_s = config.server.connect_timeout_s;
   options.read_timeout_s = config.server.read_timeout_s;
@@ -126,6 +126,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   PlayMode beamed_in = PlayMode::Unknown;
   std::optional<double> first_time_s;
   bool numbered = false;          // a GS has carried the player number
+  std::optional<protocol::TeamSide> team_side;  // the GS's (team left|right), once sent
   std::optional<double> last_time_s;  // of the last decoded perception
   std::int64_t since_init = 0;    // perceptions decoded since the init was sent
 
@@ -153,6 +154,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     }
     if (perception.has_game_state) {
       play_mode = perception.game.play_mode;
+      if (perception.game.team_side) team_side = perception.game.team_side;
       if (perception.game.unum) {
         unum = *perception.game.unum;
         if (!numbered && options.keep_newest) conn.set_keep_newest(true);
@@ -210,6 +212,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
                            "two types above 9 (agent.robot_types); the server's log names the reason");
         const bool was_emergency = tick.engine().telemetry().phase.state == walk::WalkState::Emergency;
         cmd = tick.step(perception, play_mode);
+        if (log != nullptr) log->write(perception, play_mode, tick);
         const walk::WalkPhase& phase = tick.engine().telemetry().phase;
         if (!was_emergency && phase.state == walk::WalkState::Emergency) {
           ++summary.emergencies;
@@ -224,6 +227,8 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
           // start slot would undo a beam sent before.
           const auto k = static_cast<std::size_t>(unum - 1);
           cmd.beam = protocol::BeamRequest{config.start.x_m[k], config.start.y_m[k], config.start.rot_rad[k]};
+          tick.note_beam(config.start.x_m[k], config.start.y_m[k], config.start.rot_rad[k],
+                         team_side == protocol::TeamSide::Right);
           beamed = true;
           beamed_in = play_mode;
         }

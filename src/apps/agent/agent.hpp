@@ -11,6 +11,7 @@
 
 #include "agent_config.hpp"
 #include "agent_tick.hpp"
+#include "cycle_log.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/walk/state_machine.hpp"
 
@@ -81,6 +82,8 @@ struct SessionSummary {
 
 // Runs until a limit is reached (returns) or the connection fails (throws net::NetError) or a
 // message cannot be written (throws AgentError).
-SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop);
+// `log` (may be null): a row per answered cycle (--log-dir).
+SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop,
+                           CycleLog* log = nullptr);
 
 }  // namespace strider::agent

@@ -1,7 +1,9 @@
 #include "agent_tick.hpp"
 
+#include <numbers>
 #include <utility>
 
+#include "strider/common/units.hpp"
 #include "strider/planning/walk_params.hpp"
 #include "strider/walk/command.hpp"
 
@@ -29,6 +31,7 @@ AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfi
     : engine_(model, config, std::move(policy)),
       initial_engine_(engine_),
       motion_(model, std::move(motions), motion_params, config.machine.servo),
+      world_(model),
       footstep_limits_(config.walk.planners.footsteps),
       step_period_s_(planning::step_period_s(config.walk.planners)),
       fixed_(fixed),
@@ -66,10 +69,28 @@ const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& per
   allowed_ = walk_allowed(mode);
   const bool walk = request_.walk && allowed_;
   engine_.set_command(request_.command, walk);
-  return motion_.step(perception, engine_, [&] {
+  head_ = motion::head_target(world_.state(), time_s_);
+  motion_.set_head(head_.yaw_rad, head_.pitch_rad);
+  bool restarted = false;
+  const protocol::EffectorCommand& out = motion_.step(perception, engine_, [&] {
     engine_ = initial_engine_;
     engine_.set_command(request_.command, walk);
+    restarted = true;
   });
+  world::WorldModel::Input in;
+  in.perception = &perception;
+  in.world_R_torso = engine_.telemetry().estimate.world_R_torso;
+  in.down = motion_.telemetry().kind != motion::MotionKind::Walk;
+  // The walk ran this cycle: its odometry (none in a cycle that restarted it or did not run it).
+  if (!in.down && !restarted) in.odometry_m = engine_.telemetry().odometry_delta;
+  world_.update(in);
+  time_s_ += kCycle_s;
+  return out;
+}
+
+void AgentTick::note_beam(double x_m, double y_m, double rot_rad, bool right_team) {
+  const world::Pose2 p = right_team ? world::Pose2{-x_m, -y_m, rot_rad + std::numbers::pi} : world::Pose2{x_m, y_m, rot_rad};
+  world_.reset(p, 0.1, 0.05);
 }
 
 }  // namespace strider::agent

@@ -4,7 +4,10 @@
 //   drain the steering socket (if any) -> the walk request -> gate it by the play mode
 //   -> the motion stage (motion/motion_stage.hpp): the walking engine (estimate, state machine,
 //      planners, LQG, IK, policy, servo) while the robot is up; fall detection, get-up and the
-//      walk's restart when it is down; the deliberate falls the `fall` datagram asks for.
+//      walk's restart when it is down; the deliberate falls the `fall` datagram asks for; the
+//      head's target (motion/head_control.hpp) from the last cycle's world state
+//   -> the world model (world/world_model.hpp): the pose on the field and the ball, from vision,
+//      the walk's odometry and the gyro. A beam (note_beam) sets its pose.
 //
 // The walk request, in this order of precedence:
 //   1. the latest well-formed steering datagram (walk/steering.hpp), once one has arrived:
@@ -23,6 +26,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "strider/motion/head_control.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/footstep_planner.hpp"
@@ -32,6 +36,7 @@
 #include "strider/robot/robot_model.hpp"
 #include "strider/walk/steering.hpp"
 #include "strider/walk/walk_engine.hpp"
+#include "strider/world/world_model.hpp"
 
 namespace strider::agent {
 
@@ -68,6 +73,12 @@ class AgentTick {
 
   const walk::WalkEngine& engine() const { return engine_; }
   const motion::MotionStage& motion() const { return motion_; }
+  const world::WorldState& world() const { return world_.state(); }
+  const motion::HeadTarget& head() const { return head_; }
+
+  // The robot was beamed to (x, y, rot) of its team's frame (the beam command's); a right-team
+  // player stands at the mirror image in the field frame. Sets the world model's pose.
+  void note_beam(double x_m, double y_m, double rot_rad, bool right_team);
 
  private:
   void drain_steering();
@@ -76,6 +87,9 @@ class AgentTick {
   walk::WalkEngine engine_;
   walk::WalkEngine initial_engine_;  // the engine as built: a get-up restarts the walk from it
   motion::MotionStage motion_;
+  world::WorldModel world_;
+  motion::HeadTarget head_;
+  double time_s_ = 0.0;  // since the first step (the head's scan clock)
   planning::FootstepParams footstep_limits_;
   double step_period_s_ = 0.0;
   std::optional<walk::SteeringMessage> fixed_;

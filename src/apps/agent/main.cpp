@@ -113,9 +113,12 @@ int run(int argc, char** argv) {
                                        "in [-1, 1] of the fastest forward and sideways speed, TURN_RATE rad/s); "
                                        "default: stand")
     ("steer-port", po::value<int>(), "listen for steering datagrams on this UDP port (0: any free port, printed); "
-                                     "'walk VX VY TURN_RATE [GAME_TIME]' or 'stop', the latest wins over --walk")
+                                     "'walk VX VY TURN_RATE [GAME_TIME]' or 'stop', the latest wins over --walk; "
+                                     "'fall front|back|left|right' falls on purpose (get-up trials)")
     ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
                                                                          "(0.0.0.0: every interface)")
+    ("log-dir", po::value<std::string>(), "write DIR/agent.csv: a row per cycle (game time, play mode, the estimated "
+                                          "pose and its SD, the ball, the motion, the walk's state, the head)")
     ("describe-params", "print every parameter (key, unit, default, range, meaning) and exit")
     ("write-default-params", po::value<std::string>(), "write agent.yaml, walk.yaml and walk_machine.yaml with every "
                                                        "default into DIR and exit");
@@ -222,7 +225,9 @@ int run(int argc, char** argv) {
   }();
 
   stop.interrupt = &g_stop_signal;
-  const agent::SessionSummary s = agent::run_session(config, tick, stop);
+  std::optional<agent::CycleLog> log;
+  if (vm.count("log-dir")) log.emplace(fs::path(vm["log-dir"].as<std::string>()));
+  const agent::SessionSummary s = agent::run_session(config, tick, stop, log ? &*log : nullptr);
   std::string steering = "off";
   if (listener)
     steering = std::to_string(tick.steering().accepted()) + " accepted, " + std::to_string(tick.steering_malformed()) +

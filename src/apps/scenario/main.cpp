@@ -29,6 +29,7 @@
 
 #include "strider/common/params.hpp"
 #include "strider/control/walk_params.hpp"
+#include "strider/motion/motion_stage.hpp"
 #include "strider/policy/residual_policy.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/embedded_world.hpp"
@@ -168,6 +169,7 @@ int main(int argc, char** argv) {
         o.models.push_back(m);
       }
     const robot::RobotModel model = robot::load_robot_model(robots, robot_type);
+    o.get_up_motions = motion::load_get_up_motions(params_dir, model);
     scenario::ServerWorldOptions so;
     so.host = server_host;
     so.agent_port = static_cast<std::uint16_t>(port);

@@ -1,5 +1,5 @@
 #pragma once
-// The nine scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
+// The ten scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
 // registry.cpp lists them) and the typed figures of those whose results another part of the
 // library reads: models reads max-speed's, the policy comparison stability's and straight's.
 // Each figures struct makes its scenario's metric list, so the metrics and their readers agree.
@@ -82,5 +82,7 @@ ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOpt
 ScenarioResult run_controller_noise(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_models(const WorldFactory& make_world, const RunOptions& o, int episodes);
+// get-up: `episodes` trials per side.
+ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, int episodes);
 
 }  // namespace strider::scenario::detail

@@ -1,0 +1,37 @@
+#pragma once
+// strider-agent --log-dir DIR: one CSV row per answered cycle in DIR/agent.csv, to hold against
+// the monitor (scripts/localization_on_server.py joins them on the game time; scripts/plot_agent_log.py
+// plots it). Columns: game and server time, play mode, the world model's pose (field frame, m and
+// rad) with its position and heading SD, the landmarks seen and used in the last See, the ball
+// estimate, the motion stage's kind and the side it found the robot lying on, the walk's state,
+// the head's target and whether it tracks the ball. Written through a stdio buffer set up at
+// open: a row allocates nothing.
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "agent_tick.hpp"
+#include "strider/protocol/perception.hpp"
+
+namespace strider::agent {
+
+class CycleLog {
+ public:
+  // Creates DIR (and parents) and DIR/agent.csv with its header; throws AgentError-like
+  // std::runtime_error naming the file when it cannot.
+  explicit CycleLog(const std::filesystem::path& dir);
+  ~CycleLog();
+  CycleLog(const CycleLog&) = delete;
+  CycleLog& operator=(const CycleLog&) = delete;
+
+  void write(const protocol::Perception& perception, protocol::PlayMode mode, const AgentTick& tick);
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+  std::FILE* f_ = nullptr;
+  std::vector<char> buffer_;
+};
+
+}  // namespace strider::agent

@@ -1,0 +1,215 @@
+#include "strider/world/world_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+#include "strider/world/field.hpp"
+
+namespace strider::world {
+
+namespace {
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+Eigen::Matrix2d rot(double a) {
+  Eigen::Matrix2d r;
+  r << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  return r;
+}
+
+// The estimator's attitude without its heading: the levelled torso frame's rotation.
+Eigen::Matrix3d tilt_of(const Eigen::Matrix3d& world_R_torso) {
+  const double yaw = std::atan2(world_R_torso(1, 0), world_R_torso(0, 0));
+  return Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * world_R_torso;
+}
+
+// A seen object's vector in the torso frame (camera at the head's centre, Strider axes).
+Eigen::Vector3d torso_vector(const protocol::Polar& s, const robot::BodyPose& head) {
+  const double c = std::cos(s.vertical_rad);
+  const Eigen::Vector3d head_v(s.distance_m * c * std::cos(s.horizontal_rad), s.distance_m * c * std::sin(s.horizontal_rad),
+                               s.distance_m * std::sin(s.vertical_rad));
+  return head.torso_R_body * head_v + head.torso_p_body_m;
+}
+
+}  // namespace
+
+double WorldState::position_sd_m() const {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> e(covariance.topLeftCorner<2, 2>(), Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, e.eigenvalues().maxCoeff()));
+}
+
+double WorldState::heading_sd_rad() const { return std::sqrt(std::max(0.0, covariance(2, 2))); }
+
+Pose2 fit_pose(const Eigen::Vector2d* seen, const Eigen::Vector2d* field, int n) {
+  Eigen::Vector2d cs = Eigen::Vector2d::Zero(), cf = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    cs += seen[i];
+    cf += field[i];
+  }
+  cs /= n;
+  cf /= n;
+  double cross = 0.0, dot = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d s = seen[i] - cs, f = field[i] - cf;
+    cross += s.x() * f.y() - s.y() * f.x();
+    dot += s.dot(f);
+  }
+  const double theta = std::atan2(cross, dot);
+  const Eigen::Vector2d t = cf - rot(theta) * cs;
+  return {t.x(), t.y(), theta};
+}
+
+WorldModel::WorldModel(const robot::RobotModel& model, const WorldModelParams& params)
+    : p_(params), kinematics_(robot::make_kinematic_model(model)) {}
+
+void WorldModel::reset(const Pose2& pose, double sd_m, double sd_rad) {
+  mu_ = {pose.x_m, pose.y_m, pose.theta_rad};
+  sigma_ = Eigen::Vector3d(sd_m * sd_m, sd_m * sd_m, sd_rad * sd_rad).asDiagonal();
+  has_pose_ = true;
+  rejected_sees_ = 0;
+}
+
+void WorldModel::forget() {
+  has_pose_ = false;
+  rejected_sees_ = 0;
+}
+
+const WorldState& WorldModel::update(const Input& in) {
+  predict(in);
+  if (in.perception != nullptr && in.perception->vision.present && !in.down) observe(in);
+  WorldState& s = state_;
+  s.localised = has_pose_;
+  s.pose = {mu_.x(), mu_.y(), wrap(mu_.z())};
+  s.covariance = sigma_;
+  s.ball_known = has_ball_ && s.ball_age_s <= p_.ball_forget_s;
+  s.ball_p_m = ball_.head<2>();
+  s.ball_v_m_s = ball_.tail<2>();
+  return s;
+}
+
+void WorldModel::predict(const Input& in) {
+  const protocol::Perception* pr = in.perception;
+  double dyaw = 0.0;
+  if (pr != nullptr && pr->has_gyro && pr->gyro_rad_s.allFinite())
+    dyaw = (tilt_of(in.world_R_torso) * pr->gyro_rad_s).z() * in.dt_s;
+  const double dx = p_.odometry_scale * in.odometry_m.x(), dy = p_.odometry_scale * in.odometry_m.y();
+  const double th = mu_.z(), c = std::cos(th), s = std::sin(th);
+  mu_.x() += c * dx - s * dy;
+  mu_.y() += s * dx + c * dy;
+  mu_.z() = wrap(th + dyaw);
+  Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+  F(0, 2) = -s * dx - c * dy;
+  F(1, 2) = c * dx - s * dy;
+  double sd_t = p_.odometry_noise_fraction * std::hypot(dx, dy) + p_.odometry_noise_m;
+  double sd_r = p_.yaw_noise_fraction * std::abs(dyaw) + p_.yaw_noise_rad;
+  if (in.down) {
+    sd_t += p_.down_noise_m;
+    sd_r += p_.down_noise_rad;
+  }
+  sigma_ = F * sigma_ * F.transpose();
+  sigma_.diagonal() += Eigen::Vector3d(sd_t * sd_t, sd_t * sd_t, sd_r * sd_r);
+
+  // The ball rolls on, slowing down.
+  state_.ball_age_s += in.dt_s;
+  if (has_ball_) {
+    const double decay = std::exp(-p_.ball_friction_per_s * in.dt_s);
+    Eigen::Matrix4d Fb = Eigen::Matrix4d::Identity();
+    Fb(0, 2) = Fb(1, 3) = in.dt_s;
+    Fb(2, 2) = Fb(3, 3) = decay;
+    ball_ = Fb * ball_;
+    Eigen::Matrix<double, 4, 2> G;
+    G << 0.5 * in.dt_s * in.dt_s, 0, 0, 0.5 * in.dt_s * in.dt_s, in.dt_s, 0, 0, in.dt_s;
+    const double q = p_.ball_accel_noise_m_s2 * p_.ball_accel_noise_m_s2;
+    ball_sigma_ = Fb * ball_sigma_ * Fb.transpose() + q * G * G.transpose();
+  }
+}
+
+void WorldModel::observe(const Input& in) {
+  const protocol::Perception& pr = *in.perception;
+  const Eigen::Matrix3d level = tilt_of(in.world_R_torso);
+  if (std::acos(std::clamp(level(2, 2), -1.0, 1.0)) > p_.max_tilt_rad) return;
+  robot::forward_kinematics(kinematics_, pr.joint_angle_rad, fk_);
+  const robot::BodyPose& head = fk_.body(robot::BodyId::Head);
+
+  std::array<Eigen::Vector2d, protocol::kLandmarkCount> seen, field;
+  int n = 0;
+  for (std::size_t i = 0; i < protocol::kLandmarkCount; ++i) {
+    if (!pr.vision.landmark_seen[i]) continue;
+    const Eigen::Vector3d v = level * torso_vector(pr.vision.landmark[i], head);
+    seen[static_cast<std::size_t>(n)] = v.head<2>();
+    field[static_cast<std::size_t>(n)] = landmark_position(static_cast<protocol::Landmark>(i)).head<2>();
+    ++n;
+  }
+  state_.landmarks_seen = n;
+  state_.landmarks_used = 0;
+  const auto refix = [&] {
+    const Pose2 f = fit_pose(seen.data(), field.data(), n);
+    mu_ = {f.x_m, f.y_m, f.theta_rad};
+    sigma_ = Eigen::Vector3d(0.15 * 0.15, 0.15 * 0.15, 0.05 * 0.05).asDiagonal();
+    has_pose_ = true;
+    rejected_sees_ = 0;
+    ++state_.refixes;
+  };
+  if (!has_pose_) {
+    if (n >= 2) refix();
+  } else {
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector2d d = field[static_cast<std::size_t>(k)] - mu_.head<2>();
+      const double q = std::max(d.squaredNorm(), 1e-6), r_hat = std::sqrt(q);
+      const Eigen::Vector2d& z = seen[static_cast<std::size_t>(k)];
+      const double r = z.norm();
+      Eigen::Vector2d nu(r - r_hat, wrap(std::atan2(z.y(), z.x()) - wrap(std::atan2(d.y(), d.x()) - mu_.z())));
+      Eigen::Matrix<double, 2, 3> H;
+      H << -d.x() / r_hat, -d.y() / r_hat, 0.0, d.y() / q, -d.x() / q, -1.0;
+      const double sr = p_.range_noise_fraction * r + p_.range_noise_m;
+      const Eigen::Matrix2d R = Eigen::Vector2d(sr * sr, p_.bearing_noise_rad * p_.bearing_noise_rad).asDiagonal();
+      const Eigen::Matrix2d S = H * sigma_ * H.transpose() + R;
+      const Eigen::Matrix2d S_inv = S.inverse();
+      if (nu.dot(S_inv * nu) > p_.gate_chi2) {
+        ++state_.rejected;
+        continue;
+      }
+      const Eigen::Matrix<double, 3, 2> K = sigma_ * H.transpose() * S_inv;
+      mu_ += K * nu;
+      mu_.z() = wrap(mu_.z());
+      sigma_ = (Eigen::Matrix3d::Identity() - K * H) * sigma_;
+      sigma_ = 0.5 * (sigma_ + sigma_.transpose());
+      ++state_.landmarks_used;
+    }
+    if (n > 0 && state_.landmarks_used == 0) {
+      if (++rejected_sees_ >= p_.refix_after_rejects && n >= 2) refix();
+    } else if (n > 0) {
+      rejected_sees_ = 0;
+    }
+  }
+  if (pr.vision.ball_seen && has_pose_) {
+    const Eigen::Vector3d v = level * torso_vector(pr.vision.ball, head);
+    observe_ball(v.head<2>(), 0.0);
+  }
+}
+
+void WorldModel::observe_ball(const Eigen::Vector2d& robot_v_m, double) {
+  const Eigen::Vector2d z = mu_.head<2>() + rot(mu_.z()) * robot_v_m;
+  const double d = robot_v_m.norm();
+  const double sd = p_.ball_noise_fraction * d + p_.ball_noise_m;
+  const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * (sd * sd + d * d * sigma_(2, 2)) + sigma_.topLeftCorner<2, 2>();
+  if (!has_ball_ || state_.ball_age_s > p_.ball_forget_s) {
+    ball_ << z, 0.0, 0.0;
+    ball_sigma_.setZero();
+    ball_sigma_.topLeftCorner<2, 2>() = R;
+    ball_sigma_.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity();
+    has_ball_ = true;
+  } else {
+    const Eigen::Matrix2d S = ball_sigma_.topLeftCorner<2, 2>() + R;
+    const Eigen::Matrix<double, 4, 2> K = ball_sigma_.leftCols<2>() * S.inverse();
+    ball_ += K * (z - ball_.head<2>());
+    ball_sigma_ -= K * ball_sigma_.topRows<2>();
+  }
+  state_.ball_age_s = 0.0;
+}
+
+}  // namespace strider::world

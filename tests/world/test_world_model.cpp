@@ -1,0 +1,129 @@
+// The world model: the closed-form pose fit against constructed observations, and the filter in
+// the embedded world (vision with the server's noise, the walk's odometry) against the
+// simulator's truth: walking and turning from a known start, from no start, after a teleport.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "strider/planning/walk_params.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/walk/walk_engine.hpp"
+#include "strider/world/field.hpp"
+#include "strider/world/world_model.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider::world {
+namespace {
+
+const robot::RobotModel& nao() {
+  static const robot::RobotModel m = robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  return m;
+}
+
+TEST(FitPose, RecoversThePoseFromTheLandmarksSeenFromIt) {
+  const Pose2 truth{-4.2, 1.7, 0.6};
+  const Eigen::Rotation2Dd to_robot(-truth.theta_rad);
+  std::vector<Eigen::Vector2d> seen, field;
+  for (const FieldLandmark& l : field_landmarks()) {
+    field.push_back(l.world_p_m.head<2>());
+    seen.push_back(to_robot * (l.world_p_m.head<2>() - Eigen::Vector2d(truth.x_m, truth.y_m)));
+  }
+  for (const int n : {2, 3, 8}) {
+    const Pose2 p = fit_pose(seen.data(), field.data(), n);
+    EXPECT_NEAR(p.x_m, truth.x_m, 1e-9) << n;
+    EXPECT_NEAR(p.y_m, truth.y_m, 1e-9) << n;
+    EXPECT_NEAR(p.theta_rad, truth.theta_rad, 1e-12) << n;
+  }
+}
+
+struct Errors {
+  std::vector<double> position_m, heading_rad;
+  std::uint64_t refixes = 0;  // the model's closed-form fixes over the run
+  double quantile(const std::vector<double>& v, double q) const {
+    std::vector<double> s = v;
+    std::sort(s.begin(), s.end());
+    return s.empty() ? 1e9 : s[static_cast<std::size_t>(q * static_cast<double>(s.size() - 1))];
+  }
+};
+
+// Walks 40 s (straight, turning left, straight, turning right) from (x, y, yaw); the world model
+// starts from that pose when `known`, else from nothing. teleport_at_s >= 0: the robot is moved
+// 2 m sideways then, unknown to the model. Errors from the first localised cycle on (from 4 s
+// after a teleport).
+Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations = nullptr) {
+  const walk::WalkEngineConfig cfg = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  scenario::EmbeddedWorld world(nao(), 5, true, scenario::PerceptionPath::Wire);
+  const double x0 = -6.0, y0 = 3.0, yaw0 = -0.4;
+  world.place(x0, y0, yaw0);
+  world.set_play_mode(protocol::PlayMode::PlayOn);
+  walk::WalkEngine engine(nao(), cfg);
+  WorldModel wm(nao());
+  if (known) wm.reset({x0, y0, yaw0}, 0.1, 0.05);
+  const planning::WalkCommand forward = planning::forward_command(cfg.walk.planners);
+  Errors e;
+  e.position_m.reserve(2000);
+  e.heading_rad.reserve(2000);
+  for (int c = 0; c < 50 * 40; ++c) {
+    const double t = c * 0.02;
+    planning::WalkCommand cmd = forward;
+    const int segment = static_cast<int>(t / 5.0) % 4;
+    if (segment == 1) cmd.step_angle_rad += 0.15;
+    if (segment == 3) cmd.step_angle_rad -= 0.15;
+    if (teleport_at_s >= 0 && std::abs(t - teleport_at_s) < 1e-9) {
+      const scenario::GroundTruth& g = world.truth();
+      world.world().move_agent_pos(0, g.world_p_torso_m + Eigen::Vector3d(0.0, 2.0, 0.0));
+    }
+    engine.set_command(cmd, t > 1.0);
+    const protocol::Perception& p = world.perception();
+    const protocol::EffectorCommand& out = engine.tick(p);
+    WorldModel::Input in;
+    in.perception = &p;
+    in.world_R_torso = engine.telemetry().estimate.world_R_torso;
+    in.odometry_m = engine.telemetry().odometry_delta;
+    const strider::testing::AllocationCounter counter;
+    const WorldState& s = wm.update(in);
+    if (allocations != nullptr) *allocations += counter.count();
+    const scenario::GroundTruth& g = world.truth();
+    const bool settling = teleport_at_s >= 0 && t >= teleport_at_s && t < teleport_at_s + 4.0;
+    e.refixes = s.refixes;
+    if (s.localised && !settling) {
+      e.position_m.push_back(std::hypot(s.pose.x_m - g.world_p_torso_m.x(), s.pose.y_m - g.world_p_torso_m.y()));
+      e.heading_rad.push_back(std::abs(std::remainder(s.pose.theta_rad - g.yaw_rad(), 2.0 * std::numbers::pi)));
+    }
+    world.step(out);
+    EXPECT_GT(g.world_p_torso_m.z(), 0.25) << "the walk fell at " << t << " s";
+  }
+  return e;
+}
+
+TEST(WorldModel, TracksTheRobotWalkingAndTurningFromAKnownStart) {
+  std::size_t allocations = 0;
+  const Errors e = walk_and_track(true, -1.0, &allocations);
+  ASSERT_GT(e.position_m.size(), 1900u);
+  EXPECT_LT(e.quantile(e.position_m, 0.5), 0.1);
+  EXPECT_LT(e.quantile(e.position_m, 0.95), 0.3);
+  EXPECT_LT(e.quantile(e.heading_rad, 0.5), 5.0 * std::numbers::pi / 180.0);
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(e.refixes, 0u);  // the filter alone
+}
+
+TEST(WorldModel, FindsItselfWithoutAStartFromTheLandmarksAlone) {
+  const Errors e = walk_and_track(false, -1.0);
+  ASSERT_GT(e.position_m.size(), 1800u);  // localised within the first 2 s
+  EXPECT_LT(e.quantile(e.position_m, 0.5), 0.1);
+  EXPECT_LT(e.quantile(e.position_m, 0.95), 0.3);
+}
+
+TEST(WorldModel, RecoversFromATeleportItWasNotTold) {
+  const Errors e = walk_and_track(true, 12.0);
+  EXPECT_GE(e.refixes, 1u);  // the gate refused the moved robot's landmarks until a fix
+  EXPECT_LT(e.quantile(e.position_m, 0.5), 0.1);
+  EXPECT_LT(e.quantile(e.position_m, 0.95), 0.3);
+}
+
+}  // namespace
+}  // namespace strider::world
