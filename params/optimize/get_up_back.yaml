@@ -7,7 +7,7 @@ optimize:
   method: ga
   fitness: get-up-back
   seed: 1
-  generations: 20
+  generations: 15
   repeats: 8
   threads: 2
   ga:

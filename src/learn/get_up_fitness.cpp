@@ -20,7 +20,7 @@ namespace strider::learn {
 
 namespace {
 
-constexpr const char* kMotionFiles[] = {"getup_front", "getup_back", "fall_front", "fall_back", "fall_left"};
+constexpr const char* kMotionFiles[] = {"getup_front", "getup_back", "getup_side", "fall_front", "fall_back", "fall_left"};
 
 std::string read_text(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -134,7 +134,7 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
   shared->walk = walk::load_walk_engine_config(setup.params_dir,
                                                walk::walk_file_for_type(setup.params_dir, setup.robot.type.type));
   shared->engine = std::make_unique<walk::WalkEngine>(setup.robot, shared->walk);
-  (void)motion::load_get_up_motions(setup.params_dir, setup.robot);  // valid as they are
+  (void)motion::load_get_up_motions(setup.params_dir, setup.robot, shared->engine->stance());  // valid as they are
   shared->files = read_motion_files(setup.params_dir);
   const std::shared_ptr<const Shared> s = shared;
   const auto add = [&](const char* name, const char* doc, std::array<motion::FallDirection, 2> directions) {
@@ -146,10 +146,13 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
            try {
              const auto files = overlay(s->files, in.names, in.values);
              const auto parse = [&](const char* stem) {
-               return motion::parse_keyframe_motion(files.at(stem), std::string(stem) + ".yaml", s->setup.robot);
+               return motion::parse_keyframe_motion(files.at(stem), std::string(stem) + ".yaml", s->setup.robot,
+                                                    &s->engine->stance());
              };
              motions.front = parse("getup_front");
              motions.back = parse("getup_back");
+             motions.side = parse("getup_side");
+             motions.side_right = motion::mirrored(motions.side);
              motions.falls[0] = parse("fall_front");
              motions.falls[1] = parse("fall_back");
              motions.falls[2] = parse("fall_left");

@@ -74,7 +74,8 @@ double KeyframeMotion::duration_s() const {
   return t;
 }
 
-KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string& source, const robot::RobotModel& model) {
+KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string& source, const robot::RobotModel& model,
+                                     const JointArray<double>* stance) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml);
@@ -94,9 +95,27 @@ KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string&
     const std::string where = "motion.frames[" + std::to_string(i) + "].";
     const YAML::Node f = frames[i];
     if (!f.IsMap()) fail(source, where.substr(0, where.size() - 1), "is not a map");
-    only_keys(f, {"duration_s", "mirror", "joints_deg"}, source, where);
+    only_keys(f, {"duration_s", "mirror", "joints_deg", "stance"}, source, where);
     Keyframe k;
     k.duration_s = real_at(f["duration_s"], source, where + "duration_s", 0.02, 5.0, "s");
+    bool to_stance = false;
+    if (f["stance"]) {
+      try {
+        to_stance = f["stance"].as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(source, where + "stance", "= " + text_of(f["stance"]) + " is not true or false");
+      }
+    }
+    if (to_stance) {
+      if (f["joints_deg"]) fail(source, where + "joints_deg", "is not allowed in a stance frame");
+      if (stance == nullptr) fail(source, where + "stance", "needs the walk's standing posture (none was given)");
+      for (std::size_t j = 0; j < model.hinges.size(); ++j) {
+        k.target_rad[j] = std::clamp((*stance)[j], model.hinges[j].lower_rad, model.hinges[j].upper_rad);
+        k.sets.set(j);
+      }
+      out.frames.push_back(k);
+      continue;
+    }
     bool mirrored = false;
     if (f["mirror"]) {
       try {
@@ -133,12 +152,13 @@ KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string&
   return out;
 }
 
-KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const robot::RobotModel& model) {
+KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const robot::RobotModel& model,
+                                    const JointArray<double>* stance) {
   std::ifstream in(file);
   if (!in) throw params::Error(file.string() + ": cannot be read");
   std::ostringstream s;
   s << in.rdbuf();
-  return parse_keyframe_motion(s.str(), file.string(), model);
+  return parse_keyframe_motion(s.str(), file.string(), model, stance);
 }
 
 void KeyframePlayer::start(const KeyframeMotion& motion, const JointArray<double>& angle_rad) {

@@ -77,11 +77,14 @@ KeyframeMotion mirrored(const KeyframeMotion& m) {
   return out;
 }
 
-GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model) {
+GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
+                                 const JointArray<double>& stance) {
   const std::filesystem::path d = params_dir / "motion";
   GetUpMotions m;
-  m.front = load_keyframe_motion(d / "getup_front.yaml", model);
-  m.back = load_keyframe_motion(d / "getup_back.yaml", model);
+  m.front = load_keyframe_motion(d / "getup_front.yaml", model, &stance);
+  m.back = load_keyframe_motion(d / "getup_back.yaml", model, &stance);
+  m.side = load_keyframe_motion(d / "getup_side.yaml", model, &stance);
+  m.side_right = mirrored(m.side);
   m.falls[static_cast<std::size_t>(FallDirection::Front)] = load_keyframe_motion(d / "fall_front.yaml", model);
   m.falls[static_cast<std::size_t>(FallDirection::Back)] = load_keyframe_motion(d / "fall_back.yaml", model);
   m.falls[static_cast<std::size_t>(FallDirection::Left)] = load_keyframe_motion(d / "fall_left.yaml", model);
@@ -143,7 +146,6 @@ bool MotionStage::decide(const protocol::Perception& perception) {
         ++t.falls;
         counting_down_ = true;
         down_since_s_ = 0.0;
-        attempts_ = 0;
         begin(MotionKind::Fallen, nullptr, perception);
       } else if (fall_requested_) {
         fall_requested_ = false;
@@ -156,7 +158,6 @@ bool MotionStage::decide(const protocol::Perception& perception) {
         ++t.falls;
         counting_down_ = true;
         down_since_s_ = 0.0;
-        attempts_ = 0;
         begin(MotionKind::Fallen, nullptr, perception);
       } else if (player_.done(t.in_kind_s) && t.in_kind_s > player_.motion()->duration_s() + 2.0) {
         begin(MotionKind::Walk, nullptr, perception);  // it did not fall: the walk resumes
@@ -164,24 +165,23 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       }
       return false;
     case MotionKind::Fallen:
-      if (!detector_.down()) {
-        if (detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) {  // it came to rest upright
-          counting_down_ = false;
-          begin(MotionKind::Walk, nullptr, perception);
-          ++t.stood_up;
-          t.last_get_up_s = down_since_s_;
-          return true;
-        }
-        return false;
+      if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) {
+        counting_down_ = false;  // it came to rest upright (e.g. it sat back on its feet)
+        begin(MotionKind::Walk, nullptr, perception);
+        ++t.stood_up;
+        t.last_get_up_s = down_since_s_;
+        return true;
       }
+      // Down, or at rest but leaning too far to walk (a crouch that tipped): the get-up for the
+      // side it lies on, or for the way it leans when it is not down.
       if ((detector_.settled() && t.in_kind_s >= 0.2) || t.in_kind_s >= params_.fallen_timeout_s) {
-        if (attempts_ >= params_.max_attempts) return false;  // stays down
-        ++attempts_;
         ++t.get_ups;
-        // On a side: the get-up of the way it leans (its first frames roll it onto that side).
         const LyingOn on = detector_.lying_on();
-        const bool back = on == LyingOn::Back || ((on == LyingOn::Left || on == LyingOn::Right) && detector_.up().x() > 0.0);
-        const KeyframeMotion* m = back ? &motions_.back : &motions_.front;
+        const KeyframeMotion* m = on == LyingOn::Left    ? &motions_.side
+                                  : on == LyingOn::Right ? &motions_.side_right
+                                  : on == LyingOn::Back || (on == LyingOn::None && detector_.up().x() > 0.0)
+                                      ? &motions_.back
+                                      : &motions_.front;
         begin(MotionKind::GetUp, m, perception);
       }
       return false;

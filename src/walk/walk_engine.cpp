@@ -226,6 +226,7 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
   telemetry_.reference = r;
   const Stance stance = standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_);
   targets_.angle_rad = stance.q_rad;
+  stance_rad_ = stance.q_rad;
   robot::forward_kinematics(kinematics_, stance.q_rad, targets_.fk);
   telemetry_.targets.angle_rad = stance.q_rad;
 }

@@ -162,9 +162,13 @@ TEST(FallDetector, SettledAfterTheGyroStaysLowLongEnough) {
 
 TEST(ShippedMotions, LoadForEveryRobotType) {
   for (int t = 0; t < 5; ++t) {
-    const GetUpMotions m = load_get_up_motions(strider::testing::source_dir() / "params", model(t));
+    JointArray<double> stance{};
+    stance[index(JointId::LKnee)] = -0.5;
+    const GetUpMotions m = load_get_up_motions(strider::testing::source_dir() / "params", model(t), stance);
+    EXPECT_DOUBLE_EQ(m.front.frames.back().target_rad[index(JointId::LKnee)], -0.5);  // ends in the stance
     EXPECT_GT(m.front.duration_s(), 0.5) << t;
     EXPECT_GT(m.back.duration_s(), 0.5) << t;
+    EXPECT_EQ(m.side_right.frames.size(), m.side.frames.size());
     for (const KeyframeMotion& f : m.falls) EXPECT_GT(f.duration_s(), 0.1);
   }
 }

@@ -17,7 +17,8 @@ using motion::LyingOn;
 
 struct Shipped {
   walk::WalkEngineConfig walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  motion::GetUpMotions motions = motion::load_get_up_motions(strider::testing::source_dir() / "params", testing::nao());
+  motion::GetUpMotions motions = motion::load_get_up_motions(strider::testing::source_dir() / "params", testing::nao(),
+                                                             walk::WalkEngine(testing::nao(), walk).stance());
 };
 const Shipped& shipped() {
   static const Shipped s;

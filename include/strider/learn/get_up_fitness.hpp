@@ -4,7 +4,7 @@
 //
 //   get-up-front   falls onto the front (pushes from behind, the deliberate front fall);
 //   get-up-back    falls onto the back;
-//   get-up-side    falls onto either side (the front or back get-up, by the way it leans).
+//   get-up-side    falls onto either side (the side get-up: a roll onto the back, then up).
 //
 // Per seeded repeat one trial (knocked over again, up to four times, until it lies on the
 // fitness's side): a push of 4-6 N s or the deliberate fall (alternating),

@@ -13,6 +13,8 @@
 //     servo_gain_per_s: 20
 //     frames:
 //       - {duration_s: 0.3, mirror: true, joints_deg: {LShoulderPitch: -90, LHipPitch: 100}}
+// A frame with `stance: true` (and no joints_deg) moves every joint to the walk's standing
+// posture, given at load: a get-up ends there, so that the walk takes over without a jump.
 // Joint names are kJointNames' labels; every target must lie within the joint's limits
 // (robot::RobotModel); a bad file throws params::Error naming the file, the key and the range.
 // Playing allocates nothing.
@@ -44,10 +46,13 @@ struct KeyframeMotion {
 // The sign a joint's angle takes on its mirror twin (mirror(j)): +1 or -1.
 int mirror_sign(JointId j);
 
-// Loads and checks a motion file against the robot's joint limits.
-KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const robot::RobotModel& model);
+// Loads and checks a motion file against the robot's joint limits; `stance` (may be null: then a
+// stance frame is an error) is the walk's standing posture for stance frames.
+KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const robot::RobotModel& model,
+                                    const JointArray<double>* stance = nullptr);
 // The same from YAML text; `source` names it in errors.
-KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string& source, const robot::RobotModel& model);
+KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string& source, const robot::RobotModel& model,
+                                     const JointArray<double>* stance = nullptr);
 
 // Plays one motion: start() with the measured angles, then targets(elapsed) each cycle.
 class KeyframePlayer {

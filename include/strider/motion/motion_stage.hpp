@@ -13,9 +13,9 @@
 // (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
 // fallen_tilt_deg from the torso's z axis; it lies on its front when up points along -x (the
 // back faces the sky), on its back along +x, on a side along -+y. A robot on its side plays the
-// get-up of the way it leans (front where up points backwards of the torso's z axis, else back):
-// its first frames roll it over. A get-up that ends with the robot still down is tried again, up
-// to max_attempts times in a row, each time for the side it then lies on.
+// side get-up (a roll onto its back, then up; mirrored for the right side). A get-up that ends with the robot still down, or at rest on its
+// feet but leaning more than upright_tilt_rad, is followed by another, for the way it then lies
+// or leans, for as long as it takes.
 //
 // The tick allocates nothing: the motions are loaded at construction.
 
@@ -73,21 +73,24 @@ class FallDetector {
 struct GetUpMotions {
   KeyframeMotion front;   // lying face down -> crouching on its feet
   KeyframeMotion back;    // lying face up -> crouching on its feet
+  KeyframeMotion side;    // lying on the left side: a roll onto the back, then up
+  KeyframeMotion side_right;  // the same for the right side (side, mirrored)
   std::array<KeyframeMotion, 4> falls;  // indexed by FallDirection
 };
 
 struct MotionParams {
   FallDetectorParams fall;
-  int max_attempts = 5;             // get-ups in a row before the robot stays down
   double fallen_timeout_s = 2.0;    // start the get-up after this even if never settled
   double upright_tilt_rad = 0.35;   // after a get-up: upright enough to hand over to the walk
   double rise_s = 1.2;              // the walk's start-up settling before it may step again
   double limp_gain_per_s = 5.0;     // the servo's gain while falling and lying
 };
 
-// Loads params_dir/motion/{getup_front,getup_back,fall_front,fall_back,fall_left}.yaml
-// (fall_right mirrors fall_left); params::Error names a bad file.
-GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model);
+// Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left}.yaml
+// (the right side's get-up and fall mirror the left's); `stance` is the walk's standing posture the get-ups end in
+// (walk::WalkEngine::stance()). params::Error names a bad file.
+GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
+                                 const JointArray<double>& stance);
 
 // The mirror image of a motion (left and right joints swapped, roll and yaw signs flipped).
 KeyframeMotion mirrored(const KeyframeMotion& m);
@@ -149,7 +152,6 @@ class MotionStage {
   KeyframePlayer player_;
   bool fall_requested_ = false;
   FallDirection fall_direction_ = FallDirection::Front;
-  int attempts_ = 0;
   double down_since_s_ = 0.0;       // time since the robot was found down (for last_get_up_s)
   bool counting_down_ = false;
   MotionTelemetry telemetry_;

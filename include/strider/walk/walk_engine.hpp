@@ -154,6 +154,9 @@ class WalkEngine {
 
   const WalkTelemetry& telemetry() const { return telemetry_; }
   const WalkEngineConfig& config() const { return config_; }
+  // The standing posture (Idle's joint targets at construction: COM over the feet at the walking
+  // height, arms at their posture).
+  const JointArray<double>& stance() const { return stance_rad_; }
   const planning::FeetState& feet() const { return planner_.feet; }
   // The residual policy the tick runs (a trainer swaps its network and sets its exploration
   // between ticks).
@@ -222,6 +225,7 @@ class WalkEngine {
   planning::HipModel hip_model_;
   double sole_length_m_ = 0.0;
   double sole_width_m_ = 0.0;
+  JointArray<double> stance_rad_{};
 
   // ---- State ----
   estimation::EstimatorWorkspace estimator_;  // the estimator's filters

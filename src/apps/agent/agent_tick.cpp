@@ -26,11 +26,11 @@ bool walk_allowed(PlayMode mode) {
 
 AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                      policy::ResidualPolicy policy, std::optional<walk::SteeringMessage> fixed,
-                     net::UdpCommandListener* steering, motion::GetUpMotions motions,
+                     net::UdpCommandListener* steering, const std::filesystem::path& params_dir,
                      const motion::MotionParams& motion_params)
     : engine_(model, config, std::move(policy)),
       initial_engine_(engine_),
-      motion_(model, std::move(motions), motion_params, config.machine.servo),
+      motion_(model, motion::load_get_up_motions(params_dir, model, engine_.stance()), motion_params, config.machine.servo),
       world_(model),
       footstep_limits_(config.walk.planners.footsteps),
       step_period_s_(planning::step_period_s(config.walk.planners)),

@@ -24,6 +24,7 @@
 // step() allocates nothing (tests/apps/agent counts operator new).
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 
 #include "strider/motion/head_control.hpp"
@@ -54,10 +55,11 @@ struct WalkRequest {
 class AgentTick {
  public:
   // `fixed` is the --walk command (nullopt: stand until steered). `steering` may be null (no
-  // socket); it must outlive the tick. Throws what WalkEngine's constructor throws.
+  // socket); it must outlive the tick. The get-up and fall motions come from params_dir/motion/
+  // (motion::load_get_up_motions). Throws what WalkEngine's constructor and the motion files throw.
   AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config, policy::ResidualPolicy policy,
             std::optional<walk::SteeringMessage> fixed, net::UdpCommandListener* steering,
-            motion::GetUpMotions motions, const motion::MotionParams& motion_params = {});
+            const std::filesystem::path& params_dir, const motion::MotionParams& motion_params = {});
 
   // One cycle. No heap allocation.
   const protocol::EffectorCommand& step(const protocol::Perception& perception, protocol::PlayMode mode);

@@ -217,8 +217,7 @@ int run(int argc, char** argv) {
   }
   agent::AgentTick tick = [&] {
     try {
-      return agent::AgentTick(model, walk_config, std::move(policy), fixed, listener ? &*listener : nullptr,
-                              motion::load_get_up_motions(params_dir, model));
+      return agent::AgentTick(model, walk_config, std::move(policy), fixed, listener ? &*listener : nullptr, params_dir);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());  // inconsistent walk parameters
     }

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "agent_tick.hpp"
-#include "strider/motion/motion_stage.hpp"
 #include "capture_files.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/protocol/effector_writer.hpp"
@@ -53,7 +52,7 @@ void BM_AgentCycle(benchmark::State& state, bool loose) {
   net::UdpCommandListener listener({"127.0.0.1", 0});
   agent::AgentTick tick(model, config, policy::ResidualPolicy::from_file(root / "params/policy/zero.policy"),
                         walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.25, std::nullopt}, &listener,
-                        motion::load_get_up_motions(root / "params", model));
+                        root / "params");
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;

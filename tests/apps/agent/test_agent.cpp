@@ -29,7 +29,6 @@
 #include "loopback_udp.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
-#include "strider/motion/motion_stage.hpp"
 #include "strider/net/frame_server.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -124,7 +123,7 @@ TEST(Agent, HandshakeBeamAndTheWalkingEngineAgainstRecordedPerceptions) {
   const robot::RobotModel model = nao();
   agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(),
                              walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr,
-                             motion::load_get_up_motions(source("params"), model));
+                             source("params"));
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
 
@@ -203,7 +202,7 @@ TEST(Agent, SyncModeAnswersOnlyTheNewestOfTheServersFirstPerceptions) {
   ASSERT_GT(config.server.sync_catch_up_s, 0.0);
   const robot::RobotModel model = nao();
   agent::AgentTick reference(model, walk::load_walk_engine_config(source("params")), policy::ResidualPolicy(), std::nullopt,
-                             nullptr, motion::load_get_up_motions(source("params"), model));  // the process's own: the shipped parameters
+                             nullptr, source("params"));  // the process's own: the shipped parameters
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   const auto expect_engine_command = [&](const std::string& reply, std::size_t line) {
@@ -478,7 +477,7 @@ TEST(AgentTick, WalksOnlyInPlayModesThatLetTheRobotMove) {
   const auto before = static_cast<std::size_t>(std::lround(config.machine.startup_s / kCycle_s)) + 10;
   ASSERT_LT(before, lines.size());
   const walk::SteeringMessage half{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt};
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), half, nullptr, motion::load_get_up_motions(source("params"), model));
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), half, nullptr, source("params"));
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   for (std::size_t k = 0; k < before; ++k) {
@@ -499,7 +498,7 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   const walk::WalkEngineConfig config = walk_config(true);
   net::UdpCommandListener listener({"127.0.0.1", 0});
   const walk::SteeringMessage slow{walk::SteeringVerb::Walk, 0.2, 0.0, 0.0, std::nullopt};
-  agent::AgentTick tick(model, config, policy::ResidualPolicy(), slow, &listener, motion::load_get_up_motions(source("params"), model));
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), slow, &listener, source("params"));
   protocol::PerceptionDecoder decoder;
   protocol::Perception p;
   std::size_t k = 0;
@@ -626,7 +625,7 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   net::UdpCommandListener listener({"127.0.0.1", 0});
   agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(),
                         walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, &listener,
-                        motion::load_get_up_motions(source("params"), model));
+                        source("params"));
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;

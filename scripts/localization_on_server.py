@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Measures strider-agent's self-localisation on a server against the monitor's ground truth.
+
+It starts a fresh sync-mode server (rcssserver3d-sync, built by scripts/build-rcssserver3d.sh, or
+strider-sim --sync) and one strider-agent (--steer-port 0 --log-dir, and the given agent flags)
+as player 1; the agent beams itself (config/agent.yaml's start pose), stands SETTLE_S, then PlayOn.
+It then steers a course of --minutes: walking straight, turning both ways at 30-60 deg/s, walking
+sideways and back, standing, and every --fall-every-s a deliberate fall (the get-up follows),
+each held a few seconds (seeded). The monitor's torso (x, y, yaw) is recorded every cycle with its
+game time; the agent's DIR/agent.csv has its estimate per cycle; the two are joined on the game
+time. Reported: median, 95th percentile and largest position and heading error over the cycles
+the agent was localised (excluding the first 2 s and the cycles it was down or getting up: the
+monitor's torso then is not the standing pose the estimate describes), and how they change over
+the run (no divergence: the last minute's median against the first's).
+
+  scripts/localization_on_server.py [--server rcssserver3d|strider-sim] [--minutes M] [--seed S]
+      [--out DIR] -- AGENT FLAGS
+Writes DIR/truth.csv, DIR/agent/agent.csv, DIR/errors.csv and, with /usr/bin/python3 and
+matplotlib, DIR/localization.png (the two tracks and the error over time).
+"""
+import argparse, csv, math, os, random, subprocess, sys
+
+from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
+
+
+def course(rng, minutes, fall_every_s):
+    """(start time, datagram) pairs over the run."""
+    out, t, next_fall = [], 0.0, fall_every_s
+    moves = ["walk 1 0 0", "walk 1 0 {r}", "walk 1 0 -{r}", "walk 0.5 0 {r}", "walk 0 0.6 0", "walk 0 -0.6 0",
+             "walk 0.6 0 0", "stop"]
+    while t < 60.0 * minutes:
+        if fall_every_s > 0 and t >= next_fall:
+            out.append((t, "fall " + rng.choice(["front", "back", "left", "right"])))
+            t += 8.0; next_fall += fall_every_s
+            continue
+        m = rng.choice(moves).format(r=f"{math.radians(rng.uniform(30, 60)):.4f}")
+        out.append((t, m)); t += rng.uniform(3.0, 6.0)
+    return out
+
+
+def main():
+    own, agent_flags = split_agent_flags(sys.argv[1:])
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_session_arguments(ap)
+    ap.add_argument("--minutes", type=float, default=5.0)
+    ap.add_argument("--fall-every-s", type=float, default=60.0)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--out", default="runs/localization_on_server")
+    a = ap.parse_args(own)
+    os.makedirs(a.out, exist_ok=True)
+    log_dir = os.path.join(a.out, "agent")
+    s = Session(a.server, a.agent, ["--steer-port", "0", "--log-dir", log_dir] + agent_flags,
+                os.path.join(a.out, "logs"), a.config)
+    truth = []
+    try:
+        for _ in range(int(a.settle_s / 0.02)): player(s.mon)
+        s.mon.send("(playMode PlayOn)")
+        plan = course(random.Random(a.seed), a.minutes, a.fall_every_s)
+        t0, p = player(s.mon)
+        k = 0
+        while True:
+            t, p = player(s.mon)
+            if p is not None: truth.append((t, p.x, p.y, p.yaw, p.z))
+            while k < len(plan) and t - t0 >= plan[k][0]:
+                s.steer(plan[k][1]); k += 1
+            if t - t0 >= 60.0 * a.minutes: break
+            if int(t / 60.0) != int((t - 0.02) / 60.0): print(f"{t - t0:.0f} s", flush=True)
+    finally:
+        s.close()
+    with open(os.path.join(a.out, "truth.csv"), "w", newline="") as f:
+        w = csv.writer(f); w.writerow(["game_time_s", "x_m", "y_m", "yaw_rad", "z_m"]); w.writerows(truth)
+    rows = list(csv.DictReader(open(os.path.join(log_dir, "agent.csv"))))
+    by_time = {round(float(r["game_time_s"]) / 0.02): r for r in rows}  # the agent's row of each cycle
+    errs = []
+    for t, x, y, yaw, z in truth:  # every monitor sample with the agent's estimate of that cycle
+        r = by_time.get(round(t / 0.02))
+        if r is None or t - t0 < 2.0 or z < 0.25: continue
+        if r["localised"] != "1" or r["motion"] != "walk": continue
+        e = math.hypot(float(r["x_m"]) - x, float(r["y_m"]) - y)
+        h = abs(math.atan2(math.sin(float(r["theta_rad"]) - yaw), math.cos(float(r["theta_rad"]) - yaw)))
+        errs.append((t - t0, e, h, float(r["position_sd_m"])))
+    with open(os.path.join(a.out, "errors.csv"), "w", newline="") as f:
+        w = csv.writer(f); w.writerow(["t_s", "position_error_m", "heading_error_rad", "position_sd_m"]); w.writerows(errs)
+    if not errs:
+        print("no localised cycles to compare"); return 1
+
+    def q(v, f):
+        v = sorted(v); return v[int(f * (len(v) - 1))]
+    pe, he = [e[1] for e in errs], [math.degrees(e[2]) for e in errs]
+    print(f"{len(errs)} monitor samples compared ({len(truth)} taken, {len(rows)} agent cycles logged, {a.minutes:g} min)")
+    print(f"position error: median {q(pe, .5):.3f} m, 95th percentile {q(pe, .95):.3f} m, max {max(pe):.3f} m")
+    print(f"heading error:  median {q(he, .5):.2f} deg, 95th percentile {q(he, .95):.2f} deg, max {max(he):.2f} deg")
+    first = [e[1] for e in errs if e[0] < 60.0]; last = [e[1] for e in errs if e[0] >= 60.0 * (a.minutes - 1)]
+    if first and last: print(f"median position error, first minute {q(first, .5):.3f} m, last minute {q(last, .5):.3f} m")
+    falls = sum(1 for _, m in course(random.Random(a.seed), a.minutes, a.fall_every_s) if m.startswith("fall"))
+    print(f"falls asked for: {falls}; errors: {os.path.join(a.out, 'errors.csv')}")
+    plot = os.path.join(ROOT, "scripts/plot_localization.py")
+    if os.path.exists("/usr/bin/python3"):
+        subprocess.run(["/usr/bin/python3", plot, a.out], check=False)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
