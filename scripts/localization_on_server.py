@@ -6,12 +6,13 @@ strider-sim --sync) and one strider-agent (--steer-port 0 --log-dir, and the giv
 as player 1; the agent beams itself (config/agent.yaml's start pose), stands SETTLE_S, then PlayOn.
 It then steers a course of --minutes: walking straight, turning both ways at 30-60 deg/s, walking
 sideways and back, standing, and every --fall-every-s a deliberate fall (the get-up follows),
-each held a few seconds (seeded). The monitor's torso (x, y, yaw) is recorded every cycle with its
+each held a few seconds (seeded). A run past 300 s crosses half time: the server stops the clock
+in BeforeKickOff, the agent beams back to its start pose, and the script kicks off again. The monitor's torso (x, y, yaw) is recorded every cycle with its
 game time; the agent's DIR/agent.csv has its estimate per cycle; the two are joined on the game
 time. Reported: median, 95th percentile and largest position and heading error over the cycles
-the agent was localised (excluding the first 2 s and the cycles it was down or getting up: the
-monitor's torso then is not the standing pose the estimate describes), and how they change over
-the run (no divergence: the last minute's median against the first's).
+the agent was localised in PlayOn (excluding the first 2 s and the cycles it was down or getting
+up: the monitor's torso then is not the standing pose the estimate describes), and how they change
+over the run (no divergence: the last minute's median against the first's).
 
   scripts/localization_on_server.py [--server rcssserver3d|strider-sim] [--minutes M] [--seed S]
       [--out DIR] -- AGENT FLAGS
@@ -58,9 +59,16 @@ def main():
         plan = course(random.Random(a.seed), a.minutes, a.fall_every_s)
         t0, p = player(s.mon)
         k = 0
+        last_t, stalled = t0, 0
         while True:
             t, p = player(s.mon)
             if p is not None: truth.append((t, p.x, p.y, p.yaw, p.z))
+            # Half time (game time 300 s): the server stops the clock in BeforeKickOff; the agent
+            # beams to its start pose (the kick-off reset) and the trainer kicks off again.
+            stalled = stalled + 1 if t == last_t else 0
+            last_t = t
+            if stalled >= 25:
+                s.mon.send("(playMode PlayOn)"); stalled = 0
             while k < len(plan) and t - t0 >= plan[k][0]:
                 s.steer(plan[k][1]); k += 1
             if t - t0 >= 60.0 * a.minutes: break
@@ -70,9 +78,13 @@ def main():
     with open(os.path.join(a.out, "truth.csv"), "w", newline="") as f:
         w = csv.writer(f); w.writerow(["game_time_s", "x_m", "y_m", "yaw_rad", "z_m"]); w.writerows(truth)
     rows = list(csv.DictReader(open(os.path.join(log_dir, "agent.csv"))))
-    by_time = {round(float(r["game_time_s"]) / 0.02): r for r in rows}  # the agent's row of each cycle
+    # The agent's row of each cycle of play (in BeforeKickOff the game clock stands still, and a
+    # beam moves the robot: game times do not tell those cycles apart).
+    by_time = {round(float(r["game_time_s"]) / 0.02): r for r in rows if r["play_mode"] == "PlayOn"}
     errs = []
+    frozen = {t for (t, *_), (u, *_) in zip(truth, truth[1:]) if t == u}  # the clock stood still
     for t, x, y, yaw, z in truth:  # every monitor sample with the agent's estimate of that cycle
+        if t in frozen: continue
         r = by_time.get(round(t / 0.02))
         if r is None or t - t0 < 2.0 or z < 0.25: continue
         if r["localised"] != "1" or r["motion"] != "walk": continue

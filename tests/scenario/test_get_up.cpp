@@ -56,6 +56,17 @@ TEST(GetUp, UpFromTheFrontAndTheBackWithinFourSecondsAndStandingTwoSecondsLater)
     }
 }
 
+TEST(GetUp, UpFromEitherSideAndStandingTwoSecondsLater) {
+  for (const FallDirection d : {FallDirection::Left, FallDirection::Right}) {
+    const GetUpOutcome o = trial(d, false, false, 3);
+    SCOPED_TRACE(::testing::Message() << "direction " << static_cast<int>(d));
+    ASSERT_TRUE(o.fell);
+    EXPECT_TRUE(o.stayed_up);
+    EXPECT_LT(o.time_to_stand_s, 8.0);  // the roll, a get-up and, mostly, a second one
+    EXPECT_LE(o.get_ups, 3u);
+  }
+}
+
 TEST(MotionStage, FallGetUpAndTheWalksRestartAllocateNothing) {
   const Shipped& s = shipped();
   walk::WalkEngine engine(testing::nao(), s.walk);

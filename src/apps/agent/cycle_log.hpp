@@ -1,10 +1,11 @@
 #pragma once
-// strider-agent --log-dir DIR: one CSV row per answered cycle in DIR/agent.csv, to hold against
-// the monitor (scripts/localization_on_server.py joins them on the game time; scripts/plot_agent_log.py
-// plots it). Columns: game and server time, play mode, the world model's pose (field frame, m and
-// rad) with its position and heading SD, the landmarks seen and used in the last See, the ball
-// estimate, the motion stage's kind and the side it found the robot lying on, the walk's state,
-// the head's target and whether it tracks the ball. Written through a stdio buffer set up at
+// strider-agent --log-dir DIR: one CSV row per cycle the tick ran (every answered one after the
+// init's) in DIR/agent.csv, to hold against the monitor (scripts/localization_on_server.py joins
+// them on the game time, scripts/plot_localization.py plots the result). Columns: game and server
+// time, play mode, the world model's pose (field frame, m and rad) with its position and heading
+// SD, the landmarks seen and used in the last See, the ball estimate, the motion stage's kind and
+// the side it found the robot lying on, the walk's state, the head's target and whether it tracks
+// the ball. Written through a stdio buffer set up at
 // open: a row allocates nothing.
 
 #include <cstdio>

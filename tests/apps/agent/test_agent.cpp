@@ -29,6 +29,7 @@
 #include "loopback_udp.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
+#include "strider/motion/motion_stage.hpp"
 #include "strider/net/frame_server.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -310,6 +311,34 @@ TEST(Agent, SigtermFinishesTheCycleAndExitsZeroWithASummary) {
   EXPECT_NE(agent.out().find("strider-agent: steering on udp 127.0.0.1:"), std::string::npos) << agent.out();
 }
 
+TEST(Agent, LogDirWritesARowPerCycleTheTickRan) {
+  const auto lines = capture_lines();
+  net::FrameServer server;
+  const fs::path dir = temp_dir("log_dir");
+  ChildProcess agent = start_agent(agent_args(server.port(), {"--sync", "--log-dir", (dir / "log").string()}), dir);
+  const auto id = accept_agent(server);
+  ASSERT_TRUE(id.has_value()) << agent.err();
+  ASSERT_TRUE(server.receive(*id, kStartTimeout_s).has_value());
+  for (std::size_t k = 0; k < 6; ++k) {
+    ASSERT_TRUE(server.send(*id, lines[k]));
+    ASSERT_TRUE(server.receive(*id, 5.0).has_value()) << agent.err();
+  }
+  ASSERT_TRUE(agent.signal(SIGTERM));
+  ASSERT_TRUE(agent.wait_exit(10.0).has_value());
+  std::ifstream in(dir / "log" / "agent.csv");
+  ASSERT_TRUE(in) << agent.err();
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_TRUE(header.starts_with("game_time_s,sim_time_s,play_mode,localised,x_m,y_m,theta_rad,position_sd_m")) << header;
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ',')) << row;
+    EXPECT_NE(row.find(",walk,"), std::string::npos) << row;
+  }
+  EXPECT_EQ(rows, 5);  // the first perception is answered with the init, before the tick runs
+}
+
 TEST(Agent, StopsCleanlyAfterTheRequestedCyclesInRealtimeMode) {
   const auto lines = capture_lines();
   net::FrameServer server;
@@ -547,6 +576,28 @@ TEST(AgentTick, LatestSteeringDatagramWinsOverTheWalkFlagAndStopStands) {
   cycle();
   EXPECT_FALSE(tick.request().walk);
   EXPECT_EQ(tick.steering().accepted(), 4u);
+}
+
+TEST(AgentTick, AFallDatagramHandsTheJointsToTheFallAndKeepsTheWalkRequest) {
+  const auto lines = capture_lines();
+  const robot::RobotModel model = nao();
+  net::UdpCommandListener listener({"127.0.0.1", 0});
+  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(), std::nullopt, &listener, source("params"));
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception p;
+  ASSERT_FALSE(decoder.decode(lines[0], p));
+  send_loopback_datagram(listener.port(), "walk 0.5 0 0");
+  let_datagrams_land();
+  (void)tick.step(p, protocol::PlayMode::PlayOn);
+  EXPECT_EQ(tick.motion().telemetry().kind, motion::MotionKind::Walk);
+  send_loopback_datagram(listener.port(), "fall back");
+  let_datagrams_land();
+  ASSERT_FALSE(decoder.decode(lines[1], p));
+  (void)tick.step(p, protocol::PlayMode::PlayOn);
+  EXPECT_EQ(tick.motion().telemetry().kind, motion::MotionKind::Fall);
+  EXPECT_TRUE(tick.request().walk);  // the walk request stays for after the get-up
+  EXPECT_DOUBLE_EQ(tick.request().command.step_length_m, 0.05);
+  EXPECT_EQ(tick.steering().accepted(), 2u);
 }
 
 TEST(Agent, DescribeParamsDocumentsEveryFile) {
