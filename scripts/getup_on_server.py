@@ -7,8 +7,8 @@ with one strider-agent (--steer-port 0 and the given agent flags) as player 1, p
 trainer, standing SETTLE_S, then PlayOn. In each session it asks for --falls deliberate falls
 ("fall SIDE" over the agent's UDP steering), one after the other, optionally while walking
 ("walk 1 0 0", --walking). The monitor follows the torso:
-  down      the torso below DOWN_Z (0.2 m); how it lies, 1 s later: face down / up by the torso's
-            forward axis, else on a side;
+  down      the torso below DOWN_Z (0.2 m); how it lies, LAY_AFTER_S (0.3 s) later: face down /
+            up by the torso's forward axis, else on a side;
   stood up  the torso above UP_Z (0.28 m) with its up axis within 25 deg of vertical, and still so
             STAY_S (2 s) later; the time to stand runs from down to the start of that stretch;
   failed    not stood up within TIMEOUT_S (15 s) of going down.
@@ -24,6 +24,7 @@ from simspark_monitor import add_session_arguments, player, split_agent_flags, S
 
 DOWN_Z, UP_Z, UP_COS = 0.2, 0.28, math.cos(math.radians(25))
 STAY_S, TIMEOUT_S, WAIT_DOWN_S = 2.0, 15.0, 5.0
+LAY_AFTER_S = 0.3  # how it lies, read this long after going down (before the get-up moves it)
 
 
 def lying(p):
@@ -40,6 +41,7 @@ def one_fall(s, side, walking):
         while player(s.mon)[0] - t0 < 2.0: pass
     s.steer(f"fall {side}")
     t0, p = player(s.mon)
+    t = t0  # (already down: the walk fell before the fall was asked for)
     while p.z >= DOWN_Z:
         t, p = player(s.mon)
         if t - t0 > WAIT_DOWN_S: return dict(fell=False, lay="", stood=False, time_to_stand=float("nan"))
@@ -48,7 +50,7 @@ def one_fall(s, side, walking):
     up_since = None
     while True:
         t, p = player(s.mon)
-        if lay is None and t - t_down >= 1.0: lay = lying(p)
+        if lay is None and t - t_down >= LAY_AFTER_S: lay = lying(p)
         up = p.z > UP_Z and p.up_z > UP_COS
         if up and up_since is None: up_since = t
         if not up: up_since = None
