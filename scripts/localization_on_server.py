@@ -47,7 +47,10 @@ def main():
     ap.add_argument("--fall-every-s", type=float, default=60.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", default="runs/localization_on_server")
+    ap.add_argument("--analyse", action="store_true", help="only join and report an earlier run in --out")
     a = ap.parse_args(own)
+    if a.analyse:
+        return analyse(a.out, a.minutes, course(random.Random(a.seed), a.minutes, a.fall_every_s))
     os.makedirs(a.out, exist_ok=True)
     log_dir = os.path.join(a.out, "agent")
     s = Session(a.server, a.agent, ["--steer-port", "0", "--log-dir", log_dir] + agent_flags,
@@ -66,18 +69,26 @@ def main():
             # Half time (game time 300 s): the server stops the clock in BeforeKickOff; the agent
             # beams to its start pose (the kick-off reset) and the trainer kicks off again.
             stalled = stalled + 1 if t == last_t else 0
-            last_t = t
             if stalled >= 25:
                 s.mon.send("(playMode PlayOn)"); stalled = 0
             while k < len(plan) and t - t0 >= plan[k][0]:
                 s.steer(plan[k][1]); k += 1
             if t - t0 >= 60.0 * a.minutes: break
-            if int(t / 60.0) != int((t - 0.02) / 60.0): print(f"{t - t0:.0f} s", flush=True)
+            if int((t - t0) / 60.0) != int((last_t - t0) / 60.0): print(f"{t - t0:.0f} s", flush=True)
+            last_t = t
     finally:
         s.close()
     with open(os.path.join(a.out, "truth.csv"), "w", newline="") as f:
         w = csv.writer(f); w.writerow(["game_time_s", "x_m", "y_m", "yaw_rad", "z_m"]); w.writerows(truth)
-    rows = list(csv.DictReader(open(os.path.join(log_dir, "agent.csv"))))
+    return analyse(a.out, a.minutes, course(random.Random(a.seed), a.minutes, a.fall_every_s))
+
+
+def analyse(out, minutes, plan):
+    """Joins DIR/truth.csv and DIR/agent/agent.csv on the game time: DIR/errors.csv, the figures, the plot."""
+    truth = [tuple(float(r[k]) for k in ("game_time_s", "x_m", "y_m", "yaw_rad", "z_m"))
+             for r in csv.DictReader(open(os.path.join(out, "truth.csv")))]
+    t0 = truth[0][0]
+    rows = list(csv.DictReader(open(os.path.join(out, "agent", "agent.csv"))))
     # The agent's row of each cycle of play (in BeforeKickOff the game clock stands still, and a
     # beam moves the robot: game times do not tell those cycles apart).
     by_time = {round(float(r["game_time_s"]) / 0.02): r for r in rows if r["play_mode"] == "PlayOn"}
@@ -91,7 +102,7 @@ def main():
         e = math.hypot(float(r["x_m"]) - x, float(r["y_m"]) - y)
         h = abs(math.atan2(math.sin(float(r["theta_rad"]) - yaw), math.cos(float(r["theta_rad"]) - yaw)))
         errs.append((t - t0, e, h, float(r["position_sd_m"])))
-    with open(os.path.join(a.out, "errors.csv"), "w", newline="") as f:
+    with open(os.path.join(out, "errors.csv"), "w", newline="") as f:
         w = csv.writer(f); w.writerow(["t_s", "position_error_m", "heading_error_rad", "position_sd_m"]); w.writerows(errs)
     if not errs:
         print("no localised cycles to compare"); return 1
@@ -99,17 +110,19 @@ def main():
     def q(v, f):
         v = sorted(v); return v[int(f * (len(v) - 1))]
     pe, he = [e[1] for e in errs], [math.degrees(e[2]) for e in errs]
-    print(f"{len(errs)} monitor samples compared ({len(truth)} taken, {len(rows)} agent cycles logged, {a.minutes:g} min)")
+    print(f"{len(errs)} monitor samples compared ({len(truth)} taken, {len(rows)} agent cycles logged, {minutes:g} min)")
     print(f"position error: median {q(pe, .5):.3f} m, 95th percentile {q(pe, .95):.3f} m, max {max(pe):.3f} m")
     print(f"heading error:  median {q(he, .5):.2f} deg, 95th percentile {q(he, .95):.2f} deg, max {max(he):.2f} deg")
-    first = [e[1] for e in errs if e[0] < 60.0]; last = [e[1] for e in errs if e[0] >= 60.0 * (a.minutes - 1)]
+    first = [e[1] for e in errs if e[0] < 60.0]; last = [e[1] for e in errs if e[0] >= 60.0 * (minutes - 1)]
     if first and last: print(f"median position error, first minute {q(first, .5):.3f} m, last minute {q(last, .5):.3f} m")
-    falls = sum(1 for _, m in course(random.Random(a.seed), a.minutes, a.fall_every_s) if m.startswith("fall"))
-    print(f"falls asked for: {falls}; errors: {os.path.join(a.out, 'errors.csv')}")
+    falls = sum(1 for _, m in plan if m.startswith("fall"))
+    print(f"falls asked for: {falls}; errors: {os.path.join(out, 'errors.csv')}")
     plot = os.path.join(ROOT, "scripts/plot_localization.py")
     if os.path.exists("/usr/bin/python3"):
-        subprocess.run(["/usr/bin/python3", plot, a.out], check=False)
+        subprocess.run(["/usr/bin/python3", plot, out], check=False)
     return 0
+
+
 
 
 if __name__ == "__main__":

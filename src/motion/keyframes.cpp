@@ -43,6 +43,16 @@ double real_at(const YAML::Node& n, const std::string& source, const std::string
   return v;
 }
 
+// An optional true/false key (false when absent).
+bool bool_at(const YAML::Node& n, const std::string& source, const std::string& key) {
+  if (!n) return false;
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(source, key, "= " + text_of(n) + " is not true or false");
+  }
+}
+
 void only_keys(const YAML::Node& map, std::initializer_list<const char*> allowed, const std::string& source,
                const std::string& where) {
   for (const auto& kv : map) {
@@ -98,15 +108,7 @@ KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string&
     only_keys(f, {"duration_s", "mirror", "joints_deg", "stance"}, source, where);
     Keyframe k;
     k.duration_s = real_at(f["duration_s"], source, where + "duration_s", 0.02, 5.0, "s");
-    bool to_stance = false;
-    if (f["stance"]) {
-      try {
-        to_stance = f["stance"].as<bool>();
-      } catch (const YAML::Exception&) {
-        fail(source, where + "stance", "= " + text_of(f["stance"]) + " is not true or false");
-      }
-    }
-    if (to_stance) {
+    if (bool_at(f["stance"], source, where + "stance")) {
       if (f["joints_deg"]) fail(source, where + "joints_deg", "is not allowed in a stance frame");
       if (stance == nullptr) fail(source, where + "stance", "needs the walk's standing posture (none was given)");
       for (std::size_t j = 0; j < model.hinges.size(); ++j) {
@@ -116,14 +118,7 @@ KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string&
       out.frames.push_back(k);
       continue;
     }
-    bool mirrored = false;
-    if (f["mirror"]) {
-      try {
-        mirrored = f["mirror"].as<bool>();
-      } catch (const YAML::Exception&) {
-        fail(source, where + "mirror", "= " + text_of(f["mirror"]) + " is not true or false");
-      }
-    }
+    const bool mirrored = bool_at(f["mirror"], source, where + "mirror");
     const YAML::Node joints = f["joints_deg"];
     if (!joints || !joints.IsMap()) fail(source, where + "joints_deg", "is missing (a map from joint name to degrees)");
     for (const auto& kv : joints) {

@@ -77,6 +77,10 @@ TEST(KeyframeFile, BadFilesNameTheFileTheKeyAndTheRange) {
             "m.yaml: motion.frames is missing (a list of frames)");
   EXPECT_EQ(error_of("motion: {servo_gain_per_s: 0, frames: [{duration_s: 0.2, joints_deg: {}}]}"),
             "m.yaml: motion.servo_gain_per_s = 0 is outside [1, 50] 1/s");
+  EXPECT_EQ(error_of("motion: {servo_gain_per_s: 20, frames: [{duration_s: 0.2, stance: true}]}"),
+            "m.yaml: motion.frames[0].stance needs the walk's standing posture (none was given)");
+  EXPECT_EQ(error_of("motion: {servo_gain_per_s: 20, frames: [{duration_s: 0.2, mirror: maybe, joints_deg: {}}]}"),
+            "m.yaml: motion.frames[0].mirror = maybe is not true or false");
   EXPECT_NE(error_of("motion: [").find("m.yaml:  is not valid YAML"), std::string::npos);
   EXPECT_THROW(load_keyframe_motion("/nonexistent/motion.yaml", model()), params::Error);
 }
