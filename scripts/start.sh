@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Starts a team of Strider agents against a SimSpark server, in the background, as teams ship
-# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh. Each
+# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh. Each agent
+# walks back to its formation position (its start pose) and faces the ball (--formation). Each
 # agent's robot type is config/agent.yaml's agent.robot_types for its unum (the server fields at
 # most 7 robots of one type per team). For rcssserver3d's competition mode (real time) pass
 # STRIDER_AGENT_ARGS=--realtime.
@@ -53,7 +54,7 @@ pidfile="$root/runs/agents/running.pids"
 read -r -a extra <<< "${STRIDER_AGENT_ARGS:-}"
 for unum in $(seq 1 "$count"); do
   "$agent" --host "$host" --port "$port" --team "$team" --unum "$unum" \
-    --config "$root/config/agent.yaml" --params "$root/params" "${extra[@]}" \
+    --config "$root/config/agent.yaml" --params "$root/params" --formation "${extra[@]}" \
     > "$logdir/agent_$unum.log" 2>&1 &
   echo "$!" >> "$pidfile"
   # The server builds each robot at the same spot and moves it to its start slot only once its

@@ -23,7 +23,7 @@ add_library(strider::test_allocation_counter ALIAS strider_test_allocation_count
 target_include_directories(strider_test_allocation_counter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_features(strider_test_allocation_counter PUBLIC cxx_std_20)
 
-set(STRIDER_TEST_DIRS support common sexp protocol net robot world estimation planning control policy walk motion sim
+set(STRIDER_TEST_DIRS support common sexp protocol net robot world estimation planning control policy walk motion behaviour sim
                       scenario learn train apps fuzz bench)
 foreach(dir IN LISTS STRIDER_TEST_DIRS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "agent.hpp"
-#include "agent_config.hpp"
-#include "agent_tick.hpp"
+#include "strider/agent/agent.hpp"
+#include "strider/agent/agent_config.hpp"
+#include "strider/agent/agent_tick.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/dare.hpp"
 #include "strider/control/walk_params.hpp"
@@ -32,7 +32,7 @@
 #include "strider/protocol/effector_command.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/walk/walk_params.hpp"
-#include "walk_flag.hpp"
+#include "strider/agent/walk_flag.hpp"
 
 namespace po = boost::program_options;
 namespace fs = std::filesystem;
@@ -117,6 +117,8 @@ int run(int argc, char** argv) {
                                      "'fall front|back|left|right' falls on purpose (get-up trials)")
     ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
                                                                          "(0.0.0.0: every interface)")
+    ("formation", "without --walk or a steering datagram: walk to the formation position (config/agent.yaml's "
+                  "start pose of the unum, where the agent beams) and face the ball, from the world model")
     ("log-dir", po::value<std::string>(), "write DIR/agent.csv: a row per cycle (game time, play mode, the estimated "
                                           "pose and its SD, the ball, the motion, the walk's state, the head)")
     ("describe-params", "print every parameter (key, unit, default, range, meaning) and exit")
@@ -223,6 +225,7 @@ int run(int argc, char** argv) {
     }
   }();
 
+  tick.set_formation(vm.count("formation") > 0);
   stop.interrupt = &g_stop_signal;
   std::optional<agent::CycleLog> log;
   if (vm.count("log-dir")) log.emplace(fs::path(vm["log-dir"].as<std::string>()));

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "agent_tick.hpp"
+#include "strider/agent/agent_tick.hpp"
 #include "capture_files.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/protocol/effector_writer.hpp"

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "agent_config.hpp"
-#include "agent_tick.hpp"
+#include "strider/agent/agent_config.hpp"
+#include "strider/agent/agent_tick.hpp"
 #include "capture_files.hpp"
 #include "child_process.hpp"
 #include "loopback_udp.hpp"
@@ -39,7 +39,7 @@
 #include "strider/walk/walk_engine.hpp"
 #include "strider/walk/walk_params.hpp"
 #include "strider_test_paths.hpp"
-#include "walk_flag.hpp"
+#include "strider/agent/walk_flag.hpp"
 
 namespace {
 

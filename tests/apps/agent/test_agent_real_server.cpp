@@ -19,7 +19,7 @@
 #include "real_server.hpp"
 #include "strider/common/params.hpp"
 #include "strider_test_paths.hpp"
-#include "agent_config.hpp"
+#include "strider/agent/agent_config.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "agent.hpp"
+#include "strider/agent/agent.hpp"
 
 #include <algorithm>
 #include <chrono>

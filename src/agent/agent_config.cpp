@@ -1,4 +1,4 @@
-#include "agent_config.hpp"
+#include "strider/agent/agent_config.hpp"
 
 namespace strider::agent {
 

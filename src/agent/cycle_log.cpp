@@ -1,4 +1,4 @@
-#include "cycle_log.hpp"
+#include "strider/agent/cycle_log.hpp"
 
 #include <stdexcept>
 #include <string>

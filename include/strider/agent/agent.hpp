@@ -9,9 +9,9 @@
 #include <optional>
 #include <stdexcept>
 
-#include "agent_config.hpp"
-#include "agent_tick.hpp"
-#include "cycle_log.hpp"
+#include "strider/agent/agent_config.hpp"
+#include "strider/agent/agent_tick.hpp"
+#include "strider/agent/cycle_log.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/walk/state_machine.hpp"
 

@@ -1,4 +1,4 @@
-#include "walk_flag.hpp"
+#include "strider/agent/walk_flag.hpp"
 
 #include <array>
 #include <charconv>

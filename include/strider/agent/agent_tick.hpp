@@ -14,7 +14,9 @@
 //      "walk VX VY TURN_RATE" walks with walk::command_from_steering's (X, Y, alpha) (scaled by
 //      the footstep limits and the step period of params/walk.yaml); "stop" stands;
 //   2. else the fixed command of --walk, if given (the same message as a datagram): walk with it;
-//   3. else stand.
+//   3. else, with `formation` (--formation), walk to the formation position (the last beam's pose)
+//      and face the ball (behaviour/go_to_pose.hpp), once the world model is sure of the pose;
+//   4. else stand.
 // Play-mode gate: the robot walks only in play modes that let it move (walk_allowed below);
 // in BeforeKickOff, after a goal, at game over and before the first game state it stands (the
 // engine finishes the step in progress, then stays Idle), and the request is kept for the next
@@ -27,6 +29,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "strider/behaviour/go_to_pose.hpp"
 #include "strider/motion/head_control.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/net/udp_command.hpp"
@@ -81,6 +84,8 @@ class AgentTick {
   // The robot was beamed to (x, y, rot) of its team's frame (the beam command's); a right-team
   // player stands at the mirror image in the field frame. Sets the world model's pose.
   void note_beam(double x_m, double y_m, double rot_rad, bool right_team);
+  // Walk to the formation position when nothing else is asked for (request order 3).
+  void set_formation(bool on) { formation_ = on; }
 
  private:
   void drain_steering();
@@ -92,6 +97,9 @@ class AgentTick {
   world::WorldModel world_;
   motion::HeadTarget head_;
   double time_s_ = 0.0;  // since the first step (the head's scan clock)
+  bool formation_ = false;
+  std::optional<world::Pose2> formation_target_;  // field frame, from the last beam
+  behaviour::PoseFollower follower_;
   planning::FootstepParams footstep_limits_;
   double step_period_s_ = 0.0;
   std::optional<walk::SteeringMessage> fixed_;

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "agent_tick.hpp"
+#include "strider/agent/agent_tick.hpp"
 #include "strider/protocol/perception.hpp"
 
 namespace strider::agent {

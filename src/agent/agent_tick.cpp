@@ -1,4 +1,4 @@
-#include "agent_tick.hpp"
+#include "strider/agent/agent_tick.hpp"
 
 #include <numbers>
 #include <utility>
@@ -55,7 +55,12 @@ void AgentTick::drain_steering() {
 
 void AgentTick::update_request() {
   const std::optional<walk::SteeringMessage>& steered = inbox_.latest();
-  if (const std::optional<walk::SteeringMessage>& m = steered ? steered : fixed_) {
+  std::optional<walk::SteeringMessage> m = steered ? steered : fixed_;
+  if (!m && formation_ && formation_target_) {
+    const behaviour::GoToPose g = follower_.step(world_.state(), *formation_target_);
+    m = g.message;
+  }
+  if (m) {
     request_.command = walk::command_from_steering(*m, footstep_limits_, step_period_s_);
     request_.walk = m->verb == walk::SteeringVerb::Walk;
   } else {
@@ -91,6 +96,7 @@ const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& per
 void AgentTick::note_beam(double x_m, double y_m, double rot_rad, bool right_team) {
   const world::Pose2 p = right_team ? world::Pose2{-x_m, -y_m, rot_rad + std::numbers::pi} : world::Pose2{x_m, y_m, rot_rad};
   world_.reset(p, 0.1, 0.05);
+  formation_target_ = p;
 }
 
 }  // namespace strider::agent

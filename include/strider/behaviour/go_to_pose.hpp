@@ -1,0 +1,47 @@
+#pragma once
+// Walking to a pose on the field: the behaviour strider-agent --formation runs until a soccer
+// behaviour takes over. From the world model's pose it asks the walk for a velocity, as the
+// steering datagram does (walk/steering.hpp: VX, VY fractions of the fastest speeds, a turn rate):
+//   unsure     the pose unknown or its SD above max_sd_m: stand (the head's scan re-fixes it);
+//   far        more than near_m away: turn towards the target and walk to it, slower while the
+//              heading is off;
+//   near       within near_m: walk sideways / forwards onto it while turning to the facing;
+//   there      within arrive_m (leaving again beyond leave_m) and facing within face_tol_rad:
+//              stand. The facing: towards the ball when the world model knows it, else the pose's.
+// Pure; allocation-free.
+
+#include "strider/walk/steering.hpp"
+#include "strider/world/world_model.hpp"
+
+namespace strider::behaviour {
+
+struct GoToPoseParams {
+  double max_sd_m = 0.5;
+  double near_m = 1.0;
+  double arrive_m = 0.15;
+  double leave_m = 0.35;
+  double face_tol_rad = 0.15;
+  double turn_gain_per_s = 1.5;     // turn rate per rad of heading error
+  double max_turn_rad_s = 1.0;
+  double forward_gain_per_m = 1.0;  // VX per metre ahead (near)
+  double side_gain_per_m = 1.5;     // VY per metre to the side (near)
+  double max_side = 0.6;
+};
+
+struct GoToPose {
+  walk::SteeringMessage message;    // Walk or Stop
+  bool arrived = false;             // standing on the pose, facing
+};
+
+class PoseFollower {
+ public:
+  explicit PoseFollower(const GoToPoseParams& p = {}) : p_(p) {}
+  // `target` field frame; its theta is the facing when no ball is known.
+  GoToPose step(const world::WorldState& s, const world::Pose2& target);
+
+ private:
+  GoToPoseParams p_;
+  bool on_spot_ = false;  // the arrive/leave hysteresis
+};
+
+}  // namespace strider::behaviour

@@ -1,0 +1,51 @@
+#include "strider/behaviour/go_to_pose.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace strider::behaviour {
+
+namespace {
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+}  // namespace
+
+GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& target) {
+  GoToPose out;
+  out.message.verb = walk::SteeringVerb::Stop;
+  if (!s.localised || s.position_sd_m() > p_.max_sd_m) return out;
+  const double dx = target.x_m - s.pose.x_m, dy = target.y_m - s.pose.y_m;
+  const double dist = std::hypot(dx, dy);
+  const double th = s.pose.theta_rad;
+  const double ex = std::cos(th) * dx + std::sin(th) * dy, ey = -std::sin(th) * dx + std::cos(th) * dy;
+  double facing = target.theta_rad;
+  if (s.ball_known) facing = std::atan2(s.ball_p_m.y() - s.pose.y_m, s.ball_p_m.x() - s.pose.x_m);
+  on_spot_ = on_spot_ ? dist < p_.leave_m : dist < p_.arrive_m;
+  const auto turn_to = [&](double heading) {
+    return std::clamp(p_.turn_gain_per_s * wrap(heading - th), -p_.max_turn_rad_s, p_.max_turn_rad_s);
+  };
+  if (on_spot_) {
+    const double err = wrap(facing - th);
+    if (std::abs(err) < p_.face_tol_rad) {
+      out.arrived = true;
+      return out;
+    }
+    out.message.verb = walk::SteeringVerb::Walk;
+    out.message.turn_rate_rad_s = turn_to(facing);
+    return out;
+  }
+  out.message.verb = walk::SteeringVerb::Walk;
+  if (dist > p_.near_m) {
+    const double bearing = std::atan2(dy, dx);
+    const double off = wrap(bearing - th);
+    out.message.vx_fraction = std::clamp(std::cos(off), 0.0, 1.0) * (std::abs(off) < 0.8 ? 1.0 : 0.0);
+    out.message.turn_rate_rad_s = turn_to(bearing);
+    return out;
+  }
+  out.message.vx_fraction = std::clamp(p_.forward_gain_per_m * ex, -0.5, 1.0);
+  out.message.vy_fraction = std::clamp(p_.side_gain_per_m * ey, -p_.max_side, p_.max_side);
+  out.message.turn_rate_rad_s = turn_to(facing);
+  return out;
+}
+
+}  // namespace strider::behaviour
