@@ -1,9 +1,11 @@
 // The whole agent cycle on perceptions recorded from the real server
 // (simspark/captures/perception_300_nao_hetero_type0.txt, cycled): decode the perception text,
-// poll the (empty) steering socket, the walking engine (estimate, state machine, planners, LQG,
-// IK, residual policy: the 67-64-64-9 network of params/policy/zero.policy, servo), encode the
-// effector text. Reports the median and the 99th percentile of the per-cycle time, measured
-// cycle by cycle (counters median_us, p99_us; target p99 <= 50 us, the cycle is 20 ms).
+// poll the (empty) steering socket, the motion stage and its head control, the walking engine
+// (estimate, state machine, planners, LQG, IK, residual policy: the 67-64-64-9 network of
+// params/policy/zero.policy, servo), the world model (a See with landmarks every third cycle:
+// forward kinematics of the head, the EKF's updates), encode the effector text. Reports the
+// median and the 99th percentile of the per-cycle time, measured cycle by cycle (counters
+// median_us, p99_us; target p99 <= 100 us, the cycle is 20 ms).
 //   walking:  PlayOn with --walk 0.5 0 0.25 and the emergency triggers off (a recorded
 //             standing robot does not follow the targets; with the triggers on the controller
 //             error would stop the walk), so every stage runs in every cycle;
@@ -16,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "strider/agent/agent_tick.hpp"
 #include "capture_files.hpp"
+#include "strider/agent/agent_tick.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/protocol/effector_writer.hpp"
 #include "strider/protocol/perception_decoder.hpp"

@@ -22,11 +22,12 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "strider/agent/agent_config.hpp"
-#include "strider/agent/agent_tick.hpp"
 #include "capture_files.hpp"
 #include "child_process.hpp"
 #include "loopback_udp.hpp"
+#include "strider/agent/agent_config.hpp"
+#include "strider/agent/agent_tick.hpp"
+#include "strider/agent/walk_flag.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
 #include "strider/motion/motion_stage.hpp"
@@ -39,7 +40,6 @@
 #include "strider/walk/walk_engine.hpp"
 #include "strider/walk/walk_params.hpp"
 #include "strider_test_paths.hpp"
-#include "strider/agent/walk_flag.hpp"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include "../../sim/test_server_support.hpp"
 #include "child_process.hpp"
 #include "real_server.hpp"
+#include "strider/agent/agent_config.hpp"
 #include "strider/common/params.hpp"
 #include "strider_test_paths.hpp"
-#include "strider/agent/agent_config.hpp"
 
 namespace {
 
