@@ -82,8 +82,7 @@ struct MotionParams {
   FallDetectorParams fall;
   double fallen_timeout_s = 2.0;    // start the get-up after this even if never settled
   double upright_tilt_rad = 0.35;   // after a get-up: upright enough to hand over to the walk
-  double rise_s = 1.2;              // the walk's start-up settling before it may step again
-  double limp_gain_per_s = 5.0;     // the servo's gain while falling and lying
+  double limp_gain_per_s = 5.0;     // the servo's gain while lying (each joint held where it is)
 };
 
 // Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left}.yaml
