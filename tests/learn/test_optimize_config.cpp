@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "strider/learn/fitness.hpp"
+#include "strider/learn/get_up_fitness.hpp"
 #include "strider/learn/optimize_config.hpp"
 #include "strider_test_paths.hpp"
 
@@ -156,6 +157,13 @@ TEST(OptimizeConfig, ShippedFilesLoad) {
   }
   EXPECT_FALSE(is_walk_yaml_key("walk.swing"));
   EXPECT_FALSE(is_walk_yaml_key("walk.swing.apex_m"));
+  // The get-up fitnesses themselves: their parameter check reads the shipped motion files.
+  const std::filesystem::path root = strider::testing::source_dir();
+  register_get_up_fitnesses({.params_dir = root / "params",
+                             .robot = robot::load_robot_model(root / "config/robots/nao.yaml", 0)});
+  EXPECT_TRUE(find_fitness("get-up-front").knows_parameter("getup_front.frames.2.joints_deg.LHipYawPitch"));
+  EXPECT_FALSE(find_fitness("get-up-front").knows_parameter("getup_front.frames.2.joints_deg.RKnee"));
+  EXPECT_FALSE(find_fitness("get-up-front").knows_parameter("getup_front.frames.99.duration_s"));
   const auto dir = std::filesystem::path(strider::testing::source_dir()) / "params" / "optimize";
   int loaded = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir)) {
