@@ -7,6 +7,18 @@
 
 namespace strider::control {
 
+JointServoLimits servo_limits(const robot::RobotModel& model) {
+  JointServoLimits l;
+  l.joint_count = model.joint_count();
+  for (std::size_t j = 0; j < model.joint_count(); ++j) {
+    const robot::Hinge& h = model.hinge(joint_at(j));
+    l.lower_rad[j] = h.lower_rad;
+    l.upper_rad[j] = h.upper_rad;
+    l.max_speed_rad_s[j] = h.max_speed_rad_s;
+  }
+  return l;
+}
+
 void declare_block(params::Block& block, JointServoParams& p) {
   block.real("gain_per_s", p.gain_per_s,
              {.unit = params::kPerSecond, .def = 40.0, .min = 0.0, .max = 50.0,

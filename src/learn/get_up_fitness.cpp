@@ -75,16 +75,6 @@ double score(const scenario::GetUpOutcome& o, motion::LyingOn target_a, motion::
   return 20.0 - 5.0 * o.progress;
 }
 
-motion::LyingOn lying_of(motion::FallDirection d) {
-  switch (d) {
-    case motion::FallDirection::Front: return motion::LyingOn::Front;
-    case motion::FallDirection::Back: return motion::LyingOn::Back;
-    case motion::FallDirection::Left: return motion::LyingOn::Left;
-    case motion::FallDirection::Right: return motion::LyingOn::Right;
-  }
-  return motion::LyingOn::None;
-}
-
 }  // namespace
 
 bool is_get_up_fitness(const std::string& name) {
@@ -164,23 +154,27 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
            // at most four times.
            std::mt19937_64 rng(in.seed);
            std::uniform_real_distribution<double> u(0.0, 1.0);
-           scenario::GetUpOutcome o;
-           for (int attempt = 0; attempt < 4; ++attempt) {
-             scenario::GetUpTrial t;
-             t.direction = directions[(in.seed + static_cast<unsigned>(attempt)) % 2];
-             t.push = (in.seed / 2 + static_cast<unsigned>(attempt)) % 2 == 0;
-             t.impulse_n_s = 4.0 + 2.0 * u(rng);  // harder pushes throw the robot the other way
-             t.before_s = 0.5 + u(rng);
-             t.walking = u(rng) < 0.5;
-             t.yaw_rad = (2.0 * u(rng) - 1.0) * 3.14159;
-             t.want = lying_of(directions[0]);
-             t.or_want = lying_of(directions[1]);
-             scenario::EmbeddedWorld world(s->setup.robot, in.seed + 7919 * static_cast<unsigned>(attempt), true,
-                                           scenario::PerceptionPath::Wire);
-             o = scenario::run_get_up_trial(world, *s->engine, motions, motion::MotionParams{}, s->walk.machine.servo, t);
-             if (o.fell && (o.lying == t.want || o.lying == t.or_want)) break;
-           }
-           return score(o, lying_of(directions[0]), lying_of(directions[1]));
+           const scenario::WorldFactory world = [&](std::uint64_t seed) -> std::unique_ptr<scenario::ScenarioWorld> {
+             return std::make_unique<scenario::EmbeddedWorld>(s->setup.robot, seed, true, scenario::PerceptionPath::Wire);
+           };
+           const scenario::GetUpOutcome o =
+               scenario::run_get_up_on_side(
+                   world, in.seed, 4,
+                   [&](int attempt) {
+                     scenario::GetUpTrial t;
+                     t.direction = directions[(in.seed + static_cast<unsigned>(attempt)) % 2];
+                     t.push = (in.seed / 2 + static_cast<unsigned>(attempt)) % 2 == 0;
+                     t.impulse_n_s = 4.0 + 2.0 * u(rng);  // harder pushes throw the robot the other way
+                     t.before_s = 0.5 + u(rng);
+                     t.walking = u(rng) < 0.5;
+                     t.yaw_rad = (2.0 * u(rng) - 1.0) * 3.14159;
+                     t.want = motion::lying_after(directions[0]);
+                     t.or_want = motion::lying_after(directions[1]);
+                     return t;
+                   },
+                   *s->engine, motions, motion::MotionParams{}, s->walk.machine.servo)
+                   .outcome;
+           return score(o, motion::lying_after(directions[0]), motion::lying_after(directions[1]));
          },
          .knows_parameter =
              [s](const std::string& key) {

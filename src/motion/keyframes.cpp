@@ -64,20 +64,6 @@ void only_keys(const YAML::Node& map, std::initializer_list<const char*> allowed
 
 }  // namespace
 
-int mirror_sign(JointId j) {
-  switch (j) {
-    case JointId::LShoulderRoll: case JointId::RShoulderRoll:
-    case JointId::LElbowYaw: case JointId::RElbowYaw:
-    case JointId::LElbowRoll: case JointId::RElbowRoll:
-    case JointId::LHipRoll: case JointId::RHipRoll:
-    case JointId::LAnkleRoll: case JointId::RAnkleRoll:
-    case JointId::HeadYaw:
-      return -1;
-    default:
-      return 1;
-  }
-}
-
 double KeyframeMotion::duration_s() const {
   double t = 0.0;
   for (const Keyframe& f : frames) t += f.duration_s;
@@ -154,6 +140,22 @@ KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const rob
   std::ostringstream s;
   s << in.rdbuf();
   return parse_keyframe_motion(s.str(), file.string(), model, stance);
+}
+
+KeyframeMotion mirrored(const KeyframeMotion& m) {
+  KeyframeMotion out = m;
+  out.name = m.name + "_mirrored";
+  for (Keyframe& f : out.frames) {
+    const Keyframe src = f;
+    for (std::size_t i = 0; i < kJointCount; ++i) {
+      const JointId j = joint_at(i);
+      const JointId twin = mirror(j);
+      const double sign = mirror_sign(j);
+      f.sets[index(twin)] = src.sets[i];
+      f.target_rad[index(twin)] = sign * src.target_rad[i];
+    }
+  }
+  return out;
 }
 
 void KeyframePlayer::start(const KeyframeMotion& motion, const JointArray<double>& angle_rad) {

@@ -18,6 +18,16 @@ std::string_view motion_name(MotionKind k) {
   return "?";
 }
 
+LyingOn lying_after(FallDirection d) {
+  switch (d) {
+    case FallDirection::Front: return LyingOn::Front;
+    case FallDirection::Back: return LyingOn::Back;
+    case FallDirection::Left: return LyingOn::Left;
+    case FallDirection::Right: return LyingOn::Right;
+  }
+  return LyingOn::None;
+}
+
 std::string_view lying_name(LyingOn l) {
   switch (l) {
     case LyingOn::None: return "none";
@@ -61,22 +71,6 @@ LyingOn FallDetector::lying_on() const {
 
 // ---- Motions -------------------------------------------------------------------------------
 
-KeyframeMotion mirrored(const KeyframeMotion& m) {
-  KeyframeMotion out = m;
-  out.name = m.name + "_mirrored";
-  for (Keyframe& f : out.frames) {
-    const Keyframe src = f;
-    for (std::size_t i = 0; i < kJointCount; ++i) {
-      const JointId j = joint_at(i);
-      const JointId twin = mirror(j);
-      const double sign = mirror_sign(j);
-      f.sets[index(twin)] = src.sets[i];
-      f.target_rad[index(twin)] = sign * src.target_rad[i];
-    }
-  }
-  return out;
-}
-
 GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
                                  const JointArray<double>& stance) {
   const std::filesystem::path d = params_dir / "motion";
@@ -95,28 +89,12 @@ GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const 
 
 // ---- The stage -----------------------------------------------------------------------------
 
-namespace {
-
-control::JointServoLimits limits_of(const robot::RobotModel& model) {
-  control::JointServoLimits l;
-  l.joint_count = model.joint_count();
-  for (std::size_t j = 0; j < l.joint_count; ++j) {
-    const robot::Hinge& h = model.hinges[j];
-    l.lower_rad[j] = h.lower_rad;
-    l.upper_rad[j] = h.upper_rad;
-    l.max_speed_rad_s[j] = h.max_speed_rad_s;
-  }
-  return l;
-}
-
-}  // namespace
-
 MotionStage::MotionStage(const robot::RobotModel& model, GetUpMotions motions, const MotionParams& params,
                          const control::JointServoParams& servo)
     : motions_(std::move(motions)),
       params_(params),
       servo_params_(servo),
-      limits_(limits_of(model)),
+      limits_(control::servo_limits(model)),
       detector_(params.fall) {
   for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), 0.0);
 }
@@ -140,13 +118,25 @@ bool MotionStage::decide(const protocol::Perception& perception) {
   t.in_kind_s += kCycle_s;
   if (counting_down_) down_since_s_ += kCycle_s;
 
+  // Found down: lie still until settled, the clock of the time to stand runs.
+  const auto fallen = [&] {
+    ++t.falls;
+    counting_down_ = true;
+    down_since_s_ = 0.0;
+    begin(MotionKind::Fallen, nullptr, perception);
+  };
+  // Up again: the walk restarts (decide returns true).
+  const auto stood_up = [&] {
+    counting_down_ = false;
+    ++t.stood_up;
+    t.last_get_up_s = down_since_s_;
+    begin(MotionKind::Walk, nullptr, perception);
+    return true;
+  };
   switch (t.kind) {
     case MotionKind::Walk:
       if (detector_.down()) {
-        ++t.falls;
-        counting_down_ = true;
-        down_since_s_ = 0.0;
-        begin(MotionKind::Fallen, nullptr, perception);
+        fallen();
       } else if (fall_requested_) {
         fall_requested_ = false;
         begin(MotionKind::Fall, &motions_.falls[static_cast<std::size_t>(fall_direction_)], perception);
@@ -155,23 +145,15 @@ bool MotionStage::decide(const protocol::Perception& perception) {
     case MotionKind::Fall:
       fall_requested_ = false;
       if (detector_.down()) {
-        ++t.falls;
-        counting_down_ = true;
-        down_since_s_ = 0.0;
-        begin(MotionKind::Fallen, nullptr, perception);
+        fallen();
       } else if (player_.done(t.in_kind_s) && t.in_kind_s > player_.motion()->duration_s() + 2.0) {
         begin(MotionKind::Walk, nullptr, perception);  // it did not fall: the walk resumes
         return true;
       }
       return false;
     case MotionKind::Fallen:
-      if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) {
-        counting_down_ = false;  // it came to rest upright (e.g. it sat back on its feet)
-        begin(MotionKind::Walk, nullptr, perception);
-        ++t.stood_up;
-        t.last_get_up_s = down_since_s_;
-        return true;
-      }
+      // It came to rest upright (e.g. it sat back on its feet).
+      if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       // Down, or at rest but leaning too far to walk (a crouch that tipped): the get-up for the
       // side it lies on, or for the way it leans when it is not down.
       if ((detector_.settled() && t.in_kind_s >= 0.2) || t.in_kind_s >= params_.fallen_timeout_s) {
@@ -187,13 +169,7 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       return false;
     case MotionKind::GetUp:
       if (!player_.done(t.in_kind_s)) return false;
-      if (t.tilt_rad < params_.upright_tilt_rad) {
-        counting_down_ = false;
-        ++t.stood_up;
-        t.last_get_up_s = down_since_s_;
-        begin(MotionKind::Walk, nullptr, perception);
-        return true;
-      }
+      if (t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       begin(MotionKind::Fallen, nullptr, perception);  // still down: settle and try again
       return false;
   }

@@ -86,4 +86,19 @@ GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk
   return out;
 }
 
+KnockedOver run_get_up_on_side(const WorldFactory& make_world, std::uint64_t seed, int attempts,
+                               const std::function<GetUpTrial(int)>& trial_of, const walk::WalkEngine& walk,
+                               const motion::GetUpMotions& motions, const motion::MotionParams& params,
+                               const control::JointServoParams& servo) {
+  KnockedOver r;
+  for (int k = 0; k < attempts; ++k) {
+    const GetUpTrial t = trial_of(k);
+    const auto world = make_world(seed + 7919ULL * static_cast<std::uint64_t>(k));
+    ++r.knocks;
+    r.outcome = run_get_up_trial(*world, walk, motions, params, servo, t);
+    if (r.outcome.fell && (r.outcome.lying == t.want || r.outcome.lying == t.or_want)) break;
+  }
+  return r;
+}
+
 }  // namespace strider::scenario

@@ -102,18 +102,6 @@ void set_arms(const robot::ArmTargetModel& arms, const robot::ArmAngles& left_po
   robot::set_arm_targets(arms, Side::Right, right, q_rad);
 }
 
-control::JointServoLimits servo_limits_of(const robot::RobotModel& model) {
-  control::JointServoLimits l;
-  l.joint_count = model.joint_count();
-  for (std::size_t j = 0; j < model.joint_count(); ++j) {
-    const robot::Hinge& h = model.hinge(joint_at(j));
-    l.lower_rad[j] = h.lower_rad;
-    l.upper_rad[j] = h.upper_rad;
-    l.max_speed_rad_s[j] = h.max_speed_rad_s;
-  }
-  return l;
-}
-
 const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("WalkEngine: " + what); };
   if (!(c.machine.servo.gain_per_s > 0.0)) fail("walk_machine.joint_servo.gain_per_s must be > 0");
@@ -200,7 +188,7 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       kinematics_(robot::make_kinematic_model(model)),
       leg_ik_{robot::make_leg_ik_model(model, Side::Left), robot::make_leg_ik_model(model, Side::Right)},
       arms_(robot::make_arm_target_model(model)),
-      servo_limits_(servo_limits_of(model)),
+      servo_limits_(control::servo_limits(model)),
       dynamics_(config.walk.planners.model, standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_).split,
                 planning::com_motion(config.walk.planners)),
       hip_model_(planning::hip_model(dynamics_)),

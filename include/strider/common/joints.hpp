@@ -88,6 +88,22 @@ constexpr JointId mirror(JointId j) {
   return j;
 }
 
+// The sign a joint's angle takes on its mirror twin (mirror(j)): roll and yaw joints flip
+// (their ranges are mirror images, FACTS.md), pitch joints and the hip yaw-pitch keep it.
+constexpr int mirror_sign(JointId j) {
+  switch (j) {
+    case JointId::HeadYaw:
+    case JointId::LShoulderRoll: case JointId::RShoulderRoll:
+    case JointId::LElbowYaw: case JointId::RElbowYaw:
+    case JointId::LElbowRoll: case JointId::RElbowRoll:
+    case JointId::LHipRoll: case JointId::RHipRoll:
+    case JointId::LAnkleRoll: case JointId::RAnkleRoll:
+      return -1;
+    default:
+      return 1;
+  }
+}
+
 // The six leg joints of one side, hip yaw-pitch first, ankle roll last.
 constexpr std::array<JointId, 6> leg_joints(Side side) {
   const std::size_t first = side == Side::Left ? index(JointId::LHipYawPitch) : index(JointId::RHipYawPitch);

@@ -37,6 +37,7 @@
 
 #include "strider/common/joints.hpp"
 #include "strider/common/params.hpp"
+#include "strider/robot/robot_model.hpp"
 
 namespace strider::control {
 
@@ -47,6 +48,8 @@ struct JointServoLimits {
   JointArray<double> upper_rad{};
   JointArray<double> max_speed_rad_s{};
 };
+// The robot type's hinges: its joint count, stops and max speeds.
+JointServoLimits servo_limits(const robot::RobotModel& model);
 
 struct JointServoParams {
   double gain_per_s = 0.0;        // speed per unit of angle error

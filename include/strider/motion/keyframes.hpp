@@ -43,9 +43,6 @@ struct KeyframeMotion {
   double duration_s() const;
 };
 
-// The sign a joint's angle takes on its mirror twin (mirror(j)): +1 or -1.
-int mirror_sign(JointId j);
-
 // Loads and checks a motion file against the robot's joint limits; `stance` (may be null: then a
 // stance frame is an error) is the walk's standing posture for stance frames.
 KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const robot::RobotModel& model,
@@ -53,6 +50,9 @@ KeyframeMotion load_keyframe_motion(const std::filesystem::path& file, const rob
 // The same from YAML text; `source` names it in errors.
 KeyframeMotion parse_keyframe_motion(const std::string& yaml, const std::string& source, const robot::RobotModel& model,
                                      const JointArray<double>* stance = nullptr);
+
+// The mirror image of a motion (left and right joints swapped, roll and yaw signs flipped).
+KeyframeMotion mirrored(const KeyframeMotion& m);
 
 // Plays one motion: start() with the measured angles, then targets(elapsed) each cycle.
 class KeyframePlayer {

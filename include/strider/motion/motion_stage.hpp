@@ -13,9 +13,9 @@
 // (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
 // fallen_tilt_deg from the torso's z axis; it lies on its front when up points along -x (the
 // back faces the sky), on its back along +x, on a side along -+y. A robot on its side plays the
-// side get-up (a roll onto its back, then up; mirrored for the right side). A get-up that ends with the robot still down, or at rest on its
-// feet but leaning more than upright_tilt_rad, is followed by another, for the way it then lies
-// or leans, for as long as it takes.
+// side get-up (a roll onto its back, then up; mirrored for the right side). A get-up that ends
+// with the robot still down, or at rest on its feet but leaning more than upright_tilt_rad, is
+// followed by another, for the way it then lies or leans, for as long as it takes.
 //
 // The tick allocates nothing: the motions are loaded at construction.
 
@@ -43,6 +43,8 @@ std::string_view lying_name(LyingOn l);
 
 // The deliberate falls the `fall` steering verb asks for.
 enum class FallDirection : std::uint8_t { Front, Back, Left, Right };
+// How a fall that way leaves the robot lying.
+LyingOn lying_after(FallDirection d);
 
 struct FallDetectorParams {
   double accel_time_constant_s = 0.1;  // low-pass on the accelerometer
@@ -91,8 +93,6 @@ struct MotionParams {
 GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
                                  const JointArray<double>& stance);
 
-// The mirror image of a motion (left and right joints swapped, roll and yaw signs flipped).
-KeyframeMotion mirrored(const KeyframeMotion& m);
 
 struct MotionTelemetry {
   MotionKind kind = MotionKind::Walk;

@@ -6,9 +6,11 @@
 // fitnesses of strider-optimize.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "strider/motion/motion_stage.hpp"
+#include "strider/scenario/scenario.hpp"
 #include "strider/scenario/world.hpp"
 #include "strider/walk/walk_engine.hpp"
 
@@ -42,5 +44,17 @@ struct GetUpOutcome {
 GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk, const motion::GetUpMotions& motions,
                               const motion::MotionParams& params, const control::JointServoParams& servo,
                               const GetUpTrial& trial);
+
+// A push may throw the robot onto another side than the one wanted (harder pushes throw it the
+// other way): knocks it over until it lies on trial.want (or trial.or_want), at most `attempts`
+// times. Attempt k runs on a fresh make_world(seed + 7919 k) with the trial trial_of(k).
+struct KnockedOver {
+  GetUpOutcome outcome;  // the last attempt's
+  int knocks = 0;        // attempts made
+};
+KnockedOver run_get_up_on_side(const WorldFactory& make_world, std::uint64_t seed, int attempts,
+                               const std::function<GetUpTrial(int)>& trial_of, const walk::WalkEngine& walk,
+                               const motion::GetUpMotions& motions, const motion::MotionParams& params,
+                               const control::JointServoParams& servo);
 
 }  // namespace strider::scenario

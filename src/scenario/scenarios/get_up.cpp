@@ -17,8 +17,6 @@ namespace {
 
 constexpr std::array<motion::FallDirection, 4> kSides{motion::FallDirection::Front, motion::FallDirection::Back,
                                                       motion::FallDirection::Left, motion::FallDirection::Right};
-constexpr std::array<motion::LyingOn, 4> kLying{motion::LyingOn::Front, motion::LyingOn::Back, motion::LyingOn::Left,
-                                                motion::LyingOn::Right};
 constexpr int kKnockAttempts = 4;  // knocked over again until it lies on the trial's side
 
 struct GetUpEpisode {
@@ -47,20 +45,22 @@ ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, i
     const int k = e / static_cast<int>(kSides.size());
     r.push = can_push && k % 2 == 0;
     r.walking = (k / 2) % 2 == 1;
-    for (int attempt = 0; attempt < kKnockAttempts; ++attempt) {
-      auto world = make_world(episode_seed(o, e) + 7919ULL * static_cast<std::uint64_t>(attempt));
-      GetUpTrial t;
-      t.direction = kSides[r.side];
-      t.push = r.push;
-      t.impulse_n_s = 4.0 + 0.5 * static_cast<double>((k + attempt) % 5);
-      t.walking = r.walking;
-      t.before_s = 0.5 + 0.1 * static_cast<double>(k % 10);
-      t.yaw_rad = -3.0 + 0.6 * static_cast<double>(k % 10);
-      t.want = kLying[r.side];
-      ++r.knocks;
-      r.outcome = run_get_up_trial(*world, prototype, *o.get_up_motions, o.motion, o.walk.machine.servo, t);
-      if (r.outcome.fell && r.outcome.lying == t.want) break;
-    }
+    const KnockedOver ko = run_get_up_on_side(
+        make_world, episode_seed(o, e), kKnockAttempts,
+        [&](int attempt) {
+          GetUpTrial t;
+          t.direction = kSides[r.side];
+          t.push = r.push;
+          t.impulse_n_s = 4.0 + 0.5 * static_cast<double>((k + attempt) % 5);
+          t.walking = r.walking;
+          t.before_s = 0.5 + 0.1 * static_cast<double>(k % 10);
+          t.yaw_rad = -3.0 + 0.6 * static_cast<double>(k % 10);
+          t.want = motion::lying_after(t.direction);
+          return t;
+        },
+        prototype, *o.get_up_motions, o.motion, o.walk.machine.servo);
+    r.outcome = ko.outcome;
+    r.knocks = ko.knocks;
     return r;
   });
 
@@ -80,7 +80,7 @@ ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, i
     for (const GetUpEpisode& r : eps) {
       if (r.side != s) continue;
       const GetUpOutcome& u = r.outcome;
-      if (!(u.fell && u.lying == kLying[s])) continue;  // never lay on this side: not a trial of it
+      if (!(u.fell && u.lying == motion::lying_after(kSides[s]))) continue;  // never lay on this side: not a trial of it
       ++trials;
       stood += u.stood ? 1 : 0;
       stayed += u.stayed_up ? 1 : 0;
@@ -89,7 +89,7 @@ ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, i
     }
     const MeanSd ms = mean_sd(times);
     const double max_s = times.empty() ? 0.0 : *std::max_element(times.begin(), times.end());
-    const std::string name(motion::lying_name(kLying[s]));
+    const std::string name(motion::lying_name(motion::lying_after(kSides[s])));
     res.summary.push_back(line("%-6s %6d %6d %8d %10.2f %10.2f %10.2f", name.c_str(), trials, stood, stayed, ms.mean, max_s,
                                trials ? static_cast<double>(get_ups) / trials : 0.0));
     res.metrics.push_back({name + "_trials", static_cast<double>(trials), ""});
