@@ -26,11 +26,12 @@ bool walk_allowed(PlayMode mode) {
 
 AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                      policy::ResidualPolicy policy, std::optional<walk::SteeringMessage> fixed,
-                     net::UdpCommandListener* steering, const std::filesystem::path& params_dir,
-                     const motion::MotionParams& motion_params)
+                     net::UdpCommandListener* steering, const std::filesystem::path& params_dir)
     : engine_(model, config, std::move(policy)),
       initial_engine_(engine_),
-      motion_(model, motion::load_get_up_motions(params_dir, model, engine_.stance()), motion_params, config.machine.servo),
+      motion_config_(motion::load_motion_config(params_dir)),
+      motion_(model, motion::load_get_up_motions(params_dir, model, engine_.stance()), motion_config_.stage,
+              config.machine.servo),
       world_(model),
       footstep_limits_(config.walk.planners.footsteps),
       step_period_s_(planning::step_period_s(config.walk.planners)),
@@ -74,7 +75,7 @@ const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& per
   allowed_ = walk_allowed(mode);
   const bool walk = request_.walk && allowed_;
   engine_.set_command(request_.command, walk);
-  head_ = motion::head_target(world_.state(), time_s_);
+  head_ = motion::head_target(world_.state(), time_s_, motion_config_.head);
   motion_.set_head(head_.yaw_rad, head_.pitch_rad);
   bool restarted = false;
   const protocol::EffectorCommand& out = motion_.step(perception, engine_, [&] {

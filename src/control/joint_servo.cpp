@@ -68,4 +68,21 @@ JointServoOutput servo_step(const JointServoInput& in, const JointServoLimits& l
   return out;
 }
 
+JointServo::JointServo(const JointServoLimits& limits, const JointServoParams& params)
+    : limits_(limits), params_(params) {
+  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), 0.0);
+}
+
+const protocol::EffectorCommand& JointServo::step(const JointArray<double>& angle_rad,
+                                                  const JointArray<double>& target_rad, double gain_per_s) {
+  in_.angle_rad = angle_rad;
+  in_.target_rad = target_rad;
+  in_.previous_speed_rad_s = out_.speed_rad_s;
+  JointServoParams p = params_;
+  p.gain_per_s = gain_per_s;
+  out_ = servo_step(in_, limits_, p);
+  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), out_.speed_rad_s[j]);
+  return command_;
+}
+
 }  // namespace strider::control

@@ -11,6 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "strider/common/params.hpp"
+#include "strider/motion/motion_config.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/scenario/embedded_world.hpp"
 #include "strider/scenario/get_up.hpp"
@@ -66,6 +67,7 @@ struct Shared {
   walk::WalkEngineConfig walk;
   std::unique_ptr<walk::WalkEngine> engine;  // the prototype each trial copies
   std::map<std::string, std::string> files;
+  motion::MotionParams stage;                 // params_dir/motion/motion.yaml
 };
 
 double score(const scenario::GetUpOutcome& o, motion::LyingOn target_a, motion::LyingOn target_b) {
@@ -126,6 +128,7 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
   shared->engine = std::make_unique<walk::WalkEngine>(setup.robot, shared->walk);
   (void)motion::load_get_up_motions(setup.params_dir, setup.robot, shared->engine->stance());  // valid as they are
   shared->files = read_motion_files(setup.params_dir);
+  shared->stage = motion::load_motion_config(setup.params_dir).stage;
   const std::shared_ptr<const Shared> s = shared;
   const auto add = [&](const char* name, const char* doc, std::array<motion::FallDirection, 2> directions) {
     register_fitness(
@@ -172,7 +175,7 @@ void register_get_up_fitnesses(const GetUpFitnessSetup& setup) {
                      t.or_want = motion::lying_after(directions[1]);
                      return t;
                    },
-                   *s->engine, motions, motion::MotionParams{}, s->walk.machine.servo)
+                   *s->engine, motions, s->stage, s->walk.machine.servo)
                    .outcome;
            return score(o, motion::lying_after(directions[0]), motion::lying_after(directions[1]));
          },

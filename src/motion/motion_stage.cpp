@@ -93,11 +93,8 @@ MotionStage::MotionStage(const robot::RobotModel& model, GetUpMotions motions, c
                          const control::JointServoParams& servo)
     : motions_(std::move(motions)),
       params_(params),
-      servo_params_(servo),
-      limits_(control::servo_limits(model)),
-      detector_(params.fall) {
-  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), 0.0);
-}
+      servo_(control::servo_limits(model), servo),
+      detector_(params.fall) {}
 
 void MotionStage::request_fall(FallDirection d) {
   fall_requested_ = true;
@@ -156,7 +153,7 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       // Down, or at rest but leaning too far to walk (a crouch that tipped): the get-up for the
       // side it lies on, or for the way it leans when it is not down.
-      if ((detector_.settled() && t.in_kind_s >= 0.2) || t.in_kind_s >= params_.fallen_timeout_s) {
+      if ((detector_.settled() && t.in_kind_s >= params_.min_lying_s) || t.in_kind_s >= params_.fallen_timeout_s) {
         ++t.get_ups;
         const LyingOn on = detector_.lying_on();
         const KeyframeMotion* m = on == LyingOn::Left    ? &motions_.side
@@ -176,32 +173,12 @@ bool MotionStage::decide(const protocol::Perception& perception) {
   return false;
 }
 
-void MotionStage::servo_head(const protocol::Perception& perception) {
-  for (const auto& [j, target] : {std::pair{JointId::HeadYaw, head_yaw_rad_}, std::pair{JointId::HeadPitch, head_pitch_rad_}}) {
-    const std::size_t i = index(j);
-    const control::JointSpeed s = control::servo_joint({perception.joint_angle_rad[i], target, last_speed_[i]},
-                                                       limits_.lower_rad[i], limits_.upper_rad[i],
-                                                       limits_.max_speed_rad_s[i], servo_params_);
-    command_.set_speed(j, s.speed_rad_s);
-  }
-}
 
 const protocol::EffectorCommand& MotionStage::play(const protocol::Perception& perception) {
-  control::JointServoInput in;
-  in.angle_rad = perception.joint_angle_rad;
-  in.previous_speed_rad_s = last_speed_;
-  control::JointServoParams p = servo_params_;
-  if (telemetry_.kind == MotionKind::Fallen) {
-    in.target_rad = perception.joint_angle_rad;  // soft where it lies: each joint stops where it is
-    p.gain_per_s = params_.limp_gain_per_s;
-  } else {
-    in.target_rad = player_.targets(telemetry_.in_kind_s);
-    p.gain_per_s = player_.motion()->servo_gain_per_s;
-  }
-  const control::JointServoOutput out = control::servo_step(in, limits_, p);
-  for (std::size_t j = 0; j < limits_.joint_count; ++j) command_.set_speed(joint_at(j), out.speed_rad_s[j]);
-  last_speed_ = command_.hinge_speed_rad_s;
-  return command_;
+  if (telemetry_.kind == MotionKind::Fallen)  // soft where it lies: each joint stops where it is
+    return servo_.step(perception.joint_angle_rad, perception.joint_angle_rad, params_.limp_gain_per_s);
+  targets_ = player_.targets(telemetry_.in_kind_s);
+  return servo_.step(perception.joint_angle_rad, targets_, player_.motion()->servo_gain_per_s);
 }
 
 }  // namespace strider::motion

@@ -84,7 +84,7 @@ void StabilityEnvironment::cycle() {
     command_ = course_.command(world_->truth());
   }
   engine_->set_command(command_, walking);
-  world_->step(engine_->tick(world_->perception()));
+  world_->step(walk::tick_alone(*engine_, *servo_, world_->perception()));
   course_time_s_ += kCycle_s;
 }
 
@@ -103,6 +103,7 @@ void StabilityEnvironment::start_episode(std::uint64_t seed) {
   command_ = {};
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,
                                                net_ ? policy::ResidualPolicy(*net_) : policy::ResidualPolicy());
+  servo_.emplace(control::servo_limits(model_), config_.machine.servo);
   world_ = std::make_unique<scenario::EmbeddedWorld>(
       model_, seed, params_.noise, params_.wire_perception ? scenario::PerceptionPath::Wire : scenario::PerceptionPath::Exact);
   world_->place(start.x_m, start.y_m, start.yaw_rad);
@@ -112,7 +113,7 @@ void StabilityEnvironment::start_episode(std::uint64_t seed) {
   const double settle_s =
       params_.command_fraction > 0.0 ? std::uniform_real_distribution<double>(kSettle_s, kSettleMax_s)(pick) : kSettle_s;
   const int n = static_cast<int>(std::lround(settle_s / kCycle_s));
-  for (int i = 0; i < n; ++i) world_->step(engine_->tick(world_->perception()));
+  for (int i = 0; i < n; ++i) world_->step(walk::tick_alone(*engine_, *servo_, world_->perception()));
   elapsed_s_ = 0.0;
 }
 

@@ -188,7 +188,6 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       kinematics_(robot::make_kinematic_model(model)),
       leg_ik_{robot::make_leg_ik_model(model, Side::Left), robot::make_leg_ik_model(model, Side::Right)},
       arms_(robot::make_arm_target_model(model)),
-      servo_limits_(control::servo_limits(model)),
       dynamics_(config.walk.planners.model, standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_).split,
                 planning::com_motion(config.walk.planners)),
       hip_model_(planning::hip_model(dynamics_)),
@@ -226,7 +225,7 @@ void WalkEngine::set_command(const WalkCommand& command, bool walk) {
 
 // ---- The tick ------------------------------------------------------------------------------
 
-const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& perception) {
+const WalkOutput& WalkEngine::tick(const protocol::Perception& perception) {
   WalkTelemetry& t = telemetry_;
   const PreviousCycle& last = previous_;
   const bool starting = startup_elapsed_s_ < config_.machine.startup_s;  // no walk, the soft servo gain
@@ -249,7 +248,9 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   t.control = control({t.phase, t.reference, t.measured}, controller_);
   t.targets = solve_targets({t.phase.support, t.reference, t.control}, targets_);
   t.policy = apply_policy({perception, t.command, t.targets, t.reference.nominal_com_height_m, last}, policy_);
-  servo({perception.joint_angle_rad, t.policy.joint_target_rad, starting, last}, command_);
+  output_.target_rad = t.policy.joint_target_rad;
+  output_.servo_gain_per_s = starting ? std::min(config_.machine.servo.gain_per_s, config_.machine.startup_servo_gain_per_s)
+                                      : config_.machine.servo.gain_per_s;
 
   {  // The odometry of this cycle (WalkTelemetry::odometry_delta).
     const planning::FeetState& f = planner_.feet;
@@ -272,8 +273,7 @@ const protocol::EffectorCommand& WalkEngine::tick(const protocol::Perception& pe
   previous_.ik_exact = t.targets.ik_exact;
   previous_.joint_angle_rad = perception.joint_angle_rad;
   previous_.has_joint_angle = true;
-  previous_.hinge_speed_rad_s = command_.hinge_speed_rad_s;
-  return command_;
+  return output_;
 }
 
 // ---- Stages --------------------------------------------------------------------------------
@@ -583,17 +583,6 @@ policy::PolicyOutput WalkEngine::apply_policy(const ResidualInput& in, policy::R
   policy::PolicyOutput out;
   policy.step(pin, {config_.machine.min_com_height_m, config_.machine.max_com_height_m}, out);
   return out;
-}
-
-void WalkEngine::servo(const ServoInput& in, protocol::EffectorCommand& out) const {
-  control::JointServoInput joints;
-  joints.angle_rad = in.angle_rad;
-  joints.target_rad = in.target_rad;
-  joints.previous_speed_rad_s = in.previous.hinge_speed_rad_s;
-  control::JointServoParams params = config_.machine.servo;
-  if (in.starting) params.gain_per_s = std::min(params.gain_per_s, config_.machine.startup_servo_gain_per_s);
-  const control::JointServoOutput speeds = control::servo_step(joints, servo_limits_, params);
-  for (std::size_t j = 0; j < servo_limits_.joint_count; ++j) out.set_speed(joint_at(j), speeds.speed_rad_s[j]);
 }
 
 }  // namespace strider::walk

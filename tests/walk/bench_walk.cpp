@@ -46,9 +46,10 @@ void BM_WalkTick(benchmark::State& state) {
     p.foot_contact(f).contact = true;
     p.foot_contact(f).force_n = {0, 0, 25};
   }
+  control::JointServo servo(control::servo_limits(model), c.machine.servo);
   engine.set_command({0.04, 0.0, 0.1}, true);
   for (auto _ : state) {
-    const protocol::EffectorCommand& cmd = engine.tick(p);
+    const protocol::EffectorCommand& cmd = walk::tick_alone(engine, servo, p);
     for (std::size_t j = 0; j < model.joint_count(); ++j) p.joint_angle_rad[j] += cmd.hinge_speed_rad_s[j] * kCycle_s;
     benchmark::DoNotOptimize(&cmd);
   }

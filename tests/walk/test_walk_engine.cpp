@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <array>
 
 #include "allocation_counter.hpp"
@@ -38,6 +39,14 @@ class KinematicPlant {
   }
 
   const protocol::Perception& perception() const { return perception_; }
+
+  // The walk's cycle on this perception, through the plant's joint servo (the walk's margin).
+  const protocol::EffectorCommand& command(WalkEngine& walk) {
+    if (!servo_) servo_.emplace(control::servo_limits(model_), walk.config().machine.servo);
+    return tick_alone(walk, *servo_, perception_);
+  }
+  // ... and the joints moved by it.
+  void step(WalkEngine& walk) { apply(command(walk)); }
 
   // Tilt the torso to `roll_rad` about x, reporting the rate it took to get there.
   void set_attitude(double roll_rad, double roll_rate_rad_s) {
@@ -76,6 +85,7 @@ class KinematicPlant {
   robot::KinematicModel kin_;
   robot::FkResult fk_;
   protocol::Perception perception_;
+  std::optional<control::JointServo> servo_;
 };
 
 // The kinematic plant has no inverted-pendulum dynamics (the COM goes where the joints put it),
@@ -137,13 +147,13 @@ TEST(WalkEngine, NoHeapAllocationInTheTickAfterStartUp) {
   for (const bool with_policy : {false, true}) {
     KinematicPlant plant(nao());
     WalkEngine engine(nao(), test_config(), with_policy ? random_policy() : policy::ResidualPolicy());
-    engine.tick(plant.perception());  // the first cycle initialises the filters
+    plant.command(engine);  // the first cycle initialises the filters
     const Script script;
     std::array<bool, 5> seen{};  // by WalkState
     strider::testing::AllocationCounter counter;
     for (int k = 0; k < script.total(); ++k) {
       drive(engine, plant, script, k);
-      plant.apply(engine.tick(plant.perception()));
+      plant.step(engine);
       seen[static_cast<std::size_t>(engine.telemetry().phase.state)] = true;
     }
     EXPECT_EQ(counter.count(), 0u) << (with_policy ? "with" : "without") << " a policy";
@@ -158,12 +168,12 @@ TEST(WalkEngine, DoubleSupportPathDoesNotAllocateEither) {
   c.walk.planners.double_support_s = 0.04;
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
-  engine.tick(plant.perception());
+  plant.command(engine);
   strider::testing::AllocationCounter counter;
   bool double_support = false;
   engine.set_command({0.03, 0.0, 0.0}, true);
   for (int k = 0; k < 80; ++k) {
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     double_support = double_support || engine.telemetry().phase.state == WalkState::DoubleSupport;
   }
   EXPECT_EQ(counter.count(), 0u);
@@ -182,7 +192,7 @@ TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
   double apex = 0.0;
   int single_support_cycles = 0, exact_cycles = 0;
   for (int k = 0; k < 120; ++k) {
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     const WalkTelemetry& t = engine.telemetry();
     if (t.phase.state != WalkState::SingleSupport) continue;
     ++single_support_cycles;
@@ -225,7 +235,7 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
   int boundaries = 0;
   for (int k = 0; k < 150; ++k) {
     if (k == 120) engine.set_command({}, false);
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     const WalkTelemetry& t = engine.telemetry();
     const double jump = (t.reference.odometry_p_com_m - last).head<2>().norm();
     if (k > 0) largest = std::max(largest, jump);
@@ -266,8 +276,8 @@ TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
   long long changed_at_step = -1;
   int checked = 0;
   for (int k = 0; k < 200; ++k) {
-    plant_a.apply(a.tick(plant_a.perception()));
-    plant_b.apply(b.tick(plant_b.perception()));
+    plant_a.step(a);
+    plant_b.step(b);
     const WalkTelemetry &ta = a.telemetry(), &tb = b.telemetry();
     ASSERT_EQ(ta.phase.state, tb.phase.state) << "cycle " << k;
     if (changed_at_step < 0 && ta.phase.state == WalkState::SingleSupport && ta.phase.steps == 3 &&
@@ -291,12 +301,12 @@ TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
 // until the walk enters Emergency, for at most 30 cycles; returns the cycles rolled.
 int roll_into_emergency(WalkEngine& engine, KinematicPlant& plant, double rate_rad_s) {
   engine.set_command({0.04, 0.0, 0.0}, true);
-  for (int k = 0; k < 40; ++k) plant.apply(engine.tick(plant.perception()));
+  for (int k = 0; k < 40; ++k) plant.step(engine);
   EXPECT_EQ(engine.telemetry().phase.state, WalkState::SingleSupport);
   int k = 0;
   for (; k < 30 && engine.telemetry().phase.state != WalkState::Emergency; ++k) {
     plant.set_attitude(rate_rad_s * kCycle_s * (k + 1), rate_rad_s);
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
   }
   return k;
 }
@@ -332,7 +342,7 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   const double tilt = 3.0 * kCycle_s * k;
   plant.set_attitude(tilt, 0.0);
   const int crouch_cycles = static_cast<int>(std::lround(c.machine.emergency.limits.crouch_time_s / kCycle_s));
-  for (int i = 0; i < crouch_cycles + 2; ++i) plant.apply(engine.tick(plant.perception()));
+  for (int i = 0; i < crouch_cycles + 2; ++i) plant.step(engine);
   const WalkTelemetry& t = engine.telemetry();
   EXPECT_EQ(t.phase.state, WalkState::Emergency);  // still tilted: not settled
   EXPECT_NEAR(t.reference.other_foot.z_m, 0.0, 1e-12);  // the other foot is down
@@ -344,18 +354,18 @@ TEST(WalkEngine, EmergencyStopsSteppingCrouchesAndReturnsToIdle) {
   plant.set_attitude(0.0, 0.0);
   bool idle = false;
   for (int i = 0; i < 200 && !idle; ++i) {
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     idle = engine.telemetry().phase.state == WalkState::Idle;
   }
   EXPECT_TRUE(idle);
-  plant.apply(engine.tick(plant.perception()));
+  plant.step(engine);
   EXPECT_EQ(engine.telemetry().phase.state, WalkState::Initialize);
   // The walk after the Emergency first steps in place twice (zero command), then its smoothed
   // command rises from zero, not from the 0.04 m it fell at.
   EXPECT_EQ(engine.telemetry().command.step_length_m, 0.0);
   int steps = 0, ramp_cycles = 0;
   for (int i = 0; i < 200 && steps < 3; ++i) {
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     const WalkTelemetry& w = engine.telemetry();
     if (w.phase.entered && w.phase.state == WalkState::SingleSupport) ++steps;
     if (steps < 2) {
@@ -388,7 +398,7 @@ TEST(WalkEngine, EmergencyCrouchesNoDeeperThanTheLegsReach) {
   const std::uint64_t clamped_before = engine.telemetry().ik_clamped;
   double lowest = height_before;
   for (int i = 0; i < 100; ++i) {
-    plant.apply(engine.tick(plant.perception()));
+    plant.step(engine);
     lowest = std::min(lowest, engine.telemetry().reference.plan_p_com_m.z());
   }
   // The crouch went down until the IK clamped, then came back up to where the legs reach it.
@@ -408,8 +418,8 @@ TEST(WalkEngine, ZeroPolicyFileChangesNothing) {
   a.set_command({0.04, 0.02, 0.1}, true);
   b.set_command({0.04, 0.02, 0.1}, true);
   for (int k = 0; k < 80; ++k) {
-    const protocol::EffectorCommand& ca = a.tick(plant_a.perception());
-    const protocol::EffectorCommand& cb = b.tick(plant_b.perception());
+    const protocol::EffectorCommand& ca = plant_a.command(a);
+    const protocol::EffectorCommand& cb = plant_b.command(b);
     ASSERT_EQ(ca.hinge_speed_rad_s, cb.hinge_speed_rad_s) << "cycle " << k;
     plant_a.apply(ca);
     plant_b.apply(cb);
@@ -420,11 +430,11 @@ TEST(WalkEngine, StopEndsInIdleAndEveryJointIsCommanded) {
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), test_config());
   engine.set_command({0.03, 0.0, 0.0}, true);
-  for (int k = 0; k < 50; ++k) plant.apply(engine.tick(plant.perception()));
+  for (int k = 0; k < 50; ++k) plant.step(engine);
   engine.set_command({}, false);
-  for (int k = 0; k < 20; ++k) plant.apply(engine.tick(plant.perception()));
+  for (int k = 0; k < 20; ++k) plant.step(engine);
   EXPECT_EQ(engine.telemetry().phase.state, WalkState::Idle);
-  const protocol::EffectorCommand& cmd = engine.tick(plant.perception());
+  const protocol::EffectorCommand& cmd = plant.command(engine);
   for (std::size_t j = 0; j < nao().joint_count(); ++j) EXPECT_TRUE(cmd.send_hinge[j]) << names(joint_at(j)).label;
 }
 
@@ -442,7 +452,7 @@ TEST(WalkEngine, ShippedParameterFilesLoad) {
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
   engine.set_command({0.02, 0.0, 0.0}, true);
-  for (int k = 0; k < 30; ++k) plant.apply(engine.tick(plant.perception()));
+  for (int k = 0; k < 30; ++k) plant.step(engine);
   EXPECT_EQ(engine.telemetry().ticks, 30u);
 }
 
@@ -451,7 +461,7 @@ TEST(WalkEngine, ShippedParameterFilesLoad) {
 TEST(WalkEngine, AnAbsentOrNonFiniteJointLeavesTheEstimateFinite) {
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), load_walk_engine_config(strider::testing::source_dir() / "params"));
-  for (int k = 0; k < 10; ++k) plant.apply(engine.tick(plant.perception()));
+  for (int k = 0; k < 10; ++k) plant.step(engine);
   protocol::Perception p = plant.perception();
   p.joint_angle_rad[index(JointId::LKnee)] = std::numeric_limits<double>::quiet_NaN();
   p.joint_present[index(JointId::RAnklePitch)] = false;

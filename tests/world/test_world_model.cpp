@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "strider/control/joint_servo.hpp"
 #include "strider/planning/walk_params.hpp"
 #include "strider/scenario/embedded_world.hpp"
 #include "strider/walk/walk_engine.hpp"
@@ -61,6 +62,7 @@ Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations
   world.place(x0, y0, yaw0);
   world.set_play_mode(protocol::PlayMode::PlayOn);
   walk::WalkEngine engine(nao(), cfg);
+  control::JointServo servo(control::servo_limits(nao()), cfg.machine.servo);
   WorldModel wm(nao());
   if (known) wm.reset({x0, y0, yaw0}, 0.1, 0.05);
   const planning::WalkCommand forward = planning::forward_command(cfg.walk.planners);
@@ -79,7 +81,7 @@ Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations
     }
     engine.set_command(cmd, t > 1.0);
     const protocol::Perception& p = world.perception();
-    const protocol::EffectorCommand& out = engine.tick(p);
+    const protocol::EffectorCommand& out = walk::tick_alone(engine, servo, p);
     WorldModel::Input in;
     in.perception = &p;
     in.world_R_torso = engine.telemetry().estimate.world_R_torso;

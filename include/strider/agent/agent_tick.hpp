@@ -30,8 +30,7 @@
 #include <optional>
 
 #include "strider/behaviour/go_to_pose.hpp"
-#include "strider/motion/head_control.hpp"
-#include "strider/motion/motion_stage.hpp"
+#include "strider/motion/motion_config.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/footstep_planner.hpp"
 #include "strider/policy/residual_policy.hpp"
@@ -58,11 +57,12 @@ struct WalkRequest {
 class AgentTick {
  public:
   // `fixed` is the --walk command (nullopt: stand until steered). `steering` may be null (no
-  // socket); it must outlive the tick. The get-up and fall motions come from params_dir/motion/
-  // (motion::load_get_up_motions). Throws what WalkEngine's constructor and the motion files throw.
+  // socket); it must outlive the tick. The motion stage's tuning and its motions come from
+  // params_dir/motion/ (motion.yaml, the keyframe files). Throws what WalkEngine's constructor and
+  // the motion files throw.
   AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfig& config, policy::ResidualPolicy policy,
             std::optional<walk::SteeringMessage> fixed, net::UdpCommandListener* steering,
-            const std::filesystem::path& params_dir, const motion::MotionParams& motion_params = {});
+            const std::filesystem::path& params_dir);
 
   // One cycle. No heap allocation.
   const protocol::EffectorCommand& step(const protocol::Perception& perception, protocol::PlayMode mode);
@@ -93,6 +93,7 @@ class AgentTick {
 
   walk::WalkEngine engine_;
   walk::WalkEngine initial_engine_;  // the engine as built: a get-up restarts the walk from it
+  motion::MotionConfig motion_config_;
   motion::MotionStage motion_;
   world::WorldModel world_;
   motion::HeadTarget head_;

@@ -37,6 +37,7 @@
 
 #include "strider/common/joints.hpp"
 #include "strider/common/params.hpp"
+#include "strider/protocol/effector_command.hpp"
 #include "strider/robot/robot_model.hpp"
 
 namespace strider::control {
@@ -86,5 +87,27 @@ struct JointState {
 };
 JointSpeed servo_joint(const JointState& joint, double lower_rad, double upper_rad, double max_speed_rad_s,
                        const JointServoParams& params);
+
+// The servo of one robot with its memory: the speeds it sent last cycle (still in flight when the
+// next perception arrives) and the command it writes. Whoever owns the joints owns one (the
+// motion stage; a walk-only loop such as a scenario's).
+class JointServo {
+ public:
+  JointServo(const JointServoLimits& limits, const JointServoParams& params);
+
+  // Speeds from the measured angles towards the targets at gain_per_s (the params' margin).
+  const protocol::EffectorCommand& step(const JointArray<double>& angle_rad, const JointArray<double>& target_rad,
+                                        double gain_per_s);
+  // The joint speeds of the last step (its at-limit and capped flags).
+  const JointServoOutput& output() const { return out_; }
+  const JointServoLimits& limits() const { return limits_; }
+
+ private:
+  JointServoLimits limits_;
+  JointServoParams params_;
+  JointServoInput in_;
+  JointServoOutput out_;
+  protocol::EffectorCommand command_;
+};
 
 }  // namespace strider::control

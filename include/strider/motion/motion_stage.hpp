@@ -2,7 +2,8 @@
 // The motion stage: the one place that decides which motion drives the joints each cycle
 // (DESIGN.md, "The player around the walk"), as B-Human's MotionCombinator does:
 //
-//   Walk      the walking engine (walk/walk_engine.hpp) and its own servo;
+//   Walk      the walking engine's joint targets (walk/walk_engine.hpp), the head's replaced by
+//             the head control's;
 //   Fall      a deliberate fall in a chosen direction (the `fall` steering verb: get-up trials);
 //   Fallen    the robot is down: joints relaxed towards a lying pose until it has settled;
 //   GetUp     the get-up motion for the side it lies on; once it is over and the torso stands
@@ -16,6 +17,10 @@
 // side get-up (a roll onto its back, then up; mirrored for the right side). A get-up that ends
 // with the robot still down, or at rest on its feet but leaning more than upright_tilt_rad, is
 // followed by another, for the way it then lies or leans, for as long as it takes.
+//
+// The stage owns the joint servo (control::JointServo): whichever motion runs gives targets and a
+// gain, the one servo turns them into hinge speeds, so the speeds in flight it remembers are the
+// ones that were sent, across every switch of motion.
 //
 // The tick allocates nothing: the motions are loaded at construction.
 
@@ -83,6 +88,7 @@ struct GetUpMotions {
 struct MotionParams {
   FallDetectorParams fall;
   double fallen_timeout_s = 2.0;    // start the get-up after this even if never settled
+  double min_lying_s = 0.2;         // lie at least this long first
   double upright_tilt_rad = 0.35;   // after a get-up: upright enough to hand over to the walk
   double limp_gain_per_s = 5.0;     // the servo's gain while lying (each joint held where it is)
 };
@@ -112,7 +118,7 @@ class MotionStage {
 
   // Ask for a deliberate fall (takes effect while walking or standing).
   void request_fall(FallDirection d);
-  // The head's target while walking (head_control.hpp); without one the walk's own (straight).
+  // The head's target while walking (head_control.hpp); without one the walk's (straight).
   void set_head(double yaw_rad, double pitch_rad) {
     head_set_ = true;
     head_yaw_rad_ = yaw_rad;
@@ -126,10 +132,13 @@ class MotionStage {
                                         RestartWalk&& restart_walk) {
     if (decide(perception)) restart_walk();
     if (telemetry_.kind == MotionKind::Walk) {
-      command_ = walk.tick(perception);
-      if (head_set_) servo_head(perception);
-      last_speed_ = command_.hinge_speed_rad_s;
-      return command_;
+      const walk::WalkOutput& w = walk.tick(perception);
+      targets_ = w.target_rad;
+      if (head_set_) {
+        targets_[index(JointId::HeadYaw)] = head_yaw_rad_;
+        targets_[index(JointId::HeadPitch)] = head_pitch_rad_;
+      }
+      return servo_.step(perception.joint_angle_rad, targets_, w.servo_gain_per_s);
     }
     return play(perception);
   }
@@ -141,12 +150,10 @@ class MotionStage {
   bool decide(const protocol::Perception& perception);  // true: restart the walk now
   const protocol::EffectorCommand& play(const protocol::Perception& perception);
   void begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception);
-  void servo_head(const protocol::Perception& perception);
 
   GetUpMotions motions_;
   MotionParams params_;
-  control::JointServoParams servo_params_;
-  control::JointServoLimits limits_;
+  control::JointServo servo_;
   FallDetector detector_;
   KeyframePlayer player_;
   bool fall_requested_ = false;
@@ -156,8 +163,7 @@ class MotionStage {
   MotionTelemetry telemetry_;
   bool head_set_ = false;
   double head_yaw_rad_ = 0.0, head_pitch_rad_ = 0.0;
-  JointArray<double> last_speed_{};
-  protocol::EffectorCommand command_;
+  JointArray<double> targets_{};   // this cycle's, before the servo
 };
 
 }  // namespace strider::motion

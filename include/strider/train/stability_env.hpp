@@ -99,6 +99,7 @@ class StabilityEnvironment final : public Environment {
   std::unique_ptr<scenario::EmbeddedWorld> world_;  // a fresh world per episode, as the scenario does
   std::optional<policy::Mlp> net_;
   std::unique_ptr<walk::WalkEngine> engine_;
+  std::optional<control::JointServo> servo_;  // the walk's targets to hinge speeds, afresh each episode
   scenario::StabilityCourse course_;
   double step_period_s_;          // the walk's, for the steering's commands and their velocity
   scenario::RandomSteering steering_;

@@ -1,5 +1,5 @@
 #pragma once
-// The walk tick: one 20 ms cycle of the walking engine, Perception in, EffectorCommand out
+// The walk tick: one 20 ms cycle of the walking engine, Perception in, joint targets out
 // (DESIGN.md, "The data flow of one 20 ms cycle"; paper, section 7 and its figure of the overall
 // architecture):
 //
@@ -17,12 +17,14 @@
 //     -> LQG per axis (section 4) (the LQGs)   -> CorrectedTargets: the COM / torso targets
 //     -> leg IK + arm targets (last targets)   -> JointTargets: the analytical joint targets
 //     -> residual policy (its network)         -> arm residuals; COM height for the next cycle
-//     -> joint servo                           -> EffectorCommand (hinge speeds)
+//                                              -> WalkOutput: the joint targets and the servo gain
+// The joint servo (control::JointServo) is not the walk's: whoever owns the joints runs it (the
+// motion stage, motion/motion_stage.hpp, which also puts the head where it wants it).
 // Each stage is a function of its input struct (and of its own state, passed to it) returning
 // its output; WalkTelemetry holds every output of the last tick. The feedback from one cycle to
 // the next (the policy's COM height to the planners, the LQG's error to the safety signals, the
 // IK's clamp to the Emergency crouch, the last plan and its frame, the steps in place after an
-// Emergency, joint angles, hinge speeds) is PreviousCycle, written at the end of the tick: no
+// Emergency, joint angles) is PreviousCycle, written at the end of the tick: no
 // stage reads the last cycle any other way, its own state aside.
 //
 // Frames. Footsteps live in the odometry frame of the footstep planner (x, y on the ground, yaw;
@@ -54,12 +56,12 @@
 //                  command rises from zero. See state_machine.hpp for the trigger and the way
 //                  back to Idle.
 // Torso yaw: half the other foot's yaw (between the feet).
-// Start-up: for the first startup_s the servo runs at startup_servo_gain_per_s and the state
+// Start-up: for the first startup_s the walk asks for startup_servo_gain_per_s and the state
 // machine sees no walk request, so a robot spawned or beamed in the zero pose settles into the
 // bent-knee stance instead of being thrown into it at the walk's servo gain.
 //
-// Allocation: everything is built in the constructor (gains, IK constants, workspaces, the
-// command); tick() allocates nothing (a test counts operator new).
+// Allocation: everything is built in the constructor (gains, IK constants, workspaces); tick()
+// allocates nothing (a test counts operator new).
 
 #include <array>
 #include <cstdint>
@@ -138,6 +140,12 @@ struct WalkTelemetry {
   std::uint64_t lqg_rejected = 0;        // measurements the LQG refused
 };
 
+// What the walk asks of the joints each cycle.
+struct WalkOutput {
+  JointArray<double> target_rad{};  // every joint's target (after the residual policy); the head straight
+  double servo_gain_per_s = 0.0;    // the servo gain they are meant for (start-up's soft one, then the walk's)
+};
+
 class WalkEngine {
  public:
   // Builds every model, gain and workspace. Throws std::invalid_argument for inconsistent
@@ -150,7 +158,7 @@ class WalkEngine {
   void set_command(const WalkCommand& command, bool walk);
 
   // One cycle. No heap allocation.
-  const protocol::EffectorCommand& tick(const protocol::Perception& perception);
+  const WalkOutput& tick(const protocol::Perception& perception);
 
   const WalkTelemetry& telemetry() const { return telemetry_; }
   const WalkEngineConfig& config() const { return config_; }
@@ -210,7 +218,6 @@ class WalkEngine {
   CorrectedTargets control(const ControlInput& in, ControllerState& s) const;
   JointTargets solve_targets(const TargetsInput& in, TargetState& s) const;
   policy::PolicyOutput apply_policy(const ResidualInput& in, policy::ResidualPolicy& policy) const;
-  void servo(const ServoInput& in, protocol::EffectorCommand& out) const;
 
   // ---- Constants ----
   WalkEngineConfig config_;
@@ -220,7 +227,6 @@ class WalkEngine {
   robot::KinematicModel kinematics_;
   std::array<robot::LegIkModel, 2> leg_ik_;
   robot::ArmTargetModel arms_;
-  control::JointServoLimits servo_limits_;
   planning::DynamicsModel dynamics_;
   planning::HipModel hip_model_;
   double sole_length_m_ = 0.0;
@@ -245,8 +251,16 @@ class WalkEngine {
 
   // ---- The cycle's data ----
   PreviousCycle previous_;           // what the next cycle reads of this one
-  protocol::EffectorCommand command_;
+  WalkOutput output_;
   WalkTelemetry telemetry_;
 };
+
+// One cycle of the walk driving the joints alone (a scenario, the trainer, a test; the agent's
+// motion stage does this itself): its targets through the caller's servo.
+inline const protocol::EffectorCommand& tick_alone(WalkEngine& walk, control::JointServo& servo,
+                                                   const protocol::Perception& perception) {
+  const WalkOutput& w = walk.tick(perception);
+  return servo.step(perception.joint_angle_rad, w.target_rad, w.servo_gain_per_s);
+}
 
 }  // namespace strider::walk

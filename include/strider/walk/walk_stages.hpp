@@ -102,7 +102,6 @@ struct PreviousCycle {
   bool ik_exact = true;                 // a clamped crouch goes no deeper (the IK runs after the plan)
   JointArray<double> joint_angle_rad{}; // measured: the policy's joint speeds are differences
   bool has_joint_angle = false;
-  JointArray<double> hinge_speed_rad_s{};  // the servo's command, still acting this cycle
   double odometry_yaw_rad = 0.0;        // the feet's mean yaw, odometry frame (the odometry's heading)
 };
 
@@ -162,13 +161,6 @@ struct ResidualInput {
   const WalkCommand& command;
   const JointTargets& targets;
   double nominal_com_height_m;
-  const PreviousCycle& previous;
-};
-
-struct ServoInput {
-  const JointArray<double>& angle_rad;  // measured
-  const JointArray<double>& target_rad; // after the policy
-  bool starting;                        // start-up: the soft gain
   const PreviousCycle& previous;
 };
 

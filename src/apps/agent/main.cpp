@@ -24,7 +24,7 @@
 #include "strider/common/units.hpp"
 #include "strider/control/dare.hpp"
 #include "strider/control/walk_params.hpp"
-#include "strider/motion/motion_stage.hpp"
+#include "strider/motion/motion_config.hpp"
 #include "strider/net/net_error.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -122,7 +122,7 @@ int run(int argc, char** argv) {
     ("log-dir", po::value<std::string>(), "write DIR/agent.csv: a row per cycle (game time, play mode, the estimated "
                                           "pose and its SD, the ball, the motion, the walk's state, the head)")
     ("describe-params", "print every parameter (key, unit, default, range, meaning) and exit")
-    ("write-default-params", po::value<std::string>(), "write agent.yaml, walk.yaml and walk_machine.yaml with every "
+    ("write-default-params", po::value<std::string>(), "write agent.yaml, walk.yaml, walk_machine.yaml and motion.yaml with every "
                                                        "default into DIR and exit");
   // clang-format on
   po::variables_map vm;
@@ -141,7 +141,8 @@ int run(int argc, char** argv) {
   if (vm.count("describe-params")) {
     std::cout << "# config/agent.yaml\n" << params::describe<agent::AgentConfig>() << "\n# params/walk.yaml\n"
               << params::describe<control::WalkParams>() << "\n# params/walk_machine.yaml\n"
-              << params::describe<walk::WalkMachineParams>();
+              << params::describe<walk::WalkMachineParams>() << "\n# params/motion/motion.yaml\n"
+              << params::describe<motion::MotionConfig>();
     return 0;
   }
   if (vm.count("write-default-params")) {
@@ -149,6 +150,7 @@ int run(int argc, char** argv) {
     params::write_defaults<agent::AgentConfig>(dir / "agent.yaml");
     params::write_defaults<control::WalkParams>(dir / "walk.yaml");
     params::write_defaults<walk::WalkMachineParams>(dir / "walk_machine.yaml");
+    params::write_defaults<motion::MotionConfig>(dir / "motion.yaml");
     return 0;
   }
   if (vm.count("sync") && vm.count("realtime")) throw UsageError("--sync and --realtime exclude each other");

@@ -29,7 +29,7 @@
 
 #include "strider/common/params.hpp"
 #include "strider/control/walk_params.hpp"
-#include "strider/motion/motion_stage.hpp"
+#include "strider/motion/motion_config.hpp"
 #include "strider/policy/residual_policy.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/embedded_world.hpp"
@@ -170,6 +170,7 @@ int main(int argc, char** argv) {
       }
     const robot::RobotModel model = robot::load_robot_model(robots, robot_type);
     o.get_up_motions = motion::load_get_up_motions(params_dir, model, walk::WalkEngine(model, o.walk).stance());
+    o.motion = motion::load_motion_config(params_dir).stage;
     scenario::ServerWorldOptions so;
     so.host = server_host;
     so.agent_port = static_cast<std::uint16_t>(port);

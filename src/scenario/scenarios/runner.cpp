@@ -18,6 +18,7 @@ Episode::Episode(ScenarioWorld& world, const walk::WalkEngineConfig& config, con
                  int episode, std::size_t max_cycles)
     : world_(world),
       engine_(world.model(), config, network ? policy::ResidualPolicy(*network) : policy::ResidualPolicy()),
+      servo_(control::servo_limits(world.model()), config.machine.servo),
       episode_(episode) {
   log_.reserve(max_cycles + static_cast<std::size_t>(kSettle_s / kCycle_s) + 2);
 }
@@ -27,13 +28,13 @@ void Episode::start(double x_m, double y_m, double yaw_rad) {
   world_.set_play_mode(protocol::PlayMode::PlayOn);
   engine_.set_command({}, false);
   const int n = static_cast<int>(std::lround(kSettle_s / kCycle_s));
-  for (int i = 0; i < n; ++i) world_.step(engine_.tick(world_.perception()));
+  for (int i = 0; i < n; ++i) world_.step(walk::tick_alone(engine_, servo_, world_.perception()));
   t0_s_ = world_.truth().time_s;
 }
 
 bool Episode::cycle(const WalkCommand& command, bool walk) {
   engine_.set_command(command, walk);
-  const protocol::EffectorCommand& out = engine_.tick(world_.perception());
+  const protocol::EffectorCommand& out = walk::tick_alone(engine_, servo_, world_.perception());
   // The attitude the perception describes, before the step: the estimate is compared with it.
   const Eigen::Matrix3d perceived_R_torso = world_.truth().world_R_torso;
   world_.step(out);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "strider/common/units.hpp"
+#include "strider/control/joint_servo.hpp"
 #include "strider/planning/walk_params.hpp"
 #include "strider/scenario/metrics.hpp"
 #include "strider/scenario/scenario.hpp"
@@ -52,6 +53,7 @@ class Episode {
 
   ScenarioWorld& world_;
   walk::WalkEngine engine_;
+  control::JointServo servo_;  // the walk's targets to hinge speeds (the walk alone owns the joints here)
   int episode_;
   RunLog log_;
   double t0_s_ = 0.0;
