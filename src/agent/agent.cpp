@@ -116,6 +116,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   protocol::InitRequest init;
   init.unum = config.unum;
   if (!init.team_name.assign(config.team)) throw AgentError("team name '" + config.team + "' is too long");
+  tick.set_team(config.team);
 
   SessionSummary summary;
   bool init_sent = false;

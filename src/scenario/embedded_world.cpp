@@ -70,6 +70,26 @@ void EmbeddedWorld::read_truth() {
   truth_.frozen_joints = 0;
   for (std::size_t j = 0; j < kJointCount; ++j)
     truth_.frozen_joints += world_.joint_freeze_s(robot_, static_cast<JointId>(j)) > 0.0 ? 1 : 0;
+  truth_.has_ball = true;
+  truth_.world_p_ball_m = world_.ball();
+  truth_.other_count = 0;
+  for (sim::RobotIndex r = 0; r < world_.robot_count() && truth_.other_count < GroundTruth::kMaxOtherRobots; ++r) {
+    if (r == robot_) continue;
+    GroundTruth::OtherRobot& o = truth_.others[truth_.other_count++];
+    o.side = world_.team_side(r).value_or(protocol::TeamSide::Left);
+    o.unum = world_.unum(r);
+    o.world_p_torso_m = world_.truth(r).body[static_cast<std::size_t>(robot::BodyId::Torso)].world_p_m;
+  }
+}
+
+sim::RobotIndex EmbeddedWorld::add_robot(protocol::TeamSide side, std::string_view team, int unum, double x_m, double y_m,
+                                         double yaw_rad) {
+  const sim::RobotIndex r = world_.add_robot(world_.model(robot_));
+  world_.init_robot(r, side, team, unum);
+  world_.reset_zero_pose(r, Eigen::Vector3d(x_m, y_m, kZeroPoseTorsoHeight_m), yaw_rad);
+  read_truth();
+  read_perception();
+  return r;
 }
 
 }  // namespace strider::scenario

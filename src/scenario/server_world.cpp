@@ -115,6 +115,14 @@ struct MonitorTruthReader::Impl {
   double game_time_s = 0.0;
   bool full_state = false;
   std::vector<sexp::Node> top, bodies, inner;
+  // The ball's node among the top-level ones, and the other robots' torsos.
+  std::optional<std::size_t> ball_node;
+  Eigen::Vector3d world_p_ball_m = Eigen::Vector3d::Zero();
+  struct Other {
+    std::size_t node = 0, torso_index = 0;
+    GroundTruth::OtherRobot robot;
+  };
+  std::vector<Other> others;
 
   explicit Impl(const robot::RobotModel& m) : model(&m) { world_T_body_simspark.fill(Eigen::Isometry3d::Identity()); }
 
@@ -142,6 +150,7 @@ struct MonitorTruthReader::Impl {
     full_state = *full;
     nd_children(*scene, top);
     if (full_state) locate_robot();
+    read_ball_and_others();
     if (!robot_node || *robot_node >= top.size()) return true;
     nd_children(top[*robot_node], bodies);
     if (bodies.size() != body_nodes) return true;
@@ -158,27 +167,62 @@ struct MonitorTruthReader::Impl {
   std::size_t torso_index = 0;
 
   // Finds the followed robot in a full state: a top-level node one of whose children is a
-  // torso marked with the robot's number and side.
+  // torso marked with the robot's number and side; and the ball and the other robots.
   void locate_robot() {
     robot_node.reset();
+    ball_node.reset();
+    others.clear();
     all_bodies = false;
     for (std::size_t i = 0; i < top.size(); ++i) {
+      if (is_ball(top[i])) ball_node = i;
       nd_children(top[i], inner);
       for (std::size_t j = 0; j < inner.size(); ++j) {
         TorsoMark mark;
         find_torso_mark(inner[j], mark);
-        if (!mark.torso || mark.unum != unum || mark.side != side) continue;
+        if (!mark.torso) continue;
+        if (mark.unum != unum || mark.side != side) {
+          if (others.size() < GroundTruth::kMaxOtherRobots)
+            others.push_back({i, j, {mark.side.value_or(protocol::TeamSide::Left), mark.unum.value_or(0), {}}});
+          break;
+        }
         robot_node = i;
         body_nodes = inner.size();
         torso_index = j;
         all_bodies = j == 0 && inner.size() == sim::monitor_body_order(model->type.type).size() &&
                      model->body_count() == inner.size();
-        return;
+        break;
       }
     }
   }
 
+  // A top-level node whose mesh is the ball's.
+  static bool is_ball(const sexp::Node& node) {
+    for (const sexp::Node c : node.children()) {
+      if (!c.is_list() || c.head() != "nd") continue;
+      for (const sexp::Node d : c.children())
+        if (d.is_list() && d.head() == "load" && d.size() >= 2 && d.child(1).is_atom() &&
+            d.child(1).text() == "models/soccerball.obj")
+          return true;
+    }
+    return false;
+  }
+
+  void read_ball_and_others() {
+    if (ball_node && *ball_node < top.size())
+      if (const auto t = slt_of(top[*ball_node])) world_p_ball_m = t->translation();
+    for (Other& o : others) {
+      if (o.node >= top.size()) continue;
+      nd_children(top[o.node], inner);
+      if (o.torso_index >= inner.size()) continue;
+      if (const auto t = slt_of(inner[o.torso_index])) o.robot.world_p_torso_m = t->translation();
+    }
+  }
+
   void fill(GroundTruth& out) const {
+    out.has_ball = ball_node.has_value();
+    out.world_p_ball_m = world_p_ball_m;
+    out.other_count = others.size();
+    for (std::size_t i = 0; i < others.size(); ++i) out.others[i] = others[i].robot;
     const Eigen::Matrix3d simspark_R_strider = simspark_R_robot();
     const Eigen::Isometry3d& torso = world_T_body_simspark[robot::index(robot::BodyId::Torso)];
     out.world_p_torso_m = torso.translation();

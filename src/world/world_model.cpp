@@ -64,7 +64,13 @@ Pose2 fit_pose(const Eigen::Vector2d* seen, const Eigen::Vector2d* field, int n)
 }
 
 WorldModel::WorldModel(const robot::RobotModel& model, const WorldModelParams& params)
-    : p_(params), kinematics_(robot::make_kinematic_model(model)) {}
+    : p_(params),
+      kinematics_(robot::make_kinematic_model(model)),
+      ball_({params.ball_friction_per_s, params.ball_accel_noise_m_s2, 1.0, params.ball_forget_s}) {
+  players_.fill(MovingPoint({params.player_friction_per_s, params.player_accel_noise_m_s2, 1.0, params.player_forget_s}));
+}
+
+void WorldModel::set_team(std::string_view name) { team_valid_ = team_.assign(name); }
 
 void WorldModel::reset(const Pose2& pose, double sd_m, double sd_rad) {
   mu_ = {pose.x_m, pose.y_m, pose.theta_rad};
@@ -85,9 +91,19 @@ const WorldState& WorldModel::update(const Input& in) {
   s.localised = has_pose_;
   s.pose = {mu_.x(), mu_.y(), wrap(mu_.z())};
   s.covariance = sigma_;
-  s.ball_known = has_ball_ && s.ball_age_s <= p_.ball_forget_s;
-  s.ball_p_m = ball_.head<2>();
-  s.ball_v_m_s = ball_.tail<2>();
+  s.ball_known = ball_.known();
+  s.ball_p_m = ball_.position_m();
+  s.ball_v_m_s = ball_.velocity_m_s();
+  s.ball_age_s = ball_.age_s();
+  s.players_known = 0;
+  for (std::size_t i = 0; i < kTrackedPlayers; ++i) {
+    TrackedPlayer& t = s.players[i];
+    t.known = players_[i].known();
+    t.p_m = players_[i].position_m();
+    t.v_m_s = players_[i].velocity_m_s();
+    t.age_s = players_[i].age_s();
+    s.players_known += t.known ? 1 : 0;
+  }
   return s;
 }
 
@@ -113,19 +129,9 @@ void WorldModel::predict(const Input& in) {
   sigma_ = F * sigma_ * F.transpose();
   sigma_.diagonal() += Eigen::Vector3d(sd_t * sd_t, sd_t * sd_t, sd_r * sd_r);
 
-  // The ball rolls on, slowing down.
-  state_.ball_age_s += in.dt_s;
-  if (has_ball_) {
-    const double decay = std::exp(-p_.ball_friction_per_s * in.dt_s);
-    Eigen::Matrix4d Fb = Eigen::Matrix4d::Identity();
-    Fb(0, 2) = Fb(1, 3) = in.dt_s;
-    Fb(2, 2) = Fb(3, 3) = decay;
-    ball_ = Fb * ball_;
-    Eigen::Matrix<double, 4, 2> G;
-    G << 0.5 * in.dt_s * in.dt_s, 0, 0, 0.5 * in.dt_s * in.dt_s, in.dt_s, 0, 0, in.dt_s;
-    const double q = p_.ball_accel_noise_m_s2 * p_.ball_accel_noise_m_s2;
-    ball_sigma_ = Fb * ball_sigma_ * Fb.transpose() + q * G * G.transpose();
-  }
+  // The ball rolls on, slowing down; the players walk on.
+  ball_.predict(in.dt_s);
+  for (MovingPoint& m : players_) m.predict(in.dt_s);
 }
 
 void WorldModel::observe(const Input& in) {
@@ -186,30 +192,50 @@ void WorldModel::observe(const Input& in) {
       rejected_sees_ = 0;
     }
   }
-  if (pr.vision.ball_seen && has_pose_) {
+  if (!has_pose_) return;
+  if (pr.vision.ball_seen) {
     const Eigen::Vector3d v = level * torso_vector(pr.vision.ball, head);
-    observe_ball(v.head<2>(), 0.0);
+    Eigen::Vector2d z;
+    Eigen::Matrix2d R;
+    seen_point(v.head<2>(), p_.ball_noise_fraction, p_.ball_noise_m, z, R);
+    ball_.observe(z, R);
+  }
+  observe_players(pr.vision, level, head);
+}
+
+void WorldModel::observe_players(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head) {
+  using protocol::BodyPart;
+  for (std::size_t k = 0; k < v.player_count; ++k) {
+    const protocol::SeenPlayer& sp = v.players[k];
+    if (!sp.id || *sp.id < 1 || *sp.id > 11) continue;
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    int n = 0;
+    for (const BodyPart b : {BodyPart::LFoot, BodyPart::RFoot}) {
+      const std::size_t i = static_cast<std::size_t>(b);
+      if (!sp.part_seen[i]) continue;
+      sum += (level * torso_vector(sp.part[i], head)).head<2>();
+      ++n;
+    }
+    if (n == 0) {  // no foot: the head, on the ground
+      const std::size_t i = static_cast<std::size_t>(BodyPart::Head);
+      if (!sp.part_seen[i]) continue;
+      sum = (level * torso_vector(sp.part[i], head)).head<2>();
+      n = 1;
+    }
+    Eigen::Vector2d z;
+    Eigen::Matrix2d R;
+    seen_point(sum / n, p_.player_noise_fraction, p_.player_noise_m, z, R);
+    const bool teammate = team_valid_ && sp.team == team_.view();
+    players_[player_slot(teammate, *sp.id)].observe(z, R);
   }
 }
 
-void WorldModel::observe_ball(const Eigen::Vector2d& robot_v_m, double) {
-  const Eigen::Vector2d z = mu_.head<2>() + rot(mu_.z()) * robot_v_m;
+void WorldModel::seen_point(const Eigen::Vector2d& robot_v_m, double noise_fraction, double noise_m, Eigen::Vector2d& z,
+                            Eigen::Matrix2d& R) const {
+  z = mu_.head<2>() + rot(mu_.z()) * robot_v_m;
   const double d = robot_v_m.norm();
-  const double sd = p_.ball_noise_fraction * d + p_.ball_noise_m;
-  const Eigen::Matrix2d R = Eigen::Matrix2d::Identity() * (sd * sd + d * d * sigma_(2, 2)) + sigma_.topLeftCorner<2, 2>();
-  if (!has_ball_ || state_.ball_age_s > p_.ball_forget_s) {
-    ball_ << z, 0.0, 0.0;
-    ball_sigma_.setZero();
-    ball_sigma_.topLeftCorner<2, 2>() = R;
-    ball_sigma_.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity();
-    has_ball_ = true;
-  } else {
-    const Eigen::Matrix2d S = ball_sigma_.topLeftCorner<2, 2>() + R;
-    const Eigen::Matrix<double, 4, 2> K = ball_sigma_.leftCols<2>() * S.inverse();
-    ball_ += K * (z - ball_.head<2>());
-    ball_sigma_ -= K * ball_sigma_.topRows<2>();
-  }
-  state_.ball_age_s = 0.0;
+  const double sd = noise_fraction * d + noise_m;
+  R = Eigen::Matrix2d::Identity() * (sd * sd + d * d * sigma_(2, 2)) + sigma_.topLeftCorner<2, 2>();
 }
 
 }  // namespace strider::world

@@ -61,6 +61,12 @@ TEST(MonitorTruthReader, ReadsTheRealServersFullState) {
   EXPECT_NEAR(t.world_p_com_m.y(), 9.2, 0.03);
   EXPECT_GT(t.world_p_com_m.z(), 0.2);
   EXPECT_LT(t.world_p_com_m.z(), t.world_p_torso_m.z());
+  // The ball at the centre spot, no other robot.
+  ASSERT_TRUE(t.has_ball);
+  EXPECT_NEAR(t.world_p_ball_m.x(), 0.0, 1e-6);
+  EXPECT_NEAR(t.world_p_ball_m.y(), 0.0, 1e-6);
+  EXPECT_NEAR(t.world_p_ball_m.z(), 0.0417605, 1e-6);
+  EXPECT_EQ(t.other_count, 0u);
   // The updates that follow are read (same robot, same place).
   ASSERT_TRUE(reader.read(lines[1]));
   EXPECT_FALSE(reader.last_was_full_state());
@@ -70,6 +76,13 @@ TEST(MonitorTruthReader, ReadsTheRealServersFullState) {
   other.set_robot(2, protocol::TeamSide::Left);
   ASSERT_TRUE(other.read(lines[0]));
   EXPECT_FALSE(other.has_robot());
+  GroundTruth o;
+  other.fill(o);
+  ASSERT_EQ(o.other_count, 1u);  // for it, number 1 is another robot
+  EXPECT_EQ(o.others[0].unum, 1);
+  EXPECT_EQ(o.others[0].side, protocol::TeamSide::Left);
+  EXPECT_NEAR(o.others[0].world_p_torso_m.x(), -14.2, 1e-4);
+  EXPECT_NEAR(o.others[0].world_p_torso_m.y(), 9.2, 1e-4);
   EXPECT_FALSE(other.read("(not a monitor message)"));
 }
 
@@ -101,6 +114,12 @@ TEST(MonitorTruthReader, RoundTripsStriderSimsMonitorWriter) {
     m.world_T_body[robot::index(b)] = t;
   }
   snap.robots.push_back(m);
+  sim::MonitorRobot opponent = m;  // an opponent 2 m ahead, and the ball
+  opponent.unum = 5;
+  opponent.side = protocol::TeamSide::Right;
+  for (Eigen::Isometry3d& t : opponent.world_T_body) t.pretranslate(Eigen::Vector3d(2.0, 0.0, 0.0));
+  snap.robots.push_back(opponent);
+  snap.world_T_ball = Eigen::Isometry3d(Eigen::Translation3d(-0.7, 3.1, 0.042));
   sim::MonitorWriter writer;
   std::string text;
   writer.write(snap, true, text);
@@ -117,6 +136,12 @@ TEST(MonitorTruthReader, RoundTripsStriderSimsMonitorWriter) {
   EXPECT_LT((g.world_p_com_m - truth.world_p_com_m).norm(), 1e-5);
   for (std::size_t b = 0; b < g.body_count; ++b)
     EXPECT_LT((g.world_p_body_m[b] - truth.body[b].world_p_m).norm(), 1e-5) << robot::name_of(robot::body_at(b));
+  ASSERT_TRUE(g.has_ball);
+  EXPECT_LT((g.world_p_ball_m - Eigen::Vector3d(-0.7, 3.1, 0.042)).norm(), 1e-5);
+  ASSERT_EQ(g.other_count, 1u);
+  EXPECT_EQ(g.others[0].unum, 5);
+  EXPECT_EQ(g.others[0].side, protocol::TeamSide::Right);
+  EXPECT_LT((g.others[0].world_p_torso_m - torso.world_p_m - Eigen::Vector3d(2.0, 0.0, 0.0)).norm(), 1e-5);
 }
 
 namespace {

@@ -1,6 +1,7 @@
 // The world model: the closed-form pose fit against constructed observations, and the filter in
 // the embedded world (vision with the server's noise, the walk's odometry) against the
-// simulator's truth: walking and turning from a known start, from no start, after a teleport.
+// simulator's truth: walking and turning from a known start, from no start, after a teleport;
+// the ball and the other players.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,6 +126,63 @@ TEST(WorldModel, RecoversFromATeleportItWasNotTold) {
   EXPECT_GE(e.refixes, 1u);  // the gate refused the moved robot's landmarks until a fix
   EXPECT_LT(e.quantile(e.position_m, 0.5), 0.1);
   EXPECT_LT(e.quantile(e.position_m, 0.95), 0.3);
+}
+
+// The ball, kicked after 3 s, and three other robots standing in front of the robot (one
+// teammate, two opponents), seen through the wire perception with the server's noise: each is
+// tracked where the simulator has it, teammates and opponents apart, and the rolling ball's
+// velocity is found.
+TEST(WorldModel, TracksTheBallAndTheOtherPlayersAgainstTheSimulatorsTruth) {
+  const walk::WalkEngineConfig cfg = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  scenario::EmbeddedWorld world(nao(), 11, true, scenario::PerceptionPath::Wire);
+  world.place(-4.0, 0.0, 0.0);
+  world.add_robot(protocol::TeamSide::Left, "Strider", 2, -1.5, 1.2, 0.0);
+  world.add_robot(protocol::TeamSide::Right, "Rival", 3, -0.5, -1.0, 3.1);
+  world.add_robot(protocol::TeamSide::Right, "Rival", 7, 0.5, 1.5, 3.1);
+  world.world().set_ball(Eigen::Vector3d(-2.5, -0.8, 0.042));
+  world.set_play_mode(protocol::PlayMode::PlayOn);
+  walk::WalkEngine engine(nao(), cfg);
+  control::JointServo servo(control::servo_limits(nao()), cfg.machine.servo);
+  WorldModel wm(nao());
+  wm.set_team("Strider");
+  wm.reset({-4.0, 0.0, 0.0}, 0.05, 0.02);
+  std::vector<double> ball_error, ball_speed_error, player_error;
+  Eigen::Vector2d last_ball = world.truth().world_p_ball_m.head<2>();
+  for (int c = 0; c < 50 * 6; ++c) {
+    if (c == 150) world.world().set_ball_velocity(Eigen::Vector3d(1.0, 0.5, 0.0));  // kicked at 3 s
+    const protocol::Perception& p = world.perception();
+    const protocol::EffectorCommand& out = walk::tick_alone(engine, servo, p);
+    WorldModel::Input in;
+    in.perception = &p;
+    in.world_R_torso = engine.telemetry().estimate.world_R_torso;
+    in.odometry_m = engine.telemetry().odometry_delta;
+    const WorldState& s = wm.update(in);
+    const scenario::GroundTruth& g = world.truth();
+    const Eigen::Vector2d ball = g.world_p_ball_m.head<2>();
+    const Eigen::Vector2d ball_v = (ball - last_ball) / 0.02;
+    last_ball = ball;
+    if (c >= 100) {  // 2 s: the tracks have settled
+      ASSERT_TRUE(s.ball_known);
+      ball_error.push_back((s.ball_p_m - ball).norm());
+      if (c >= 175 && ball_v.norm() > 0.2) ball_speed_error.push_back((s.ball_v_m_s - ball_v).norm());  // rolling
+      ASSERT_EQ(g.other_count, 3u);
+      for (std::size_t k = 0; k < g.other_count; ++k) {
+        const scenario::GroundTruth::OtherRobot& o = g.others[k];
+        const TrackedPlayer& t = s.players[player_slot(o.side == protocol::TeamSide::Left, o.unum)];
+        ASSERT_TRUE(t.known) << "player " << o.unum;
+        player_error.push_back((t.p_m - o.world_p_torso_m.head<2>()).norm());
+      }
+      EXPECT_EQ(s.players_known, 3);  // nobody else: the teammate is not taken for opponent 2
+    }
+    world.step(out);
+  }
+  Errors e;
+  ASSERT_GT(ball_speed_error.size(), 5u);
+  EXPECT_LT(e.quantile(ball_error, 0.5), 0.05);
+  EXPECT_LT(e.quantile(ball_error, 0.95), 0.15);
+  EXPECT_LT(e.quantile(ball_speed_error, 0.5), 0.1);
+  EXPECT_LT(e.quantile(player_error, 0.5), 0.1);
+  EXPECT_LT(e.quantile(player_error, 0.95), 0.15);
 }
 
 }  // namespace

@@ -28,6 +28,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "strider/behaviour/go_to_pose.hpp"
 #include "strider/motion/motion_config.hpp"
@@ -86,6 +87,8 @@ class AgentTick {
   void note_beam(double x_m, double y_m, double rot_rad, bool right_team);
   // Walk to the formation position when nothing else is asked for (request order 3).
   void set_formation(bool on) { formation_ = on; }
+  // The own team's name: the world model tells teammates from opponents by it.
+  void set_team(std::string_view name) { world_.set_team(name); }
 
  private:
   void drain_steering();

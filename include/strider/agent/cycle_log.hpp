@@ -3,10 +3,12 @@
 // init's) in DIR/agent.csv, to hold against the monitor (scripts/localization_on_server.py joins
 // them on the game time, scripts/plot_localization.py plots the result). Columns: game and server
 // time, play mode, the world model's pose (field frame, m and rad) with its position and heading
-// SD, the landmarks seen and used in the last See, the ball estimate, the motion stage's kind and
-// the side it found the robot lying on, the walk's state, the head's target and whether it tracks
-// the ball. Written through a stdio buffer set up at
-// open: a row allocates nothing.
+// SD, the landmarks seen and used in the last See, the ball estimate, the motion stage's kind,
+// the side it found the robot lying on, its tilt and the up direction's x and y in the torso
+// frame (the fall detector's), the walk's state, the head's target and whether it tracks
+// the ball, then the other players known (their count; each as t|o NUMBER:X:Y, space-separated,
+// t a teammate, o an opponent). Written through a stdio buffer set up at open: a row allocates
+// nothing.
 
 #include <cstdio>
 #include <filesystem>

@@ -3,6 +3,7 @@
 // Left, the agent's command handed to the world directly.
 
 #include <cstdint>
+#include <string_view>
 
 #include "strider/protocol/perception_decoder.hpp"
 #include "strider/scenario/world.hpp"
@@ -29,6 +30,10 @@ class EmbeddedWorld final : public ScenarioWorld {
   void push_torso(const Eigen::Vector3d& world_impulse_n_s) override;
   const robot::RobotModel& model() const override;
 
+  // Another robot of the same type, standing in the zero pose at (x, y) (its joints hold still
+  // unless the caller commands it through world()); the ground truth lists it among the others.
+  sim::RobotIndex add_robot(protocol::TeamSide side, std::string_view team, int unum, double x_m, double y_m,
+                            double yaw_rad);
   sim::World& world() { return world_; }
 
  private:

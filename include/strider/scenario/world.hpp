@@ -29,6 +29,19 @@ struct GroundTruth {
   // boxes of the robot stop their joints for 1 s). Known to the embedded world only; 0 elsewhere.
   std::size_t frozen_joints = 0;
 
+  // The ball and the other robots (their torso centres), as the world tells them: the embedded
+  // world from its bodies, a server from the monitor's scene.
+  bool has_ball = false;
+  Eigen::Vector3d world_p_ball_m = Eigen::Vector3d::Zero();
+  struct OtherRobot {
+    protocol::TeamSide side = protocol::TeamSide::Left;
+    int unum = 0;                          // 0: the server gave it no number yet
+    Eigen::Vector3d world_p_torso_m = Eigen::Vector3d::Zero();
+  };
+  static constexpr std::size_t kMaxOtherRobots = 21;
+  std::array<OtherRobot, kMaxOtherRobots> others{};
+  std::size_t other_count = 0;
+
   // Heading of the torso's x axis on the ground (0 = +x, counter-clockwise).
   double yaw_rad() const;
   // Angle between the torso's z axis and the vertical.

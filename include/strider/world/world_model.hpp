@@ -1,5 +1,6 @@
 #pragma once
-// The world model: where the robot is on the field and where the ball is, from the restricted
+// The world model: where the robot is on the field, where the ball and the other players are,
+// from the restricted
 // vision perceptor (a See every third cycle), the walk's odometry and the gyro
 // (DESIGN.md, "The player around the walk": WorldModel -> WorldState).
 //
@@ -23,17 +24,24 @@
 //            filter's estimate when the filter has no estimate yet, or when the gate has refused
 //            the landmarks of refix_after_rejects Sees in a row (a beam the agent did not note, a
 //            fall that turned it): the filter never stays lost while it sees the field.
-// Ball: a constant-velocity Kalman filter on the ground (x, y, vx, vy) with the velocity decaying
-// as the server's rolling ball does; measured from each See that has it, its noise growing with
-// the distance and with the pose's uncertainty.
+// Ball: a constant-velocity Kalman filter on the ground (moving_point.hpp) with the velocity
+// decaying as the server's rolling ball does; measured from each See that has it, its noise
+// growing with the distance and with the pose's uncertainty.
+// Players: the same filter for each other player the server names (team, id 1-11): teammates
+// (set_team's name) and opponents apart. A player's point is the middle of its seen feet, or its
+// head's ground point when no foot is seen.
 //
 // Everything is fixed-size; update() allocates nothing.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 #include <Eigen/Core>
 
 #include "strider/protocol/perception.hpp"
+#include "strider/world/moving_point.hpp"
 #include "strider/robot/kinematics.hpp"
 #include "strider/robot/robot_model.hpp"
 
@@ -53,16 +61,33 @@ struct WorldModelParams {
   double gate_chi2 = 13.8;                // 2 degrees of freedom, 99.9 %
   int refix_after_rejects = 6;            // Sees with all landmarks refused before a re-fix
   double max_tilt_rad = 0.35;             // no vision above this torso tilt
-  double ball_friction_per_s = 0.6;       // the ball's velocity decays by exp(-this t)
-  double ball_accel_noise_m_s2 = 1.0;     // the ball filter's process noise
+  double ball_friction_per_s = 1.6;       // the ball's velocity decays by exp(-this t) (measured in the simulator: 1.5-1.7 /s)
+  double ball_accel_noise_m_s2 = 6.0;     // the ball filter's process noise
   double ball_noise_fraction = 0.02;      // ball position noise per metre of distance
   double ball_noise_m = 0.03;
   double ball_forget_s = 3.0;             // unseen this long: no ball estimate
+  double player_friction_per_s = 1.0;     // an unseen player's velocity dies out over ~1 s
+  double player_accel_noise_m_s2 = 2.0;   // walking, stopping, falling
+  double player_noise_fraction = 0.03;    // player position noise per metre of distance
+  double player_noise_m = 0.08;           // ... plus this (a body, not a point)
+  double player_forget_s = 4.0;           // unseen this long: no estimate
 };
 
 struct Pose2 {
   double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
 };
+
+// Another player, as tracked.
+struct TrackedPlayer {
+  bool known = false;                   // seen within player_forget_s
+  Eigen::Vector2d p_m = Eigen::Vector2d::Zero();    // field frame, on the ground
+  Eigen::Vector2d v_m_s = Eigen::Vector2d::Zero();
+  double age_s = 0.0;                   // since it was last seen
+};
+inline constexpr std::size_t kTrackedPlayers = 22;
+constexpr std::size_t player_slot(bool teammate, int unum) {
+  return (teammate ? 0u : 11u) + static_cast<std::size_t>(unum - 1);
+}
 
 struct WorldState {
   bool localised = false;               // the filter has an estimate
@@ -76,6 +101,9 @@ struct WorldState {
   Eigen::Vector2d ball_p_m = Eigen::Vector2d::Zero();    // field frame, on the ground
   Eigen::Vector2d ball_v_m_s = Eigen::Vector2d::Zero();
   double ball_age_s = 0.0;              // since it was last seen
+  // Teammates 1-11 at [0, 11), opponents 1-11 at [11, 22): index player_slot(teammate, unum).
+  std::array<TrackedPlayer, kTrackedPlayers> players{};
+  int players_known = 0;
   double position_sd_m() const;         // sqrt of the larger eigenvalue of the (x, y) block
   double heading_sd_rad() const;
 };
@@ -92,6 +120,9 @@ class WorldModel {
   void reset(const Pose2& pose, double sd_m, double sd_rad);
   // Forgets the pose (the next re-fix sets it).
   void forget();
+  // The own team's name: seen players of that team are teammates (the robot never sees itself).
+  // Longer than a team name can be: nobody is a teammate.
+  void set_team(std::string_view name);
 
   struct Input {
     const protocol::Perception* perception = nullptr;
@@ -106,7 +137,10 @@ class WorldModel {
  private:
   void predict(const Input& in);
   void observe(const Input& in);
-  void observe_ball(const Eigen::Vector2d& robot_v_m, double dt_since_s);
+  // A seen point's field position and its covariance (its distance, the pose's uncertainty).
+  void seen_point(const Eigen::Vector2d& robot_v_m, double noise_fraction, double noise_m, Eigen::Vector2d& z,
+                  Eigen::Matrix2d& R) const;
+  void observe_players(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head);
 
   WorldModelParams p_;
   robot::KinematicModel kinematics_;
@@ -115,9 +149,10 @@ class WorldModel {
   Eigen::Matrix3d sigma_ = Eigen::Matrix3d::Identity();
   bool has_pose_ = false;
   int rejected_sees_ = 0;
-  Eigen::Vector4d ball_ = Eigen::Vector4d::Zero();
-  Eigen::Matrix4d ball_sigma_ = Eigen::Matrix4d::Identity();
-  bool has_ball_ = false;
+  MovingPoint ball_;
+  std::array<MovingPoint, kTrackedPlayers> players_;
+  protocol::TeamName team_;
+  bool team_valid_ = false;
   WorldState state_;
 };
 
