@@ -1,5 +1,5 @@
 """What the measuring scripts share: free loopback ports, the league's server from its cache
-folder, and a monitor-port client that reads the robots' torsos from full states."""
+folder, and a monitor-port client that reads the robots' torsos and the ball from full states."""
 import math, os, re, socket, struct, subprocess, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -9,6 +9,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 # the server gave no number keeps "matNum matTeam".
 _TORSO = re.compile(r"\(SLT ([^)]*)\)\(nd TRF \(SLT [^)]*\)\(nd StaticMesh \(setVisible 1\) "
                     r"\(load models/naobody\d\.obj\) \(sSc [^)]*\)\(resetMaterials (\w+) (\w+)")
+
+
+# The ball: a top-level transform whose mesh is models/soccerball.obj.
+_BALL = re.compile(r"\(SLT ([^)]*)\)\(nd StaticMesh \(setVisible \d\) \(load models/soccerball\.obj\)")
 
 
 def free_port():
@@ -62,12 +66,14 @@ class Monitor:
             self.buf += d
 
     def full_state(self):
-        """Asks for a full state: (game time, [Torso]) from the next one."""
+        """Asks for a full state: (game time, [Torso]) from the next one; self.ball is then its ball (x, y, z)."""
         self.send("(reqfullstate)")
         while True:
             m = self.recv()
             if "(RSG 0 1)" not in m: continue
             t = re.search(r"\(time ([\d.e+-]+)\)", m)
+            b = _BALL.search(m)
+            self.ball = tuple(float(x) for x in b.group(1).split()[12:15]) if b else None
             return (float(t.group(1)) if t else 0.0), [Torso(*g) for g in _TORSO.findall(m)]
 
 
@@ -111,6 +117,8 @@ class Session:
         self.server = subprocess.Popen(cmd, env=env, stdout=open(os.path.join(log_dir, "server.log"), "w"),
                                        stderr=subprocess.STDOUT)
         self.agent = None
+        self.others = []  # add_agent's
+        self.log_dir = log_dir
         self.agent_log = os.path.join(log_dir, "agent.log")
         try:
             self.mon = Monitor(self.monitor_port)
@@ -134,6 +142,17 @@ class Session:
             self.close()
             raise
 
+    def add_agent(self, agent, unum, team, side, agent_flags=(), config=None):
+        """Another strider-agent (sync mode) as player unum of team; until the monitor shows it numbered on side
+        (matLeft or matRight)."""
+        log = os.path.join(self.log_dir, f"agent_{team}_{unum}.log")
+        p = subprocess.Popen([agent, "--sync", "--port", str(self.agent_port), "--unum", str(unum), "--team", team,
+                              "--config", config or os.path.join(ROOT, "config/agent.yaml")] + list(agent_flags),
+                             stdout=open(log, "w"), stderr=subprocess.STDOUT)
+        self.others.append(p)
+        while player(self.mon, unum, side)[1] is None:
+            if p.poll() is not None: raise RuntimeError("an agent ended: " + open(log).read())
+
     def steer(self, text):
         self.udp.sendto(text.encode(), ("127.0.0.1", self.steer_port))
 
@@ -144,10 +163,11 @@ class Session:
             player(self.mon)
 
     def close(self):
-        if self.agent and self.agent.poll() is None:
-            self.agent.terminate()
-            try: self.agent.wait(5)
-            except subprocess.TimeoutExpired: self.agent.kill()
+        for a in [self.agent] + self.others:
+            if a and a.poll() is None:
+                a.terminate()
+                try: a.wait(5)
+                except subprocess.TimeoutExpired: a.kill()
         try: self.mon.send("(killsim)")
         except Exception: pass
         try: self.server.wait(3)

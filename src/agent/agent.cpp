@@ -116,7 +116,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
   protocol::InitRequest init;
   init.unum = config.unum;
   if (!init.team_name.assign(config.team)) throw AgentError("team name '" + config.team + "' is too long");
-  tick.set_team(config.team);
+  tick.set_team(config.team, config.unum);
 
   SessionSummary summary;
   bool init_sent = false;
@@ -158,6 +158,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
       if (perception.game.team_side) team_side = perception.game.team_side;
       if (perception.game.unum) {
         unum = *perception.game.unum;
+        if (!numbered) tick.set_team(config.team, unum);  // the server's number (it may have picked it)
         if (!numbered && options.keep_newest) conn.set_keep_newest(true);
         numbered = true;
         summary.unum = unum;

@@ -41,12 +41,12 @@ void CycleLog::write(const protocol::Perception& p, protocol::PlayMode mode, con
                static_cast<int>(walk::state_name(tick.engine().telemetry().phase.state).size()),
                walk::state_name(tick.engine().telemetry().phase.state).data(), h.yaw_rad, h.pitch_rad, h.tracking ? 1 : 0,
                w.players_known);
-  // The known players, space-separated: t (teammate) or o (opponent), the number, x, y.
+  // The known players, space-separated: t (teammate) or o (opponent), the number, x, y, age.
   bool first = true;
   for (std::size_t i = 0; i < world::kTrackedPlayers; ++i) {
     if (!w.players[i].known) continue;
-    std::fprintf(f_, "%s%c%zu:%.2f:%.2f", first ? "" : " ", i < 11 ? 't' : 'o', i % 11 + 1, w.players[i].p_m.x(),
-                 w.players[i].p_m.y());
+    std::fprintf(f_, "%s%c%zu:%.2f:%.2f:%.2f", first ? "" : " ", i < 11 ? 't' : 'o', i % 11 + 1, w.players[i].p_m.x(),
+                 w.players[i].p_m.y(), w.players[i].age_s);
     first = false;
   }
   std::fputc('\n', f_);

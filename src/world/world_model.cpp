@@ -70,7 +70,10 @@ WorldModel::WorldModel(const robot::RobotModel& model, const WorldModelParams& p
   players_.fill(MovingPoint({params.player_friction_per_s, params.player_accel_noise_m_s2, 1.0, params.player_forget_s}));
 }
 
-void WorldModel::set_team(std::string_view name) { team_valid_ = team_.assign(name); }
+void WorldModel::set_team(std::string_view name, int unum) {
+  team_valid_ = team_.assign(name);
+  unum_ = unum;
+}
 
 void WorldModel::reset(const Pose2& pose, double sd_m, double sd_rad) {
   mu_ = {pose.x_m, pose.y_m, pose.theta_rad};
@@ -226,6 +229,7 @@ void WorldModel::observe_players(const protocol::Vision& v, const Eigen::Matrix3
     Eigen::Matrix2d R;
     seen_point(sum / n, p_.player_noise_fraction, p_.player_noise_m, z, R);
     const bool teammate = team_valid_ && sp.team == team_.view();
+    if (teammate && *sp.id == unum_) continue;  // its own feet and arms
     players_[player_slot(teammate, *sp.id)].observe(z, R);
   }
 }

@@ -144,7 +144,7 @@ TEST(WorldModel, TracksTheBallAndTheOtherPlayersAgainstTheSimulatorsTruth) {
   walk::WalkEngine engine(nao(), cfg);
   control::JointServo servo(control::servo_limits(nao()), cfg.machine.servo);
   WorldModel wm(nao());
-  wm.set_team("Strider");
+  wm.set_team("Strider", 1);
   wm.reset({-4.0, 0.0, 0.0}, 0.05, 0.02);
   std::vector<double> ball_error, ball_speed_error, player_error;
   Eigen::Vector2d last_ball = world.truth().world_p_ball_m.head<2>();
@@ -183,6 +183,38 @@ TEST(WorldModel, TracksTheBallAndTheOtherPlayersAgainstTheSimulatorsTruth) {
   EXPECT_LT(e.quantile(ball_speed_error, 0.5), 0.1);
   EXPECT_LT(e.quantile(player_error, 0.5), 0.1);
   EXPECT_LT(e.quantile(player_error, 0.95), 0.15);
+}
+
+// The camera sees the robot's own feet when the head looks down; the server names them with the
+// robot's team and number. They are not another player.
+TEST(WorldModel, TheRobotsOwnFeetAreNotATeammate) {
+  const walk::WalkEngineConfig cfg = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  for (const int own_number : {1, 2}) {
+    scenario::EmbeddedWorld world(nao(), 3, false, scenario::PerceptionPath::Wire);
+    world.place(-4.0, 0.0, 0.0);
+    world.set_play_mode(protocol::PlayMode::PlayOn);
+    walk::WalkEngine engine(nao(), cfg);
+    control::JointServo servo(control::servo_limits(nao()), cfg.machine.servo);
+    WorldModel wm(nao());
+    wm.set_team("Strider", own_number);  // the world numbered it 1
+    wm.reset({-4.0, 0.0, 0.0}, 0.05, 0.02);
+    int seen_self = 0;
+    for (int c = 0; c < 150; ++c) {
+      const protocol::Perception& p = world.perception();
+      protocol::EffectorCommand out = walk::tick_alone(engine, servo, p);
+      const double pitch = p.joint_angle_rad[index(JointId::HeadPitch)];
+      out.set_speed(JointId::HeadPitch, 5.0 * (-0.65 - pitch));  // looking down at its feet
+      WorldModel::Input in;
+      in.perception = &p;
+      in.world_R_torso = engine.telemetry().estimate.world_R_torso;
+      const WorldState& s = wm.update(in);
+      seen_self += p.vision.player_count > 0 ? 1 : 0;
+      if (own_number == 1) EXPECT_EQ(s.players_known, 0) << "cycle " << c;
+      world.step(out);
+    }
+    EXPECT_GT(seen_self, 10) << "the camera never saw the robot's own body";
+    if (own_number == 2) EXPECT_TRUE(wm.state().players[player_slot(true, 1)].known);  // told a wrong number
+  }
 }
 
 }  // namespace

@@ -87,8 +87,9 @@ class AgentTick {
   void note_beam(double x_m, double y_m, double rot_rad, bool right_team);
   // Walk to the formation position when nothing else is asked for (request order 3).
   void set_formation(bool on) { formation_ = on; }
-  // The own team's name: the world model tells teammates from opponents by it.
-  void set_team(std::string_view name) { world_.set_team(name); }
+  // The own team's name and number: the world model tells teammates from opponents by the name,
+  // and its own body parts (the camera sees its feet and arms) by the number.
+  void set_team(std::string_view name, int unum) { world_.set_team(name, unum); }
 
  private:
   void drain_steering();

@@ -6,7 +6,7 @@
 // SD, the landmarks seen and used in the last See, the ball estimate, the motion stage's kind,
 // the side it found the robot lying on, its tilt and the up direction's x and y in the torso
 // frame (the fall detector's), the walk's state, the head's target and whether it tracks
-// the ball, then the other players known (their count; each as t|o NUMBER:X:Y, space-separated,
+// the ball, then the other players known (their count; each as t|o NUMBER:X:Y:AGE, space-separated,
 // t a teammate, o an opponent). Written through a stdio buffer set up at open: a row allocates
 // nothing.
 

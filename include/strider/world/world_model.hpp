@@ -120,9 +120,10 @@ class WorldModel {
   void reset(const Pose2& pose, double sd_m, double sd_rad);
   // Forgets the pose (the next re-fix sets it).
   void forget();
-  // The own team's name: seen players of that team are teammates (the robot never sees itself).
-  // Longer than a team name can be: nobody is a teammate.
-  void set_team(std::string_view name);
+  // The own team's name and number: seen players of that team are teammates, except the one with
+  // the own number (the camera sees the robot's own feet and arms). A name longer than a team
+  // name can be: nobody is a teammate.
+  void set_team(std::string_view name, int unum);
 
   struct Input {
     const protocol::Perception* perception = nullptr;
@@ -153,6 +154,7 @@ class WorldModel {
   std::array<MovingPoint, kTrackedPlayers> players_;
   protocol::TeamName team_;
   bool team_valid_ = false;
+  int unum_ = 0;
   WorldState state_;
 };
 
