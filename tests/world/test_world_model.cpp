@@ -42,6 +42,15 @@ TEST(FitPose, RecoversThePoseFromTheLandmarksSeenFromIt) {
   }
 }
 
+// The world model's input after a walk cycle on perception p, as the agent's tick builds it.
+WorldModel::Input input_of(const walk::WalkEngine& engine, const protocol::Perception& p) {
+  WorldModel::Input in;
+  in.perception = &p;
+  in.world_R_torso = engine.telemetry().estimate.world_R_torso;
+  in.odometry_m = engine.telemetry().odometry_delta;
+  return in;
+}
+
 struct Errors {
   std::vector<double> position_m, heading_rad;
   std::uint64_t refixes = 0;  // the model's closed-form fixes over the run
@@ -83,10 +92,7 @@ Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations
     engine.set_command(cmd, t > 1.0);
     const protocol::Perception& p = world.perception();
     const protocol::EffectorCommand& out = walk::tick_alone(engine, servo, p);
-    WorldModel::Input in;
-    in.perception = &p;
-    in.world_R_torso = engine.telemetry().estimate.world_R_torso;
-    in.odometry_m = engine.telemetry().odometry_delta;
+    const WorldModel::Input in = input_of(engine, p);
     const strider::testing::AllocationCounter counter;
     const WorldState& s = wm.update(in);
     if (allocations != nullptr) *allocations += counter.count();
@@ -152,10 +158,7 @@ TEST(WorldModel, TracksTheBallAndTheOtherPlayersAgainstTheSimulatorsTruth) {
     if (c == 150) world.world().set_ball_velocity(Eigen::Vector3d(1.0, 0.5, 0.0));  // kicked at 3 s
     const protocol::Perception& p = world.perception();
     const protocol::EffectorCommand& out = walk::tick_alone(engine, servo, p);
-    WorldModel::Input in;
-    in.perception = &p;
-    in.world_R_torso = engine.telemetry().estimate.world_R_torso;
-    in.odometry_m = engine.telemetry().odometry_delta;
+    const WorldModel::Input in = input_of(engine, p);
     const WorldState& s = wm.update(in);
     const scenario::GroundTruth& g = world.truth();
     const Eigen::Vector2d ball = g.world_p_ball_m.head<2>();
@@ -204,9 +207,7 @@ TEST(WorldModel, TheRobotsOwnFeetAreNotATeammate) {
       protocol::EffectorCommand out = walk::tick_alone(engine, servo, p);
       const double pitch = p.joint_angle_rad[index(JointId::HeadPitch)];
       out.set_speed(JointId::HeadPitch, 5.0 * (-0.65 - pitch));  // looking down at its feet
-      WorldModel::Input in;
-      in.perception = &p;
-      in.world_R_torso = engine.telemetry().estimate.world_R_torso;
+      const WorldModel::Input in = input_of(engine, p);
       const WorldState& s = wm.update(in);
       seen_self += p.vision.player_count > 0 ? 1 : 0;
       if (own_number == 1) EXPECT_EQ(s.players_known, 0) << "cycle " << c;
