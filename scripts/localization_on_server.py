@@ -3,7 +3,8 @@
 
 It starts a fresh sync-mode server (rcssserver3d-sync, built by scripts/build-rcssserver3d.sh, or
 strider-sim --sync) and one strider-agent (--steer-port 0 --log-dir, and the given agent flags)
-as player 1; the agent beams itself (config/agent.yaml's start pose), stands SETTLE_S, then PlayOn.
+as player 1; the agent beams itself (config/agent.yaml's start pose; --start X Y: the trainer then
+puts it there), stands SETTLE_S, then PlayOn.
 It then steers a course of --minutes: walking straight, turning both ways at 30-60 deg/s, walking
 sideways and back, standing, and every --fall-every-s a deliberate fall (the get-up follows),
 each held a few seconds (seeded). A run past 300 s crosses half time: the server stops the clock
@@ -15,7 +16,7 @@ up: the monitor's torso then is not the standing pose the estimate describes), a
 over the run (no divergence: the last minute's median against the first's).
 
   scripts/localization_on_server.py [--server rcssserver3d|strider-sim] [--minutes M] [--seed S]
-      [--out DIR] -- AGENT FLAGS
+      [--start X Y] [--out DIR] -- AGENT FLAGS
 Writes DIR/truth.csv, DIR/agent/agent.csv, DIR/errors.csv and, with /usr/bin/python3 and
 matplotlib, DIR/localization.png (the two tracks and the error over time).
 """
@@ -46,6 +47,9 @@ def main():
     ap.add_argument("--minutes", type=float, default=5.0)
     ap.add_argument("--fall-every-s", type=float, default=60.0)
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--start", type=float, nargs=2, metavar=("X", "Y"),
+                    help="the trainer puts player 1 here before PlayOn (default: where it beams); the agent is not "
+                         "told, its world model finds it")
     ap.add_argument("--out", default="runs/localization_on_server")
     ap.add_argument("--analyse", action="store_true", help="only join and report an earlier run in --out")
     a = ap.parse_args(own)
@@ -57,6 +61,7 @@ def main():
                 os.path.join(a.out, "logs"), a.config)
     truth = []
     try:
+        if a.start: s.place(a.start[0], a.start[1], 0.0)
         for _ in range(int(a.settle_s / 0.02)): player(s.mon)
         s.mon.send("(playMode PlayOn)")
         plan = course(random.Random(a.seed), a.minutes, a.fall_every_s)

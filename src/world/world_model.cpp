@@ -196,6 +196,7 @@ void WorldModel::observe(const Input& in) {
     }
   }
   if (!has_pose_) return;
+  observe_lines(pr.vision, level, head);
   if (pr.vision.ball_seen) {
     const Eigen::Vector3d v = level * torso_vector(pr.vision.ball, head);
     Eigen::Vector2d z;
@@ -204,6 +205,60 @@ void WorldModel::observe(const Input& in) {
     ball_.observe(z, R);
   }
   observe_players(pr.vision, level, head);
+}
+
+void WorldModel::observe_lines(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head) {
+  state_.lines_seen = static_cast<int>(v.line_count);
+  state_.lines_used = 0;
+  if (!p_.use_lines) return;
+  for (std::size_t k = 0; k < v.line_count; ++k) {
+    if (sigma_.topLeftCorner<2, 2>().trace() > 2.0 * p_.line_max_sd_m * p_.line_max_sd_m ||
+        sigma_(2, 2) > p_.line_max_heading_sd_rad * p_.line_max_heading_sd_rad)
+      return;
+    const std::array<Eigen::Vector2d, 2> seen{(level * torso_vector(v.lines[k].begin, head)).head<2>(),
+                                              (level * torso_vector(v.lines[k].end, head)).head<2>()};
+    if ((seen[1] - seen[0]).norm() < p_.line_min_length_m) continue;
+    // The field line it is: the nearest that runs the same way and overlaps it.
+    const Eigen::Matrix2d R = rot(mu_.z());
+    const Eigen::Vector2d a = mu_.head<2>() + R * seen[0], b = mu_.head<2>() + R * seen[1];
+    const Eigen::Vector2d dir = (b - a).normalized();
+    const FieldLine* match = nullptr;
+    double best = 1e9;
+    for (const FieldLine& l : field_lines()) {
+      const Eigen::Vector2d o = l.world_begin_m.head<2>(), d = l.world_end_m.head<2>() - o;
+      const double len = d.norm();
+      const Eigen::Vector2d u = d / len, n(-u.y(), u.x());
+      if (std::abs(dir.dot(u)) < std::cos(p_.line_max_angle_rad)) continue;
+      const double ta = u.dot(a - o), tb = u.dot(b - o);
+      if (std::max(ta, tb) < -0.5 || std::min(ta, tb) > len + 0.5) continue;
+      const double cost = std::pow(n.dot(a - o), 2) + std::pow(n.dot(b - o), 2);
+      if (cost < best) {
+        best = cost;
+        match = &l;
+      }
+    }
+    if (match == nullptr) continue;
+    const Eigen::Vector2d o = match->world_begin_m.head<2>();
+    const Eigen::Vector2d u = (match->world_end_m.head<2>() - o).normalized(), n(-u.y(), u.x());
+    bool used = false;
+    for (const Eigen::Vector2d& p : seen) {
+      // h = n . (t + R(theta) p - o), measured 0.
+      const double c = std::cos(mu_.z()), sn = std::sin(mu_.z());
+      const Eigen::Vector2d dRp(-sn * p.x() - c * p.y(), c * p.x() - sn * p.y());
+      const double h = n.dot(mu_.head<2>() + rot(mu_.z()) * p - o);
+      const Eigen::RowVector3d H(n.x(), n.y(), n.dot(dRp));
+      const double sd = p_.line_noise_fraction * p.norm() + p_.line_noise_m;
+      const double S = H * sigma_ * H.transpose() + sd * sd;
+      if (h * h / S > p_.line_gate_chi2) continue;
+      const Eigen::Vector3d K = sigma_ * H.transpose() / S;
+      mu_ -= K * h;
+      mu_.z() = wrap(mu_.z());
+      sigma_ = (Eigen::Matrix3d::Identity() - K * H) * sigma_;
+      sigma_ = 0.5 * (sigma_ + sigma_.transpose());
+      used = true;
+    }
+    state_.lines_used += used ? 1 : 0;
+  }
 }
 
 void WorldModel::observe_players(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head) {

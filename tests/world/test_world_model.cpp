@@ -64,8 +64,10 @@ struct Errors {
 // Walks 40 s (straight, turning left, straight, turning right) from (x, y, yaw); the world model
 // starts from that pose when `known`, else from nothing. teleport_at_s >= 0: the robot is moved
 // 2 m sideways then, unknown to the model. Errors from the first localised cycle on (from 4 s
-// after a teleport).
-Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations = nullptr) {
+// after a teleport). `vision`: what of the See the model is given.
+enum class Sees { Everything, LinesOnly, Nothing };
+Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations = nullptr,
+                      Sees vision = Sees::Everything) {
   const walk::WalkEngineConfig cfg = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
   scenario::EmbeddedWorld world(nao(), 5, true, scenario::PerceptionPath::Wire);
   const double x0 = -6.0, y0 = 3.0, yaw0 = -0.4;
@@ -90,7 +92,9 @@ Errors walk_and_track(bool known, double teleport_at_s, std::size_t* allocations
       world.world().move_agent_pos(0, g.world_p_torso_m + Eigen::Vector3d(0.0, 2.0, 0.0));
     }
     engine.set_command(cmd, t > 1.0);
-    const protocol::Perception& p = world.perception();
+    protocol::Perception p = world.perception();
+    if (vision != Sees::Everything) p.vision.landmark_seen.fill(false);
+    if (vision == Sees::Nothing) p.vision.line_count = 0;
     const protocol::EffectorCommand& out = walk::tick_alone(engine, servo, p);
     const WorldModel::Input in = input_of(engine, p);
     const strider::testing::AllocationCounter counter;
@@ -125,6 +129,17 @@ TEST(WorldModel, FindsItselfWithoutAStartFromTheLandmarksAlone) {
   ASSERT_GT(e.position_m.size(), 1800u);  // localised within the first 2 s
   EXPECT_LT(e.quantile(e.position_m, 0.5), 0.1);
   EXPECT_LT(e.quantile(e.position_m, 0.95), 0.3);
+}
+
+// The field lines alone hold the pose from a known start; without them (the odometry and the gyro
+// alone) it drifts.
+TEST(WorldModel, TheFieldLinesAloneHoldThePose) {
+  const Errors lines = walk_and_track(true, -1.0, nullptr, Sees::LinesOnly);
+  const Errors blind = walk_and_track(true, -1.0, nullptr, Sees::Nothing);
+  ASSERT_GT(lines.position_m.size(), 1900u);
+  EXPECT_LT(lines.quantile(lines.position_m, 0.5), 0.1);
+  EXPECT_LT(lines.quantile(lines.position_m, 0.95), 0.3);
+  EXPECT_LT(lines.quantile(lines.position_m, 0.95), 0.5 * blind.quantile(blind.position_m, 0.95));
 }
 
 TEST(WorldModel, RecoversFromATeleportItWasNotTold) {
@@ -210,11 +225,15 @@ TEST(WorldModel, TheRobotsOwnFeetAreNotATeammate) {
       const WorldModel::Input in = input_of(engine, p);
       const WorldState& s = wm.update(in);
       seen_self += p.vision.player_count > 0 ? 1 : 0;
-      if (own_number == 1) EXPECT_EQ(s.players_known, 0) << "cycle " << c;
+      if (own_number == 1) {
+        EXPECT_EQ(s.players_known, 0) << "cycle " << c;
+      }
       world.step(out);
     }
     EXPECT_GT(seen_self, 10) << "the camera never saw the robot's own body";
-    if (own_number == 2) EXPECT_TRUE(wm.state().players[player_slot(true, 1)].known);  // told a wrong number
+    if (own_number == 2) {  // told a wrong number: its own feet become teammate 1
+      EXPECT_TRUE(wm.state().players[player_slot(true, 1)].known);
+    }
   }
 }
 

@@ -29,27 +29,20 @@
 
 namespace strider::sim {
 
-// Field dimensions and landmarks: world/field.hpp.
+// Field dimensions, landmarks and lines: world/field.hpp.
 using world::kFieldLength_m;
 using world::kFieldWidth_m;
 using world::kGoalWidth_m;
 using world::kGoalHeight_m;
 using world::FieldLandmark;
 using world::field_landmarks;
-inline constexpr double kPenaltyLength_m = 1.8;
-inline constexpr double kPenaltyAreaWidth_m = 6.0;   // PenaltyWidth 3.9 + GoalWidth 2.1
-inline constexpr double kCentreCircleRadius_m = 2.0;  // FreeKickDistance
+using world::kPenaltyLength_m;
+using world::kPenaltyAreaWidth_m;
+using world::kCentreCircleRadius_m;
+using world::kFieldLineCount;
+using world::FieldLine;
+using world::field_lines;
 inline constexpr double kBallRadius_m = 0.042;
-
-inline constexpr std::size_t kFieldLineCount = 21;
-struct FieldLine {
-  Eigen::Vector3d world_begin_m;
-  Eigen::Vector3d world_end_m;
-};
-
-// The 21 line segments in scene-graph order: centre line, goal lines, side lines, the six
-// penalty-area lines, the ten segments of the centre circle.
-const std::array<FieldLine, kFieldLineCount>& field_lines();
 
 // A player the camera may see: its team (as it percepts it), uniform number and the world
 // positions of the server's five reported parts (head, lower arms, feet; protocol::BodyPart).

@@ -18,7 +18,13 @@
 //            turn it in ways neither measures);
 //   update   each seen landmark (corner flags, goal posts) as range and bearing on the ground,
 //            with a gate on the innovation's Mahalanobis distance; vision is skipped while the
-//            torso tilts more than max_tilt_rad (the tilt estimate is poor then).
+//            torso tilts more than max_tilt_rad (the tilt estimate is poor then);
+//   lines    while the pose is sure (SDs below line_max_sd_m, line_max_heading_sd_rad), each
+//            seen field line is put on the field with the estimate and matched to the known line
+//            nearest it that runs the same way (within line_max_angle_rad) and overlaps it; each of
+//            its two end points then gives one measurement, its distance across that line (zero),
+//            gated at 99 %. End points clipped by the view still lie on the line, so a partial
+//            sighting counts too.
 //   re-fix   with two or more landmarks seen in one See the pose has a closed-form solution (a
 //            least-squares fit of the seen vectors to the landmarks' positions); it replaces the
 //            filter's estimate when the filter has no estimate yet, or when the gate has refused
@@ -61,6 +67,14 @@ struct WorldModelParams {
   double gate_chi2 = 13.8;                // 2 degrees of freedom, 99.9 %
   int refix_after_rejects = 6;            // Sees with all landmarks refused before a re-fix
   double max_tilt_rad = 0.35;             // no vision above this torso tilt
+  bool use_lines = true;                  // field lines update the pose (once it is sure enough)
+  double line_noise_fraction = 0.03;      // a seen line point's noise across the line, per metre of distance
+  double line_noise_m = 0.05;             // ... plus this
+  double line_gate_chi2 = 6.63;           // 1 degree of freedom, 99 %
+  double line_max_sd_m = 0.5;             // lines only while the position SD is below this (they repeat) ...
+  double line_max_heading_sd_rad = 0.1;   // ... and the heading SD below this (a turned estimate matches wrong lines)
+  double line_min_length_m = 0.3;         // a shorter seen piece gives no direction to match
+  double line_max_angle_rad = 0.3;        // it matches a field line within this angle
   double ball_friction_per_s = 1.6;       // the ball's velocity decays by exp(-this t) (measured in the simulator: 1.5-1.7 /s)
   double ball_accel_noise_m_s2 = 6.0;     // the ball filter's process noise
   double ball_noise_fraction = 0.02;      // ball position noise per metre of distance
@@ -95,6 +109,8 @@ struct WorldState {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // of (x, y, theta)
   int landmarks_seen = 0;               // in the last See
   int landmarks_used = 0;               // ... that passed the gate
+  int lines_seen = 0;                   // field lines in the last See
+  int lines_used = 0;                   // ... matched to a field line and used
   std::uint64_t refixes = 0;            // closed-form fixes taken over the filter
   std::uint64_t rejected = 0;           // landmark readings the gate refused
   bool ball_known = false;              // a ball estimate (seen within ball_forget_s)
@@ -141,6 +157,7 @@ class WorldModel {
   // A seen point's field position and its covariance (its distance, the pose's uncertainty).
   void seen_point(const Eigen::Vector2d& robot_v_m, double noise_fraction, double noise_m, Eigen::Vector2d& z,
                   Eigen::Matrix2d& R) const;
+  void observe_lines(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head);
   void observe_players(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head);
 
   WorldModelParams p_;
