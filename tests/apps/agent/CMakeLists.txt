@@ -19,3 +19,8 @@ if(TARGET test_agent_real_server)
   target_compile_definitions(test_agent_real_server PRIVATE STRIDER_AGENT_BIN="$<TARGET_FILE:strider-agent>")
   add_dependencies(test_agent_real_server strider-agent)
 endif()
+# The agent's cycle in the embedded world: back to the formation position after an untold move.
+strider_add_test(agent_in_world
+  SOURCES test_agent_in_world.cpp
+  DEPS strider::agent strider::scenario
+  LABELS walking)

@@ -27,6 +27,7 @@
 #include "loopback_udp.hpp"
 #include "strider/agent/agent_config.hpp"
 #include "strider/agent/agent_tick.hpp"
+#include "strider/motion/motion_config.hpp"
 #include "strider/agent/walk_flag.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/walk_params.hpp"
@@ -436,6 +437,24 @@ TEST(Agent, ConfigurationErrorNamesFileKeyValueAndRange) {
   EXPECT_EQ(agent.err(), "strider-agent: " + bad.string() + ": agent.server.port = 70000 is outside [1, 65535]\n");
 }
 
+TEST(Agent, ABadMotionFileNamesFileKeyValueAndRange) {
+  const fs::path dir = temp_dir("badmotion");
+  fs::create_directories(dir / "params");
+  fs::copy(source("params"), dir / "params", fs::copy_options::recursive);
+  const fs::path bad = dir / "params" / "motion" / "motion.yaml";
+  std::string text = strider::testing::read_text(bad);
+  const auto pos = text.find("settled_time_s: 0.1");
+  ASSERT_NE(pos, std::string::npos);
+  text.replace(pos, 19, "settled_time_s: 9.0");
+  std::ofstream(bad) << text;
+  ChildProcess agent = start_agent({"--params", (dir / "params").string(), "--port", "1"}, dir);
+  const auto status = agent.wait_exit(kStartTimeout_s);
+  ASSERT_TRUE(status.has_value());
+  EXPECT_EQ(*status, 2);
+  EXPECT_EQ(agent.err(), "strider-agent: " + bad.string() +
+                             ": motion.fall_detector.settled_time_s = 9.0 is outside [0.0, 3.0] s\n");
+}
+
 TEST(Agent, WalkFlagOutOfRangeNamesTheFlagValueAndRange) {
   const fs::path dir = temp_dir("badwalk");
   ChildProcess agent = start_agent(agent_args(1, {"--walk", "1.2", "0", "0"}), dir);
@@ -612,6 +631,8 @@ TEST(Agent, DescribeParamsDocumentsEveryFile) {
   EXPECT_NE(out.find("walk.footstep.max_step_length_m"), std::string::npos);
   EXPECT_NE(out.find("# params/walk_machine.yaml"), std::string::npos);
   EXPECT_NE(out.find("walk_machine.policy.file"), std::string::npos);
+  EXPECT_NE(out.find("# params/motion/motion.yaml"), std::string::npos);
+  EXPECT_NE(out.find("motion.fall_detector.settled_time_s"), std::string::npos);
 }
 
 TEST(Agent, ShippedFilesLoadAndDefaultsRoundTrip) {
@@ -625,6 +646,11 @@ TEST(Agent, ShippedFilesLoadAndDefaultsRoundTrip) {
             params::defaults<walk::WalkMachineParams>().servo.gain_per_s);
   EXPECT_NO_THROW((void)params::load<agent::AgentConfig>(source("config/agent.yaml")));
   EXPECT_NO_THROW((void)walk::load_walk_engine_config(source("params")));
+  const motion::MotionConfig written = params::load<motion::MotionConfig>(dir / "motion.yaml");
+  const motion::MotionConfig defaults = params::defaults<motion::MotionConfig>();
+  EXPECT_EQ(written.stage.fall.settled_time_s, defaults.stage.fall.settled_time_s);
+  EXPECT_EQ(written.head.scan_period_s, defaults.head.scan_period_s);
+  EXPECT_NO_THROW((void)motion::load_motion_config(source("params")));
 }
 
 TEST(Agent, BadPolicyFileIsAConfigurationError) {

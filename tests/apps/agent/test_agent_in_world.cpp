@@ -1,0 +1,74 @@
+// The agent's whole cycle (agent::AgentTick: the behaviour, the motion stage, the walk, the world
+// model, the head) in the embedded world on the wire perception with the server's noise: moved
+// away unknown to it, it finds itself again from the landmarks and walks back to its formation
+// position, facing the ball, as `strider-agent --formation` does on a server.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <tuple>
+
+#include "strider/agent/agent_tick.hpp"
+#include "strider/scenario/embedded_world.hpp"
+#include "strider/walk/walk_engine.hpp"
+#include "strider_test_paths.hpp"
+
+namespace strider {
+namespace {
+
+std::filesystem::path source(const char* p) { return strider::testing::source_dir() / p; }
+
+struct Outcome {
+  double moved_m = 0.0;         // from the formation position, after the move
+  double distance_m = 0.0;      // ... at the end
+  double facing_error_rad = 0.0;  // off the direction of the ball
+  double torso_z_m = 0.0;
+  bool localised = false;
+};
+
+// The robot beams to (fx, fy) facing +x, stands 2 s, is moved to (x, y) facing yaw without being
+// told, and then runs run_s seconds of the formation behaviour.
+Outcome back_to_formation(double fx, double fy, double x, double y, double yaw, double run_s) {
+  const robot::RobotModel model = robot::load_robot_model(source("config/robots/nao.yaml"), 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(source("params"));
+  scenario::EmbeddedWorld world(model, 7, true, scenario::PerceptionPath::Wire);
+  world.place(fx, fy, 0.0);
+  world.set_play_mode(protocol::PlayMode::PlayOn);
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), std::nullopt, nullptr, source("params"));
+  tick.set_team("Strider", 1);
+  tick.note_beam(fx, fy, 0.0, false);
+  tick.set_formation(true);
+  const auto cycles = [&](double seconds) {
+    for (int c = 0; c < static_cast<int>(std::lround(seconds / kCycle_s)); ++c)
+      world.step(tick.step(world.perception(), protocol::PlayMode::PlayOn));
+  };
+  cycles(2.0);
+  // (move ... ang): ang 0 faces +y, -90 faces +x.
+  world.world().move_agent(0, Eigen::Vector3d(x, y, world.truth().world_p_torso_m.z()),
+                           yaw * 180.0 / std::numbers::pi - 90.0);
+  cycles(0.1);
+  Outcome o;
+  o.moved_m = std::hypot(world.truth().world_p_torso_m.x() - fx, world.truth().world_p_torso_m.y() - fy);
+  cycles(run_s);
+  const scenario::GroundTruth& g = world.truth();
+  o.distance_m = std::hypot(g.world_p_torso_m.x() - fx, g.world_p_torso_m.y() - fy);
+  const Eigen::Vector2d to_ball = g.world_p_ball_m.head<2>() - g.world_p_torso_m.head<2>();
+  o.facing_error_rad = std::abs(std::remainder(std::atan2(to_ball.y(), to_ball.x()) - g.yaw_rad(), 2.0 * std::numbers::pi));
+  o.torso_z_m = g.world_p_torso_m.z();
+  o.localised = tick.world().localised;
+  return o;
+}
+
+TEST(AgentTickInTheEmbeddedWorld, MovedAwayItWalksBackToItsFormationPositionFacingTheBall) {
+  for (const auto& [x, y, yaw] : {std::tuple{-4.0, -1.5, 2.5}, std::tuple{-10.5, 4.0, -1.0}}) {
+    const Outcome o = back_to_formation(-8.0, 1.0, x, y, yaw, 40.0);
+    EXPECT_GT(o.moved_m, 3.0);
+    EXPECT_TRUE(o.localised);
+    EXPECT_LT(o.distance_m, 0.3) << "moved to " << x << ", " << y;
+    EXPECT_LT(o.facing_error_rad, 0.3) << "moved to " << x << ", " << y;
+    EXPECT_GT(o.torso_z_m, 0.25) << "moved to " << x << ", " << y;  // standing
+  }
+}
+
+}  // namespace
+}  // namespace strider
