@@ -40,6 +40,21 @@ def course(rng, minutes, fall_every_s):
     return out
 
 
+class CourseSteering:
+    """Sends a course's datagrams to the session's agent as game time passes, and prints each minute."""
+
+    def __init__(self, session, plan, minutes):
+        self.s, self.plan, self.end_s, self.k, self.last_s = session, plan, 60.0 * minutes, 0, 0.0
+
+    def step(self, elapsed_s):
+        """Steers what is due by elapsed_s (game time since the start); True once the course is over."""
+        while self.k < len(self.plan) and elapsed_s >= self.plan[self.k][0]:
+            self.s.steer(self.plan[self.k][1]); self.k += 1
+        if int(elapsed_s / 60.0) != int(self.last_s / 60.0): print(f"{elapsed_s:.0f} s", flush=True)
+        self.last_s = elapsed_s
+        return elapsed_s >= self.end_s
+
+
 def main():
     own, agent_flags = split_agent_flags(sys.argv[1:])
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -64,9 +79,8 @@ def main():
         if a.start: s.place(a.start[0], a.start[1], 0.0)
         for _ in range(int(a.settle_s / 0.02)): player(s.mon)
         s.mon.send("(playMode PlayOn)")
-        plan = course(random.Random(a.seed), a.minutes, a.fall_every_s)
+        steering = CourseSteering(s, course(random.Random(a.seed), a.minutes, a.fall_every_s), a.minutes)
         t0, p = player(s.mon)
-        k = 0
         last_t, stalled = t0, 0
         while True:
             t, p = player(s.mon)
@@ -76,10 +90,7 @@ def main():
             stalled = stalled + 1 if t == last_t else 0
             if stalled >= 25:
                 s.mon.send("(playMode PlayOn)"); stalled = 0
-            while k < len(plan) and t - t0 >= plan[k][0]:
-                s.steer(plan[k][1]); k += 1
-            if t - t0 >= 60.0 * a.minutes: break
-            if int((t - t0) / 60.0) != int((last_t - t0) / 60.0): print(f"{t - t0:.0f} s", flush=True)
+            if steering.step(t - t0): break
             last_t = t
     finally:
         s.close()

@@ -21,7 +21,8 @@ Reported, over the samples of PlayOn with player 1 localised and walking:
            point), the share of the others' samples known, and the known entries that name a
            robot that is not there (a teammate taken for an opponent, a wrong number).
 An estimate last updated before the trainer teleported its object (the ball put elsewhere, a
-player moved) is left out: nothing in a game moves so.
+player moved), or within TELEPORT_MARGIN_S after (the command takes a cycle or two to act and a
+See is taken every third cycle), is left out: nothing in a game moves so.
 
   scripts/tracking_on_server.py [--server rcssserver3d|strider-sim] [--minutes M] [--seed S]
       [--out DIR] -- AGENT FLAGS
@@ -30,11 +31,12 @@ matplotlib, DIR/tracking.png (the error histograms).
 """
 import argparse, csv, math, os, random, subprocess, sys
 
-from localization_on_server import course
+from localization_on_server import CourseSteering, course
 from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
 
 OTHERS = [(2, "Strider", "matLeft", "Left"), (3, "Rival", "matRight", "Right"), (7, "Rival", "matRight", "Right")]
 MOVE_EVERY_S, KICK_EVERY_S, RADIUS_M = 20.0, 8.0, 4.0
+TELEPORT_MARGIN_S = 0.2  # a See taken this long after a trainer command may still show the old place
 
 
 def main():
@@ -59,9 +61,9 @@ def main():
         s.place(-7.0, 0.0, 0.0)
         for _ in range(int(a.settle_s / 0.02)): player(s.mon)
         s.mon.send("(playMode PlayOn)")
-        plan = course(rng, a.minutes, 0.0)
+        steering = CourseSteering(s, course(rng, a.minutes, 0.0), a.minutes)
         t0, _ = player(s.mon)
-        k, next_move, next_kick, last_t = 0, 0.0, 2.0, t0
+        next_move, next_kick, last_t = 0.0, 2.0, t0
         while True:
             t, robots = s.mon.full_state()
             me = next((r for r in robots if r.unum == 1 and r.side == "matLeft"), None)
@@ -89,10 +91,7 @@ def main():
                     next_kick += KICK_EVERY_S
                 truth.append(row)
             if int(t / 1.0) != int(last_t / 1.0): s.mon.send("(playMode PlayOn)")  # play on after a goal or an out
-            while k < len(plan) and t - t0 >= plan[k][0]:
-                s.steer(plan[k][1]); k += 1
-            if t - t0 >= 60.0 * a.minutes: break
-            if int((t - t0) / 60.0) != int((last_t - t0) / 60.0): print(f"{t - t0:.0f} s", flush=True)
+            if steering.step(t - t0): break
             last_t = t
     finally:
         s.close()
@@ -124,7 +123,7 @@ def analyse(out):
         cycles += 1
         if r["ball_known"] == "1":
             ball_known += 1
-            if float(r["ball_age_s"]) < t - ball_put:  # seen since the ball was put there
+            if float(r["ball_age_s"]) < t - ball_put - TELEPORT_MARGIN_S:  # seen since the ball was put there
                 e = math.hypot(float(r["ball_x_m"]) - float(tr["ball_x_m"]), float(r["ball_y_m"]) - float(tr["ball_y_m"]))
                 ball.append((t - t0, e))
                 if float(r["ball_age_s"]) <= 0.5: ball_recent.append(e)
@@ -138,7 +137,7 @@ def analyse(out):
             player_cycles += 1
             if key in seen:
                 player_known += 1
-                if seen[key][2] < t - moved:
+                if seen[key][2] < t - moved - TELEPORT_MARGIN_S:
                     players.append((t - t0, key, math.hypot(seen[key][0] - tx, seen[key][1] - ty)))
                     if seen[key][2] <= 0.5: players_recent.append(players[-1][2])
         wrong += sum(1 for name in seen if name not in keys)

@@ -21,16 +21,17 @@ void MovingPoint::predict(double dt_s) {
 }
 
 void MovingPoint::observe(const Eigen::Vector2d& z, const Eigen::Matrix2d& R) {
-  if (!known()) {
+  const Eigen::Matrix2d S = sigma_.topLeftCorner<2, 2>() + R;
+  const Eigen::Vector2d nu = z - x_.head<2>();
+  if (!known() || nu.dot(S.ldlt().solve(nu)) > p_.restart_chi2) {
     x_ << z, 0.0, 0.0;
     sigma_.setZero();
     sigma_.topLeftCorner<2, 2>() = R;
     sigma_.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity() * (p_.initial_speed_sd_m_s * p_.initial_speed_sd_m_s);
     has_ = true;
   } else {
-    const Eigen::Matrix2d S = sigma_.topLeftCorner<2, 2>() + R;
     const Eigen::Matrix<double, 4, 2> K = sigma_.leftCols<2>() * S.inverse();
-    x_ += K * (z - x_.head<2>());
+    x_ += K * nu;
     sigma_ -= K * sigma_.topRows<2>();
   }
   age_s_ = 0.0;

@@ -1,6 +1,7 @@
 // The moving-point filter against closed forms: the prediction's decaying velocity, a point moving
 // at constant velocity (its velocity is found), a still point's estimate (the mean of its
-// sightings), and the restart of a track unseen for longer than forget_s.
+// sightings), and the restart of a track unseen for longer than forget_s or seen far from where it
+// was expected.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,6 +59,23 @@ TEST(MovingPoint, AStillPointIsTheMeanOfItsSightingsAndAnOldTrackRestarts) {
   m.observe({5.0, 5.0}, Eigen::Matrix2d::Identity() * 0.01);  // a new track, not a blend
   EXPECT_NEAR((m.position_m() - Eigen::Vector2d(5.0, 5.0)).norm(), 0.0, 1e-12);
   EXPECT_TRUE(m.known());
+}
+
+TEST(MovingPoint, ASightingFarOutsideThePredictionRestartsTheTrackAtRest) {
+  MovingPoint m({.friction_per_s = 1.6, .accel_noise_m_s2 = 6.0, .initial_speed_sd_m_s = 1.0, .forget_s = 3.0});
+  for (int i = 0; i <= 30; ++i) {  // a still ball, seen every third cycle
+    if (i > 0) m.predict(0.02);
+    if (i % 3 == 0) m.observe({1.0, 1.0}, Eigen::Matrix2d::Identity() * 0.0025);
+  }
+  m.predict(0.02);
+  m.observe({4.0, -1.0}, Eigen::Matrix2d::Identity() * 0.0025);  // the referee put it elsewhere
+  EXPECT_NEAR((m.position_m() - Eigen::Vector2d(4.0, -1.0)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(m.velocity_m_s().norm(), 0.0, 1e-12);
+  // A sighting near the prediction is blended, not a restart.
+  m.predict(0.02);
+  m.observe({4.05, -1.0}, Eigen::Matrix2d::Identity() * 0.0025);
+  EXPECT_GT(m.position_m().x(), 4.0);
+  EXPECT_LT(m.position_m().x(), 4.05);
 }
 
 }  // namespace

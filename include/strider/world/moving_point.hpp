@@ -2,7 +2,9 @@
 // A point moving on the ground (the ball, another player), tracked by a constant-velocity
 // Kalman filter over (x, y, vx, vy) in the field frame. The velocity decays by exp(-friction t)
 // between sightings: the server's rolling ball slows so; for a player it makes an unseen
-// player's velocity die out instead of carrying it off the field. Fixed-size, no allocation.
+// player's velocity die out instead of carrying it off the field. A sighting far outside the
+// prediction (the referee put the ball elsewhere, a player was moved) restarts the track where it
+// is seen, at rest, instead of turning the jump into a velocity. Fixed-size, no allocation.
 
 #include <Eigen/Core>
 
@@ -13,6 +15,8 @@ struct MovingPointParams {
   double accel_noise_m_s2 = 1.0;     // process noise: white acceleration
   double initial_speed_sd_m_s = 1.0; // the velocity's SD when a track (re)starts
   double forget_s = 3.0;             // unseen this long: no estimate (the next sighting restarts it)
+  double restart_chi2 = 25.0;        // a sighting this far from the prediction (squared Mahalanobis,
+                                     // 2 dof) restarts the track there: the object was moved
 };
 
 class MovingPoint {
@@ -20,7 +24,8 @@ class MovingPoint {
   explicit MovingPoint(const MovingPointParams& p = {}) : p_(p) {}
 
   void predict(double dt_s);
-  // A sighting at z (field frame) with covariance R; restarts a track that is not known().
+  // A sighting at z (field frame) with covariance R; restarts a track that is not known() or that
+  // it lies restart_chi2 away from.
   void observe(const Eigen::Vector2d& z, const Eigen::Matrix2d& R);
   void forget() { has_ = false; }
 
