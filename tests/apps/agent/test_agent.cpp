@@ -447,7 +447,8 @@ TEST(Agent, ABadMotionFileNamesFileKeyValueAndRange) {
   ASSERT_NE(pos, std::string::npos);
   text.replace(pos, 19, "settled_time_s: 9.0");
   std::ofstream(bad) << text;
-  ChildProcess agent = start_agent({"--params", (dir / "params").string(), "--port", "1"}, dir);
+  ChildProcess agent = start_agent(
+      {"--config", source("config/agent.yaml").string(), "--params", (dir / "params").string(), "--port", "1"}, dir);
   const auto status = agent.wait_exit(kStartTimeout_s);
   ASSERT_TRUE(status.has_value());
   EXPECT_EQ(*status, 2);
