@@ -14,7 +14,8 @@
 // (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
 // fallen_tilt_deg from the torso's z axis; it lies on its front when up points along -x (the
 // back faces the sky), on its back along +x, on a side along -+y. A robot on its side plays the
-// side get-up (a roll onto its back, then up; mirrored for the right side). A get-up that ends
+// side get-up, a roll onto its back (mirrored for the right side); lying on its back then, it
+// gets the back get-up like any other robot on its back. A get-up that ends
 // with the robot still down, or at rest on its feet but leaning more than upright_tilt_rad, is
 // followed by another, for the way it then lies or leans, for as long as it takes.
 //
@@ -80,7 +81,7 @@ class FallDetector {
 struct GetUpMotions {
   KeyframeMotion front;   // lying face down -> crouching on its feet
   KeyframeMotion back;    // lying face up -> crouching on its feet
-  KeyframeMotion side;    // lying on the left side: a roll onto the back, then up
+  KeyframeMotion side;    // lying on the left side: a roll onto the back
   KeyframeMotion side_right;  // the same for the right side (side, mirrored)
   std::array<KeyframeMotion, 4> falls;  // indexed by FallDirection
 };
