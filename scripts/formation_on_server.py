@@ -15,17 +15,15 @@ heading and the direction of the ball, from the monitor.
       [--wait-s S] [--seed S] [--out DIR] -- AGENT FLAGS
 Writes DIR/formation.csv (one row per trial) and prints the distances and angles.
 """
-import argparse, csv, math, os, random, sys
+import csv, math, os, random, sys
 
 import yaml
 
-from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
+from simspark_monitor import ROOT, Session, player, session_parser
 
 
 def main():
-    own, agent_flags = split_agent_flags(sys.argv[1:])
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_session_arguments(ap)
+    ap, own, agent_flags = session_parser(__doc__)
     ap.add_argument("--trials", type=int, default=10)
     ap.add_argument("--wait-s", type=float, default=40.0)
     ap.add_argument("--seed", type=int, default=1)

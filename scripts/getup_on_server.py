@@ -18,9 +18,9 @@ trainer, standing SETTLE_S, then PlayOn. In each session it asks for --falls del
 Writes DIR/getup.csv (one row per fall) and prints per side the falls, the stand-ups, the success
 rate and the mean and longest time to stand.
 """
-import argparse, csv, math, os, sys
+import csv, math, os, sys
 
-from simspark_monitor import add_session_arguments, player, split_agent_flags, Session
+from simspark_monitor import Session, player, session_parser
 
 DOWN_Z, UP_Z, UP_COS = 0.2, 0.28, math.cos(math.radians(25))
 STAY_S, TIMEOUT_S, WAIT_DOWN_S = 2.0, 15.0, 5.0
@@ -61,9 +61,7 @@ def one_fall(s, side, walking):
 
 
 def main():
-    own, agent_flags = split_agent_flags(sys.argv[1:])
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_session_arguments(ap)
+    ap, own, agent_flags = session_parser(__doc__)
     ap.add_argument("--sides", nargs="+", default=["front", "back", "left", "right"],
                     choices=["front", "back", "left", "right"])
     ap.add_argument("--sessions", type=int, default=5)
@@ -79,8 +77,7 @@ def main():
                         a.config)
             try:
                 s.place(-5.0 + 2.0 * k, -4.0 + 2.0 * a.sides.index(side), 0.0)
-                for _ in range(int(a.settle_s / 0.02)): player(s.mon)
-                s.mon.send("(playMode PlayOn)")
+                s.kick_off(a.settle_s)
                 for i in range(a.falls):
                     r = one_fall(s, side, a.walking)
                     r.update(side=side, session=k, fall=i)

@@ -20,9 +20,9 @@ over the run (no divergence: the last minute's median against the first's).
 Writes DIR/truth.csv, DIR/agent/agent.csv, DIR/errors.csv and, with /usr/bin/python3 and
 matplotlib, DIR/localization.png (the two tracks and the error over time).
 """
-import argparse, csv, math, os, random, subprocess, sys
+import csv, math, os, random, subprocess, sys
 
-from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
+from simspark_monitor import ROOT, Session, player, session_parser
 
 
 def course(rng, minutes, fall_every_s):
@@ -56,9 +56,7 @@ class CourseSteering:
 
 
 def main():
-    own, agent_flags = split_agent_flags(sys.argv[1:])
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_session_arguments(ap)
+    ap, own, agent_flags = session_parser(__doc__)
     ap.add_argument("--minutes", type=float, default=5.0)
     ap.add_argument("--fall-every-s", type=float, default=60.0)
     ap.add_argument("--seed", type=int, default=1)
@@ -77,8 +75,7 @@ def main():
     truth = []
     try:
         if a.start: s.place(a.start[0], a.start[1], 0.0)
-        for _ in range(int(a.settle_s / 0.02)): player(s.mon)
-        s.mon.send("(playMode PlayOn)")
+        s.kick_off(a.settle_s)
         steering = CourseSteering(s, course(random.Random(a.seed), a.minutes, a.fall_every_s), a.minutes)
         t0, p = player(s.mon)
         last_t, stalled = t0, 0

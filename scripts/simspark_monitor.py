@@ -1,6 +1,6 @@
 """What the measuring scripts share: free loopback ports, the league's server from its cache
 folder, and a monitor-port client that reads the robots' torsos and the ball from full states."""
-import math, os, re, socket, struct, subprocess, time
+import argparse, math, os, re, socket, struct, subprocess, sys, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -84,6 +84,15 @@ def split_agent_flags(argv):
     return argv[:i], argv[i + 1:]
 
 
+def session_parser(doc):
+    """A measuring script's argument parser (its docstring as help, the Session's arguments), its own
+    arguments and, after "--", the agent's flags: (parser, own, agent_flags)."""
+    own, agent_flags = split_agent_flags(sys.argv[1:])
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    add_session_arguments(ap)
+    return ap, own, agent_flags
+
+
 def add_session_arguments(ap):
     """The arguments every measuring script's Session takes: server, agent binary, its config, settle time."""
     ap.add_argument("--server", choices=["rcssserver3d", "strider-sim"], default="rcssserver3d")
@@ -152,6 +161,11 @@ class Session:
         self.others.append(p)
         while player(self.mon, unum, side)[1] is None:
             if p.poll() is not None: raise RuntimeError("an agent ended: " + open(log).read())
+
+    def kick_off(self, settle_s):
+        """The robots stand settle_s (monitor cycles), then the trainer starts the game (PlayOn)."""
+        for _ in range(int(settle_s / 0.02)): player(self.mon)
+        self.mon.send("(playMode PlayOn)")
 
     def steer(self, text):
         self.udp.sendto(text.encode(), ("127.0.0.1", self.steer_port))

@@ -29,10 +29,10 @@ See is taken every third cycle), is left out: nothing in a game moves so.
 Writes DIR/truth.csv, DIR/agent/agent.csv, DIR/errors.csv and, with /usr/bin/python3 and
 matplotlib, DIR/tracking.png (the error histograms).
 """
-import argparse, csv, math, os, random, subprocess, sys
+import csv, math, os, random, subprocess, sys
 
 from localization_on_server import CourseSteering, course
-from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
+from simspark_monitor import ROOT, Session, player, session_parser
 
 OTHERS = [(2, "Strider", "matLeft", "Left"), (3, "Rival", "matRight", "Right"), (7, "Rival", "matRight", "Right")]
 MOVE_EVERY_S, KICK_EVERY_S, RADIUS_M = 20.0, 8.0, 4.0
@@ -40,9 +40,7 @@ TELEPORT_MARGIN_S = 0.2  # a See taken this long after a trainer command may sti
 
 
 def main():
-    own, agent_flags = split_agent_flags(sys.argv[1:])
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    add_session_arguments(ap)
+    ap, own, agent_flags = session_parser(__doc__)
     ap.add_argument("--minutes", type=float, default=3.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", default="runs/tracking_on_server")
@@ -59,8 +57,7 @@ def main():
         for unum, team, side, _ in OTHERS:
             s.add_agent(a.agent, unum, team, side, config=a.config)
         s.place(-7.0, 0.0, 0.0)
-        for _ in range(int(a.settle_s / 0.02)): player(s.mon)
-        s.mon.send("(playMode PlayOn)")
+        s.kick_off(a.settle_s)
         steering = CourseSteering(s, course(rng, a.minutes, 0.0), a.minutes)
         t0, _ = player(s.mon)
         next_move, next_kick, last_t = 0.0, 2.0, t0

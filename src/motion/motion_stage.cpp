@@ -173,7 +173,6 @@ bool MotionStage::decide(const protocol::Perception& perception) {
   return false;
 }
 
-
 const protocol::EffectorCommand& MotionStage::play(const protocol::Perception& perception) {
   if (telemetry_.kind == MotionKind::Fallen)  // soft where it lies: each joint stops where it is
     return servo_.step(perception.joint_angle_rad, perception.joint_angle_rad, params_.limp_gain_per_s);

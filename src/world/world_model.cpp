@@ -87,6 +87,19 @@ void WorldModel::forget() {
   rejected_sees_ = 0;
 }
 
+template <int M>
+bool WorldModel::correct(const Eigen::Matrix<double, M, 3>& H, const Eigen::Matrix<double, M, 1>& nu,
+                         const Eigen::Matrix<double, M, M>& R, double gate_chi2) {
+  const Eigen::Matrix<double, M, M> S_inv = (H * sigma_ * H.transpose() + R).inverse();
+  if (nu.dot(S_inv * nu) > gate_chi2) return false;
+  const Eigen::Matrix<double, 3, M> K = sigma_ * H.transpose() * S_inv;
+  mu_ += K * nu;
+  mu_.z() = wrap(mu_.z());
+  sigma_ = (Eigen::Matrix3d::Identity() - K * H) * sigma_;
+  sigma_ = 0.5 * (sigma_ + sigma_.transpose());
+  return true;
+}
+
 const WorldState& WorldModel::update(const Input& in) {
   predict(in);
   if (in.perception != nullptr && in.perception->vision.present && !in.down) observe(in);
@@ -176,17 +189,10 @@ void WorldModel::observe(const Input& in) {
       H << -d.x() / r_hat, -d.y() / r_hat, 0.0, d.y() / q, -d.x() / q, -1.0;
       const double sr = p_.range_noise_fraction * r + p_.range_noise_m;
       const Eigen::Matrix2d R = Eigen::Vector2d(sr * sr, p_.bearing_noise_rad * p_.bearing_noise_rad).asDiagonal();
-      const Eigen::Matrix2d S = H * sigma_ * H.transpose() + R;
-      const Eigen::Matrix2d S_inv = S.inverse();
-      if (nu.dot(S_inv * nu) > p_.gate_chi2) {
+      if (!correct<2>(H, nu, R, p_.gate_chi2)) {
         ++state_.rejected;
         continue;
       }
-      const Eigen::Matrix<double, 3, 2> K = sigma_ * H.transpose() * S_inv;
-      mu_ += K * nu;
-      mu_.z() = wrap(mu_.z());
-      sigma_ = (Eigen::Matrix3d::Identity() - K * H) * sigma_;
-      sigma_ = 0.5 * (sigma_ + sigma_.transpose());
       ++state_.landmarks_used;
     }
     if (n > 0 && state_.landmarks_used == 0) {
@@ -242,20 +248,12 @@ void WorldModel::observe_lines(const protocol::Vision& v, const Eigen::Matrix3d&
     const Eigen::Vector2d u = (match->world_end_m.head<2>() - o).normalized(), n(-u.y(), u.x());
     bool used = false;
     for (const Eigen::Vector2d& p : seen) {
-      // h = n . (t + R(theta) p - o), measured 0.
-      const double c = std::cos(mu_.z()), sn = std::sin(mu_.z());
-      const Eigen::Vector2d dRp(-sn * p.x() - c * p.y(), c * p.x() - sn * p.y());
-      const double h = n.dot(mu_.head<2>() + rot(mu_.z()) * p - o);
-      const Eigen::RowVector3d H(n.x(), n.y(), n.dot(dRp));
+      // h = n . (t + R(theta) p - o), measured 0; dh/dtheta = n . R'(theta) p, R' = R rotated by 90 deg.
+      const Eigen::Vector2d Rp = rot(mu_.z()) * p;
+      const Eigen::Matrix<double, 1, 3> H(n.x(), n.y(), n.dot(Eigen::Vector2d(-Rp.y(), Rp.x())));
       const double sd = p_.line_noise_fraction * p.norm() + p_.line_noise_m;
-      const double S = H * sigma_ * H.transpose() + sd * sd;
-      if (h * h / S > p_.line_gate_chi2) continue;
-      const Eigen::Vector3d K = sigma_ * H.transpose() / S;
-      mu_ -= K * h;
-      mu_.z() = wrap(mu_.z());
-      sigma_ = (Eigen::Matrix3d::Identity() - K * H) * sigma_;
-      sigma_ = 0.5 * (sigma_ + sigma_.transpose());
-      used = true;
+      const Eigen::Matrix<double, 1, 1> nu(-n.dot(mu_.head<2>() + Rp - o));
+      used |= correct<1>(H, nu, Eigen::Matrix<double, 1, 1>(sd * sd), p_.line_gate_chi2);
     }
     state_.lines_used += used ? 1 : 0;
   }

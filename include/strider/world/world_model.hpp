@@ -157,6 +157,11 @@ class WorldModel {
   // A seen point's field position and its covariance (its distance, the pose's uncertainty).
   void seen_point(const Eigen::Vector2d& robot_v_m, double noise_fraction, double noise_m, Eigen::Vector2d& z,
                   Eigen::Matrix2d& R) const;
+  // One EKF correction of the pose with an M-dimensional measurement (innovation nu, Jacobian H,
+  // noise R), refused when nu's squared Mahalanobis distance exceeds gate_chi2.
+  template <int M>
+  bool correct(const Eigen::Matrix<double, M, 3>& H, const Eigen::Matrix<double, M, 1>& nu,
+               const Eigen::Matrix<double, M, M>& R, double gate_chi2);
   void observe_lines(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head);
   void observe_players(const protocol::Vision& v, const Eigen::Matrix3d& level, const robot::BodyPose& head);
 
