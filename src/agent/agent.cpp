@@ -91,7 +91,8 @@ double ThinkTimes::quantile_s(double q) const {
   return max_s_;
 }
 
-SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop, CycleLog* log) {
+SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop, CycleLog* log,
+                           DebugDrawing* drawing) {
   net::ConnectionOptions options;
   options.connect_timeout_s = config.server.connect_timeout_s;
   options.read_timeout_s = config.server.read_timeout_s;
@@ -215,6 +216,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
         const bool was_emergency = tick.engine().telemetry().phase.state == walk::WalkState::Emergency;
         cmd = tick.step(perception, play_mode);
         if (log != nullptr) log->write(perception, play_mode, tick);
+        if (drawing != nullptr) drawing->draw(tick, unum, team_side == protocol::TeamSide::Right);
         const walk::WalkPhase& phase = tick.engine().telemetry().phase;
         if (!was_emergency && phase.state == walk::WalkState::Emergency) {
           ++summary.emergencies;

@@ -119,4 +119,20 @@ void prepare_socket(tcp::socket& socket) {
   socket.set_option(tcp::no_delay(true), ignored);
 }
 
+asio::ip::udp::endpoint open_udp(asio::ip::udp::socket& socket, const std::string& address, std::uint16_t port,
+                                 bool bind, std::string_view who) {
+  const std::string where = address + ":" + std::to_string(port);
+  boost::system::error_code ec;
+  const asio::ip::address ip = asio::ip::make_address(address, ec);
+  if (ec) throw NetError(NetErrorKind::Io, std::string(who) + ": '" + address + "' is not an IP address");
+  const asio::ip::udp::endpoint endpoint(ip, port);
+  socket.open(endpoint.protocol(), ec);
+  if (!ec && bind) socket.bind(endpoint, ec);
+  if (!ec) socket.non_blocking(true, ec);
+  if (ec)
+    throw NetError(NetErrorKind::Io, std::string(who) + ": cannot " + (bind ? "bind" : "open") + " UDP " + where + ": " +
+                                         ec.message());
+  return endpoint;
+}
+
 }  // namespace strider::net::detail

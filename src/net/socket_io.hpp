@@ -38,6 +38,12 @@ struct ReadResult {
 };
 ReadResult read_some(tcp::socket& socket, std::span<char> buffer);
 
+// Opens `socket` non-blocking for UDP at address:port, bound there when `bind` (a listener), else
+// only opened (a sender); returns the endpoint. Throws NetError(Io) naming `who`, the address
+// and the reason.
+asio::ip::udp::endpoint open_udp(asio::ip::udp::socket& socket, const std::string& address, std::uint16_t port,
+                                 bool bind, std::string_view who);
+
 // Writes header + payload completely before the deadline. Throws NetError naming `peer`.
 void write_frame(tcp::socket& socket, std::string_view payload, std::size_t max_frame_bytes,
                  Clock::time_point deadline, double timeout_s, std::string_view peer);

@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "socket_io.hpp"
 #include "strider/net/net_error.hpp"
 
 namespace strider::net {
@@ -22,15 +23,7 @@ struct UdpCommandListener::Impl {
 };
 
 UdpCommandListener::UdpCommandListener(const UdpCommandConfig& config) : impl_(std::make_unique<Impl>()) {
-  const std::string where = config.bind_address + ":" + std::to_string(config.port);
-  boost::system::error_code ec;
-  const asio::ip::address address = asio::ip::make_address(config.bind_address, ec);
-  if (ec) throw NetError(NetErrorKind::Io, "steering listener: '" + config.bind_address + "' is not an IP address");
-  const udp::endpoint endpoint(address, config.port);
-  impl_->socket.open(endpoint.protocol(), ec);
-  if (!ec) impl_->socket.bind(endpoint, ec);
-  if (!ec) impl_->socket.non_blocking(true, ec);
-  if (ec) throw NetError(NetErrorKind::Io, "steering listener: cannot bind UDP " + where + ": " + ec.message());
+  (void)detail::open_udp(impl_->socket, config.bind_address, config.port, true, "steering listener");
 }
 
 UdpCommandListener::~UdpCommandListener() = default;

@@ -9,10 +9,13 @@
 #include <chrono>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "strider/net/net_error.hpp"
+#include "loopback_udp.hpp"
 #include "strider/net/udp_command.hpp"
+#include "strider/net/udp_sender.hpp"
 
 namespace strider::net {
 namespace {
@@ -112,6 +115,35 @@ TEST(UdpCommandListener, BindErrorsNameTheAddress) {
     EXPECT_NE(std::string(e.what()).find("127.0.0.1:" + std::to_string(first.port())), std::string::npos) << e.what();
   }
   EXPECT_THROW(UdpCommandListener({"not-an-address", 0}), NetError);
+}
+
+TEST(UdpSender, SendsEachDatagramWholeWithoutAllocating) {
+  const strider::testing::LoopbackReceiver receiver;
+  UdpSender sender({"127.0.0.1", receiver.port()});
+  std::vector<std::uint8_t> datagram(1400);
+  for (std::size_t i = 0; i < datagram.size(); ++i) datagram[i] = static_cast<std::uint8_t>(i * 7);
+  {
+    const strider::testing::AllocationCounter counter;
+    for (int k = 0; k < 5; ++k) EXPECT_TRUE(sender.send(datagram));
+    EXPECT_EQ(counter.count(), 0u);
+  }
+  for (int k = 0; k < 5; ++k) {
+    const auto got = receiver.receive();
+    ASSERT_TRUE(got) << k;
+    EXPECT_EQ(*got, datagram);
+  }
+  EXPECT_EQ(sender.sent(), 5u);
+  EXPECT_EQ(sender.errors(), 0u);
+}
+
+TEST(UdpSender, AnAddressThatIsNoIpIsAnErrorNamingIt) {
+  try {
+    UdpSender sender({"roboviz.example", 32769});
+    FAIL() << "a host name was taken for an address";
+  } catch (const NetError& e) {
+    EXPECT_EQ(e.kind(), NetErrorKind::Io);
+    EXPECT_NE(std::string(e.what()).find("roboviz.example"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 strider_add_test(protocol
-  SOURCES test_decoder.cpp test_perception_writer.cpp test_effectors.cpp
+  SOURCES test_decoder.cpp test_perception_writer.cpp test_effectors.cpp test_roboviz_draw.cpp
   DEPS strider::protocol strider::test_allocation_counter)
 
 if(STRIDER_TESTS AND TARGET strider-dump)

@@ -12,6 +12,7 @@
 #include "strider/agent/agent_config.hpp"
 #include "strider/agent/agent_tick.hpp"
 #include "strider/agent/cycle_log.hpp"
+#include "strider/agent/debug_drawing.hpp"
 #include "strider/motion/motion_stage.hpp"
 #include "strider/walk/state_machine.hpp"
 
@@ -82,8 +83,9 @@ struct SessionSummary {
 
 // Runs until a limit is reached (returns) or the connection fails (throws net::NetError) or a
 // message cannot be written (throws AgentError).
-// `log` (may be null): a row per answered cycle (--log-dir).
+// `log` (may be null): a row per answered cycle (--log-dir). `drawing` (may be null): RoboViz
+// drawings of every answered cycle (--roboviz).
 SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const SessionLimits& stop,
-                           CycleLog* log = nullptr);
+                           CycleLog* log = nullptr, DebugDrawing* drawing = nullptr);
 
 }  // namespace strider::agent

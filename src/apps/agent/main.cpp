@@ -12,6 +12,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -21,6 +22,8 @@
 #include "strider/agent/agent.hpp"
 #include "strider/agent/agent_config.hpp"
 #include "strider/agent/agent_tick.hpp"
+#include "strider/agent/debug_drawing.hpp"
+#include "strider/net/udp_sender.hpp"
 #include "strider/common/units.hpp"
 #include "strider/control/dare.hpp"
 #include "strider/control/walk_params.hpp"
@@ -87,6 +90,23 @@ bool team_name_valid(const std::string& team) {
   return true;
 }
 
+// --roboviz HOST[:PORT] (an IP address; the port defaults to RoboViz's 32769).
+net::UdpSenderConfig parse_roboviz_flag(const std::string& text) {
+  net::UdpSenderConfig c;
+  const std::size_t colon = text.rfind(':');
+  c.host = text.substr(0, colon);
+  if (colon != std::string::npos) {
+    const std::string port = text.substr(colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(port.c_str(), &end, 10);
+    if (port.empty() || *end != '\0' || p < 1 || p > 65535)
+      throw UsageError("--roboviz " + text + ": the port '" + port + "' is not in [1, 65535]");
+    c.port = static_cast<std::uint16_t>(p);
+  }
+  if (c.host.empty()) throw UsageError("--roboviz " + text + ": no host (HOST[:PORT], e.g. 127.0.0.1:32769)");
+  return c;
+}
+
 int run(int argc, char** argv) {
   install_stop_handlers();
   po::options_description opts("strider-agent options");
@@ -121,6 +141,9 @@ int run(int argc, char** argv) {
                   "start pose of the unum, where the agent beams) and face the ball, from the world model")
     ("log-dir", po::value<std::string>(), "write DIR/agent.csv: a row per cycle (game time, play mode, the estimated "
                                           "pose and its SD, the ball, the motion, the walk's state, the head)")
+    ("roboviz", po::value<std::string>()->implicit_value("127.0.0.1:32769"),
+                "send RoboViz debug drawings (footsteps, ZMP, COM, the pose, ball and player estimates, the "
+                "motion) to HOST:PORT every cycle (default when given alone: 127.0.0.1:32769); off without it")
     ("describe-params", "print every parameter (key, unit, default, range, meaning) and exit")
     ("write-default-params", po::value<std::string>(), "write agent.yaml, walk.yaml, walk_machine.yaml and motion.yaml with every "
                                                        "default into DIR and exit");
@@ -231,7 +254,9 @@ int run(int argc, char** argv) {
   stop.interrupt = &g_stop_signal;
   std::optional<agent::CycleLog> log;
   if (vm.count("log-dir")) log.emplace(fs::path(vm["log-dir"].as<std::string>()));
-  const agent::SessionSummary s = agent::run_session(config, tick, stop, log ? &*log : nullptr);
+  std::optional<agent::DebugDrawing> drawing;
+  if (vm.count("roboviz")) drawing.emplace(parse_roboviz_flag(vm["roboviz"].as<std::string>()));
+  const agent::SessionSummary s = agent::run_session(config, tick, stop, log ? &*log : nullptr, drawing ? &*drawing : nullptr);
   std::string steering = "off";
   if (listener)
     steering = std::to_string(tick.steering().accepted()) + " accepted, " + std::to_string(tick.steering_malformed()) +

@@ -27,6 +27,8 @@
 #include "loopback_udp.hpp"
 #include "strider/agent/agent_config.hpp"
 #include "strider/agent/agent_tick.hpp"
+#include "strider/agent/debug_drawing.hpp"
+#include "roboviz_reader.hpp"
 #include "strider/motion/motion_config.hpp"
 #include "strider/agent/walk_flag.hpp"
 #include "strider/common/units.hpp"
@@ -712,6 +714,10 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
     ASSERT_FALSE(decoder.decode(lines[k], perception));
     ASSERT_FALSE(writer.write(tick.step(perception, protocol::PlayMode::PlayOn), message));
   }
+  // The RoboViz drawings on (--roboviz), into a socket nobody reads.
+  const strider::testing::LoopbackReceiver roboviz;
+  agent::DebugDrawing drawing({"127.0.0.1", roboviz.port()});
+  drawing.draw(tick, 3, false);  // names its groups once
   const std::string datagrams[] = {"walk 0.5 0.2 0.3", "walk 1 nope 0", "walk 0.8 0 -0.2 12.5", "stop", "walk 0 -1 0"};
   std::size_t bytes = 0;
   std::size_t walking_cycles = 0;
@@ -724,6 +730,7 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
     protocol::EffectorCommand cmd = tick.step(perception, protocol::PlayMode::PlayOn);
     cmd.syn = true;
     if (!writer.write(cmd, message)) bytes += message.size();
+    drawing.draw(tick, 3, false);
     allocations += counter.count();
     const walk::WalkState s = tick.engine().telemetry().phase.state;
     walking_cycles += s == walk::WalkState::SingleSupport || s == walk::WalkState::DoubleSupport;
@@ -732,6 +739,62 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   EXPECT_GT(bytes, 0u);
   EXPECT_GT(walking_cycles, 100u);
   EXPECT_GE(tick.steering().accepted() + tick.steering_malformed(), 4u);  // the datagrams were polled
+  EXPECT_GT(drawing.datagrams_sent(), lines.size() - 20);
+}
+
+TEST(DebugDrawing, EachCycleDrawsTheWalkTheWorldAndTheSkillAndSwapsTheirGroups) {
+  const auto lines = capture_lines();
+  const robot::RobotModel model = nao();
+  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(),
+                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.0, std::nullopt}, nullptr,
+                        source("params"));
+  tick.note_beam(-14.0, 0.0, 0.0, false);  // localised from the first cycle (vision then corrects it)
+  const strider::testing::LoopbackReceiver roboviz;
+  agent::DebugDrawing drawing({"127.0.0.1", roboviz.port()});
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception perception;
+  std::vector<strider::testing::DrawCommand> frame;
+  for (std::size_t k = 0; k < 60; ++k) {
+    ASSERT_FALSE(decoder.decode(lines[k], perception));
+    (void)tick.step(perception, protocol::PlayMode::PlayOn);
+    drawing.draw(tick, 7, true);
+    frame.clear();
+    for (;;) {  // one frame: the datagrams up to the last swap
+      const auto d = roboviz.receive();
+      ASSERT_TRUE(d) << "cycle " << k;
+      const auto commands = strider::testing::read_draw_commands(*d);
+      frame.insert(frame.end(), commands.begin(), commands.end());
+      if (!frame.empty() && frame.back().kind == 0 && frame.back().group == "strider.R7.skill") break;
+    }
+  }
+  std::map<std::string, int> swaps, polygons, points, circles, annotations;
+  for (const auto& c : frame) {
+    if (c.kind == 0) ++swaps[c.group];
+    if (c.kind == 1 && c.shape == 4) ++polygons[c.group];
+    if (c.kind == 1 && c.shape == 2) ++points[c.group];
+    if (c.kind == 1 && c.shape == 0) ++circles[c.group];
+    if (c.kind == 2) ++annotations[c.group];
+  }
+  EXPECT_EQ(swaps, (std::map<std::string, int>{{"strider.R7.skill", 1}, {"strider.R7.walk", 1}, {"strider.R7.world", 1}}));
+  EXPECT_EQ(polygons["strider.R7.walk"], 2);  // the support sole and the landing
+  EXPECT_EQ(points["strider.R7.walk"], 3);    // ZMP, planned and estimated COM
+  EXPECT_GE(circles["strider.R7.world"], 1);  // the pose
+  EXPECT_EQ(annotations["strider.R7.skill"], 1);
+  const world::WorldState& w = tick.world();
+  for (const auto& c : frame) {
+    if (c.kind == 1 && c.shape == 0 && c.group == "strider.R7.world" && c.numbers[2] == 0.15) {  // the pose circle
+      EXPECT_NEAR(c.numbers[0], w.pose.x_m, 0.01);  // six characters: "-14.20"
+      EXPECT_NEAR(c.numbers[1], w.pose.y_m, 0.01);
+    }
+    if (c.kind == 2) {
+      EXPECT_EQ(c.text.rfind("walk ", 0), 0u) << c.text;  // the motion, then the walk's state
+    }
+    if (c.kind == 1 && c.shape == 4) {  // the soles lie near the robot
+      for (std::size_t i = 0; i + 2 < c.numbers.size(); i += 3)
+        EXPECT_LT(std::hypot(c.numbers[i] - w.pose.x_m, c.numbers[i + 1] - w.pose.y_m), 0.4);
+    }
+  }
+  EXPECT_EQ(drawing.send_errors(), 0u);
 }
 
 }  // namespace

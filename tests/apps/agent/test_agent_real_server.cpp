@@ -2,7 +2,8 @@
 // a full team of 11 gets every number and beams to its formation (the server fields at most 7
 // robots of one type per team: agent.robot_types gives unums 8-11 types 2 and 4), and an agent
 // the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1; each
-// residual policy that ships in params/policy/ walks 10 m on the default walk without a fall.
+// residual policy that ships in params/policy/ walks 10 m on the default walk without a fall; the
+// RoboViz drawings (--roboviz) arrive every cycle and put the robot where the monitor sees it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +17,8 @@
 
 #include "../../sim/test_server_support.hpp"
 #include "child_process.hpp"
+#include "loopback_udp.hpp"
+#include "roboviz_reader.hpp"
 #include "real_server.hpp"
 #include "strider/agent/agent_config.hpp"
 #include "strider/common/params.hpp"
@@ -150,4 +153,50 @@ TEST(AgentOnRcssserver3d, EachShippedPolicyWalksTenMetresOnTheDefaultWalk) {
     EXPECT_LT(std::abs(torso().y() - start.y()), 2.0) << "lateral drift";
     EXPECT_TRUE(agent->running()) << agent->err();
   }
+}
+
+TEST(AgentOnRcssserver3d, RobovizDrawingsArriveEveryCycleWithThePoseWhereTheMonitorSeesIt) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  const fs::path dir = fs::temp_directory_path() / ("strider_roboviz_" + std::to_string(::getpid()));
+  RealServer server(RealServer::Mode::Sync, dir / "server");
+  server_test::Monitor monitor(server.monitor_port());
+  const strider::testing::LoopbackReceiver roboviz;
+  auto agent = start_agent(server.agent_port(), "Strider", 1,
+                           {"--roboviz", "127.0.0.1:" + std::to_string(roboviz.port()), "--walk", "0.5", "0", "0"},
+                           dir / "agent");
+  ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matLeft") == 1u; }, 20000)) << agent->err();
+  for (int i = 0; i < 100; ++i) monitor.next();
+  monitor.send("(playMode PlayOn)");
+  // 4 s of walking, the frames read as they come; then the newest against the monitor's torso.
+  int frames = 0;
+  std::vector<strider::testing::DrawCommand> frame, last;
+  const auto drain = [&] {
+    while (const auto d = roboviz.receive(0))
+      for (const auto& c : strider::testing::read_draw_commands(*d)) {
+        frame.push_back(c);
+        if (c.kind == 0 && c.group == "strider.L1.skill") {
+          ++frames;
+          last = frame;
+          frame.clear();
+        }
+      }
+  };
+  const double t0 = monitor.game_time_s();
+  follow(monitor, [&] {
+    drain();
+    return monitor.game_time_s() - t0 > 4.0;
+  }, 100000);
+  const Eigen::Vector3d torso = monitor.robots().at(0).world_T_torso.block<3, 1>(0, 3).cast<double>();
+  drain();
+  // Every answered cycle since the agent was numbered: the settle and the walk, 5 s or more.
+  EXPECT_GT(frames, 250);
+  const auto pose = std::find_if(last.begin(), last.end(), [](const auto& c) {
+    return c.kind == 1 && c.shape == 0 && c.group == "strider.L1.world" && c.numbers[2] == 0.15;
+  });
+  ASSERT_NE(pose, last.end()) << "no pose circle in the last frame";
+  // The last frame is the newest cycle's; the monitor's torso is within a cycle of it.
+  EXPECT_LT(std::hypot(pose->numbers[0] - torso.x(), pose->numbers[1] - torso.y()), 0.15);
+  const auto walk = std::count_if(last.begin(), last.end(), [](const auto& c) { return c.group == "strider.L1.walk"; });
+  EXPECT_EQ(walk, 6);  // two soles, three points, the swap
+  EXPECT_TRUE(agent->running()) << agent->err();
 }
