@@ -1,43 +1,46 @@
-# The default walk: the course-tuned two-mass walk for robot type 0, closed loop, exactly as
-# params/walk_ga_course.yaml (where its history is; a test keeps the two the same). The GA's
-# eq. (10) walk is params/walk_ga_two_mass.yaml, the hand-tuned set params/walk_hand_tuned.yaml,
-# the paper's params/walk_paper_best.yaml.
+# The default walk: the open-loop walk tuned on the courses for robot type 0, exactly as
+# params/walk_ga_open_loop.yaml (where its history is; a test keeps the two the same). It runs
+# without the LQG's corrections (walk.lqg.enabled: false). Before it the default was the
+# course-tuned walk with the LQG, params/walk_ga_course.yaml (robot types 1 and 4 still walk it:
+# walk_type1.yaml, walk_type4.yaml); the GA's eq. (10) walk is params/walk_ga_two_mass.yaml, the
+# hand-tuned set params/walk_hand_tuned.yaml, the paper's params/walk_paper_best.yaml.
 # `strider-agent --describe-params` lists every key with its range; every key is required.
 walk:
   model: two_mass
-  single_support_s: 0.10666669139068988
-  double_support_s: 0.0
+  single_support_s: 0.11094043366770388
+  double_support_s: 0.00906206093897978
   footstep:
-    nominal_foot_distance_m: 0.1024974154676887
-    max_step_length_m: 0.084040958691018922   # the tuned step: VX = 1 of the steering
+    nominal_foot_distance_m: 0.10127119278336165
+    max_step_length_m: 0.10708378343685473   # the tuned step: VX = 1 of the steering
     max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
     max_step_width_m: 0.05
     max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 42.193431779037354  # step length x (1 - |alpha| / this); 32 before the course tuning (docs/walk_tracking.md)
+    turn_shortening_angle_deg: 48.582876612115385  # step length x (1 - |alpha| / this); 42.2 in the course-tuned walk, 32 before
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
-    height_m: 0.029719067887524098
+    height_m: 0.03505363445991933
   com:
-    height_m: 0.24009351311610633
-    amplitude_m: 0.00052513196451223253
+    height_m: 0.25017397764874066
+    amplitude_m: -0.002602020966230363
     phase_deg: 0.0
   torso:
-    inclination_deg: 0.63561912195183479
-    amplitude_deg: -1.1501550813152097
+    inclination_deg: -0.13387118042684476
+    amplitude_deg: -0.9805939424699928
     phase_deg: 90.0
     sway_amplitude_deg: 0.0
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 2.2711940654002887
+    amplitude_deg: 6.569205096690677
     phase_deg: 0.0
   command:
-    step_length_m: 0.084040958691018922
+    step_length_m: 0.10708378343685473
     step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
     step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:
+    enabled: false   # open loop: the walk was tuned so; with the LQG it falls more (docs/walk_tracking.md)
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

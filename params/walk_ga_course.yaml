@@ -41,6 +41,7 @@ walk:
     step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
     step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:
+    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

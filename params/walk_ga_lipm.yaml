@@ -39,6 +39,7 @@ walk:
     step_width_m: -0.0027865219702774774
     step_angle_deg: -0.090367974789947805
   lqg:
+    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

@@ -38,6 +38,7 @@ walk:
     step_width_m: -0.0017405857368612192
     step_angle_deg: -0.96561771221932802
   lqg:
+    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

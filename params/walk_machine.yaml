@@ -26,8 +26,7 @@ walk_machine:
     max_error_deg: 20          # the heading reference stays this close to the measurement
     max_integral_deg: 16       # bound on the integral's share of the step angle
     max_correction_deg: 16     # bound on the whole correction (proportional + integral)
-  lqg_output:
-    enabled: true                  # false: planned references straight to IK (open loop)
+  lqg_output:                      # where the walk has the LQG on (walk.lqg.enabled)
     max_com_correction_m: 0.02     # the LQG's shift of the COM target, per axis, at most this
     max_lean_correction_deg: 5     # its change of the torso lean target (two-mass model)
   joint_servo:

@@ -71,6 +71,7 @@ walk:
     step_angle_deg: -0.2899   # paper: alpha = -0.2899 deg
   # LQG controller with integral action, per axis.
   lqg:
+    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
     # Q on [x_c, x_c', theta_to, theta_to'] errors (LIPM models use the first two). (list of 4 reals, each in [1e-09, 1e+09])
     state_weight: [1.0, 0.1, 1.0, 0.1]
     # Q on the integrated x_c and theta_to errors (LIPM models use the first). (list of 2 reals, each in [1e-09, 1e+09])

@@ -1,9 +1,9 @@
-# The walk of robot type 2 (its legs are type 0's, its body heavier): the default walk
-# (params/walk.yaml) with a 0.06 m step instead of 0.084 m, every other value the same (a test
-# keeps them so). At the default step type 2 falls within 2.5 s of starting at full speed; at
-# 0.06 m the turn scenario's 30 trials and 10 command-tracking episodes run without a fall
-# (docs/walk_tracking.md). strider-agent and strider-scenario pick it for type 2
-# (walk::walk_file_for_type).
+# The walk of robot type 2 (its legs are type 0's, its body heavier): the course-tuned walk
+# with the LQG (params/walk_ga_course.yaml, the default before the open-loop walk) with a 0.06 m
+# step instead of 0.084 m, every other value the same (a test keeps them so). At the default
+# step type 2 falls within 2.5 s of starting at full speed; at 0.06 m the turn scenario's 30
+# trials and 10 command-tracking episodes run without a fall (docs/walk_tracking.md).
+# strider-agent and strider-scenario pick it for type 2 (walk::walk_file_for_type).
 walk:
   model: two_mass
   single_support_s: 0.10666669139068988
@@ -39,6 +39,7 @@ walk:
     step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
     step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:
+    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

@@ -5,6 +5,9 @@
 # the GA's eq. (10) walk (params/walk_ga_two_mass.yaml) and it tunes its timing, step, swing, torso, COM
 # height and the turn shortening; the command's trims are the heading tracker's, not tuned.
 #   strider-optimize --config params/optimize/walk_command_course.yaml --out runs/optimize/course
+# It ran with the LQG's corrections on (walk.lqg.enabled: true); the shipped params/walk.yaml has
+# them off, so to run it as it ran, give a parameter folder whose walk.yaml is
+# params/walk_ga_two_mass.yaml, the base of its run (--params DIR).
 optimize:
   method: ga
   fitness: command-course

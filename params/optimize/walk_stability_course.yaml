@@ -6,6 +6,9 @@
 # base file of the time: params/walk.yaml was the eq. (10) walk then); it tunes the
 # timing (double support too), step, swing, torso, COM height, arm swing and the turn shortening.
 #   strider-optimize --config params/optimize/walk_stability_course.yaml --out runs/optimize/stability-course
+# It ran with the LQG's corrections on (walk.lqg.enabled: true); the shipped params/walk.yaml has
+# them off, so to run it as it ran, give a parameter folder whose walk.yaml is
+# params/walk_ga_two_mass.yaml, the base of its run (--params DIR).
 optimize:
   method: ga
   fitness: command-course

@@ -12,7 +12,7 @@
 # commands: 0.82M steps in 202 s on 2 cores, its best evaluation at update 120 (0.49M steps,
 # 131 s); on the walk before, 2.46M steps peaked at 0.66M; the runs and their results:
 # docs/residual_policies.md.
-# scripts/train.sh runs this stage on the default walk, then ppo_stage2.yaml from its best/.
+# scripts/train.sh runs this stage on that walk (params/walk_ga_course.yaml), then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)

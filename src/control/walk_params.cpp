@@ -26,6 +26,10 @@ void declare_params(params::Block& root, WalkParams& p) {
   planning::declare_block(walk, p.planners);
   params::Block lqg = walk.block("lqg", "LQG controller with integral action, per axis.");
   declare_block(lqg, p.lqg);
+  lqg.boolean("enabled", p.lqg_enabled,
+              {.def = true,
+               .doc = "The LQG corrects the planned COM and torso lean (walk_machine.lqg_output bounds it); false sends "
+                      "the planned references to IK (open loop). Tuned with the walk."});
 }
 
 }  // namespace strider::control

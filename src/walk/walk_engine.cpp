@@ -507,7 +507,7 @@ CorrectedTargets WalkEngine::control(const ControlInput& in, ControllerState& s)
   out.torso_lean_x_rad = ref.torso_lean_x_rad;
   out.torso_lean_y_rad = ref.torso_lean_y_rad;
   out.plan_p_zmp_m = ref.plan_p_zmp_m;
-  if (!stepping(in.phase) || !config_.machine.lqg_enabled) {
+  if (!stepping(in.phase) || !config_.walk.lqg_enabled) {
     s.active = false;
     return out;
   }

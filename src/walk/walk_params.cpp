@@ -54,9 +54,7 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
   Block h = m.block("heading", "Closed-loop turning: the step angle corrected from the IMU's heading (walk/heading_tracker.hpp).");
   declare_block(h, p.heading);
 
-  Block lqg = m.block("lqg_output", "Bounds on the LQG's correction of the planned targets (per axis).");
-  lqg.boolean("enabled", p.lqg_enabled,
-              {.def = true, .doc = "Track the references with the LQG; false sends the planned references to IK (open loop)."});
+  Block lqg = m.block("lqg_output", "Bounds on the LQG's correction of the planned targets (per axis), where the walk has it on (walk.lqg.enabled).");
   lqg.real("max_com_correction_m", p.max_com_correction_m,
            {.unit = kMeters, .def = 0.02, .min = 0, .max = 0.2,
             .doc = "Largest feedback shift of the COM target from the planned COM."});

@@ -67,10 +67,18 @@ std::vector<std::string> file_values(const char* name, bool without_step_length 
   return lines;
 }
 
-// The default walk is the course-tuned walk, value for value (params/walk_ga_course.yaml holds
-// its history).
-TEST(WalkParams, DefaultFileIsTheCourseTunedWalk) {
-  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_course.yaml"));
+// The default walk is the open-loop course-tuned walk, value for value
+// (params/walk_ga_open_loop.yaml holds its history), without the LQG's corrections.
+TEST(WalkParams, DefaultFileIsTheOpenLoopCourseWalk) {
+  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_open_loop.yaml"));
+  EXPECT_FALSE(load_file("walk.yaml").lqg_enabled);
+  EXPECT_TRUE(load_file("walk_ga_course.yaml").lqg_enabled);
+}
+
+// Robot types 1 and 4 walk the course-tuned walk with the LQG (on the open-loop default they fell).
+TEST(WalkParams, TypesOneAndFourWalkTheCourseTunedWalk) {
+  EXPECT_EQ(file_values("walk_type1.yaml"), file_values("walk_ga_course.yaml"));
+  EXPECT_EQ(file_values("walk_type4.yaml"), file_values("walk_ga_course.yaml"));
 }
 
 // Robot type 3 walks the GA's eq. (10) walk, value for value (its file says why).
@@ -78,10 +86,10 @@ TEST(WalkParams, TypeThreeWalksTheEquationTenWalk) {
   EXPECT_EQ(file_values("walk_type3.yaml"), file_values("walk_ga_two_mass.yaml"));
 }
 
-// Robot type 2's walk is the default walk with a shorter step, every other value the same; it is
-// the one the agent and the scenarios load for type 2 (tests/walk: walk_file_for_type).
-TEST(WalkParams, TypeTwoWalksTheDefaultWalkWithAShorterStep) {
-  EXPECT_EQ(file_values("walk_type2.yaml", true), file_values("walk.yaml", true));
+// Robot type 2's walk is the course-tuned walk with a shorter step, every other value the same;
+// it is the one the agent and the scenarios load for type 2 (tests/walk: walk_file_for_type).
+TEST(WalkParams, TypeTwoWalksTheCourseTunedWalkWithAShorterStep) {
+  EXPECT_EQ(file_values("walk_type2.yaml", true), file_values("walk_ga_course.yaml", true));
   const WalkParams two = load_file("walk_type2.yaml");
   EXPECT_DOUBLE_EQ(two.planners.footsteps.max_step_length_m, 0.06);
   EXPECT_DOUBLE_EQ(two.planners.default_command.step_length_m, 0.06);

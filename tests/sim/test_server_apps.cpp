@@ -174,8 +174,10 @@ TEST(SimAndAgentOverTcp, AgentWalksForwardWithTheWalkFlag) {
   const double wall_s = hold(monitor, kWalk_s, 1);
   const Eigen::Vector2d moved = torso_xy(monitor) - start;
   std::printf("walked dx %.3f m, dy %.3f m in %.1f s of game time (%.1f s wall)\n", moved.x(), moved.y(), kWalk_s, wall_s);
-  EXPECT_GT(moved.x(), 1.8);
-  EXPECT_LT(moved.x(), 2.8);
+  // VX 0.5 of the default walk plans 0.0535 m per 0.12 s step (3.6 m in 8 s); the walk realises
+  // about 0.8 of it after its start.
+  EXPECT_GT(moved.x(), 2.2);
+  EXPECT_LT(moved.x(), 3.6);
   EXPECT_LT(std::abs(moved.y()), 0.3);
   agent.signal(SIGTERM);  // finishes the cycle and exits 0
   EXPECT_EQ(agent.wait_exit(20.0), 0);

@@ -81,9 +81,11 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
       EXPECT_NEAR((act - expl).cwiseAbs().maxCoeff(), 0.0, 1e-15);
       EXPECT_GE(r.reward, kAliveBonus);
       EXPECT_NEAR(r.forward_m, r.reward - kAliveBonus, 1e-15);
-      // The observation's accelerometer block: about g on z while the robot is up.
+      // The observation's accelerometer block: g on z, give or take the gait's vertical
+      // acceleration, while the robot is up (the default walk's COM sinusoid swings it by up to
+      // |A_z| (2 pi / T)^2 = 7 m/s^2; lying, z reads about 0).
       EXPECT_GT(obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))],
-                5.0);
+                2.0);
     } while (r.end == StepEnd::Continue);
     EXPECT_EQ(r.end, StepEnd::Truncated) << "seed " << seed;
     EXPECT_EQ(steps, 25) << "seed " << seed;  // 0.5 s at 0.02 s

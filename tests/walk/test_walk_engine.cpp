@@ -183,7 +183,7 @@ TEST(WalkEngine, DoubleSupportPathDoesNotAllocateEither) {
 TEST(WalkEngine, LegTargetsRealiseThePlannedSwingFootAndCom) {
   // Open loop (the LQG's feedback off): the targets are the planners' references.
   WalkEngineConfig c = test_config();
-  c.machine.lqg_enabled = false;
+  c.walk.lqg_enabled = false;
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
   const robot::KinematicModel kin = robot::make_kinematic_model(nao());
@@ -226,7 +226,7 @@ TEST(WalkEngine, ComReferenceIsContinuousAcrossStepsAndStates) {
   // Open loop, forward and turning: the planned COM (odometry frame) never jumps, in particular
   // not where a step hands over to the next (x_0 of eq. (9) = the previous step's x_f).
   WalkEngineConfig c = test_config();
-  c.machine.lqg_enabled = false;
+  c.walk.lqg_enabled = false;
   KinematicPlant plant(nao());
   WalkEngine engine(nao(), c);
   engine.set_command({0.05, 0.0, 0.15}, true);

@@ -13,6 +13,10 @@ namespace strider::control {
 struct WalkParams {
   planning::WalkPlannerParams planners;
   LqgParams lqg;
+  // Whether the LQG corrects the planned COM and torso lean (false: the references go to IK as
+  // planned, open loop). A property of the tuned walk: a walk tuned without the corrections is
+  // not the same walk with them.
+  bool lqg_enabled = true;
 };
 
 // Declares the LQG keys inside an already opened block (`walk.lqg`).

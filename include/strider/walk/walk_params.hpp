@@ -36,7 +36,6 @@ struct WalkMachineParams {
   double max_com_height_m = 0.35;
   // Bounds on the LQG's feedback correction of the planned COM and torso lean (per axis): the
   // IK target is the planned next state plus the correction clamped to these.
-  bool lqg_enabled = true;  // false: the planners' references go to IK unchanged (open loop)
   double max_com_correction_m = 0.02;
   double max_lean_correction_rad = 0.087;
   control::JointServoParams servo;  // the walk's joint servo (gain, limit margin)
