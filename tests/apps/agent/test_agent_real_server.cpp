@@ -167,13 +167,19 @@ TEST(AgentOnRcssserver3d, RobovizDrawingsArriveEveryCycleWithThePoseWhereTheMoni
   ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matLeft") == 1u; }, 20000)) << agent->err();
   for (int i = 0; i < 100; ++i) monitor.next();
   monitor.send("(playMode PlayOn)");
-  // 4 s of walking, the frames read as they come; then the newest against the monitor's torso.
+  // 4 s of walking, the frames read as they come. The monitor's messages queue up in its socket
+  // (a slow reader, as under the sanitizers, sees the server seconds late) while the drawings are
+  // the newest cycle's: so the drawn poses are held against the path the monitor shows, every
+  // 0.5 s of it, not frame against message.
   int frames = 0;
   std::vector<strider::testing::DrawCommand> frame, last;
+  std::vector<Eigen::Vector2d> drawn;
   const auto drain = [&] {
     while (const auto d = roboviz.receive(0))
       for (const auto& c : strider::testing::read_draw_commands(*d)) {
         frame.push_back(c);
+        if (c.kind == 1 && c.shape == 0 && c.group == "strider.L1.world" && c.numbers[2] == 0.15)
+          drawn.emplace_back(c.numbers[0], c.numbers[1]);  // the pose circle
         if (c.kind == 0 && c.group == "strider.L1.skill") {
           ++frames;
           last = frame;
@@ -181,21 +187,31 @@ TEST(AgentOnRcssserver3d, RobovizDrawingsArriveEveryCycleWithThePoseWhereTheMoni
         }
       }
   };
+  const auto torso = [&] { return monitor.robots().at(0).world_T_torso.block<2, 1>(0, 3).cast<double>().eval(); };
+  std::vector<Eigen::Vector2d> path;
   const double t0 = monitor.game_time_s();
+  double next_sample_s = t0;
   follow(monitor, [&] {
     drain();
+    if (monitor.game_time_s() >= next_sample_s) {
+      path.push_back(torso());
+      next_sample_s += 0.5;
+    }
     return monitor.game_time_s() - t0 > 4.0;
   }, 100000);
-  const Eigen::Vector3d torso = monitor.robots().at(0).world_T_torso.block<3, 1>(0, 3).cast<double>();
-  drain();
+  for (int i = 0; i < 10; ++i) {  // the drawings of the monitor's last cycles, if still on their way
+    monitor.next();
+    drain();
+  }
   // Every answered cycle since the agent was numbered: the settle and the walk, 5 s or more.
   EXPECT_GT(frames, 250);
-  const auto pose = std::find_if(last.begin(), last.end(), [](const auto& c) {
-    return c.kind == 1 && c.shape == 0 && c.group == "strider.L1.world" && c.numbers[2] == 0.15;
-  });
-  ASSERT_NE(pose, last.end()) << "no pose circle in the last frame";
-  // The last frame is the newest cycle's; the monitor's torso is within a cycle of it.
-  EXPECT_LT(std::hypot(pose->numbers[0] - torso.x(), pose->numbers[1] - torso.y()), 0.15);
+  ASSERT_GE(path.size(), 8u);
+  EXPECT_GT((path.back() - path.front()).norm(), 0.8) << "the robot walked";
+  for (const Eigen::Vector2d& p : path) {
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& q : drawn) nearest = std::min(nearest, (q - p).norm());
+    EXPECT_LT(nearest, 0.1) << "no drawn pose near the monitor's torso at (" << p.x() << ", " << p.y() << ")";
+  }
   const auto walk = std::count_if(last.begin(), last.end(), [](const auto& c) { return c.group == "strider.L1.walk"; });
   EXPECT_EQ(walk, 6);  // two soles, three points, the swap
   EXPECT_TRUE(agent->running()) << agent->err();
