@@ -3,13 +3,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "strider/common/units.hpp"
 #include "strider/walk/state_machine.hpp"
 
 namespace strider::agent {
 namespace {
 
-constexpr double kSoleLength_m = 0.16;  // the foot box (robot type 0-3)
-constexpr double kSoleWidth_m = 0.08;
 constexpr double kGroundZ_m = 0.005;    // just above the grass
 
 constexpr protocol::RgbColor kGreen{40, 200, 40}, kYellow{240, 220, 0}, kRed{230, 30, 30}, kBlue{40, 90, 255},
@@ -61,7 +60,8 @@ void DebugDrawing::draw(const AgentTick& tick, int unum, bool right_team) {
     const auto sole = [&](double fx, double fy, double fyaw, protocol::RgbColor colour) {
       const double fc = std::cos(fyaw), fs = std::sin(fyaw);
       std::array<protocol::DrawPoint, 4> corners{};
-      const double hx = 0.5 * kSoleLength_m, hy = 0.5 * kSoleWidth_m;
+      const planning::FootstepParams& feet = tick.engine().config().walk.planners.footsteps;  // the robot's soles
+      const double hx = 0.5 * feet.sole_length_m, hy = 0.5 * feet.sole_width_m;
       const std::array<std::array<double, 2>, 4> k{{{hx, hy}, {-hx, hy}, {-hx, -hy}, {hx, -hy}}};
       for (std::size_t i = 0; i < 4; ++i)
         corners[i] = plan.at(fx + fc * k[i][0] - fs * k[i][1], fy + fs * k[i][0] + fc * k[i][1]);
@@ -100,7 +100,7 @@ void DebugDrawing::draw(const AgentTick& tick, int unum, bool right_team) {
   const int n = std::snprintf(text, sizeof text, "%.*s %.*s %s X %.3f Y %.3f a %.1f", static_cast<int>(motion.size()),
                               motion.data(), static_cast<int>(state.size()), state.data(),
                               r.walk ? (tick.walking_allowed() ? "walk" : "held") : "stand", r.command.step_length_m,
-                              r.command.step_width_m, r.command.step_angle_rad * 180.0 / 3.141592653589793);
+                              r.command.step_width_m, rad_to_deg(r.command.step_angle_rad));
   const std::string_view line(text, n < 0 ? 0 : std::min(static_cast<std::size_t>(n), sizeof text - 1));
   add([&](protocol::DrawBuffer& b) {
     return b.annotation({w.pose.x_m, w.pose.y_m, 0.7}, line, kWhite, skill_group);
