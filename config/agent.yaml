@@ -26,7 +26,7 @@ agent:
   # NAO type 0-4 of a player whose number the server picks (unum 0). (integer in [0, 4], default 0)
   robot_type: 0
   # NAO type 0-4 of each player, by unum 1-11 (--type overrides): the server fields at most 7 robots of one type per team, at least 3 types in a team of 11 and no two types above 9 together (types 2 and 4 have type 0's legs). (list of 11 reals, each in [0.0, 4.0])
-  robot_types: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 2.0, 2.0, 4.0, 4.0]
+  robot_types: [0.0, 2.0, 2.0, 4.0, 4.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   # Scene file the server builds the robot from. (string, default "rsg/agent/nao/nao_hetero.rsg")
   rsg: "rsg/agent/nao/nao_hetero.rsg"
   # Robot description (joint limits, speeds); relative to this file's folder. (string, default "robots/nao.yaml")
@@ -34,7 +34,7 @@ agent:
   # Beam poses in BeforeKickOff and after goals, one per unum 1-11.
   start:
     # Field x (towards the opponent goal), own half. (list of 11 reals, each in [-15.0, 0.0] m)
-    x_m: [-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -2.5, -3.0]
+    x_m: [-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -2.5, -0.45]
     # Field y (to the left). (list of 11 reals, each in [-10.0, 10.0] m)
     y_m: [0.0, -4.0, 0.0, 4.0, -6.0, -2.0, 2.0, 6.0, -3.0, 3.0, 0.0]
     # Heading, counter-clockwise from +x. (list of 11 reals, each in [-180.0, 180.0] deg)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Starts a team of Strider agents against a SimSpark server, in the background, as teams ship
-# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh. Each agent
-# walks back to its formation position (its start pose) and faces the ball (--formation). Each
+# them for matches: unums 1..N, one log per agent, pids recorded for scripts/kill.sh. The agents
+# play (--play: number 1 keeps goal, the striker dribbles the ball to the opponent goal, the others
+# take positions for the play mode; STRIDER_BEHAVIOUR=formation only walks back to the formation
+# position, =stand only stands at it). Each
 # agent's robot type is config/agent.yaml's agent.robot_types for its unum (the server fields at
 # most 7 robots of one type per team). For rcssserver3d's competition mode (real time) pass
 # STRIDER_AGENT_ARGS=--realtime.
@@ -10,7 +12,9 @@
 #
 # Environment: STRIDER_AGENT (the strider-agent binary; default: the first found under build/),
 # STRIDER_AGENT_ARGS (extra flags for every agent, e.g. "--type 2 --realtime"),
-# STRIDER_LOG_DIR (default: runs/agents/<UTC time>-<TEAM>).
+# STRIDER_LOG_DIR (default: runs/agents/<UTC time>-<TEAM>), STRIDER_BEHAVIOUR (play, formation or
+# stand; default play), STRIDER_CYCLE_LOGS=1 (each agent also writes LOG_DIR/agent_N/agent.csv,
+# --log-dir), STRIDER_FIRST_UNUM (start only unums FIRST..N; default 1).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 
@@ -52,9 +56,24 @@ mkdir -p "$logdir" "$root/runs/agents"
 pidfile="$root/runs/agents/running.pids"
 
 read -r -a extra <<< "${STRIDER_AGENT_ARGS:-}"
-for unum in $(seq 1 "$count"); do
+case ${STRIDER_BEHAVIOUR:-play} in
+  play) behaviour=(--play) ;;
+  formation) behaviour=(--formation) ;;
+  stand) behaviour=() ;;
+  *) echo "start.sh: STRIDER_BEHAVIOUR must be play, formation or stand, got '${STRIDER_BEHAVIOUR}'" >&2; exit 2 ;;
+esac
+first=${STRIDER_FIRST_UNUM:-1}
+case $first in
+  ''|*[!0-9]*) echo "start.sh: STRIDER_FIRST_UNUM must be a number in 1..N, got '$first'" >&2; exit 2 ;;
+esac
+for unum in $(seq "$first" "$count"); do
+  cycle_log=()
+  if [ "${STRIDER_CYCLE_LOGS:-0}" = 1 ]; then
+    mkdir -p "$logdir/agent_$unum"
+    cycle_log=(--log-dir "$logdir/agent_$unum")
+  fi
   "$agent" --host "$host" --port "$port" --team "$team" --unum "$unum" \
-    --config "$root/config/agent.yaml" --params "$root/params" --formation "${extra[@]}" \
+    --config "$root/config/agent.yaml" --params "$root/params" "${behaviour[@]}" "${cycle_log[@]}" "${extra[@]}" \
     > "$logdir/agent_$unum.log" 2>&1 &
   echo "$!" >> "$pidfile"
   # The server builds each robot at the same spot and moves it to its start slot only once its

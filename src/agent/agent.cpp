@@ -156,10 +156,19 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
     }
     if (perception.has_game_state) {
       play_mode = perception.game.play_mode;
-      if (perception.game.team_side) team_side = perception.game.team_side;
+      if (perception.game.team_side) {
+        team_side = perception.game.team_side;
+        tick.set_side(*team_side);
+      }
       if (perception.game.unum) {
         unum = *perception.game.unum;
-        if (!numbered) tick.set_team(config.team, unum);  // the server's number (it may have picked it)
+        if (!numbered) {
+          tick.set_team(config.team, unum);  // the server's number (it may have picked it)
+          if (unum >= 1 && unum <= static_cast<int>(kTeamSize)) {
+            const auto k = static_cast<std::size_t>(unum - 1);
+            tick.set_home(config.start.x_m[k], config.start.y_m[k], config.start.rot_rad[k]);
+          }
+        }
         if (!numbered && options.keep_newest) conn.set_keep_newest(true);
         numbered = true;
         summary.unum = unum;
@@ -215,6 +224,7 @@ SessionSummary run_session(const AgentConfig& config, AgentTick& tick, const Ses
                            "two types above 9 (agent.robot_types); the server's log names the reason");
         const bool was_emergency = tick.engine().telemetry().phase.state == walk::WalkState::Emergency;
         cmd = tick.step(perception, play_mode);
+        cmd.say = tick.say();
         if (log != nullptr) log->write(perception, play_mode, tick);
         if (drawing != nullptr) drawing->draw(tick, unum, team_side == protocol::TeamSide::Right);
         const walk::WalkPhase& phase = tick.engine().telemetry().phase;

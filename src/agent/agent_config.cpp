@@ -33,7 +33,7 @@ void declare_params(params::Block& root, AgentConfig& c) {
   agent.integer("robot_type", c.robot_type,
                 {.def = 0, .min = 0, .max = 4, .doc = "NAO type 0-4 of a player whose number the server picks (unum 0)."});
   agent.reals("robot_types", c.robot_types,
-              {.def = {0, 0, 0, 0, 0, 0, 0, 2, 2, 4, 4}, .min = 0.0, .max = 4.0,
+              {.def = {0, 2, 2, 4, 4, 0, 0, 0, 0, 0, 0}, .min = 0.0, .max = 4.0,
                .doc = "NAO type 0-4 of each player, by unum 1-11 (--type overrides): the server fields at most 7 "
                       "robots of one type per team, at least 3 types in a team of 11 and no two types above 9 "
                       "together (types 2 and 4 have type 0's legs)."});
@@ -43,7 +43,7 @@ void declare_params(params::Block& root, AgentConfig& c) {
 
   params::Block start = agent.block("start", "Beam poses in BeforeKickOff and after goals, one per unum 1-11.");
   start.reals("x_m", c.start.x_m,
-              {.unit = params::kMeters, .def = {-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -2.5, -3.0},
+              {.unit = params::kMeters, .def = {-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -2.5, -0.45},
                .min = -15.0, .max = 0.0, .doc = "Field x (towards the opponent goal), own half."});
   start.reals("y_m", c.start.y_m,
               {.unit = params::kMeters, .def = {0.0, -4.0, 0.0, 4.0, -6.0, -2.0, 2.0, 6.0, -3.0, 3.0, 0.0},

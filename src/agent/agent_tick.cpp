@@ -37,8 +37,14 @@ AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfi
       step_period_s_(planning::step_period_s(config.walk.planners)),
       fixed_(fixed),
       listener_(steering) {
-  update_request();
+  update_request(nullptr, PlayMode::Unknown);
   engine_.set_command(request_.command, false);
+}
+
+void AgentTick::set_team(std::string_view name, int unum) {
+  world_.set_team(name, unum);
+  team_.assign(name);
+  unum_ = unum;
 }
 
 void AgentTick::drain_steering() {
@@ -54,9 +60,23 @@ void AgentTick::drain_steering() {
     motion_.request_fall(static_cast<motion::FallDirection>(static_cast<int>(*f)));
 }
 
-void AgentTick::update_request() {
+void AgentTick::update_request(const protocol::Perception* perception, PlayMode mode) {
   const std::optional<walk::SteeringMessage>& steered = inbox_.latest();
   std::optional<walk::SteeringMessage> m = steered ? steered : fixed_;
+  decision_.say.reset();
+  if (!m && play_ && perception != nullptr) {
+    if (perception->has_game_state) game_time_s_ = perception->game.game_time_s;
+    for (std::size_t i = 0; i < perception->heard_count; ++i) player_.hear(perception->heard[i], team_.view(), time_s_);
+    behaviour::SoccerInput in;
+    in.world = &world_.state();
+    in.mode = mode;
+    in.side = side_;
+    in.unum = unum_;
+    in.game_time_s = game_time_s_;
+    in.down = motion_.telemetry().kind != motion::MotionKind::Walk;
+    decision_ = player_.step(in, time_s_);
+    m = decision_.message;
+  }
   if (!m && formation_ && formation_target_) {
     const behaviour::GoToPose g = follower_.step(world_.state(), *formation_target_);
     m = g.message;
@@ -71,7 +91,7 @@ void AgentTick::update_request() {
 
 const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& perception, PlayMode mode) {
   drain_steering();
-  update_request();
+  update_request(&perception, mode);
   allowed_ = walk_allowed(mode);
   const bool walk = request_.walk && allowed_;
   engine_.set_command(request_.command, walk);

@@ -105,6 +105,19 @@ void DebugDrawing::draw(const AgentTick& tick, int unum, bool right_team) {
   add([&](protocol::DrawBuffer& b) {
     return b.annotation({w.pose.x_m, w.pose.y_m, 0.7}, line, kWhite, skill_group);
   });
+  if (tick.playing()) {
+    // The soccer player's role and skill over the robot, and a line to where it is going.
+    const behaviour::SoccerDecision& d = tick.decision();
+    const int m = std::snprintf(text, sizeof text, "%s %s %.1f s", behaviour::role_name(d.role),
+                                behaviour::skill_name(d.skill), d.cost_s);
+    const std::string_view role(text, m < 0 ? 0 : std::min(static_cast<std::size_t>(m), sizeof text - 1));
+    add([&](protocol::DrawBuffer& b) {
+      return b.annotation({w.pose.x_m, w.pose.y_m, 0.85}, role, kYellow, skill_group);
+    });
+    add([&](protocol::DrawBuffer& b) {
+      return b.line({w.pose.x_m, w.pose.y_m, 0.02}, {d.target.x_m, d.target.y_m, 0.02}, 2, kYellow, skill_group);
+    });
+  }
 
   add([&](protocol::DrawBuffer& b) { return b.swap(walk_group); });
   add([&](protocol::DrawBuffer& b) { return b.swap(world_group); });

@@ -91,7 +91,7 @@ TEST(Referee, TwoTypesAtMostNineAndThreeTypesInAFullTeam) {
     EXPECT_NE(same.refusal.find("at least 3 types"), std::string::npos) << same.refusal;
     EXPECT_TRUE(r.admit("A", 11, 1).admitted);
   }
-  const int shipped[11] = {0, 0, 0, 0, 0, 0, 0, 2, 2, 4, 4};
+  const int shipped[11] = {0, 2, 2, 4, 4, 0, 0, 0, 0, 0, 0};
   for (const int order : {0, 1}) {
     Referee r;
     for (int k = 0; k < 11; ++k) {

@@ -14,9 +14,11 @@
 //      "walk VX VY TURN_RATE" walks with walk::command_from_steering's (X, Y, alpha) (scaled by
 //      the footstep limits and the step period of params/walk.yaml); "stop" stands;
 //   2. else the fixed command of --walk, if given (the same message as a datagram): walk with it;
-//   3. else, with `formation` (--formation), walk to the formation position (the last beam's pose)
+//   3. else, with `play` (--play), the soccer player's request (behaviour/soccer.hpp: the role,
+//      dribbling, positions for the play mode), and its claim on the ball said in its say slot;
+//   4. else, with `formation` (--formation), walk to the formation position (the last beam's pose)
 //      and face the ball (behaviour/go_to_pose.hpp), once the world model is sure of the pose;
-//   4. else stand.
+//   5. else stand.
 // Play-mode gate: the robot walks only in play modes that let it move (walk_allowed below);
 // in BeforeKickOff, after a goal, at game over and before the first game state it stands (the
 // engine finishes the step in progress, then stays Idle), and the request is kept for the next
@@ -31,6 +33,7 @@
 #include <string_view>
 
 #include "strider/behaviour/go_to_pose.hpp"
+#include "strider/behaviour/soccer.hpp"
 #include "strider/motion/motion_config.hpp"
 #include "strider/net/udp_command.hpp"
 #include "strider/planning/footstep_planner.hpp"
@@ -85,15 +88,28 @@ class AgentTick {
   // The robot was beamed to (x, y, rot) of its team's frame (the beam command's); a right-team
   // player stands at the mirror image in the field frame. Sets the world model's pose.
   void note_beam(double x_m, double y_m, double rot_rad, bool right_team);
-  // Walk to the formation position when nothing else is asked for (request order 3).
+  // Walk to the formation position when nothing else is asked for (request order 4).
   void set_formation(bool on) { formation_ = on; }
+  // Play soccer when no steering or --walk asks for something else (request order 3).
+  void set_play(bool on) { play_ = on; }
+  bool playing() const { return play_; }
   // The own team's name and number: the world model tells teammates from opponents by the name,
-  // and its own body parts (the camera sees its feet and arms) by the number.
-  void set_team(std::string_view name, int unum) { world_.set_team(name, unum); }
+  // and its own body parts (the camera sees its feet and arms) by the number; the soccer player
+  // speaks and listens under them.
+  void set_team(std::string_view name, int unum);
+  // The side the server gave the team (the GS's (team left|right)).
+  void set_side(protocol::TeamSide side) { side_ = side; }
+  // The player's formation position in its team's frame (the beam pose of its number).
+  void set_home(double x_m, double y_m, double rot_rad) { player_.set_home({x_m, y_m, rot_rad}); }
+
+  // The soccer player's decision of the last step (meaningful with set_play(true)).
+  const behaviour::SoccerDecision& decision() const { return decision_; }
+  // What to say this cycle (the soccer player's claim), if anything.
+  const std::optional<protocol::SayText>& say() const { return decision_.say; }
 
  private:
   void drain_steering();
-  void update_request();
+  void update_request(const protocol::Perception* perception, protocol::PlayMode mode);
 
   walk::WalkEngine engine_;
   walk::WalkEngine initial_engine_;  // the engine as built: a get-up restarts the walk from it
@@ -105,6 +121,13 @@ class AgentTick {
   bool formation_ = false;
   std::optional<world::Pose2> formation_target_;  // field frame, from the last beam
   behaviour::PoseFollower follower_;
+  bool play_ = false;
+  behaviour::SoccerPlayer player_;
+  behaviour::SoccerDecision decision_;
+  protocol::TeamName team_;
+  int unum_ = 0;
+  protocol::TeamSide side_ = protocol::TeamSide::Left;
+  double game_time_s_ = 0.0;
   planning::FootstepParams footstep_limits_;
   double step_period_s_ = 0.0;
   std::optional<walk::SteeringMessage> fixed_;

@@ -137,6 +137,9 @@ int run(int argc, char** argv) {
                                      "'fall front|back|left|right' falls on purpose (get-up trials)")
     ("steer-bind", po::value<std::string>()->default_value("127.0.0.1"), "address the steering socket binds "
                                                                          "(0.0.0.0: every interface)")
+    ("play", "play soccer (without --walk or a steering datagram): the team's striker dribbles the ball to "
+             "the opponent goal, number 1 keeps goal, the others take positions for the play mode; teammates "
+             "share their claims on the ball over say/hear")
     ("formation", "without --walk or a steering datagram: walk to the formation position (config/agent.yaml's "
                   "start pose of the unum, where the agent beams) and face the ball, from the world model")
     ("log-dir", po::value<std::string>(), "write DIR/agent.csv: a row per cycle (game time, play mode, the estimated "
@@ -251,6 +254,7 @@ int run(int argc, char** argv) {
   }();
 
   tick.set_formation(vm.count("formation") > 0);
+  tick.set_play(vm.count("play") > 0);
   stop.interrupt = &g_stop_signal;
   std::optional<agent::CycleLog> log;
   if (vm.count("log-dir")) log.emplace(fs::path(vm["log-dir"].as<std::string>()));

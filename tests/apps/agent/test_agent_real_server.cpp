@@ -1,6 +1,6 @@
 // strider-agent on the league's server (rcssserver3d-sync), as scripts/start.sh starts a team:
 // a full team of 11 gets every number and beams to its formation (the server fields at most 7
-// robots of one type per team: agent.robot_types gives unums 8-11 types 2 and 4), and an agent
+// robots of one type per team: agent.robot_types gives unums 2-5 types 2 and 4), and an agent
 // the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1; each
 // residual policy that ships in params/policy/ walks 10 m on the default walk without a fall; the
 // RoboViz drawings (--roboviz) arrive every cycle and put the robot where the monitor sees it.

@@ -1,0 +1,144 @@
+#pragma once
+// The soccer player: from the world state, the play mode and what teammates said, what the robot
+// does this cycle, as a walk request (the steering message strider-agent --play feeds the walk)
+// and a claim to say. DESIGN.md's behaviour layer, above the walk.
+//
+// Frames. Decisions are made in the TEAM frame: the field frame turned so that the own team
+// attacks +x (the right team's field frame turned by 180 deg); the opponent goal is at +15 m.
+//
+// Roles, each cycle:
+//   striker    the one player of the team that plays the ball: the lowest claim (team_talk.hpp:
+//              the time it reckons it needs to reach the ball from behind) among its own and the
+//              claims heard within claim_timeout_s; ties go to the lower number. The striker
+//              announces its claim less striker_bonus_s, so that roles do not flap.
+//   goalie     number 1: guards the goal (on the line from the goal's centre to the ball,
+//              goalie_line_m ahead of it); it claims the ball only while the ball is in the own
+//              penalty area, else with goalie_penalty_s added.
+//   supporter  the others: their formation position (the beam pose, "home") moved with the ball
+//              (support_shift of its x, support_shift_y of its y), kept support_min_ball_m from the
+//              ball and out of the own penalty area (the crowding rule), facing the ball.
+// Play modes:
+//   own kick-off, own set plays (kick-in, corner, goal kick, free kicks) and PlayOn: as above, the
+//     striker dribbles the ball towards the opponent goal;
+//   the opponent's kick-off: everybody at home, outside the centre circle;
+//   the opponent's set plays: the striker waits set_play_distance_m from the ball on the own
+//     goal's side, the others keep that distance too;
+//   BeforeKickOff, goals, game over: stand (the agent beams where the rules allow).
+// Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
+// (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m),
+//   approach   walk to approach_m behind the ball along d, facing d; a robot beside or in front
+//              of the ball first walks to a point beside it (go_around_m), so as not to push it
+//              the wrong way;
+//   dribble    once behind it (within align_lateral_m of the line, facing d within
+//              align_heading_rad): walk forward at dribble_vx into the ball, turning onto d and
+//              sidestepping to keep the ball in front of the middle of the feet; back to the
+//              approach when the ball is lost from in front of the feet (hysteresis).
+// Allocation-free; the state kept is the dribble hysteresis, the role and the heard claims.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "strider/behaviour/go_to_pose.hpp"
+#include "strider/behaviour/team_talk.hpp"
+#include "strider/protocol/effector_command.hpp"
+#include "strider/protocol/perception.hpp"
+#include "strider/walk/steering.hpp"
+#include "strider/world/world_model.hpp"
+
+namespace strider::behaviour {
+
+enum class Role : std::uint8_t { Goalie, Striker, Supporter };
+enum class Skill : std::uint8_t { Stand, Position, Approach, Dribble, Guard, Wait };
+const char* role_name(Role r);
+const char* skill_name(Skill s);
+
+struct SoccerParams {
+  // Dribbling (team frame, metres behind the ball's centre along the dribble direction).
+  double approach_m = 0.32;
+  double go_around_m = 0.45;
+  double align_lateral_m = 0.07;
+  double align_heading_rad = 0.3;
+  double keep_lateral_m = 0.15;       // dribbling goes on while within these ...
+  double keep_heading_rad = 0.6;
+  double keep_behind_max_m = 0.6;     // ... and the ball at most this far ahead ...
+  double keep_behind_min_m = 0.02;    // ... and not behind the torso
+  double dribble_vx = 1.0;
+  double dribble_turn_gain_per_s = 1.5;
+  double dribble_side_gain_per_m = 4.0;
+  double block_ahead_m = 2.5;         // a player within this ahead of the ball ...
+  double block_lateral_m = 0.5;       // ... and this close to the ball's path blocks it
+  double pass_by_m = 0.8;             // the aim goes this far beside a blocking player
+  // Team.
+  double claim_timeout_s = 1.0;
+  double striker_bonus_s = 1.0;
+  double cost_speed_m_s = 0.6;        // the claim: walking at this speed ...
+  double cost_turn_rad_s = 1.0;       // ... turning at this rate ...
+  double cost_go_around_s = 2.0;      // ... and this for going round a ball it stands in front of
+  double goalie_penalty_s = 3.0;
+  double goalie_line_m = 0.6;
+  double support_shift = 0.6;
+  double support_shift_y = 0.25;
+  double support_min_ball_m = 1.5;
+  double set_play_distance_m = 2.3;   // FreeKickDistance 2 m, and some
+  double own_area_margin_m = 0.5;     // supporters stay this far outside the own penalty area
+};
+
+// Field-frame <-> team-frame (the right team's field turned by 180 deg).
+world::WorldState to_team_frame(const world::WorldState& s, protocol::TeamSide side);
+world::Pose2 to_field_frame(const world::Pose2& p, protocol::TeamSide side);
+
+struct SoccerInput {
+  const world::WorldState* world = nullptr;  // field frame
+  protocol::PlayMode mode = protocol::PlayMode::Unknown;
+  protocol::TeamSide side = protocol::TeamSide::Left;
+  int unum = 0;
+  double game_time_s = 0.0;
+  bool down = false;                         // fallen or getting up
+};
+
+struct SoccerDecision {
+  walk::SteeringMessage message;             // Walk or Stop
+  Role role = Role::Supporter;
+  Skill skill = Skill::Stand;
+  std::optional<protocol::SayText> say;      // the claim, in this player's say slot
+  world::Pose2 target;                       // field frame: where it is going (drawing)
+  double cost_s = kMaxClaimCost_s;           // its own claim this cycle
+};
+
+class SoccerPlayer {
+ public:
+  explicit SoccerPlayer(const SoccerParams& p = {});
+
+  // The formation position, team frame (config/agent.yaml's start pose of the number).
+  void set_home(const world::Pose2& home_team_frame) { home_ = home_team_frame; }
+  // A message heard this cycle (any team's; claims of the own team count). `now_s`: the
+  // caller's clock, which ages the claims (game time stops in some play modes).
+  void hear(const protocol::HeardMessage& m, std::string_view own_team, double now_s);
+  SoccerDecision step(const SoccerInput& in, double now_s);
+
+ private:
+  struct Claim {
+    double cost_s = kMaxClaimCost_s;
+    double heard_s = -1e9;
+    std::optional<Eigen::Vector2d> ball_m;   // field frame
+  };
+  double claim_cost(const world::WorldState& ts, const Eigen::Vector2d& ball, int unum) const;
+  bool elected(int unum, double own_cost, double now_s) const;
+  Eigen::Vector2d aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
+  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball);
+  SoccerDecision go_to(const world::WorldState& ts, const world::Pose2& target, Skill skill,
+                       const std::optional<Eigen::Vector2d>& ball);
+
+  SoccerParams p_;
+  world::Pose2 home_;
+  std::array<Claim, 11> claims_{};
+  bool striker_ = false;
+  bool dribbling_ = false;
+  PoseFollower follower_;
+  PoseFollower approach_;
+};
+
+}  // namespace strider::behaviour

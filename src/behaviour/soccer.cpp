@@ -1,0 +1,299 @@
+#include "strider/behaviour/soccer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "strider/world/field.hpp"
+
+namespace strider::behaviour {
+
+namespace {
+
+using protocol::PlayMode;
+using protocol::TeamSide;
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+// What the play mode asks of the team.
+enum class Phase : std::uint8_t { Stop, Play, OpponentKickOff, OpponentSetPlay };
+
+// The team a side-specific play mode belongs to (nullopt: neither).
+std::optional<TeamSide> mode_side(PlayMode m) {
+  switch (m) {
+    case PlayMode::KickOffLeft: case PlayMode::KickInLeft: case PlayMode::CornerKickLeft:
+    case PlayMode::GoalKickLeft: case PlayMode::OffsideLeft: case PlayMode::FreeKickLeft:
+    case PlayMode::DirectFreeKickLeft: case PlayMode::PassLeft:
+      return TeamSide::Left;
+    case PlayMode::KickOffRight: case PlayMode::KickInRight: case PlayMode::CornerKickRight:
+    case PlayMode::GoalKickRight: case PlayMode::OffsideRight: case PlayMode::FreeKickRight:
+    case PlayMode::DirectFreeKickRight: case PlayMode::PassRight:
+      return TeamSide::Right;
+    default:
+      return std::nullopt;
+  }
+}
+
+Phase phase_of(PlayMode m, TeamSide own) {
+  switch (m) {
+    case PlayMode::Unknown: case PlayMode::BeforeKickOff: case PlayMode::GameOver:
+    case PlayMode::GoalLeft: case PlayMode::GoalRight:
+      return Phase::Stop;
+    case PlayMode::PlayOn:
+      return Phase::Play;
+    default:
+      break;
+  }
+  const std::optional<TeamSide> side = mode_side(m);
+  if (!side || *side == own) return Phase::Play;
+  return m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight ? Phase::OpponentKickOff : Phase::OpponentSetPlay;
+}
+
+Eigen::Vector2d flip(const Eigen::Vector2d& v, TeamSide side) { return side == TeamSide::Right ? Eigen::Vector2d(-v) : v; }
+
+// Pushes p out to at least r from c (along the line from c; straight back towards the own goal if
+// p is on c).
+Eigen::Vector2d keep_away(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double r) {
+  const Eigen::Vector2d d = p - c;
+  const double n = d.norm();
+  if (n >= r) return p;
+  return c + (n > 1e-6 ? Eigen::Vector2d(d / n) : Eigen::Vector2d(-1.0, 0.0)) * r;
+}
+
+}  // namespace
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::Goalie: return "goalie";
+    case Role::Striker: return "striker";
+    case Role::Supporter: return "supporter";
+  }
+  return "?";
+}
+
+const char* skill_name(Skill s) {
+  switch (s) {
+    case Skill::Stand: return "stand";
+    case Skill::Position: return "position";
+    case Skill::Approach: return "approach";
+    case Skill::Dribble: return "dribble";
+    case Skill::Guard: return "guard";
+    case Skill::Wait: return "wait";
+  }
+  return "?";
+}
+
+world::WorldState to_team_frame(const world::WorldState& s, TeamSide side) {
+  if (side == TeamSide::Left) return s;
+  world::WorldState t = s;  // the covariance of (x, y) is unchanged by a half turn; theta's too
+  t.pose = {-s.pose.x_m, -s.pose.y_m, wrap(s.pose.theta_rad + std::numbers::pi)};
+  t.ball_p_m = -s.ball_p_m;
+  t.ball_v_m_s = -s.ball_v_m_s;
+  for (world::TrackedPlayer& o : t.players) {
+    o.p_m = -o.p_m;
+    o.v_m_s = -o.v_m_s;
+  }
+  return t;
+}
+
+world::Pose2 to_field_frame(const world::Pose2& p, TeamSide side) {
+  if (side == TeamSide::Left) return p;
+  return {-p.x_m, -p.y_m, wrap(p.theta_rad + std::numbers::pi)};
+}
+
+SoccerPlayer::SoccerPlayer(const SoccerParams& p) : p_(p) {
+  GoToPoseParams a;
+  a.near_m = 1.5;
+  a.arrive_m = 0.0;  // never "there": the dribble takes over once aligned
+  a.leave_m = 0.0;
+  approach_ = PoseFollower(a);
+}
+
+void SoccerPlayer::hear(const protocol::HeardMessage& m, std::string_view own_team, double now_s) {
+  if (!m.direction_rad || m.team.view() != own_team) return;  // our own words, or the other team's
+  const std::optional<BallClaim> c = decode_claim(m.message.view());
+  if (!c) return;
+  Claim& k = claims_[static_cast<std::size_t>(c->unum - 1)];
+  k.cost_s = c->cost_s;
+  k.heard_s = now_s;
+  k.ball_m = c->ball_m;
+}
+
+double SoccerPlayer::claim_cost(const world::WorldState& ts, const Eigen::Vector2d& ball, int unum) const {
+  const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
+  const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
+  const Eigen::Vector2d behind = ball - d * p_.approach_m;
+  double cost = (behind - p).norm() / p_.cost_speed_m_s;
+  cost += std::abs(wrap(std::atan2(d.y(), d.x()) - ts.pose.theta_rad)) / p_.cost_turn_rad_s;
+  if ((p - ball).dot(d) > -0.1) cost += p_.cost_go_around_s;  // beside or in front of the ball
+  const bool in_own_area = ball.x() < -world::kFieldLength_m / 2 + world::kPenaltyLength_m &&
+                           std::abs(ball.y()) < world::kPenaltyAreaWidth_m / 2;
+  if (unum == 1 && !in_own_area) cost += p_.goalie_penalty_s;
+  if (striker_) cost -= p_.striker_bonus_s;
+  return std::clamp(cost, 0.0, kMaxClaimCost_s - 0.1);
+}
+
+bool SoccerPlayer::elected(int unum, double own_cost, double now_s) const {
+  for (std::size_t i = 0; i < claims_.size(); ++i) {
+    const int other = static_cast<int>(i) + 1;
+    const Claim& c = claims_[i];
+    if (other == unum || now_s - c.heard_s > p_.claim_timeout_s) continue;
+    // The claims are rounded to 0.1 s: a tie goes to the lower number.
+    const double mine = std::round(own_cost * 10.0) / 10.0;
+    if (c.cost_s < mine || (c.cost_s == mine && other < unum)) return false;
+  }
+  return true;
+}
+
+Eigen::Vector2d SoccerPlayer::aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const {
+  const Eigen::Vector2d goal(world::kFieldLength_m / 2 + 0.3, 0.0);
+  const Eigen::Vector2d d = (goal - ball).normalized();
+  const Eigen::Vector2d n(-d.y(), d.x());
+  const Eigen::Vector2d self(ts.pose.x_m, ts.pose.y_m);
+  // The nearest player in the ball's way.
+  double nearest = p_.block_ahead_m;
+  double side = 0.0;
+  for (const world::TrackedPlayer& o : ts.players) {
+    if (!o.known) continue;
+    const Eigen::Vector2d r = o.p_m - ball;
+    const double along = r.dot(d), across = r.dot(n);
+    if (along <= 0.0 || along >= nearest || std::abs(across) >= p_.block_lateral_m) continue;
+    if ((o.p_m - self).norm() < 0.25) continue;  // the camera's own body, should the model keep one
+    nearest = along;
+    side = across;
+  }
+  if (nearest >= p_.block_ahead_m) return goal;
+  // Beside it, on the side with more room (the side of the line it is not on; towards the
+  // field's middle when it stands on the line).
+  double s = side > 0.0 ? -1.0 : 1.0;
+  if (std::abs(side) < 0.05) s = ball.y() > 0.0 ? -1.0 : 1.0;
+  return ball + d * nearest + n * (side + s * p_.pass_by_m);
+}
+
+SoccerDecision SoccerPlayer::go_to(const world::WorldState& ts, const world::Pose2& target, Skill skill,
+                                   const std::optional<Eigen::Vector2d>& ball) {
+  SoccerDecision out;
+  out.skill = skill;
+  out.target = target;
+  double facing = target.theta_rad;
+  if (ball) facing = std::atan2(ball->y() - ts.pose.y_m, ball->x() - ts.pose.x_m);
+  out.message = follower_.step(ts, target, facing).message;
+  return out;
+}
+
+SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball) {
+  SoccerDecision out;
+  const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
+  const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
+  const Eigen::Vector2d n(-d.y(), d.x());
+  const double heading = std::atan2(d.y(), d.x());
+  const double th = ts.pose.theta_rad;
+  const Eigen::Vector2d rel = p - ball;
+  const double u = rel.dot(d), w = rel.dot(n);  // u < 0: behind the ball
+  const double heading_err = wrap(heading - th);
+  if (dribbling_) {
+    dribbling_ = u < -p_.keep_behind_min_m && u > -p_.keep_behind_max_m && std::abs(w) < p_.keep_lateral_m &&
+                 std::abs(heading_err) < p_.keep_heading_rad;
+  } else {
+    dribbling_ = u < -0.05 && u > -p_.approach_m - 0.12 && std::abs(w) < p_.align_lateral_m &&
+                 std::abs(heading_err) < p_.align_heading_rad;
+  }
+  if (dribbling_) {
+    out.skill = Skill::Dribble;
+    out.target = {ball.x(), ball.y(), heading};
+    // The ball in the robot frame: its sideways offset is what the sidestep removes.
+    const Eigen::Vector2d b = ball - p;
+    const double by = -std::sin(th) * b.x() + std::cos(th) * b.y();
+    out.message.verb = walk::SteeringVerb::Walk;
+    out.message.vx_fraction = p_.dribble_vx * std::clamp(1.0 - std::abs(heading_err) / p_.keep_heading_rad, 0.3, 1.0);
+    out.message.vy_fraction = std::clamp(p_.dribble_side_gain_per_m * by, -0.6, 0.6);
+    out.message.turn_rate_rad_s = std::clamp(p_.dribble_turn_gain_per_s * heading_err, -1.0, 1.0);
+    return out;
+  }
+  out.skill = Skill::Approach;
+  world::Pose2 target{ball.x() - d.x() * p_.approach_m, ball.y() - d.y() * p_.approach_m, heading};
+  if (u > -0.15 && rel.norm() < 3.0) {
+    // Beside or in front of the ball: first to a point beside it, behind its middle.
+    const double s = w >= 0.0 ? 1.0 : -1.0;
+    const Eigen::Vector2d q = ball - d * p_.go_around_m * 0.5 + n * s * p_.go_around_m;
+    target = {q.x(), q.y(), heading};
+  }
+  out.target = target;
+  out.message = approach_.step(ts, target, heading).message;
+  if (out.message.verb == walk::SteeringVerb::Stop && ts.localised) {
+    // On the approach point, but not aligned enough to dribble: creep onto the line.
+    out.message.verb = walk::SteeringVerb::Walk;
+    out.message.turn_rate_rad_s = std::clamp(1.5 * heading_err, -0.8, 0.8);
+  }
+  return out;
+}
+
+SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
+  const world::WorldState ts = to_team_frame(*in.world, in.side);
+  // The ball: our own estimate, else the freshest a teammate has told of.
+  std::optional<Eigen::Vector2d> ball;
+  if (ts.ball_known) ball = ts.ball_p_m;
+  if (!ball) {
+    double newest = -1e9;
+    for (const Claim& c : claims_)
+      if (c.ball_m && now_s - c.heard_s < p_.claim_timeout_s && c.heard_s > newest) {
+        newest = c.heard_s;
+        ball = flip(*c.ball_m, in.side);
+      }
+  }
+  const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value();
+  const double cost = able ? claim_cost(ts, *ball, in.unum) : kMaxClaimCost_s;
+  const Phase phase = phase_of(in.mode, in.side);
+  striker_ = able && phase != Phase::Stop && elected(in.unum, cost, now_s);
+
+  SoccerDecision out;
+  const Eigen::Vector2d own_goal(-world::kFieldLength_m / 2, 0.0);
+  if (phase == Phase::Stop || in.down) {
+    out.skill = Skill::Stand;
+    dribbling_ = false;
+  } else if (striker_ && phase == Phase::Play) {
+    out = dribble(ts, *ball);
+  } else if (striker_ && phase == Phase::OpponentSetPlay) {
+    dribbling_ = false;
+    const Eigen::Vector2d q = ball.value() + (own_goal - *ball).normalized() * p_.set_play_distance_m;
+    out = go_to(ts, {q.x(), q.y(), 0.0}, Skill::Wait, ball);
+  } else if (in.unum == 1) {
+    dribbling_ = false;
+    Eigen::Vector2d q = own_goal + Eigen::Vector2d(p_.goalie_line_m, 0.0);
+    if (ball) q = own_goal + (*ball - own_goal).normalized() * p_.goalie_line_m;
+    q.x() = std::max(q.x(), own_goal.x() + 0.3);
+    q.y() = std::clamp(q.y(), -world::kGoalWidth_m / 2 + 0.15, world::kGoalWidth_m / 2 - 0.15);
+    out = go_to(ts, {q.x(), q.y(), 0.0}, Skill::Guard, ball);
+  } else {
+    dribbling_ = false;
+    Eigen::Vector2d q(home_.x_m, home_.y_m);
+    if (ball && phase != Phase::OpponentKickOff) {
+      q.x() += p_.support_shift * ball->x();
+      q.y() += p_.support_shift_y * ball->y();
+    }
+    const double area_x = own_goal.x() + world::kPenaltyLength_m + p_.own_area_margin_m;
+    q.x() = std::clamp(q.x(), area_x, world::kFieldLength_m / 2 - 1.0);
+    q.y() = std::clamp(q.y(), -world::kFieldWidth_m / 2 + 0.5, world::kFieldWidth_m / 2 - 0.5);
+    if (phase == Phase::OpponentKickOff) {
+      q.x() = std::min(q.x(), -0.3);
+      q = keep_away(q, Eigen::Vector2d::Zero(), world::kCentreCircleRadius_m + 0.3);
+    } else if (ball) {
+      q = keep_away(q, *ball, phase == Phase::OpponentSetPlay ? p_.set_play_distance_m : p_.support_min_ball_m);
+    }
+    out = go_to(ts, {q.x(), q.y(), home_.theta_rad}, Skill::Position, ball);
+  }
+  out.role = striker_ ? Role::Striker : (in.unum == 1 ? Role::Goalie : Role::Supporter);
+  if (out.skill == Skill::Stand) out.message.verb = walk::SteeringVerb::Stop;
+  out.target = to_field_frame(out.target, in.side);
+  out.cost_s = cost;
+  if (is_say_slot(in.game_time_s, in.unum)) {
+    BallClaim c;
+    c.unum = in.unum;
+    c.cost_s = cost;
+    if (ts.ball_known) c.ball_m = in.world->ball_p_m;
+    out.say = encode_claim(c);
+  }
+  return out;
+}
+
+}  // namespace strider::behaviour
