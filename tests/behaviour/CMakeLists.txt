@@ -1,1 +1,1 @@
-strider_add_test(behaviour SOURCES test_go_to_pose.cpp DEPS strider::behaviour)
+strider_add_test(behaviour SOURCES test_go_to_pose.cpp test_team_talk.cpp test_soccer.cpp DEPS strider::behaviour)

@@ -77,5 +77,30 @@ TEST(PoseFollower, FollowingItInAKinematicWalkEndsOnThePose) {
   }
 }
 
+TEST(PoseFollower, ItWalksAroundAPlayerStandingInItsWay) {
+  for (const double offset : {0.0, 0.2, -0.3}) {
+    PoseFollower f;
+    world::WorldState s = at(-8, 0, 0);
+    world::TrackedPlayer& o = s.players[world::player_slot(false, 4)];
+    o.known = true;
+    o.p_m = {-5, offset};
+    const world::Pose2 target{-2, 0, 0.0};
+    double closest = 1e9;
+    bool arrived = false;
+    for (int c = 0; c < 50 * 60 && !arrived; ++c) {
+      const GoToPose g = f.step(s, target, 0.0);
+      arrived = g.arrived;
+      const double th = s.pose.theta_rad;
+      const double vx = 0.5 * g.message.vx_fraction, vy = 0.2 * g.message.vy_fraction;
+      s.pose.x_m += 0.02 * (std::cos(th) * vx - std::sin(th) * vy);
+      s.pose.y_m += 0.02 * (std::sin(th) * vx + std::cos(th) * vy);
+      s.pose.theta_rad += 0.02 * g.message.turn_rate_rad_s;
+      closest = std::min(closest, std::hypot(s.pose.x_m - o.p_m.x(), s.pose.y_m - o.p_m.y()));
+    }
+    EXPECT_TRUE(arrived) << offset;
+    EXPECT_GT(closest, 0.4) << offset;
+  }
+}
+
 }  // namespace
 }  // namespace strider::behaviour

@@ -1,16 +1,20 @@
 // The agent's whole cycle (agent::AgentTick: the behaviour, the motion stage, the walk, the world
 // model, the head) in the embedded world on the wire perception with the server's noise: moved
 // away unknown to it, it finds itself again from the landmarks and walks back to its formation
-// position, facing the ball, as `strider-agent --formation` does on a server.
+// position, facing the ball, as `strider-agent --formation` does on a server; playing
+// (`strider-agent --play`), the lone striker dribbles the ball into the opponent goal from the
+// kick-off and from in front of the ball.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <tuple>
 
 #include "strider/agent/agent_tick.hpp"
 #include "strider/scenario/embedded_world.hpp"
 #include "strider/walk/walk_engine.hpp"
+#include "strider/world/field.hpp"
 #include "strider_test_paths.hpp"
 
 namespace strider {
@@ -67,6 +71,49 @@ TEST(AgentTickInTheEmbeddedWorld, MovedAwayItWalksBackToItsFormationPositionFaci
     EXPECT_LT(o.distance_m, 0.3) << "moved to " << x << ", " << y;
     EXPECT_LT(o.facing_error_rad, 0.3) << "moved to " << x << ", " << y;
     EXPECT_GT(o.torso_z_m, 0.25) << "moved to " << x << ", " << y;  // standing
+  }
+}
+
+struct Dribbled {
+  std::optional<double> goal_s;  // when the ball crossed the goal line between the posts
+  double ball_x_m = 0.0;          // where the ball ended (or crossed)
+  double lowest_torso_m = 1.0;
+};
+
+// Player 9 of the left team alone with the ball, playing from (x, y, yaw) in PlayOn.
+Dribbled play(double x, double y, double yaw, double bx, double by, double limit_s) {
+  const robot::RobotModel model = robot::load_robot_model(source("config/robots/nao.yaml"), 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(source("params"));
+  scenario::EmbeddedWorld world(model, 11, true, scenario::PerceptionPath::Wire);
+  world.place(x, y, yaw);
+  world.world().set_ball(Eigen::Vector3d(bx, by, 0.042));
+  world.set_play_mode(protocol::PlayMode::PlayOn);
+  agent::AgentTick tick(model, config, policy::ResidualPolicy(), std::nullopt, nullptr, source("params"));
+  tick.set_team("Strider", 9);
+  tick.note_beam(x, y, yaw, false);
+  tick.set_home(-2.5, -3.0, 0.0);
+  tick.set_play(true);
+  Dribbled d;
+  for (int c = 0; c < static_cast<int>(std::lround(limit_s / kCycle_s)); ++c) {
+    world.step(tick.step(world.perception(), protocol::PlayMode::PlayOn));
+    const scenario::GroundTruth& g = world.truth();
+    d.lowest_torso_m = std::min(d.lowest_torso_m, g.world_p_torso_m.z());
+    d.ball_x_m = g.world_p_ball_m.x();
+    if (g.world_p_ball_m.x() > world::kFieldLength_m / 2 && std::abs(g.world_p_ball_m.y()) < world::kGoalWidth_m / 2) {
+      d.goal_s = c * kCycle_s;
+      break;
+    }
+  }
+  return d;
+}
+
+TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGoal) {
+  // From behind the ball, and from in front of it (facing the own goal, the ball between).
+  for (const auto& [x, y, yaw, bx, by] : {std::tuple{5.0, 0.0, 0.0, 5.45, 0.0}, std::tuple{12.0, 1.0, 3.0, 10.0, 0.0}}) {
+    const Dribbled d = play(x, y, yaw, bx, by, 60.0);
+    ASSERT_TRUE(d.goal_s) << "from " << x << ", " << y << ": the ball ended at x " << d.ball_x_m;
+    EXPECT_LT(*d.goal_s, 50.0) << "from " << x << ", " << y;
+    EXPECT_GT(d.lowest_torso_m, 0.25) << "from " << x << ", " << y;  // it did not fall
   }
 }
 
