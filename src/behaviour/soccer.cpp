@@ -16,7 +16,7 @@ using protocol::TeamSide;
 double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // What the play mode asks of the team.
-enum class Phase : std::uint8_t { Stop, Play, OpponentKickOff, OpponentSetPlay };
+enum class Phase : std::uint8_t { Stop, Play, OwnSetPlay, OpponentKickOff, OpponentSetPlay };
 
 // The team a side-specific play mode belongs to (nullopt: neither).
 std::optional<TeamSide> mode_side(PlayMode m) {
@@ -45,7 +45,8 @@ Phase phase_of(PlayMode m, TeamSide own) {
       break;
   }
   const std::optional<TeamSide> side = mode_side(m);
-  if (!side || *side == own) return Phase::Play;
+  if (!side) return Phase::Play;
+  if (*side == own) return m == PlayMode::PassLeft || m == PlayMode::PassRight ? Phase::Play : Phase::OwnSetPlay;
   return m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight ? Phase::OpponentKickOff : Phase::OpponentSetPlay;
 }
 
@@ -181,7 +182,7 @@ SoccerDecision SoccerPlayer::go_to(const world::WorldState& ts, const world::Pos
   return out;
 }
 
-SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball) {
+SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx) {
   SoccerDecision out;
   const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
   const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
@@ -205,7 +206,7 @@ SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::V
     const Eigen::Vector2d b = ball - p;
     const double by = -std::sin(th) * b.x() + std::cos(th) * b.y();
     out.message.verb = walk::SteeringVerb::Walk;
-    out.message.vx_fraction = p_.dribble_vx * std::clamp(1.0 - std::abs(heading_err) / p_.keep_heading_rad, 0.3, 1.0);
+    out.message.vx_fraction = vx * std::clamp(1.0 - std::abs(heading_err) / p_.keep_heading_rad, 0.3, 1.0);
     out.message.vy_fraction = std::clamp(p_.dribble_side_gain_per_m * by, -0.6, 0.6);
     out.message.turn_rate_rad_s = std::clamp(p_.dribble_turn_gain_per_s * heading_err, -1.0, 1.0);
     return out;
@@ -241,18 +242,28 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
         ball = flip(*c.ball_m, in.side);
       }
   }
-  const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value();
-  const double cost = able ? claim_cost(ts, *ball, in.unum) : kMaxClaimCost_s;
   const Phase phase = phase_of(in.mode, in.side);
+  // The taker of the own set play: the mode has turned (its touch made it PlayOn).
+  if (taking_set_play_ && phase != Phase::OwnSetPlay) barred_until_s_ = phase == Phase::Play ? now_s + p_.taker_bar_s : -1e9;
+  if (phase == Phase::Stop || phase == Phase::OwnSetPlay) barred_until_s_ = std::min(barred_until_s_, now_s);
+  const bool barred = now_s < barred_until_s_;
+  const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value() && !barred;
+  const double cost = able ? claim_cost(ts, *ball, in.unum) : kMaxClaimCost_s;
   striker_ = able && phase != Phase::Stop && elected(in.unum, cost, now_s);
+  taking_set_play_ = striker_ && phase == Phase::OwnSetPlay;
 
   SoccerDecision out;
   const Eigen::Vector2d own_goal(-world::kFieldLength_m / 2, 0.0);
   if (phase == Phase::Stop || in.down) {
     out.skill = Skill::Stand;
     dribbling_ = false;
-  } else if (striker_ && phase == Phase::Play) {
-    out = dribble(ts, *ball);
+  } else if (striker_ && (phase == Phase::Play || phase == Phase::OwnSetPlay)) {
+    out = dribble(ts, *ball, phase == Phase::Play ? p_.dribble_vx : p_.set_play_vx);
+  } else if (barred && ball) {
+    // The set play's taker: away from the ball, behind it, while a teammate plays it on.
+    dribbling_ = false;
+    const Eigen::Vector2d q = *ball + (own_goal - *ball).normalized() * p_.taker_back_m;
+    out = go_to(ts, {q.x(), q.y(), 0.0}, Skill::Wait, ball);
   } else if (striker_ && phase == Phase::OpponentSetPlay) {
     dribbling_ = false;
     const Eigen::Vector2d q = ball.value() + (own_goal - *ball).normalized() * p_.set_play_distance_m;

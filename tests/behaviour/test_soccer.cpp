@@ -166,6 +166,32 @@ TEST(SoccerPlayer, AtTheOpponentsKickOffEverybodyWaitsOutsideTheCentreCircle) {
   EXPECT_EQ(q.step(input(s, PlayMode::KickOffLeft, 11), 0.0).role, Role::Striker);
 }
 
+TEST(SoccerPlayer, TheTakerOfAnOwnSetPlayTapsTheBallThenLeavesItToATeammate) {
+  SoccerPlayer p;
+  const world::WorldState s = with_ball(at(-0.3, 0, 0), 0, 0);  // behind the ball, facing the goal
+  const SoccerDecision tap = p.step(input(s, PlayMode::KickOffLeft, 11), 0.0);
+  EXPECT_EQ(tap.role, Role::Striker);
+  EXPECT_EQ(tap.skill, Skill::Dribble);
+  EXPECT_GT(tap.message.vx_fraction, 0.0);
+  EXPECT_LE(tap.message.vx_fraction, SoccerParams{}.set_play_vx + 1e-12);
+  // Its touch turned the mode to PlayOn: it claims nothing and stands back while the bar lasts.
+  const world::WorldState after = with_ball(at(-0.3, 0, 0), 0.5, 0);
+  for (const double t : {0.02, 2.0, 4.9}) {
+    const SoccerDecision d = p.step(input(after, PlayMode::PlayOn, 11), t);
+    EXPECT_NE(d.role, Role::Striker) << t;
+    EXPECT_EQ(d.skill, Skill::Wait) << t;
+    EXPECT_EQ(d.cost_s, kMaxClaimCost_s) << t;
+    EXPECT_LT(d.target.x_m, 0.5) << t;
+  }
+  EXPECT_EQ(p.step(input(after, PlayMode::PlayOn, 11), 5.1).role, Role::Striker);
+  // A player that was not the taker is not barred.
+  SoccerPlayer q;
+  q.hear(heard("Strider", "S11c1"), "Strider", 0.0);
+  const world::WorldState near = with_ball(at(-1.2, 1.0, 0), 0, 0);
+  EXPECT_NE(q.step(input(near, PlayMode::KickOffLeft, 10), 0.0).role, Role::Striker);
+  EXPECT_EQ(q.step(input(with_ball(near, 0.5, 0), PlayMode::PlayOn, 10), 1.5).role, Role::Striker);
+}
+
 TEST(SoccerPlayer, AtTheOpponentsSetPlayTheStrikerWaitsGoalSideOfTheBall) {
   SoccerPlayer p;
   const world::WorldState s = with_ball(at(2, 1, 0), 4, 2);

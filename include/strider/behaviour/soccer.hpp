@@ -24,6 +24,12 @@
 //   the opponent's set plays: the striker waits set_play_distance_m from the ball on the own
 //     goal's side, the others keep that distance too;
 //   BeforeKickOff, goals, game over: stand (the agent beams where the rules allow).
+// Set plays and the second touch: the server gives the opponents a free kick when the player who
+// took a kick-off or set play touches the ball again (more than 0.1 s after the first touch)
+// before anybody else has (SoccerRuleAspect::CheckFreeKickTakerFoul). So in the own set plays the
+// striker only taps the ball (it walks into it at set_play_vx), and the taker (the striker when
+// the mode turned from the own set play to PlayOn) steps back and claims nothing for taker_bar_s:
+// a teammate plays the ball on. The kick-off formation puts a second player near the ball.
 // Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
 // (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m),
 //   approach   walk to approach_m behind the ball along d, facing d; a robot beside or in front
@@ -84,6 +90,9 @@ struct SoccerParams {
   double support_min_ball_m = 1.5;
   double set_play_distance_m = 2.3;   // FreeKickDistance 2 m, and some
   double own_area_margin_m = 0.5;     // supporters stay this far outside the own penalty area
+  double set_play_vx = 0.4;           // the tap that takes a set play
+  double taker_bar_s = 5.0;           // the set play's taker leaves the ball to others this long
+  double taker_back_m = 0.7;          // ... standing this far behind it
 };
 
 // Field-frame <-> team-frame (the right team's field turned by 180 deg).
@@ -128,7 +137,7 @@ class SoccerPlayer {
   double claim_cost(const world::WorldState& ts, const Eigen::Vector2d& ball, int unum) const;
   bool elected(int unum, double own_cost, double now_s) const;
   Eigen::Vector2d aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
-  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball);
+  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx);
   SoccerDecision go_to(const world::WorldState& ts, const world::Pose2& target, Skill skill,
                        const std::optional<Eigen::Vector2d>& ball);
 
@@ -137,6 +146,8 @@ class SoccerPlayer {
   std::array<Claim, 11> claims_{};
   bool striker_ = false;
   bool dribbling_ = false;
+  bool taking_set_play_ = false;     // the striker in the own set play, last cycle
+  double barred_until_s_ = -1e9;     // the set play's taker until then
   PoseFollower follower_;
   PoseFollower approach_;
 };
