@@ -17,7 +17,7 @@ CycleLog::CycleLog(const std::filesystem::path& dir) : file_(dir / "agent.csv"),
   std::fprintf(f_,
                "game_time_s,sim_time_s,play_mode,localised,x_m,y_m,theta_rad,position_sd_m,heading_sd_rad,landmarks_seen,"
                "landmarks_used,refixes,ball_known,ball_x_m,ball_y_m,ball_vx_m_s,ball_vy_m_s,ball_age_s,motion,lying,tilt_rad,up_x,up_y,"
-               "walk_state,head_yaw_rad,head_pitch_rad,head_tracking,players_known,players\n");
+               "walk_state,head_yaw_rad,head_pitch_rad,head_tracking,role,skill,claim_s,players_known,players\n");
 }
 
 CycleLog::~CycleLog() {
@@ -29,7 +29,7 @@ void CycleLog::write(const protocol::Perception& p, protocol::PlayMode mode, con
   const motion::MotionTelemetry& m = tick.motion().telemetry();
   const motion::HeadTarget& h = tick.head();
   const Eigen::Vector3d up = tick.motion().detector().up().normalized();  // "up" in the torso frame
-  std::fprintf(f_, "%.3f,%.3f,%.*s,%d,%.4f,%.4f,%.5f,%.4f,%.5f,%d,%d,%llu,%d,%.4f,%.4f,%.4f,%.4f,%.2f,%.*s,%.*s,%.4f,%.3f,%.3f,%.*s,%.4f,%.4f,%d,%d,",
+  std::fprintf(f_, "%.3f,%.3f,%.*s,%d,%.4f,%.4f,%.5f,%.4f,%.5f,%d,%d,%llu,%d,%.4f,%.4f,%.4f,%.4f,%.2f,%.*s,%.*s,%.4f,%.3f,%.3f,%.*s,%.4f,%.4f,%d,%s,%s,%.1f,%d,",
                p.game.game_time_s, p.sim_time_s, static_cast<int>(protocol::kPlayModeNames[static_cast<std::size_t>(mode)].size()),
                protocol::kPlayModeNames[static_cast<std::size_t>(mode)].data(), w.localised ? 1 : 0, w.pose.x_m, w.pose.y_m,
                w.pose.theta_rad, w.position_sd_m(), w.heading_sd_rad(), w.landmarks_seen, w.landmarks_used,
@@ -40,7 +40,8 @@ void CycleLog::write(const protocol::Perception& p, protocol::PlayMode mode, con
                up.y(),
                static_cast<int>(walk::state_name(tick.engine().telemetry().phase.state).size()),
                walk::state_name(tick.engine().telemetry().phase.state).data(), h.yaw_rad, h.pitch_rad, h.tracking ? 1 : 0,
-               w.players_known);
+               tick.playing() ? behaviour::role_name(tick.decision().role) : "-",
+               tick.playing() ? behaviour::skill_name(tick.decision().skill) : "-", tick.decision().cost_s, w.players_known);
   // The known players, space-separated: t (teammate) or o (opponent), the number, x, y, age.
   bool first = true;
   for (std::size_t i = 0; i < world::kTrackedPlayers; ++i) {

@@ -105,6 +105,7 @@ world::Pose2 to_field_frame(const world::Pose2& p, TeamSide side) {
 SoccerPlayer::SoccerPlayer(const SoccerParams& p) : p_(p) {
   GoToPoseParams a;
   a.near_m = 1.5;
+  a.forward_gain_per_m = p_.approach_gain_per_m;
   a.arrive_m = 0.0;  // never "there": the dribble takes over once aligned
   a.leave_m = 0.0;
   approach_ = PoseFollower(a);
@@ -192,11 +193,16 @@ SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::V
   const Eigen::Vector2d rel = p - ball;
   const double u = rel.dot(d), w = rel.dot(n);  // u < 0: behind the ball
   const double heading_err = wrap(heading - th);
+  out.along_m = u;
+  out.across_m = w;
+  out.heading_error_rad = heading_err;
+  // Further behind the ball, more of a sideways offset is still made good on the way.
+  const double slack = p_.lateral_slack_per_m * std::max(0.0, -u);
   if (dribbling_) {
-    dribbling_ = u < -p_.keep_behind_min_m && u > -p_.keep_behind_max_m && std::abs(w) < p_.keep_lateral_m &&
+    dribbling_ = u < -p_.keep_behind_min_m && u > -p_.keep_behind_max_m && std::abs(w) < p_.keep_lateral_m + slack &&
                  std::abs(heading_err) < p_.keep_heading_rad;
   } else {
-    dribbling_ = u < -0.05 && u > -p_.approach_m - 0.12 && std::abs(w) < p_.align_lateral_m &&
+    dribbling_ = u < -0.05 && u > -p_.keep_behind_max_m + 0.1 && std::abs(w) < p_.align_lateral_m + slack &&
                  std::abs(heading_err) < p_.align_heading_rad;
   }
   if (dribbling_) {

@@ -9,7 +9,8 @@ namespace strider::motion {
 HeadTarget head_target(const world::WorldState& s, double time_s, const HeadParams& p) {
   HeadTarget t;
   const double phase = std::fmod(std::max(0.0, time_s), p.scan_every_s);
-  const bool sweep_now = phase < p.scan_period_s;
+  const bool near = s.ball_known && (s.ball_p_m - Eigen::Vector2d(s.pose.x_m, s.pose.y_m)).norm() < p.near_ball_m;
+  const bool sweep_now = phase < p.scan_period_s && !near;
   const bool sure = s.localised && s.position_sd_m() < p.unsure_sd_m;
   if (s.ball_known && sure && !sweep_now) {
     const Eigen::Vector2d d = s.ball_p_m - Eigen::Vector2d(s.pose.x_m, s.pose.y_m);

@@ -67,13 +67,16 @@ struct SoccerParams {
   double go_around_m = 0.45;
   double align_lateral_m = 0.07;
   double align_heading_rad = 0.3;
-  double keep_lateral_m = 0.15;       // dribbling goes on while within these ...
+  double keep_lateral_m = 0.22;       // dribbling goes on while within these ...
   double keep_heading_rad = 0.6;
-  double keep_behind_max_m = 0.6;     // ... and the ball at most this far ahead ...
+  double keep_behind_max_m = 1.5;     // ... and the ball at most this far ahead ...
   double keep_behind_min_m = 0.02;    // ... and not behind the torso
-  double dribble_vx = 1.0;
+  double lateral_slack_per_m = 0.1;   // the lateral tolerances grow by this per metre behind the ball
+  double approach_gain_per_m = 2.5;   // the approach's forward speed (VX) per metre to go, near the ball
+  double dribble_vx = 0.8;
   double dribble_turn_gain_per_s = 1.5;
-  double dribble_side_gain_per_m = 4.0;
+  double dribble_side_gain_per_m = 2.0;
+  double line_lookahead_m = 1e6;     // dribbling steers back onto the ball's line over this distance
   double block_ahead_m = 2.5;         // a player within this ahead of the ball ...
   double block_lateral_m = 0.5;       // ... and this close to the ball's path blocks it
   double pass_by_m = 0.8;             // the aim goes this far beside a blocking player
@@ -115,6 +118,9 @@ struct SoccerDecision {
   std::optional<protocol::SayText> say;      // the claim, in this player's say slot
   world::Pose2 target;                       // field frame: where it is going (drawing)
   double cost_s = kMaxClaimCost_s;           // its own claim this cycle
+  // Approach and dribble: the robot relative to the ball along the dribble direction (negative:
+  // behind it), across it (positive: to its left), and its heading error.
+  double along_m = 0.0, across_m = 0.0, heading_error_rad = 0.0;
 };
 
 class SoccerPlayer {

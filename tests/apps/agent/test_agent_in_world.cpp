@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <optional>
 #include <tuple>
@@ -107,14 +108,24 @@ Dribbled play(double x, double y, double yaw, double bx, double by, double limit
   return d;
 }
 
-TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGoal) {
-  // From behind the ball, and from in front of it (facing the own goal, the ball between).
-  for (const auto& [x, y, yaw, bx, by] : {std::tuple{5.0, 0.0, 0.0, 5.45, 0.0}, std::tuple{12.0, 1.0, 3.0, 10.0, 0.0}}) {
-    const Dribbled d = play(x, y, yaw, bx, by, 60.0);
-    ASSERT_TRUE(d.goal_s) << "from " << x << ", " << y << ": the ball ended at x " << d.ball_x_m;
-    EXPECT_LT(*d.goal_s, 50.0) << "from " << x << ", " << y;
+TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGoalFromAnywhere) {
+  // Behind the ball, beside it, in front of it (facing the own goal, the ball between), near the
+  // side line; the goal is 9 to 15 m away.
+  double sum_s = 0.0;
+  int goals = 0;
+  for (const auto& [x, y, yaw, bx, by] : {std::tuple{0.0, 0.0, 0.0, 0.45, 0.0}, std::tuple{2.0, 3.0, -1.0, 3.0, 1.0},
+                                          std::tuple{4.0, -2.0, 0.5, 3.0, -3.0}, std::tuple{6.0, 0.0, 3.0, 4.0, 0.5},
+                                          std::tuple{1.0, 5.0, 0.0, 2.0, 4.0}, std::tuple{3.0, -1.0, 1.5, 3.5, -1.5}}) {
+    const Dribbled d = play(x, y, yaw, bx, by, 90.0);
+    EXPECT_TRUE(d.goal_s) << "from " << x << ", " << y << ": the ball ended at x " << d.ball_x_m;
     EXPECT_GT(d.lowest_torso_m, 0.25) << "from " << x << ", " << y;  // it did not fall
+    if (d.goal_s) {
+      sum_s += *d.goal_s;
+      ++goals;
+    }
   }
+  std::printf("%d goals of 6, %.1f s on average\n", goals, goals > 0 ? sum_s / goals : 0.0);
+  if (goals > 0) EXPECT_LT(sum_s / goals, 55.0);
 }
 
 }  // namespace
