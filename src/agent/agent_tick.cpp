@@ -76,6 +76,7 @@ void AgentTick::update_request(const protocol::Perception* perception, PlayMode 
     in.down = motion_.telemetry().kind != motion::MotionKind::Walk;
     decision_ = player_.step(in, time_s_);
     m = decision_.message;
+    if (decision_.dive) motion_.request_fall(static_cast<motion::FallDirection>(static_cast<int>(*decision_.dive)));
   }
   if (!m && formation_ && formation_target_) {
     const behaviour::GoToPose g = follower_.step(world_.state(), *formation_target_);

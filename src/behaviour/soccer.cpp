@@ -80,6 +80,7 @@ const char* skill_name(Skill s) {
     case Skill::Dribble: return "dribble";
     case Skill::Guard: return "guard";
     case Skill::Wait: return "wait";
+    case Skill::Dive: return "dive";
   }
   return "?";
 }
@@ -183,6 +184,21 @@ SoccerDecision SoccerPlayer::go_to(const world::WorldState& ts, const world::Pos
   return out;
 }
 
+std::optional<walk::FallSide> SoccerPlayer::dive(const world::WorldState& ts) const {
+  if (!ts.ball_known) return std::nullopt;
+  const Eigen::Vector2d b = ts.ball_p_m, v = ts.ball_v_m_s;
+  const Eigen::Vector2d g(ts.pose.x_m, ts.pose.y_m);
+  if (v.x() > -p_.dive_min_speed_m_s || b.x() <= g.x()) return std::nullopt;
+  const double t = (g.x() - b.x()) / v.x();  // to the goalie's line (rolling friction aside: sooner is safe)
+  if (t > p_.dive_horizon_s) return std::nullopt;
+  const double y = b.y() + v.y() * t;
+  if (std::abs(y) > world::kGoalWidth_m / 2 + 0.3) return std::nullopt;  // wide of the goal
+  // Where it passes, in the goalie's frame: to its left (+) or right.
+  const double side = std::cos(ts.pose.theta_rad) * (y - g.y());  // the crossing point, across the goalie
+  if (std::abs(side) < p_.block_m || std::abs(side) > p_.dive_reach_m) return std::nullopt;
+  return side > 0.0 ? walk::FallSide::Left : walk::FallSide::Right;
+}
+
 SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx) {
   SoccerDecision out;
   const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
@@ -263,10 +279,22 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
   if (phase == Phase::Stop || in.down) {
     out.skill = Skill::Stand;
     dribbling_ = false;
+  } else if (in.unum == 1 && phase == Phase::Play && (out.dive = dive(ts))) {
+    dribbling_ = false;
+    out.skill = Skill::Dive;
+    out.target = ts.pose;
   } else if (striker_ && (phase == Phase::Play || phase == Phase::OwnSetPlay)) {
     out = dribble(ts, *ball, phase == Phase::Play ? p_.dribble_vx : p_.set_play_vx);
+  } else if (barred && now_s < barred_until_s_ - p_.taker_bar_s + p_.taker_retreat_s) {
+    // The set play's taker, just after its tap: straight back, so that the step in progress is
+    // the last to touch the ball.
+    dribbling_ = false;
+    out.skill = Skill::Wait;
+    out.target = ts.pose;
+    out.message.verb = walk::SteeringVerb::Walk;
+    out.message.vx_fraction = -p_.taker_retreat_vx;
   } else if (barred && ball) {
-    // The set play's taker: away from the ball, behind it, while a teammate plays it on.
+    // ... then away from the ball, behind it, while a teammate plays it on.
     dribbling_ = false;
     const Eigen::Vector2d q = *ball + (own_goal - *ball).normalized() * p_.taker_back_m;
     out = go_to(ts, {q.x(), q.y(), 0.0}, Skill::Wait, ball);

@@ -136,6 +136,32 @@ TEST(SoccerPlayer, TheGoalieStandsBetweenTheBallAndTheGoalCentre) {
   }
 }
 
+TEST(SoccerPlayer, TheGoalieDivesForAShotItCannotBlockStanding) {
+  const auto shot = [](double vx, double vy, TeamSide side = TeamSide::Left) {
+    SoccerPlayer p;
+    p.hear(heard("Strider", "S9c5"), "Strider", 0.0);
+    const double s = side == TeamSide::Left ? 1.0 : -1.0;  // the right team's field is turned round
+    world::WorldState w = with_ball(at(-14.4 * s, 0, side == TeamSide::Left ? 0.0 : std::numbers::pi), -12 * s, 0);
+    w.ball_v_m_s = Eigen::Vector2d(vx, vy) * s;
+    return p.step(input(w, PlayMode::PlayOn, 1, side), 0.0);
+  };
+  // 0.8 s to the goalie's line, passing 0.72 m to its left: it dives left.
+  SoccerDecision d = shot(-3.0, 0.9);
+  EXPECT_EQ(d.skill, Skill::Dive);
+  ASSERT_TRUE(d.dive);
+  EXPECT_EQ(*d.dive, walk::FallSide::Left);
+  d = shot(-3.0, -0.9);
+  ASSERT_TRUE(d.dive);
+  EXPECT_EQ(*d.dive, walk::FallSide::Right);
+  d = shot(-3.0, 0.9, TeamSide::Right);  // the same shot at the right team's goal
+  ASSERT_TRUE(d.dive);
+  EXPECT_EQ(*d.dive, walk::FallSide::Left);
+  EXPECT_FALSE(shot(-3.0, 0.1).dive);   // at it: it blocks, standing
+  EXPECT_FALSE(shot(-3.0, 3.0).dive);   // wide of the goal
+  EXPECT_FALSE(shot(-0.5, 0.2).dive);   // slow: it walks there
+  EXPECT_FALSE(shot(1.0, 0.5).dive);    // going away
+}
+
 TEST(SoccerPlayer, SupportersKeepOutOfTheOwnPenaltyAreaAndAwayFromTheBall) {
   for (const auto& [bx, by] : {std::pair{-14.0, 0.0}, std::pair{-12.0, 2.0}, std::pair{5.0, -3.0}}) {
     for (const PlayMode m : {PlayMode::PlayOn, PlayMode::FreeKickRight, PlayMode::KickInRight}) {

@@ -13,7 +13,11 @@
 //              announces its claim less striker_bonus_s, so that roles do not flap.
 //   goalie     number 1: guards the goal (on the line from the goal's centre to the ball,
 //              goalie_line_m ahead of it); it claims the ball only while the ball is in the own
-//              penalty area, else with goalie_penalty_s added.
+//              penalty area, else with goalie_penalty_s added. A shot (the ball coming at the
+//              goal faster than dive_min_speed_m_s, reaching the goalie's line within
+//              dive_horizon_s, between the posts and some) that passes it more than block_m to
+//              a side but within dive_reach_m makes it dive that way (a deliberate fall, then
+//              the get-up); nearer, it blocks (stands in the ball's way).
 //   supporter  the others: their formation position (the beam pose, "home") moved with the ball
 //              (support_shift of its x, support_shift_y of its y), kept support_min_ball_m from the
 //              ball and out of the own penalty area (the crowding rule), facing the ball.
@@ -28,8 +32,8 @@
 // took a kick-off or set play touches the ball again (more than 0.1 s after the first touch)
 // before anybody else has (SoccerRuleAspect::CheckFreeKickTakerFoul). So in the own set plays the
 // striker only taps the ball (it walks into it at set_play_vx), and the taker (the striker when
-// the mode turned from the own set play to PlayOn) steps back and claims nothing for taker_bar_s:
-// a teammate plays the ball on. The kick-off formation puts a second player near the ball.
+// the mode turned from the own set play to PlayOn) walks straight back (taker_retreat_s) and
+// claims nothing for taker_bar_s: a teammate plays the ball on. The kick-off formation puts a second player near the ball.
 // Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
 // (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m),
 //   approach   walk to approach_m behind the ball along d, facing d; a robot beside or in front
@@ -57,7 +61,7 @@
 namespace strider::behaviour {
 
 enum class Role : std::uint8_t { Goalie, Striker, Supporter };
-enum class Skill : std::uint8_t { Stand, Position, Approach, Dribble, Guard, Wait };
+enum class Skill : std::uint8_t { Stand, Position, Approach, Dribble, Guard, Wait, Dive };
 const char* role_name(Role r);
 const char* skill_name(Skill s);
 
@@ -93,9 +97,15 @@ struct SoccerParams {
   double support_min_ball_m = 1.5;
   double set_play_distance_m = 2.3;   // FreeKickDistance 2 m, and some
   double own_area_margin_m = 0.5;     // supporters stay this far outside the own penalty area
+  double dive_min_speed_m_s = 0.8;    // the goalie's dive: a ball this fast towards the goal ...
+  double dive_horizon_s = 1.2;        // ... at the goalie's line within this ...
+  double block_m = 0.2;               // ... passing it further than this to a side ...
+  double dive_reach_m = 1.0;          // ... and no further than this
   double set_play_vx = 0.4;           // the tap that takes a set play
   double taker_bar_s = 5.0;           // the set play's taker leaves the ball to others this long
-  double taker_back_m = 0.7;          // ... standing this far behind it
+  double taker_back_m = 0.7;          // ... standing this far behind it ...
+  double taker_retreat_s = 1.0;       // ... after walking straight back this long ...
+  double taker_retreat_vx = 0.6;      // ... at this VX
 };
 
 // Field-frame <-> team-frame (the right team's field turned by 180 deg).
@@ -115,6 +125,7 @@ struct SoccerDecision {
   walk::SteeringMessage message;             // Walk or Stop
   Role role = Role::Supporter;
   Skill skill = Skill::Stand;
+  std::optional<walk::FallSide> dive;        // the goalie dives this way (left / right of the robot)
   std::optional<protocol::SayText> say;      // the claim, in this player's say slot
   world::Pose2 target;                       // field frame: where it is going (drawing)
   double cost_s = kMaxClaimCost_s;           // its own claim this cycle
@@ -143,6 +154,8 @@ class SoccerPlayer {
   double claim_cost(const world::WorldState& ts, const Eigen::Vector2d& ball, int unum) const;
   bool elected(int unum, double own_cost, double now_s) const;
   Eigen::Vector2d aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
+  // The goalie's dive, if the ball is a shot it can reach only so.
+  std::optional<walk::FallSide> dive(const world::WorldState& ts) const;
   SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx);
   SoccerDecision go_to(const world::WorldState& ts, const world::Pose2& target, Skill skill,
                        const std::optional<Eigen::Vector2d>& ball);
