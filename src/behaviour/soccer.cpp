@@ -129,11 +129,16 @@ double SoccerPlayer::claim_cost(const world::WorldState& ts, const Eigen::Vector
   double cost = (behind - p).norm() / p_.cost_speed_m_s;
   cost += std::abs(wrap(std::atan2(d.y(), d.x()) - ts.pose.theta_rad)) / p_.cost_turn_rad_s;
   if ((p - ball).dot(d) > -0.1) cost += p_.cost_go_around_s;  // beside or in front of the ball
-  const bool in_own_area = ball.x() < -world::kFieldLength_m / 2 + world::kPenaltyLength_m &&
-                           std::abs(ball.y()) < world::kPenaltyAreaWidth_m / 2;
-  if (unum == 1 && !in_own_area) cost += p_.goalie_penalty_s;
+  if (unum == 1 && !goalie_may_play(ts, ball)) cost += p_.goalie_penalty_s;
   if (striker_) cost -= p_.striker_bonus_s;
   return std::clamp(cost, 0.0, kMaxClaimCost_s - 0.1);
+}
+
+bool SoccerPlayer::goalie_may_play(const world::WorldState& ts, const Eigen::Vector2d& ball) const {
+  const bool in_own_area = ball.x() < -world::kFieldLength_m / 2 + world::kPenaltyLength_m &&
+                           std::abs(ball.y()) < world::kPenaltyAreaWidth_m / 2;
+  return in_own_area && (ball - Eigen::Vector2d(ts.pose.x_m, ts.pose.y_m)).norm() < p_.goalie_reach_m &&
+         ts.ball_v_m_s.norm() < p_.dive_min_speed_m_s;
 }
 
 bool SoccerPlayer::elected(int unum, double own_cost, double now_s) const {
@@ -271,7 +276,9 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
   const bool barred = now_s < barred_until_s_;
   const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value() && !barred;
   const double cost = able ? claim_cost(ts, *ball, in.unum) : kMaxClaimCost_s;
-  striker_ = able && phase != Phase::Stop && elected(in.unum, cost, now_s);
+  // The goalie plays only a slow ball in its area, near it: it leaves its goal for nothing else.
+  striker_ = able && phase != Phase::Stop && elected(in.unum, cost, now_s) &&
+             (in.unum != 1 || goalie_may_play(ts, *ball));
   taking_set_play_ = striker_ && phase == Phase::OwnSetPlay;
 
   SoccerDecision out;

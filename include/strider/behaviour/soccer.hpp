@@ -12,8 +12,9 @@
 //              claims heard within claim_timeout_s; ties go to the lower number. The striker
 //              announces its claim less striker_bonus_s, so that roles do not flap.
 //   goalie     number 1: guards the goal (on the line from the goal's centre to the ball,
-//              goalie_line_m ahead of it); it claims the ball only while the ball is in the own
-//              penalty area, else with goalie_penalty_s added. A shot (the ball coming at the
+//              goalie_line_m ahead of it); it plays the ball only while the ball lies slow in
+//              the own penalty area within goalie_reach_m of it (and claims it with
+//              goalie_penalty_s added otherwise). A shot (the ball coming at the
 //              goal faster than dive_min_speed_m_s, reaching the goalie's line within
 //              dive_horizon_s, between the posts and some) that passes it more than block_m to
 //              a side but within dive_reach_m makes it dive that way (a deliberate fall, then
@@ -92,6 +93,7 @@ struct SoccerParams {
   double cost_go_around_s = 2.0;      // ... and this for going round a ball it stands in front of
   double goalie_penalty_s = 3.0;
   double goalie_line_m = 0.6;
+  double goalie_reach_m = 2.0;        // the goalie claims a slow ball in its area this near it
   double support_shift = 0.6;
   double support_shift_y = 0.25;
   double support_min_ball_m = 1.5;
@@ -153,6 +155,7 @@ class SoccerPlayer {
   };
   double claim_cost(const world::WorldState& ts, const Eigen::Vector2d& ball, int unum) const;
   bool elected(int unum, double own_cost, double now_s) const;
+  bool goalie_may_play(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
   Eigen::Vector2d aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
   // The goalie's dive, if the ball is a shot it can reach only so.
   std::optional<walk::FallSide> dive(const world::WorldState& ts) const;
