@@ -32,7 +32,8 @@
 // Set plays and the second touch: the server gives the opponents a free kick when the player who
 // took a kick-off or set play touches the ball again (more than 0.1 s after the first touch)
 // before anybody else has (SoccerRuleAspect::CheckFreeKickTakerFoul). So in the own set plays the
-// striker only taps the ball (it walks into it at set_play_vx), and the taker (the striker when
+// striker walks into the ball at set_play_vx (a slow push keeps the foot on the ball past 0.1 s:
+// on rcssserver3d-match every set play taken at 0.4 was a foul), and the taker (the striker when
 // the mode turned from the own set play to PlayOn) walks straight back (taker_retreat_s) and
 // claims nothing for taker_bar_s: a teammate plays the ball on. The kick-off formation puts a second player near the ball.
 // Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
@@ -103,7 +104,7 @@ struct SoccerParams {
   double dive_horizon_s = 1.2;        // ... at the goalie's line within this ...
   double block_m = 0.2;               // ... passing it further than this to a side ...
   double dive_reach_m = 1.0;          // ... and no further than this
-  double set_play_vx = 0.4;           // the tap that takes a set play
+  double set_play_vx = 1.0;           // the touch that takes a set play
   double taker_bar_s = 5.0;           // the set play's taker leaves the ball to others this long
   double taker_back_m = 0.7;          // ... standing this far behind it ...
   double taker_retreat_s = 1.0;       // ... after walking straight back this long ...

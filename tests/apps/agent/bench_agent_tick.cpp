@@ -9,12 +9,15 @@
 //   walking:  PlayOn with --walk 0.5 0 0.25 and the emergency triggers off (a recorded
 //             standing robot does not follow the targets; with the triggers on the controller
 //             error would stop the walk), so every stage runs in every cycle;
-//   shipped:  the shipped parameters as they are (the walk may end up in Emergency).
+//   shipped:  the shipped parameters as they are (the walk may end up in Emergency);
+//   playing:  --play (the soccer player decides every cycle, hears and says its claim) with the
+//             triggers off as in walking.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,7 +40,7 @@ std::vector<std::string> capture_lines() {
                                       "perception_300_nao_hetero_type0.txt");
 }
 
-void BM_AgentCycle(benchmark::State& state, bool loose) {
+void BM_AgentCycle(benchmark::State& state, bool loose, bool play = false) {
   const std::vector<std::string> lines = capture_lines();
   if (lines.empty()) {
     state.SkipWithError("no recorded perceptions");
@@ -52,9 +55,13 @@ void BM_AgentCycle(benchmark::State& state, bool loose) {
     config.machine.emergency.limits.max_torso_tilt_rad = 3.0;
   }
   net::UdpCommandListener listener({"127.0.0.1", 0});
-  agent::AgentTick tick(model, config, policy::ResidualPolicy::from_file(root / "params/policy/zero.policy"),
-                        walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.25, std::nullopt}, &listener,
-                        root / "params");
+  std::optional<walk::SteeringMessage> fixed;
+  if (!play) fixed = walk::SteeringMessage{walk::SteeringVerb::Walk, 0.5, 0.0, 0.25, std::nullopt};
+  agent::AgentTick tick(model, config, policy::ResidualPolicy::from_file(root / "params/policy/zero.policy"), fixed,
+                        &listener, root / "params");
+  tick.set_play(play);
+  tick.set_team("Strider", 1);
+  tick.set_home(-14.0, 0.0, 0.0);
   protocol::PerceptionDecoder decoder;
   protocol::Perception perception;
   protocol::EffectorWriter writer;
@@ -71,6 +78,7 @@ void BM_AgentCycle(benchmark::State& state, bool loose) {
     const auto t0 = std::chrono::steady_clock::now();
     (void)decoder.decode(lines[k++ % lines.size()], perception);
     protocol::EffectorCommand cmd = tick.step(perception, protocol::PlayMode::PlayOn);
+    cmd.say = tick.say();
     cmd.syn = true;
     (void)writer.write(cmd, message);
     benchmark::DoNotOptimize(message.data());
@@ -89,8 +97,10 @@ void BM_AgentCycle(benchmark::State& state, bool loose) {
 
 void BM_AgentCycleWalking(benchmark::State& state) { BM_AgentCycle(state, true); }
 void BM_AgentCycleShippedParams(benchmark::State& state) { BM_AgentCycle(state, false); }
+void BM_AgentCyclePlaying(benchmark::State& state) { BM_AgentCycle(state, true, true); }
 BENCHMARK(BM_AgentCycleWalking)->MinTime(2.0);
 BENCHMARK(BM_AgentCycleShippedParams)->MinTime(2.0);
+BENCHMARK(BM_AgentCyclePlaying)->MinTime(2.0);
 
 }  // namespace
 

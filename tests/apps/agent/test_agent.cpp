@@ -742,6 +742,45 @@ TEST(Agent, CycleDecodeTickAndWriteDoNotAllocate) {
   EXPECT_GT(drawing.datagrams_sent(), lines.size() - 20);
 }
 
+TEST(Agent, ThePlayingCycleDoesNotAllocateAndSaysItsClaimInItsSlot) {
+  // --play: the soccer player decides every cycle (the recorded robot sees the ball and the
+  // landmarks), hears and says; the drawings show its role.
+  const auto lines = capture_lines();
+  const robot::RobotModel model = nao();
+  agent::AgentTick tick(model, walk_config(true), policy::ResidualPolicy(), std::nullopt, nullptr, source("params"));
+  tick.set_play(true);
+  tick.set_team("Strider", 1);  // the recording's game clock stands at 0: number 1's say slot
+  tick.set_home(-14.0, 0.0, 0.0);
+  protocol::PerceptionDecoder decoder;
+  protocol::Perception perception;
+  protocol::EffectorWriter writer;
+  std::string_view message;
+  for (std::size_t k = 0; k < 20; ++k) {
+    ASSERT_FALSE(decoder.decode(lines[k], perception));
+    ASSERT_FALSE(writer.write(tick.step(perception, protocol::PlayMode::PlayOn), message));
+  }
+  const strider::testing::LoopbackReceiver roboviz;
+  agent::DebugDrawing drawing({"127.0.0.1", roboviz.port()});
+  drawing.draw(tick, 1, false);
+  std::size_t allocations = 0, said = 0, decided = 0, cycles = 0;
+  for (std::size_t k = 20; k < lines.size(); ++k) {
+    const strider::testing::AllocationCounter counter;
+    if (decoder.decode(lines[k], perception)) continue;
+    protocol::EffectorCommand cmd = tick.step(perception, protocol::PlayMode::PlayOn);
+    cmd.say = tick.say();
+    cmd.syn = true;
+    (void)writer.write(cmd, message);
+    drawing.draw(tick, 1, false);
+    allocations += counter.count();
+    ++cycles;
+    said += message.find("(say S1c") != std::string_view::npos;
+    decided += tick.decision().skill != behaviour::Skill::Stand;
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(decided, cycles);
+  EXPECT_EQ(said, cycles);
+}
+
 TEST(DebugDrawing, EachCycleDrawsTheWalkTheWorldAndTheSkillAndSwapsTheirGroups) {
   const auto lines = capture_lines();
   const robot::RobotModel model = nao();
