@@ -132,7 +132,9 @@ TEST(SoccerPlayer, TheGoalieStandsBetweenTheBallAndTheGoalCentre) {
     EXPECT_GT(d.target.x_m, -15.0 + 0.2);
     EXPECT_LT(d.target.x_m, -15.0 + 0.8);
     EXPECT_LT(std::abs(d.target.y_m), world::kGoalWidth_m / 2);
-    if (by != 0.0) EXPECT_GT(d.target.y_m * by, 0.0);  // the side of the ball
+    if (by != 0.0) {
+      EXPECT_GT(d.target.y_m * by, 0.0);  // the side of the ball
+    }
   }
 }
 

@@ -212,4 +212,20 @@ inline std::vector<RobotView> find_robots(const Scene& s) {
   return out;
 }
 
+// The ball's centre (world frame): the transform whose mesh is models/soccerball.obj.
+inline std::optional<Eigen::Vector3f> find_ball(const Node& n, const Eigen::Matrix4f& parent) {
+  const Eigen::Matrix4f world = parent * n.slt.value_or(Eigen::Matrix4f::Identity());
+  for (const Node& c : n.children)
+    if (c.load == "models/soccerball.obj") return Eigen::Vector3f(world.block<3, 1>(0, 3));
+  for (const Node& c : n.children)
+    if (const auto b = find_ball(c, world)) return b;
+  return std::nullopt;
+}
+
+inline std::optional<Eigen::Vector3f> find_ball(const Scene& s) {
+  for (const Node& n : s.roots)
+    if (const auto b = find_ball(n, Eigen::Matrix4f::Identity())) return b;
+  return std::nullopt;
+}
+
 }  // namespace monitor_client

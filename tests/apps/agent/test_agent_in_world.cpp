@@ -125,7 +125,9 @@ TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGo
     }
   }
   std::printf("%d goals of 6, %.1f s on average\n", goals, goals > 0 ? sum_s / goals : 0.0);
-  if (goals > 0) EXPECT_LT(sum_s / goals, 55.0);
+  if (goals > 0) {
+    EXPECT_LT(sum_s / goals, 55.0);
+  }
 }
 
 }  // namespace

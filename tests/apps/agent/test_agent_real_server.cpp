@@ -3,13 +3,16 @@
 // robots of one type per team: agent.robot_types gives unums 2-5 types 2 and 4), and an agent
 // the server refuses (an 8th robot of type 0) ends with the reason on one line and exit 1; each
 // residual policy that ships in params/policy/ walks 10 m on the default walk without a fall; the
-// RoboViz drawings (--roboviz) arrive every cycle and put the robot where the monitor sees it.
+// RoboViz drawings (--roboviz) arrive every cycle and put the robot where the monitor sees it; a
+// playing team (--play) takes its kick-off without the second-touch foul and dribbles the ball
+// towards the opponent goal.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -215,4 +218,49 @@ TEST(AgentOnRcssserver3d, RobovizDrawingsArriveEveryCycleWithThePoseWhereTheMoni
   const auto walk = std::count_if(last.begin(), last.end(), [](const auto& c) { return c.group == "strider.L1.walk"; });
   EXPECT_EQ(walk, 6);  // two soles, three points, the swap
   EXPECT_TRUE(agent->running()) << agent->err();
+}
+
+TEST(AgentOnRcssserver3d, APlayingTeamTakesItsKickOffCleanlyAndDribblesTowardsTheGoal) {
+  STRIDER_REQUIRE_REAL_SERVER();
+  const fs::path dir = fs::temp_directory_path() / ("strider_play_" + std::to_string(::getpid()));
+  RealServer server(RealServer::Mode::Sync, dir / "server");
+  server_test::Monitor monitor(server.monitor_port());
+  // The goalie and the two kick-off players: three robots, so the server applies the rule that
+  // the kick-off's taker may not touch the ball again before another player has.
+  std::vector<std::unique_ptr<ChildProcess>> team;
+  for (const int unum : {1, 10, 11}) {
+    team.push_back(start_agent(server.agent_port(), "Strider", unum, {"--play"}, dir / ("agent" + std::to_string(unum))));
+    const std::size_t n = team.size();
+    ASSERT_TRUE(follow(monitor, [&] { return numbered(monitor, "matLeft") == n; }, 20000)) << team.back()->err();
+  }
+  for (int i = 0; i < 150; ++i) monitor.next();  // beamed, standing
+  monitor.send("(kickOff Left)");
+  monitor.next();
+  const double t0 = monitor.game_time_s();
+  double furthest = 0.0;
+  bool fouled = false;
+  std::map<int, double> down_since;
+  double longest_down = 0.0;
+  int messages = 0;
+  follow(monitor, [&] {
+    if (++messages % 25 == 0) monitor.send("(reqfullstate)");  // the play mode, surely (updates may omit it)
+    const double t = monitor.game_time_s();
+    if (const auto b = monitor_client::find_ball(monitor.scene())) furthest = std::max(furthest, static_cast<double>(b->x()));
+    fouled |= monitor.scene().header.count("play_mode") && monitor.scene().header.at("play_mode").at(0) == "16";  // free_kick_right
+    for (const auto& r : monitor.robots()) {
+      if (!r.unum) continue;
+      const bool down = r.world_T_torso(2, 2) < 0.5;  // z of the up axis
+      if (down && !down_since.count(*r.unum)) down_since[*r.unum] = t;
+      if (!down && down_since.count(*r.unum)) {
+        longest_down = std::max(longest_down, t - down_since[*r.unum]);
+        down_since.erase(*r.unum);
+      }
+    }
+    return t - t0 > 40.0;
+  }, 400000);
+  std::printf("the ball reached x %.2f m in 40 s of play; longest down %.1f s\n", furthest, longest_down);
+  EXPECT_FALSE(fouled) << "the kick-off's taker touched the ball twice";
+  EXPECT_GT(furthest, 4.0) << "the ball did not go towards the opponent goal";
+  EXPECT_LT(longest_down, 15.0);
+  for (auto& a : team) EXPECT_TRUE(a->running()) << a->err();
 }
