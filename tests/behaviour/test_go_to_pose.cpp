@@ -5,18 +5,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "kinematic_walk.hpp"
 #include "strider/behaviour/go_to_pose.hpp"
 
 namespace strider::behaviour {
 namespace {
 
-world::WorldState at(double x, double y, double theta) {
-  world::WorldState s;
-  s.localised = true;
-  s.pose = {x, y, theta};
-  s.covariance = Eigen::Matrix3d::Identity() * 0.01;
-  return s;
-}
+using testing::advance;
+using testing::at;
 
 TEST(PoseFollower, StandsWhileThePoseIsUnsure) {
   PoseFollower f;
@@ -65,11 +61,7 @@ TEST(PoseFollower, FollowingItInAKinematicWalkEndsOnThePose) {
     for (int c = 0; c < 50 * 120 && !arrived; ++c) {
       const GoToPose g = f.step(s, target);
       arrived = g.arrived;
-      const double th = s.pose.theta_rad;
-      const double vx = 0.5 * g.message.vx_fraction, vy = 0.2 * g.message.vy_fraction;
-      s.pose.x_m += 0.02 * (std::cos(th) * vx - std::sin(th) * vy);
-      s.pose.y_m += 0.02 * (std::sin(th) * vx + std::cos(th) * vy);
-      s.pose.theta_rad += 0.02 * g.message.turn_rate_rad_s;
+      advance(s, g.message, 0.5, 0.2);
     }
     EXPECT_TRUE(arrived) << start.x_m;
     EXPECT_LT(std::hypot(s.pose.x_m - target.x_m, s.pose.y_m - target.y_m), 0.35);
@@ -90,11 +82,7 @@ TEST(PoseFollower, ItWalksAroundAPlayerStandingInItsWay) {
     for (int c = 0; c < 50 * 60 && !arrived; ++c) {
       const GoToPose g = f.step(s, target, 0.0);
       arrived = g.arrived;
-      const double th = s.pose.theta_rad;
-      const double vx = 0.5 * g.message.vx_fraction, vy = 0.2 * g.message.vy_fraction;
-      s.pose.x_m += 0.02 * (std::cos(th) * vx - std::sin(th) * vy);
-      s.pose.y_m += 0.02 * (std::sin(th) * vx + std::cos(th) * vy);
-      s.pose.theta_rad += 0.02 * g.message.turn_rate_rad_s;
+      advance(s, g.message, 0.5, 0.2);
       closest = std::min(closest, std::hypot(s.pose.x_m - o.p_m.x(), s.pose.y_m - o.p_m.y()));
     }
     EXPECT_TRUE(arrived) << offset;

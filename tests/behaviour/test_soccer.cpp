@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "kinematic_walk.hpp"
 #include "strider/behaviour/soccer.hpp"
 #include "strider/world/field.hpp"
 
@@ -16,13 +17,8 @@ namespace {
 using protocol::PlayMode;
 using protocol::TeamSide;
 
-world::WorldState at(double x, double y, double theta) {
-  world::WorldState s;
-  s.localised = true;
-  s.pose = {x, y, theta};
-  s.covariance = Eigen::Matrix3d::Identity() * 0.01;
-  return s;
-}
+using testing::advance;
+using testing::at;
 
 world::WorldState with_ball(world::WorldState s, double bx, double by) {
   s.ball_known = true;
@@ -264,12 +260,7 @@ Outcome play_alone(double x, double y, double th, double bx, double by, double l
   for (int c = 0; c < static_cast<int>(limit_s / 0.02); ++c) {
     s.ball_p_m = ball;
     const SoccerDecision d = p.step(input(s, PlayMode::PlayOn, 9), c * 0.02);
-    const double t = s.pose.theta_rad;
-    const double vx = d.message.verb == walk::SteeringVerb::Walk ? 0.6 * d.message.vx_fraction : 0.0;
-    const double vy = d.message.verb == walk::SteeringVerb::Walk ? 0.25 * d.message.vy_fraction : 0.0;
-    s.pose.x_m += 0.02 * (std::cos(t) * vx - std::sin(t) * vy);
-    s.pose.y_m += 0.02 * (std::sin(t) * vx + std::cos(t) * vy);
-    s.pose.theta_rad += 0.02 * (d.message.verb == walk::SteeringVerb::Walk ? d.message.turn_rate_rad_s : 0.0);
+    const double vx = advance(s, d.message, 0.6, 0.25);
     const Eigen::Vector2d r = ball - Eigen::Vector2d(s.pose.x_m, s.pose.y_m);
     const double ahead = std::cos(s.pose.theta_rad) * r.x() + std::sin(s.pose.theta_rad) * r.y();
     const double side = -std::sin(s.pose.theta_rad) * r.x() + std::cos(s.pose.theta_rad) * r.y();
