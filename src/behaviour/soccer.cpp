@@ -171,6 +171,16 @@ Eigen::Vector2d SoccerPlayer::aim(const world::WorldState& ts, const Eigen::Vect
     side = across;
   }
   if (nearest >= p_.block_ahead_m) return goal;
+  const Eigen::Vector2d blocker = ball + d * nearest + n * side;
+  const Eigen::Vector2d to_blocker = blocker - ball;
+  if (to_blocker.norm() < p_.close_block_m) {
+    // Lodged against it: along its side, goal-wards (a point beside it could only be reached from
+    // where the blocker stands). Straight ahead of it: towards the field's middle.
+    Eigen::Vector2d t(-to_blocker.y(), to_blocker.x());
+    t.normalize();
+    if (t.dot(d) < -1e-3 || (std::abs(t.dot(d)) <= 1e-3 && t.y() * ball.y() > 0.0)) t = -t;
+    return ball + t * p_.pass_by_m;
+  }
   // Beside it, on the side with more room (the side of the line it is not on; towards the
   // field's middle when it stands on the line).
   double s = side > 0.0 ? -1.0 : 1.0;

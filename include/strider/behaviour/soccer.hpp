@@ -37,7 +37,8 @@
 // the mode turned from the own set play to PlayOn) walks straight back (taker_retreat_s) and
 // claims nothing for taker_bar_s: a teammate plays the ball on. The kick-off formation puts a second player near the ball.
 // Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
-// (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m),
+// (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m;
+// along the player's side, goal-wards, when the ball lies against it),
 //   approach   walk to approach_m behind the ball along d, facing d; a robot beside or in front
 //              of the ball first walks to a point beside it (go_around_m), so as not to push it
 //              the wrong way;
@@ -85,7 +86,8 @@ struct SoccerParams {
   double line_lookahead_m = 1e6;     // dribbling steers back onto the ball's line over this distance
   double block_ahead_m = 2.5;         // a player within this ahead of the ball ...
   double block_lateral_m = 0.5;       // ... and this close to the ball's path blocks it
-  double pass_by_m = 0.8;             // the aim goes this far beside a blocking player
+  double pass_by_m = 0.8;             // the aim goes this far beside a blocking player ...
+  double close_block_m = 0.6;         // ... or, a blocker this near the ball, along its side
   // Team.
   double claim_timeout_s = 1.0;
   double striker_bonus_s = 1.0;
