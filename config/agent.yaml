@@ -34,7 +34,7 @@ agent:
   # Beam poses in BeforeKickOff and after goals, one per unum 1-11.
   start:
     # Field x (towards the opponent goal), own half. (list of 11 reals, each in [-15.0, 0.0] m)
-    x_m: [-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -1.2, -1.3]
+    x_m: [-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -1.2, -0.45]
     # Field y (to the left). (list of 11 reals, each in [-10.0, 10.0] m)
     y_m: [0.0, -4.0, 0.0, 4.0, -6.0, -2.0, 2.0, 6.0, -3.0, 1.0, 0.0]
     # Heading, counter-clockwise from +x. (list of 11 reals, each in [-180.0, 180.0] deg)

@@ -43,7 +43,7 @@ void declare_params(params::Block& root, AgentConfig& c) {
 
   params::Block start = agent.block("start", "Beam poses in BeforeKickOff and after goals, one per unum 1-11.");
   start.reals("x_m", c.start.x_m,
-              {.unit = params::kMeters, .def = {-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -1.2, -1.3},
+              {.unit = params::kMeters, .def = {-14.0, -10.0, -10.0, -10.0, -6.0, -6.0, -6.0, -6.0, -2.5, -1.2, -0.45},
                .min = -15.0, .max = 0.0, .doc = "Field x (towards the opponent goal), own half."});
   start.reals("y_m", c.start.y_m,
               {.unit = params::kMeters, .def = {0.0, -4.0, 0.0, 4.0, -6.0, -2.0, 2.0, 6.0, -3.0, 1.0, 0.0},
