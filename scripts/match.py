@@ -51,16 +51,9 @@ class Game:
 
 
 def full_state(mon, game):
-    """Like Monitor.full_state, keeping the game's header fields of every message read on the way."""
-    from simspark_monitor import _BALL, _TORSO, Torso
-    mon.send("(reqfullstate)")
-    while True:
-        m = mon.recv()
-        game.read(m)
-        if "(RSG 0 1)" not in m: continue
-        b = _BALL.search(m)
-        ball = tuple(float(x) for x in b.group(1).split()[12:15]) if b else None
-        return ball, [Torso(*g) for g in _TORSO.findall(m)]
+    """Monitor.full_state, keeping the game's header fields of every message read on the way: (ball, torsos)."""
+    _, robots = mon.full_state(game.read)
+    return mon.ball, robots
 
 
 def start_team(team, side, port, count, behaviour, log_dir, agent_args, mon, game):

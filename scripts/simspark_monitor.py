@@ -65,11 +65,13 @@ class Monitor:
             if not d: raise RuntimeError("monitor closed")
             self.buf += d
 
-    def full_state(self):
-        """Asks for a full state: (game time, [Torso]) from the next one; self.ball is then its ball (x, y, z)."""
+    def full_state(self, on_message=None):
+        """Asks for a full state: (game time, [Torso]) from the next one; self.ball is then its ball (x, y, z).
+        on_message, if given, sees every message read on the way (updates carry the game's header fields)."""
         self.send("(reqfullstate)")
         while True:
             m = self.recv()
+            if on_message: on_message(m)
             if "(RSG 0 1)" not in m: continue
             t = re.search(r"\(time ([\d.e+-]+)\)", m)
             b = _BALL.search(m)

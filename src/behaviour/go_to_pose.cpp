@@ -1,14 +1,11 @@
 #include "strider/behaviour/go_to_pose.hpp"
+#include "strider/common/units.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace strider::behaviour {
-
-namespace {
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
-}  // namespace
 
 GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& target) {
   double facing = target.theta_rad;
@@ -48,10 +45,10 @@ GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& targ
   const double ex = std::cos(th) * dx + std::sin(th) * dy, ey = -std::sin(th) * dx + std::cos(th) * dy;
   on_spot_ = on_spot_ ? dist < p_.leave_m : dist < p_.arrive_m;
   const auto turn_to = [&](double heading) {
-    return std::clamp(p_.turn_gain_per_s * wrap(heading - th), -p_.max_turn_rad_s, p_.max_turn_rad_s);
+    return std::clamp(p_.turn_gain_per_s * wrap_angle(heading - th), -p_.max_turn_rad_s, p_.max_turn_rad_s);
   };
   if (on_spot_) {
-    const double err = wrap(facing - th);
+    const double err = wrap_angle(facing - th);
     if (std::abs(err) < p_.face_tol_rad) {
       out.arrived = true;
       return out;
@@ -63,7 +60,7 @@ GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& targ
   out.message.verb = walk::SteeringVerb::Walk;
   if (dist > p_.near_m) {
     const double bearing = avoiding_bearing(s, std::atan2(dy, dx), dist);
-    const double off = wrap(bearing - th);
+    const double off = wrap_angle(bearing - th);
     out.message.vx_fraction = std::clamp(std::cos(off), 0.0, 1.0) * (std::abs(off) < 0.8 ? 1.0 : 0.0);
     out.message.turn_rate_rad_s = turn_to(bearing);
     return out;

@@ -1,4 +1,5 @@
 #include "strider/behaviour/soccer.hpp"
+#include "strider/common/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,6 @@ namespace {
 using protocol::PlayMode;
 using protocol::TeamSide;
 
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // What the play mode asks of the team.
 enum class Phase : std::uint8_t { Stop, Play, OwnSetPlay, OpponentKickOff, OpponentSetPlay };
@@ -88,7 +88,7 @@ const char* skill_name(Skill s) {
 world::WorldState to_team_frame(const world::WorldState& s, TeamSide side) {
   if (side == TeamSide::Left) return s;
   world::WorldState t = s;  // the covariance of (x, y) is unchanged by a half turn; theta's too
-  t.pose = {-s.pose.x_m, -s.pose.y_m, wrap(s.pose.theta_rad + std::numbers::pi)};
+  t.pose = {-s.pose.x_m, -s.pose.y_m, wrap_angle(s.pose.theta_rad + std::numbers::pi)};
   t.ball_p_m = -s.ball_p_m;
   t.ball_v_m_s = -s.ball_v_m_s;
   for (world::TrackedPlayer& o : t.players) {
@@ -100,7 +100,7 @@ world::WorldState to_team_frame(const world::WorldState& s, TeamSide side) {
 
 world::Pose2 to_field_frame(const world::Pose2& p, TeamSide side) {
   if (side == TeamSide::Left) return p;
-  return {-p.x_m, -p.y_m, wrap(p.theta_rad + std::numbers::pi)};
+  return {-p.x_m, -p.y_m, wrap_angle(p.theta_rad + std::numbers::pi)};
 }
 
 SoccerPlayer::SoccerPlayer(const SoccerParams& p) : p_(p) {
@@ -127,7 +127,7 @@ double SoccerPlayer::claim_cost(const world::WorldState& ts, const Eigen::Vector
   const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
   const Eigen::Vector2d behind = ball - d * p_.approach_m;
   double cost = (behind - p).norm() / p_.cost_speed_m_s;
-  cost += std::abs(wrap(std::atan2(d.y(), d.x()) - ts.pose.theta_rad)) / p_.cost_turn_rad_s;
+  cost += std::abs(wrap_angle(std::atan2(d.y(), d.x()) - ts.pose.theta_rad)) / p_.cost_turn_rad_s;
   if ((p - ball).dot(d) > -0.1) cost += p_.cost_go_around_s;  // beside or in front of the ball
   if (unum == 1 && !goalie_may_play(ts, ball)) cost += p_.goalie_penalty_s;
   if (striker_) cost -= p_.striker_bonus_s;
@@ -223,10 +223,7 @@ SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::V
   const double th = ts.pose.theta_rad;
   const Eigen::Vector2d rel = p - ball;
   const double u = rel.dot(d), w = rel.dot(n);  // u < 0: behind the ball
-  const double heading_err = wrap(heading - th);
-  out.along_m = u;
-  out.across_m = w;
-  out.heading_error_rad = heading_err;
+  const double heading_err = wrap_angle(heading - th);
   // Further behind the ball, more of a sideways offset is still made good on the way.
   const double slack = p_.lateral_slack_per_m * std::max(0.0, -u);
   if (dribbling_) {

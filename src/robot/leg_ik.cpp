@@ -1,4 +1,5 @@
 #include "strider/robot/leg_ik.hpp"
+#include "strider/common/units.hpp"
 
 #include <Eigen/Geometry>
 
@@ -41,7 +42,6 @@ void expect_in_pitch_plane(Side side, const char* what, const Eigen::Vector3d& v
 
 double angle_of(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 
-double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
 // Standard counter-clockwise rotation in the (x, z) plane: a rotation by q about -y.
 Eigen::Vector2d rotate_xz(double q, const Eigen::Vector2d& v) {
@@ -106,7 +106,7 @@ LegIkModel make_leg_ik_model(const RobotModel& model, Side side) {
 
   // Law of cosines: |thigh + Rot(q4) shank| = r  <=>  cos(q4 - alpha) = c(r), alpha = the knee
   // angle that aligns shank and thigh. The flexed branch q4 = alpha - acos(c) in [alpha - pi, alpha].
-  leg.knee_straight_rad = wrap_pi(angle_of(leg.thigh_xz_m) - angle_of(leg.shank_xz_m));
+  leg.knee_straight_rad = wrap_angle(angle_of(leg.thigh_xz_m) - angle_of(leg.shank_xz_m));
   const double straightest = std::min(leg.upper_rad[3], leg.knee_straight_rad);
   const double most_flexed = std::max(leg.lower_rad[3], leg.knee_straight_rad - std::numbers::pi);
   if (straightest < most_flexed) structure_error(side, "the knee limits exclude the flexed branch");
@@ -182,7 +182,7 @@ LegIkResult solve_leg_ik(const LegIkModel& leg, const Eigen::Matrix3d& torso_R_f
       const Eigen::Vector3d np = Eigen::AngleAxisd(phi, a1) * n;
       if (np.y() < best_y) {
         best_y = np.y();
-        q1 = wrap_pi(-phi);
+        q1 = wrap_angle(-phi);
       }
     }
   }
@@ -201,16 +201,16 @@ LegIkResult solve_leg_ik(const LegIkModel& leg, const Eigen::Matrix3d& torso_R_f
   const double cos_bend = std::clamp((r * r - lt * lt - ls * ls) / (2.0 * lt * ls), -1.0, 1.0);
   const double q4 = leg.knee_straight_rad - std::acos(cos_bend);
   const Eigen::Vector2d v = leg.thigh_xz_m + rotate_xz(q4, leg.shank_xz_m);
-  const double q3 = wrap_pi(angle_of(d) - angle_of(v));
+  const double q3 = wrap_angle(angle_of(d) - angle_of(v));
   const Eigen::Matrix3d roll_R_pitch = torso_R_roll.transpose() * torso_R_pitch;  // Rot(-y, sigma)
   const double sigma = std::atan2(roll_R_pitch(2, 0), roll_R_pitch(0, 0));
-  const double q5 = wrap_pi(sigma - q3 - q4);
+  const double q5 = wrap_angle(sigma - q3 - q4);
 
   // 5. Ankle roll: P^T torso_R_foot = Rot(x, q6).
   const Eigen::Matrix3d pitch_R_foot = torso_R_pitch.transpose() * torso_R_foot;
   const double q6 = std::atan2(pitch_R_foot(2, 1), pitch_R_foot(1, 1));
 
-  const LegAngles exact{q1, q2, q3, wrap_pi(q4), q5, q6};
+  const LegAngles exact{q1, q2, q3, wrap_angle(q4), q5, q6};
   for (std::size_t i = 0; i < 6; ++i) {
     const double a = std::isfinite(exact[i]) ? exact[i] : 0.0;
     result.unclamped_rad[i] = a;

@@ -8,7 +8,6 @@
 namespace strider::walk {
 
 namespace {
-double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 }  // namespace
 
 void declare_block(params::Block& block, HeadingTrackerParams& p) {

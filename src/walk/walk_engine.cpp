@@ -34,7 +34,6 @@ Eigen::Matrix3d rot_z(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::U
 // 0 -> 1 with zero slope at both ends.
 double smooth_blend(double s) { return 0.5 - 0.5 * std::cos(kPi * std::clamp(s, 0.0, 1.0)); }
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 
 bool stepping(const WalkPhase& p) { return p.state == WalkState::SingleSupport || p.state == WalkState::DoubleSupport; }
 // The first cycle of a step: the footstep planner places the swing foot, the LQGs restart.

@@ -134,9 +134,6 @@ struct SoccerDecision {
   std::optional<protocol::SayText> say;      // the claim, in this player's say slot
   world::Pose2 target;                       // field frame: where it is going (drawing)
   double cost_s = kMaxClaimCost_s;           // its own claim this cycle
-  // Approach and dribble: the robot relative to the ball along the dribble direction (negative:
-  // behind it), across it (positive: to its left), and its heading error.
-  double along_m = 0.0, across_m = 0.0, heading_error_rad = 0.0;
 };
 
 class SoccerPlayer {

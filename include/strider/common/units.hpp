@@ -2,6 +2,7 @@
 // Units. Inside Strider everything is SI (m, s, kg, rad, N); SimSpark's degrees appear only at
 // the protocol boundary (protocol/ and sim/'s wire writers), converted with these functions.
 
+#include <cmath>
 #include <numbers>
 
 namespace strider {
@@ -12,5 +13,8 @@ inline constexpr double kCycle_s = 0.02;       // one SimSpark cycle (one ODE st
 
 constexpr double deg_to_rad(double deg) { return deg * (kPi / 180.0); }
 constexpr double rad_to_deg(double rad) { return rad * (180.0 / kPi); }
+
+// An angle wrapped into [-pi, pi].
+inline double wrap_angle(double a) { return std::remainder(a, 2.0 * kPi); }
 
 }  // namespace strider
