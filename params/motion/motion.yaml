@@ -1,6 +1,6 @@
 # The motion stage (declared in include/strider/motion/motion_config.hpp; `strider-agent
 # --describe-params` lists every key with its range). The motions are the keyframe files beside
-# this one: getup_*.yaml, fall_*.yaml.
+# this one: getup_*.yaml, fall_*.yaml, kick.yaml.
 motion:
   fall_detector:
     accel_time_constant_s: 0.1   # low-pass on the accelerometer
@@ -12,6 +12,9 @@ motion:
     min_lying_s: 0.2             # lie at least this long first
     upright_tilt_deg: 20         # after a get-up: upright enough for the walk
     limp_gain_per_s: 5           # the servo's gain while lying
+  kick:
+    request_s: 0.5               # a kick request lapses this long after it was last made
+    settle_s: 0.3                # the walk stands this long before a kick begins
   head:
     scan_amplitude_deg: 90       # yaw sweep, either side
     scan_period_s: 4.0           # one sweep left-right-left

@@ -9,6 +9,11 @@
 
 namespace strider::agent {
 
+namespace {
+// A `kick` datagram is asked for this long at most (the walk finishes its step and stands first).
+constexpr double kSteeredKickWait_s = 2.0;
+}  // namespace
+
 using protocol::PlayMode;
 
 bool walk_allowed(PlayMode mode) {
@@ -30,7 +35,7 @@ AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfi
     : engine_(model, config, std::move(policy)),
       initial_engine_(engine_),
       motion_config_(motion::load_motion_config(params_dir)),
-      motion_(model, motion::load_get_up_motions(params_dir, model, engine_.stance()), motion_config_.stage,
+      motion_(model, motion::load_motion_library(params_dir, model, engine_.stance()), motion_config_.stage,
               config.machine.servo),
       world_(model),
       footstep_limits_(config.walk.planners.footsteps),
@@ -58,6 +63,10 @@ void AgentTick::drain_steering() {
   }
   if (const std::optional<walk::FallSide> f = inbox_.take_fall())
     motion_.request_fall(static_cast<motion::FallDirection>(static_cast<int>(*f)));
+  if (const std::optional<Side> k = inbox_.take_kick()) {
+    steered_kick_ = k;
+    steered_kick_s_ = kSteeredKickWait_s;
+  }
 }
 
 void AgentTick::update_request(const protocol::Perception* perception, PlayMode mode) {
@@ -73,7 +82,8 @@ void AgentTick::update_request(const protocol::Perception* perception, PlayMode 
     in.side = side_;
     in.unum = unum_;
     in.game_time_s = game_time_s_;
-    in.down = motion_.telemetry().kind != motion::MotionKind::Walk;
+    const motion::MotionKind k = motion_.telemetry().kind;
+    in.down = k != motion::MotionKind::Walk && k != motion::MotionKind::Kick;
     decision_ = player_.step(in, time_s_);
     m = decision_.message;
     if (decision_.dive) motion_.request_fall(static_cast<motion::FallDirection>(static_cast<int>(*decision_.dive)));
@@ -94,7 +104,12 @@ const protocol::EffectorCommand& AgentTick::step(const protocol::Perception& per
   drain_steering();
   update_request(&perception, mode);
   allowed_ = walk_allowed(mode);
-  const bool walk = request_.walk && allowed_;
+  // A kick: asked for each cycle until the stage takes it; the walk stops meanwhile.
+  const bool kicking = motion_.telemetry().kind == motion::MotionKind::Kick;
+  if (steered_kick_ && (kicking || (steered_kick_s_ -= kCycle_s) <= 0.0)) steered_kick_.reset();
+  const std::optional<Side> kick = steered_kick_ ? steered_kick_ : decision_.kick;
+  if (kick && allowed_ && !kicking) motion_.request_kick(*kick);
+  const bool walk = request_.walk && allowed_ && !motion_.kick_pending();
   engine_.set_command(request_.command, walk);
   head_ = motion::head_target(world_.state(), time_s_, motion_config_.head);
   motion_.set_head(head_.yaw_rad, head_.pitch_rad);

@@ -81,6 +81,8 @@ const char* skill_name(Skill s) {
     case Skill::Guard: return "guard";
     case Skill::Wait: return "wait";
     case Skill::Dive: return "dive";
+    case Skill::Kick: return "kick";
+    case Skill::Receive: return "receive";
   }
   return "?";
 }
@@ -139,6 +141,28 @@ bool SoccerPlayer::goalie_may_play(const world::WorldState& ts, const Eigen::Vec
                            std::abs(ball.y()) < world::kPenaltyAreaWidth_m / 2;
   return in_own_area && (ball - Eigen::Vector2d(ts.pose.x_m, ts.pose.y_m)).norm() < p_.goalie_reach_m &&
          ts.ball_v_m_s.norm() < p_.dive_min_speed_m_s;
+}
+
+bool SoccerPlayer::touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball) const {
+  const Eigen::Vector2d self(ts.pose.x_m, ts.pose.y_m);
+  for (const world::TrackedPlayer& o : ts.players)
+    if (o.known && (o.p_m - self).norm() > 0.25 && (o.p_m - ball).norm() < p_.touch_m) return true;
+  return false;
+}
+
+int SoccerPlayer::striker_unum(int unum, double own_cost, double now_s) const {
+  int best = own_cost < kMaxClaimCost_s ? unum : 0;
+  double lowest = own_cost;
+  for (std::size_t i = 0; i < claims_.size(); ++i) {
+    const int other = static_cast<int>(i) + 1;
+    const Claim& c = claims_[i];
+    if (other == unum || now_s - c.heard_s > p_.claim_timeout_s || c.cost_s >= kMaxClaimCost_s) continue;
+    if (c.cost_s < lowest || (c.cost_s == lowest && other < best)) {
+      lowest = c.cost_s;
+      best = other;
+    }
+  }
+  return best;
 }
 
 bool SoccerPlayer::elected(int unum, double own_cost, double now_s) const {
@@ -214,7 +238,51 @@ std::optional<walk::FallSide> SoccerPlayer::dive(const world::WorldState& ts) co
   return side > 0.0 ? walk::FallSide::Left : walk::FallSide::Right;
 }
 
-SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx) {
+bool SoccerPlayer::kick_wanted(const world::WorldState& ts, const Eigen::Vector2d& ball, bool set_play) const {
+  if (set_play) return true;
+  const Eigen::Vector2d goal(world::kFieldLength_m / 2 + 0.3, 0.0);
+  if ((goal - ball).norm() >= p_.shoot_range_m || (aim(ts, ball) - goal).norm() > 1e-9) return false;
+  const Eigen::Vector2d goal_centre(world::kFieldLength_m / 2, 0.0);
+  for (int unum = 1; unum <= 11; ++unum) {
+    const world::TrackedPlayer& o = ts.players[world::player_slot(false, unum)];
+    if (o.known && ((o.p_m - goal_centre).norm() < p_.shoot_guard_m || (o.p_m - ball).norm() < p_.shoot_press_m))
+      return true;
+  }
+  return false;
+}
+
+SoccerDecision SoccerPlayer::place_for_kick(const world::WorldState& ts, const Eigen::Vector2d& ball,
+                                            const Eigen::Vector2d& d) {
+  SoccerDecision out;
+  out.skill = Skill::Kick;
+  const double th = ts.pose.theta_rad;
+  const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
+  const Eigen::Vector2d r = ball - p;
+  const double bx = std::cos(th) * r.x() + std::sin(th) * r.y();  // the ball in the robot frame
+  const double by = -std::sin(th) * r.x() + std::cos(th) * r.y();
+  if (!kick_foot_) kick_foot_ = by >= 0.0 ? Side::Left : Side::Right;
+  const double foot_y = *kick_foot_ == Side::Left ? p_.kick_foot_y_m : -p_.kick_foot_y_m;
+  const double ex = bx - p_.kick_ahead_m, ey = by - foot_y;
+  const double heading_err = wrap_angle(std::atan2(d.y(), d.x()) - th);
+  out.target = {ball.x() - d.x() * p_.kick_ahead_m, ball.y() - d.y() * p_.kick_ahead_m, std::atan2(d.y(), d.x())};
+  const double tol = kick_asked_ ? p_.kick_keep_m : p_.kick_tolerance_m;
+  const double heading_tol = kick_asked_ ? 2.0 * p_.kick_heading_tol_rad : p_.kick_heading_tol_rad;
+  kick_asked_ = std::abs(ex) < tol && std::abs(ey) < tol && std::abs(heading_err) < heading_tol &&
+                ts.ball_known && ts.ball_age_s < p_.kick_ball_age_s;
+  if (kick_asked_) {
+    out.kick = kick_foot_;
+    out.message.verb = walk::SteeringVerb::Stop;
+    return out;
+  }
+  const double vmax = std::hypot(ex, ey) < p_.kick_slow_m ? p_.kick_slow_speed : p_.kick_max_speed;
+  out.message.verb = walk::SteeringVerb::Walk;
+  out.message.vx_fraction = std::clamp(p_.kick_gain_per_m * ex, -vmax, vmax);
+  out.message.vy_fraction = std::clamp(p_.kick_gain_per_m * ey, -vmax, vmax);
+  out.message.turn_rate_rad_s = std::clamp(1.5 * heading_err, -0.6, 0.6);
+  return out;
+}
+
+SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx, bool kick) {
   SoccerDecision out;
   const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
   const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
@@ -233,6 +301,9 @@ SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::V
     dribbling_ = u < -0.05 && u > -p_.keep_behind_max_m + 0.1 && std::abs(w) < p_.align_lateral_m + slack &&
                  std::abs(heading_err) < p_.align_heading_rad;
   }
+  if (dribbling_ && kick) return place_for_kick(ts, ball, d);
+  kick_foot_.reset();
+  kick_asked_ = false;
   if (dribbling_) {
     out.skill = Skill::Dribble;
     out.target = {ball.x(), ball.y(), heading};
@@ -278,15 +349,24 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
   }
   const Phase phase = phase_of(in.mode, in.side);
   // The taker of the own set play: the mode has turned (its touch made it PlayOn).
-  if (taking_set_play_ && phase != Phase::OwnSetPlay) barred_until_s_ = phase == Phase::Play ? now_s + p_.taker_bar_s : -1e9;
-  if (phase == Phase::Stop || phase == Phase::OwnSetPlay) barred_until_s_ = std::min(barred_until_s_, now_s);
-  const bool barred = now_s < barred_until_s_;
+  if (taking_set_play_ && phase != Phase::OwnSetPlay) {
+    barred_ = phase == Phase::Play;
+    barred_since_s_ = now_s;
+  }
+  if (barred_ && (phase != Phase::Play || now_s - barred_since_s_ > p_.taker_bar_max_s ||
+                  (ball && now_s - barred_since_s_ > p_.taker_retreat_s && touched_by_other(ts, *ball))))
+    barred_ = false;
+  const bool barred = barred_;
   const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value() && !barred;
   const double cost = able ? claim_cost(ts, *ball, in.unum) : kMaxClaimCost_s;
   // The goalie plays only a slow ball in its area, near it: it leaves its goal for nothing else.
   striker_ = able && phase != Phase::Stop && elected(in.unum, cost, now_s) &&
              (in.unum != 1 || goalie_may_play(ts, *ball));
   taking_set_play_ = striker_ && phase == Phase::OwnSetPlay;
+  if (!striker_) {
+    kick_foot_.reset();
+    kick_asked_ = false;
+  }
 
   SoccerDecision out;
   const Eigen::Vector2d own_goal(-world::kFieldLength_m / 2, 0.0);
@@ -298,8 +378,9 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
     out.skill = Skill::Dive;
     out.target = ts.pose;
   } else if (striker_ && (phase == Phase::Play || phase == Phase::OwnSetPlay)) {
-    out = dribble(ts, *ball, phase == Phase::Play ? p_.dribble_vx : p_.set_play_vx);
-  } else if (barred && now_s < barred_until_s_ - p_.taker_bar_s + p_.taker_retreat_s) {
+    const bool set_play = phase == Phase::OwnSetPlay;
+    out = dribble(ts, *ball, set_play ? p_.set_play_vx : p_.dribble_vx, kick_wanted(ts, *ball, set_play));
+  } else if (barred && now_s - barred_since_s_ < p_.taker_retreat_s) {
     // The set play's taker, just after its tap: straight back, so that the step in progress is
     // the last to touch the ball.
     dribbling_ = false;
@@ -331,6 +412,24 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
       q.y() += p_.support_shift_y * ball->y();
     }
     const double area_x = own_goal.x() + world::kPenaltyLength_m + p_.own_area_margin_m;
+    const bool kick_off = in.mode == PlayMode::KickOffLeft || in.mode == PlayMode::KickOffRight;
+    Skill skill = Skill::Position;
+    if (ball && phase == Phase::OwnSetPlay && !kick_off && in.unum != 1) {
+      // The receiver: the supporter nearest to where the kick lands, that the striker is not.
+      const Eigen::Vector2d d = (aim(ts, *ball) - *ball).normalized();
+      const Eigen::Vector2d land = *ball + d * p_.receive_m;
+      const int striker = striker_unum(in.unum, cost, now_s);
+      double mine = (land - Eigen::Vector2d(ts.pose.x_m, ts.pose.y_m)).norm();
+      bool nearest = striker != in.unum;
+      for (int u = 2; u <= 11 && nearest; ++u) {
+        const world::TrackedPlayer& t = ts.players[world::player_slot(true, u)];
+        if (u != in.unum && u != striker && t.known && (t.p_m - land).norm() < mine) nearest = false;
+      }
+      if (nearest) {
+        q = land - d * 0.5;
+        skill = Skill::Receive;
+      }
+    }
     q.x() = std::clamp(q.x(), area_x, world::kFieldLength_m / 2 - 1.0);
     q.y() = std::clamp(q.y(), -world::kFieldWidth_m / 2 + 0.5, world::kFieldWidth_m / 2 - 0.5);
     if (phase == Phase::OpponentKickOff) {
@@ -339,7 +438,7 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
     } else if (ball) {
       q = keep_away(q, *ball, phase == Phase::OpponentSetPlay ? p_.set_play_distance_m : p_.support_min_ball_m);
     }
-    out = go_to(ts, {q.x(), q.y(), home_.theta_rad}, Skill::Position, ball);
+    out = go_to(ts, {q.x(), q.y(), home_.theta_rad}, skill, ball);
   }
   out.role = striker_ ? Role::Striker : (in.unum == 1 ? Role::Goalie : Role::Supporter);
   if (out.skill == Skill::Stand) out.message.verb = walk::SteeringVerb::Stop;

@@ -30,6 +30,13 @@ void declare_params(params::Block& root, MotionConfig& c) {
   g.real("limp_gain_per_s", c.stage.limp_gain_per_s,
          {.unit = kPerSecond, .def = 5.0, .min = 0.0, .max = 50.0,
           .doc = "The servo's gain while lying (each joint held where it is)."});
+  Block k = m.block("kick", "The kick (kick.yaml): when a request is taken.");
+  k.real("request_s", c.stage.kick_request_s,
+         {.unit = kSeconds, .def = 0.5, .min = 0.02, .max = 10.0,
+          .doc = "A kick request lapses this long after it was last made (the walk must stand first)."});
+  k.real("settle_s", c.stage.kick_settle_s,
+         {.unit = kSeconds, .def = 0.3, .min = 0.0, .max = 3.0,
+          .doc = "The walk stands this long before a kick begins."});
   Block h = m.block("head", "The head (motion/head_control.hpp): scanning for landmarks, tracking the ball.");
   HeadParams& p = c.head;
   h.real("scan_amplitude_deg", p.scan_amplitude_rad,

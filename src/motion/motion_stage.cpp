@@ -14,6 +14,7 @@ std::string_view motion_name(MotionKind k) {
     case MotionKind::Fall: return "fall";
     case MotionKind::Fallen: return "fallen";
     case MotionKind::GetUp: return "get_up";
+    case MotionKind::Kick: return "kick";
   }
   return "?";
 }
@@ -71,10 +72,10 @@ LyingOn FallDetector::lying_on() const {
 
 // ---- Motions -------------------------------------------------------------------------------
 
-GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
+MotionLibrary load_motion_library(const std::filesystem::path& params_dir, const robot::RobotModel& model,
                                  const JointArray<double>& stance) {
   const std::filesystem::path d = params_dir / "motion";
-  GetUpMotions m;
+  MotionLibrary m;
   m.front = load_keyframe_motion(d / "getup_front.yaml", model, &stance);
   m.back = load_keyframe_motion(d / "getup_back.yaml", model, &stance);
   m.side = load_keyframe_motion(d / "getup_side.yaml", model, &stance);
@@ -84,12 +85,14 @@ GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const 
   m.falls[static_cast<std::size_t>(FallDirection::Left)] = load_keyframe_motion(d / "fall_left.yaml", model);
   m.falls[static_cast<std::size_t>(FallDirection::Right)] =
       mirrored(m.falls[static_cast<std::size_t>(FallDirection::Left)]);
+  m.kicks[static_cast<std::size_t>(Side::Left)] = load_keyframe_motion(d / "kick.yaml", model, &stance);
+  m.kicks[static_cast<std::size_t>(Side::Right)] = mirrored(m.kicks[static_cast<std::size_t>(Side::Left)]);
   return m;
 }
 
 // ---- The stage -----------------------------------------------------------------------------
 
-MotionStage::MotionStage(const robot::RobotModel& model, GetUpMotions motions, const MotionParams& params,
+MotionStage::MotionStage(const robot::RobotModel& model, MotionLibrary motions, const MotionParams& params,
                          const control::JointServoParams& servo)
     : motions_(std::move(motions)),
       params_(params),
@@ -101,14 +104,23 @@ void MotionStage::request_fall(FallDirection d) {
   fall_direction_ = d;
 }
 
+void MotionStage::request_kick(Side foot) {
+  kick_requested_ = true;
+  kick_foot_ = foot;
+  kick_request_age_s_ = 0.0;
+}
+
 void MotionStage::begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception) {
   telemetry_.kind = k;
   telemetry_.in_kind_s = 0.0;
   if (m != nullptr) player_.start(*m, perception.joint_angle_rad);
 }
 
-bool MotionStage::decide(const protocol::Perception& perception) {
+bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle) {
   detector_.update(perception, kCycle_s);
+  idle_s_ = walk_idle && telemetry_.kind == MotionKind::Walk ? idle_s_ + kCycle_s : 0.0;
+  kick_request_age_s_ += kCycle_s;
+  if (kick_request_age_s_ > params_.kick_request_s) kick_requested_ = false;
   MotionTelemetry& t = telemetry_;
   t.tilt_rad = detector_.tilt_rad();
   t.lying = detector_.lying_on();
@@ -136,11 +148,26 @@ bool MotionStage::decide(const protocol::Perception& perception) {
         fallen();
       } else if (fall_requested_) {
         fall_requested_ = false;
+        kick_requested_ = false;
         begin(MotionKind::Fall, &motions_.falls[static_cast<std::size_t>(fall_direction_)], perception);
+      } else if (kick_requested_ && idle_s_ >= params_.kick_settle_s) {
+        kick_requested_ = false;
+        ++t.kicks;
+        begin(MotionKind::Kick, &motions_.kicks[static_cast<std::size_t>(kick_foot_)], perception);
+      }
+      return false;
+    case MotionKind::Kick:
+      kick_requested_ = false;
+      if (detector_.down()) {
+        fallen();
+      } else if (player_.done(t.in_kind_s)) {
+        begin(MotionKind::Walk, nullptr, perception);  // in the stance: the walk starts afresh
+        return true;
       }
       return false;
     case MotionKind::Fall:
       fall_requested_ = false;
+      kick_requested_ = false;
       if (detector_.down()) {
         fallen();
       } else if (player_.done(t.in_kind_s) && t.in_kind_s > player_.motion()->duration_s() + 2.0) {
@@ -149,6 +176,7 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       }
       return false;
     case MotionKind::Fallen:
+      kick_requested_ = false;
       // It came to rest upright (e.g. it sat back on its feet).
       if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       // Down, or at rest but leaning too far to walk (a crouch that tipped): the get-up for the
@@ -165,6 +193,7 @@ bool MotionStage::decide(const protocol::Perception& perception) {
       }
       return false;
     case MotionKind::GetUp:
+      kick_requested_ = false;
       if (!player_.done(t.in_kind_s)) return false;
       if (t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       begin(MotionKind::Fallen, nullptr, perception);  // still down: settle and try again
@@ -177,6 +206,10 @@ const protocol::EffectorCommand& MotionStage::play(const protocol::Perception& p
   if (telemetry_.kind == MotionKind::Fallen)  // soft where it lies: each joint stops where it is
     return servo_.step(perception.joint_angle_rad, perception.joint_angle_rad, params_.limp_gain_per_s);
   targets_ = player_.targets(telemetry_.in_kind_s);
+  if (telemetry_.kind == MotionKind::Kick && head_set_) {  // the head keeps watching the ball
+    targets_[index(JointId::HeadYaw)] = head_yaw_rad_;
+    targets_[index(JointId::HeadPitch)] = head_pitch_rad_;
+  }
   return servo_.step(perception.joint_angle_rad, targets_, player_.motion()->servo_gain_per_s);
 }
 

@@ -16,10 +16,11 @@ namespace {
 constexpr double kZeroPoseTorsoHeight_m = 0.39;
 }  // namespace
 
-EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise, PerceptionPath path)
+EmbeddedWorld::EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise, PerceptionPath path,
+                             int unum)
     : world_(sim::WorldOptions{.seed = seed, .beam_noise = noise, .vision_noise = noise}), path_(path) {
   robot_ = world_.add_robot(model);
-  world_.init_robot(robot_, protocol::TeamSide::Left, "Strider", 1);
+  world_.init_robot(robot_, protocol::TeamSide::Left, "Strider", unum);
   world_.set_play_mode(protocol::PlayMode::BeforeKickOff);
   read_truth();
   read_perception();
@@ -52,6 +53,11 @@ const protocol::Perception& EmbeddedWorld::perception() const {
 
 void EmbeddedWorld::push_torso(const Eigen::Vector3d& world_impulse_n_s) {
   world_.apply_impulse(robot_, robot::BodyId::Torso, world_impulse_n_s);
+}
+
+void EmbeddedWorld::place_ball(const Eigen::Vector3d& world_p_ball_m) {
+  world_.set_ball(world_p_ball_m);
+  world_.set_ball_velocity(Eigen::Vector3d::Zero());
 }
 
 const robot::RobotModel& EmbeddedWorld::model() const { return world_.model(robot_); }

@@ -30,7 +30,7 @@ Eigen::Vector3d push_of(motion::FallDirection d, double impulse_n_s, double yaw_
 
 }  // namespace
 
-GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk, const motion::GetUpMotions& motions,
+GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk, const motion::MotionLibrary& motions,
                               const motion::MotionParams& params, const control::JointServoParams& servo,
                               const GetUpTrial& trial) {
   walk::WalkEngine engine = walk;
@@ -88,7 +88,7 @@ GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk
 
 KnockedOver run_get_up_on_side(const WorldFactory& make_world, std::uint64_t seed, int attempts,
                                const std::function<GetUpTrial(int)>& trial_of, const walk::WalkEngine& walk,
-                               const motion::GetUpMotions& motions, const motion::MotionParams& params,
+                               const motion::MotionLibrary& motions, const motion::MotionParams& params,
                                const control::JointServoParams& servo) {
   KnockedOver r;
   for (int k = 0; k < attempts; ++k) {

@@ -17,7 +17,7 @@ ScenarioResult result_of(const WorldFactory& make_world, const RunOptions& optio
   return run(make_world, options, episodes).result;
 }
 
-constexpr std::array<ScenarioEntry, 10> kScenarios{{
+constexpr std::array<ScenarioEntry, 11> kScenarios{{
     {"omni", 1, detail::run_omni},
     {"max-speed", 3, result_of<detail::run_max_speed>},
     {"stability", 4, result_of<detail::run_stability>},
@@ -28,6 +28,7 @@ constexpr std::array<ScenarioEntry, 10> kScenarios{{
     {"push", 12, detail::run_push},
     {"models", 3, detail::run_models},
     {"get-up", 50, detail::run_get_up},
+    {"kick", 50, detail::run_kick},
 }};
 
 }  // namespace

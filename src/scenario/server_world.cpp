@@ -438,4 +438,11 @@ void ServerWorld::push_torso(const Eigen::Vector3d&) {
       "velocities zeroed, and it has no force or velocity command); run push scenarios on the embedded world");
 }
 
+void ServerWorld::place_ball(const Eigen::Vector3d& world_p_ball_m) {
+  char ball[128];
+  std::snprintf(ball, sizeof ball, "(ball (pos %.4f %.4f %.4f) (vel 0 0 0))", world_p_ball_m.x(), world_p_ball_m.y(),
+                world_p_ball_m.z());
+  trainer(ball);
+}
+
 }  // namespace strider::scenario

@@ -83,6 +83,21 @@ SteeringParse parse_steering_datagram(std::string_view datagram) {
     for (std::size_t i = 1; i + 1 < n; ++i) fields[i] = fields[i + 1];  // the rest: [GAME_TIME]
     --n;
     numbers_required = 0;
+  } else if (fields[0] == "kick") {
+    out.message.verb = SteeringVerb::Kick;
+    if (n < 2) {
+      out.error = SteeringError::MissingField;
+      return out;
+    }
+    if (fields[1] == "left") out.message.kick = Side::Left;
+    else if (fields[1] == "right") out.message.kick = Side::Right;
+    else {
+      out.error = SteeringError::BadDirection;
+      return out;
+    }
+    for (std::size_t i = 1; i + 1 < n; ++i) fields[i] = fields[i + 1];
+    --n;
+    numbers_required = 0;
   } else {
     out.error = SteeringError::UnknownVerb;
     return out;
@@ -138,6 +153,11 @@ void SteeringInbox::receive(std::string_view datagram) {
   }
   if (p.message.verb == SteeringVerb::Fall) {
     fall_ = p.message.fall;
+    ++accepted_;
+    return;
+  }
+  if (p.message.verb == SteeringVerb::Kick) {
+    kick_ = p.message.kick;
     ++accepted_;
     return;
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "kinematic_walk.hpp"
 #include "strider/behaviour/soccer.hpp"
@@ -195,25 +196,58 @@ TEST(SoccerPlayer, TheTakerOfAnOwnSetPlayTapsTheBallThenLeavesItToATeammate) {
   const world::WorldState s = with_ball(at(-0.3, 0, 0), 0, 0);  // behind the ball, facing the goal
   const SoccerDecision tap = p.step(input(s, PlayMode::KickOffLeft, 11), 0.0);
   EXPECT_EQ(tap.role, Role::Striker);
-  EXPECT_EQ(tap.skill, Skill::Dribble);
+  EXPECT_EQ(tap.skill, Skill::Kick);  // set plays are kicked: one touch
   EXPECT_GT(tap.message.vx_fraction, 0.0);
   EXPECT_LE(tap.message.vx_fraction, SoccerParams{}.set_play_vx + 1e-12);
-  // Its touch turned the mode to PlayOn: it claims nothing and stands back while the bar lasts.
+  // Its touch turned the mode to PlayOn: it claims nothing and stands back until another player
+  // has touched the ball.
   const world::WorldState after = with_ball(at(-0.3, 0, 0), 0.5, 0);
-  for (const double t : {0.02, 2.0, 4.9}) {
+  for (const double t : {0.02, 2.0, 4.9, 12.0}) {
     const SoccerDecision d = p.step(input(after, PlayMode::PlayOn, 11), t);
     EXPECT_NE(d.role, Role::Striker) << t;
     EXPECT_EQ(d.skill, Skill::Wait) << t;
     EXPECT_EQ(d.cost_s, kMaxClaimCost_s) << t;
     EXPECT_LT(d.target.x_m, 0.5) << t;
   }
-  EXPECT_EQ(p.step(input(after, PlayMode::PlayOn, 11), 5.1).role, Role::Striker);
+  world::WorldState touched = after;
+  touched.players[world::player_slot(false, 7)].known = true;
+  touched.players[world::player_slot(false, 7)].p_m = Eigen::Vector2d(0.7, 0.05);
+  EXPECT_EQ(p.step(input(touched, PlayMode::PlayOn, 11), 12.1).role, Role::Striker);
+  // Nobody touches it: the bar ends after taker_bar_max_s.
+  SoccerPlayer r;
+  r.step(input(s, PlayMode::KickOffLeft, 11), 0.0);
+  EXPECT_NE(r.step(input(after, PlayMode::PlayOn, 11), 0.02).role, Role::Striker);
+  EXPECT_NE(r.step(input(after, PlayMode::PlayOn, 11), SoccerParams{}.taker_bar_max_s - 0.1).role, Role::Striker);
+  EXPECT_EQ(r.step(input(after, PlayMode::PlayOn, 11), SoccerParams{}.taker_bar_max_s + 0.1).role, Role::Striker);
   // A player that was not the taker is not barred.
   SoccerPlayer q;
   q.hear(heard("Strider", "S11c1"), "Strider", 0.0);
   const world::WorldState near = with_ball(at(-1.2, 1.0, 0), 0, 0);
   EXPECT_NE(q.step(input(near, PlayMode::KickOffLeft, 10), 0.0).role, Role::Striker);
   EXPECT_EQ(q.step(input(with_ball(near, 0.5, 0), PlayMode::PlayOn, 10), 1.5).role, Role::Striker);
+}
+
+TEST(SoccerPlayer, AtAnOwnSetPlayTheSupporterNearestToWhereTheKickLandsWaitsThere) {
+  // The ball at a free kick at (2, 1); number 9 claims it (the striker); 10 is nearer to where
+  // the kick lands (receive_m towards the goal) than 11, which 10 sees.
+  const Eigen::Vector2d ball(2.0, 1.0);
+  const Eigen::Vector2d land = ball + (Eigen::Vector2d(15.3, 0.0) - ball).normalized() * SoccerParams{}.receive_m;
+  world::WorldState s10 = with_ball(at(3.0, 2.5, 0.0), ball.x(), ball.y());
+  s10.players[world::player_slot(true, 11)].known = true;
+  s10.players[world::player_slot(true, 11)].p_m = Eigen::Vector2d(-3.0, -2.0);
+  SoccerPlayer p10;
+  p10.hear(heard("Strider", "S9c1"), "Strider", 0.0);
+  const SoccerDecision d = p10.step(input(s10, PlayMode::FreeKickLeft, 10), 0.0);
+  EXPECT_EQ(d.role, Role::Supporter);
+  EXPECT_EQ(d.skill, Skill::Receive);
+  EXPECT_NEAR(std::hypot(d.target.x_m - land.x(), d.target.y_m - land.y()), 0.5, 1e-9);
+  // Number 11, further away and seeing 10 nearer, keeps its formation spot.
+  world::WorldState s11 = with_ball(at(-3.0, -2.0, 0.0), ball.x(), ball.y());
+  s11.players[world::player_slot(true, 10)].known = true;
+  s11.players[world::player_slot(true, 10)].p_m = Eigen::Vector2d(3.0, 2.5);
+  SoccerPlayer p11;
+  p11.hear(heard("Strider", "S9c1"), "Strider", 0.0);
+  EXPECT_EQ(p11.step(input(s11, PlayMode::FreeKickLeft, 11), 0.0).skill, Skill::Position);
 }
 
 TEST(SoccerPlayer, AtTheOpponentsSetPlayTheStrikerWaitsGoalSideOfTheBall) {
@@ -243,9 +277,67 @@ TEST(SoccerPlayer, TheRightTeamsRequestsAreTheLeftTeamsTurnedRound) {
   }
 }
 
+TEST(SoccerPlayer, TheStrikerPlacesTheBallBeforeAFootAndThenAsksForTheKick) {
+  const SoccerParams k;
+  // A free kick (set plays are kicked). The ball kick_ahead_m ahead and kick_foot_y_m left of the
+  // torso, facing the goal: the left foot kicks.
+  {
+    SoccerPlayer p;
+    const world::WorldState s = with_ball(at(10.0 - k.kick_ahead_m, -k.kick_foot_y_m, 0.0), 10.0, 0.0);
+    p.step(input(s, PlayMode::FreeKickLeft, 9), 0.0);  // behind and aligned: from the approach to placing
+    const SoccerDecision d = p.step(input(s, PlayMode::FreeKickLeft, 9), 0.02);
+    EXPECT_EQ(d.skill, Skill::Kick);
+    ASSERT_TRUE(d.kick.has_value());
+    EXPECT_EQ(*d.kick, Side::Left);
+    EXPECT_EQ(d.message.verb, walk::SteeringVerb::Stop);
+  }
+  // Mirrored: the right foot.
+  {
+    SoccerPlayer p;
+    const world::WorldState s = with_ball(at(10.0 - k.kick_ahead_m, k.kick_foot_y_m, 0.0), 10.0, 0.0);
+    p.step(input(s, PlayMode::FreeKickLeft, 9), 0.0);
+    const SoccerDecision d = p.step(input(s, PlayMode::FreeKickLeft, 9), 0.02);
+    ASSERT_TRUE(d.kick.has_value());
+    EXPECT_EQ(*d.kick, Side::Right);
+  }
+  // 0.1 m too far back and 0.02 m off: it steps forward and sideways onto the place, no kick yet.
+  {
+    SoccerPlayer p;
+    const world::WorldState s = with_ball(at(10.0 - k.kick_ahead_m - 0.1, -k.kick_foot_y_m - 0.02, 0.0), 10.0, 0.0);
+    p.step(input(s, PlayMode::FreeKickLeft, 9), 0.0);
+    const SoccerDecision d = p.step(input(s, PlayMode::FreeKickLeft, 9), 0.02);
+    EXPECT_EQ(d.skill, Skill::Kick);
+    EXPECT_FALSE(d.kick.has_value());
+    EXPECT_GT(d.message.vx_fraction, 0.0);
+    EXPECT_GT(d.message.vy_fraction, 0.0);
+    EXPECT_LE(d.message.vx_fraction, k.kick_max_speed);
+  }
+}
+
+TEST(SoccerPlayer, ItShootsPastAGoalieOrAPressingOpponentAndDribblesWhenNobodyIsThere) {
+  const SoccerParams k;
+  const auto decide = [&](double bx, std::optional<Eigen::Vector2d> opponent) {
+    SoccerPlayer p;
+    world::WorldState s = with_ball(at(bx - k.kick_ahead_m, -k.kick_foot_y_m, 0.0), bx, 0.0);
+    if (opponent) {
+      s.players[world::player_slot(false, 4)].known = true;
+      s.players[world::player_slot(false, 4)].p_m = *opponent;
+    }
+    p.step(input(s, PlayMode::PlayOn, 9), 0.0);
+    return p.step(input(s, PlayMode::PlayOn, 9), 0.02).skill;
+  };
+  EXPECT_EQ(decide(11.0, std::nullopt), Skill::Dribble);                     // nobody there: dribble in
+  EXPECT_EQ(decide(11.0, Eigen::Vector2d(14.4, 0.5)), Skill::Kick);           // a goalie: shoot
+  EXPECT_EQ(decide(11.0, Eigen::Vector2d(11.5, 1.2)), Skill::Kick);           // pressed: shoot
+  EXPECT_EQ(decide(0.0, Eigen::Vector2d(0.5, 1.0)), Skill::Dribble);          // out of range
+  EXPECT_NE(decide(11.0, Eigen::Vector2d(12.5, 0.0)), Skill::Kick);           // the way blocked: around
+}
+
 // The walk as a unicycle with a sideways part (0.6 m/s at VX 1, 0.25 m/s at VY 1); the ball pushed
 // to 1.2 times the robot's forward speed when it lies before the feet (0 to 0.16 m ahead of the
-// torso, within 0.09 m of its middle), else rolling out with the server's friction (1.6 /s).
+// torso, within 0.09 m of its middle), else rolling out with the server's friction (1.6 /s). A kick
+// asked for with the ball before that foot (0.1-0.2 m ahead, within 0.04 m of the foot's middle)
+// sends it off along the heading at 4 m/s (2.5 m) after the robot has stood 1.5 s.
 struct Outcome {
   bool scored = false;
   double time_s = 0.0;
@@ -257,9 +349,21 @@ Outcome play_alone(double x, double y, double th, double bx, double by, double l
   world::WorldState s = with_ball(at(x, y, th), bx, by);
   Eigen::Vector2d ball(bx, by), v = Eigen::Vector2d::Zero();
   Outcome o;
+  int standing = 0;  // cycles of the kick still to come
   for (int c = 0; c < static_cast<int>(limit_s / 0.02); ++c) {
     s.ball_p_m = ball;
+    if (standing > 0) {
+      if (--standing == 0) v = 4.0 * Eigen::Vector2d(std::cos(s.pose.theta_rad), std::sin(s.pose.theta_rad));
+      continue;
+    }
     const SoccerDecision d = p.step(input(s, PlayMode::PlayOn, 9), c * 0.02);
+    if (d.kick) {
+      const Eigen::Vector2d r = ball - Eigen::Vector2d(s.pose.x_m, s.pose.y_m);
+      const double ahead = std::cos(s.pose.theta_rad) * r.x() + std::sin(s.pose.theta_rad) * r.y();
+      const double side = -std::sin(s.pose.theta_rad) * r.x() + std::cos(s.pose.theta_rad) * r.y();
+      const double foot_y = *d.kick == Side::Left ? 0.055 : -0.055;
+      if (ahead > 0.1 && ahead < 0.2 && std::abs(side - foot_y) < 0.04) standing = 75;
+    }
     const double vx = advance(s, d.message, 0.6, 0.25);
     const Eigen::Vector2d r = ball - Eigen::Vector2d(s.pose.x_m, s.pose.y_m);
     const double ahead = std::cos(s.pose.theta_rad) * r.x() + std::sin(s.pose.theta_rad) * r.y();

@@ -168,7 +168,7 @@ TEST(ShippedMotions, LoadForEveryRobotType) {
   for (int t = 0; t < 5; ++t) {
     JointArray<double> stance{};
     stance[index(JointId::LKnee)] = -0.5;
-    const GetUpMotions m = load_get_up_motions(strider::testing::source_dir() / "params", model(t), stance);
+    const MotionLibrary m = load_motion_library(strider::testing::source_dir() / "params", model(t), stance);
     EXPECT_DOUBLE_EQ(m.front.frames.back().target_rad[index(JointId::LKnee)], -0.5);  // ends in the stance
     EXPECT_GT(m.front.duration_s(), 0.5) << t;
     EXPECT_GT(m.back.duration_s(), 0.5) << t;

@@ -23,3 +23,6 @@ endif()
 # The motion stage's falls and get-ups with the shipped motions (label "walking").
 strider_add_test(scenario_get_up SOURCES test_get_up.cpp DEPS strider::scenario strider::robot
                  strider::test_allocation_counter LABELS walking)
+# The kick with the shipped motion (label "walking").
+strider_add_test(scenario_kick SOURCES test_kick.cpp DEPS strider::scenario strider::robot
+                 strider::test_allocation_counter LABELS walking)

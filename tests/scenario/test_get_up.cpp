@@ -17,7 +17,7 @@ using motion::LyingOn;
 
 struct Shipped {
   walk::WalkEngineConfig walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  motion::GetUpMotions motions = motion::load_get_up_motions(strider::testing::source_dir() / "params", testing::nao(),
+  motion::MotionLibrary motions = motion::load_motion_library(strider::testing::source_dir() / "params", testing::nao(),
                                                              walk::WalkEngine(testing::nao(), walk).stance());
 };
 const Shipped& shipped() {
@@ -92,7 +92,7 @@ TEST(MotionStage, FallGetUpAndTheWalksRestartAllocateNothing) {
 TEST(GetUpScenario, ReportsEachSideAndCountsOnlyTrialsThatLayOnIt) {
   RunOptions o = testing::short_options(1.0);
   o.walk = shipped().walk;
-  o.get_up_motions = shipped().motions;
+  o.motions = shipped().motions;
   o.episodes = 1;
   const ScenarioResult r = run_scenario("get-up", testing::embedded(), o);
   for (const char* side : {"front", "back", "left", "right"}) {
@@ -105,7 +105,7 @@ TEST(GetUpScenario, ReportsEachSideAndCountsOnlyTrialsThatLayOnIt) {
   EXPECT_LT(r.value("front_time_max"), 4.0);
   ASSERT_EQ(r.tables.size(), 1u);
   EXPECT_EQ(r.tables[0].rows.size(), 4u);
-  o.get_up_motions.reset();
+  o.motions.reset();
   EXPECT_THROW(run_scenario("get-up", testing::embedded(), o), std::invalid_argument);
 }
 

@@ -61,6 +61,11 @@ TEST(SteeringParser, MalformedMessagesGiveTheirError) {
       {"fall front 1 2", SteeringError::TooManyFields},
       {"fall front -1", SteeringError::OutOfRange},
       {"fall front x", SteeringError::BadNumber},
+      {"kick", SteeringError::MissingField},
+      {"kick front", SteeringError::BadDirection},
+      {"kick Left", SteeringError::BadDirection},
+      {"kick left 1 2", SteeringError::TooManyFields},
+      {"kick right -1", SteeringError::OutOfRange},
       {std::string("walk 0 0\0 0", 11), SteeringError::BadCharacter},
   };
   for (const auto& [text, error] : cases) {
@@ -115,6 +120,19 @@ TEST(SteeringInbox, AFallIsHandedOutOnceAndLeavesTheWalkRequestAsItWas) {
   inbox.receive("fall right");  // the later one wins
   EXPECT_EQ(inbox.take_fall(), FallSide::Right);
   EXPECT_EQ(inbox.accepted(), 4u);
+}
+
+TEST(SteeringInbox, AKickNamesItsFootAndIsHandedOutOnceLikeAFall) {
+  EXPECT_EQ(parse_steering_datagram("kick left").message.kick, Side::Left);
+  EXPECT_EQ(parse_steering_datagram("kick\tright 3.5\n").message.kick, Side::Right);
+  EXPECT_EQ(parse_steering_datagram("kick right 3.5").message.game_time_s, 3.5);
+  SteeringInbox inbox;
+  inbox.receive("walk 0.5 0 0");
+  inbox.receive("kick right");
+  EXPECT_EQ(inbox.latest()->verb, SteeringVerb::Walk);
+  EXPECT_EQ(inbox.take_kick(), Side::Right);
+  EXPECT_FALSE(inbox.take_kick().has_value());
+  EXPECT_FALSE(inbox.take_fall().has_value());
 }
 
 }  // namespace

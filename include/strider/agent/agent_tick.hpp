@@ -134,6 +134,8 @@ class AgentTick {
   net::UdpCommandListener* listener_ = nullptr;
   walk::SteeringInbox inbox_;
   std::uint64_t oversized_ = 0;
+  std::optional<Side> steered_kick_;  // a `kick` datagram's, asked for until taken ...
+  double steered_kick_s_ = 0.0;       // ... or for this long
   WalkRequest request_;
   bool allowed_ = false;
 };

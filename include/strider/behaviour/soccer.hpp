@@ -35,7 +35,11 @@
 // striker walks into the ball at set_play_vx (a slow push keeps the foot on the ball past 0.1 s:
 // on rcssserver3d-match every set play taken at 0.4 was a foul), and the taker (the striker when
 // the mode turned from the own set play to PlayOn) walks straight back (taker_retreat_s) and
-// claims nothing for taker_bar_s: a teammate plays the ball on. The kick-off formation puts a second player near the ball.
+// claims nothing until another player has touched the ball (a known player other than itself
+// within touch_m of it; at most taker_bar_max_s): a teammate plays the ball on. The kick-off
+// formation puts a second player near the ball; in the other own set plays one supporter (the
+// one nearest to where the kick lands, receive_m ahead of the ball towards the aim, that the
+// striker is not) waits 0.5 m short of that point to receive it.
 // Dribbling (the skill of the striker): with the ball's "dribble direction" d towards the aim
 // (the goal's centre, moved aside when a player stands in the ball's way within block_ahead_m;
 // along the player's side, goal-wards, when the ball lies against it),
@@ -46,7 +50,18 @@
 //              align_heading_rad): walk forward at dribble_vx into the ball, turning onto d and
 //              sidestepping to keep the ball in front of the middle of the feet; back to the
 //              approach when the ball is lost from in front of the feet (hysteresis).
-// Allocation-free; the state kept is the dribble hysteresis, the role and the heard claims.
+// Kicking (the striker's other skill): the own kick-offs and set plays are taken with a kick (one
+// touch: no second-touch foul), and in play the striker shoots when the ball lies within
+// shoot_range_m of the opponent goal with the way to it clear and an opponent guards the goal
+// (within shoot_guard_m of its centre) or presses (within shoot_press_m of the ball); with
+// nobody there it dribbles on, which scores sooner (docs/soccer.md). It approaches as for dribbling; once
+// behind the ball and aligned it places the ball before one foot (the foot on the ball's side
+// of its path) by small steps in the robot frame, kick_ahead_m ahead of the torso and
+// kick_foot_y_m beside it (slower within kick_slow_m); within kick_tolerance_m and
+// kick_heading_tol_rad it stands and asks for the kick, and keeps asking while the ball stays
+// within kick_keep_m (the motion stage plays it once the walk has stood).
+// Allocation-free; the state kept is the dribble hysteresis, the kick's foot, the role and the
+// heard claims.
 
 #include <array>
 #include <cstdint>
@@ -64,7 +79,7 @@
 namespace strider::behaviour {
 
 enum class Role : std::uint8_t { Goalie, Striker, Supporter };
-enum class Skill : std::uint8_t { Stand, Position, Approach, Dribble, Guard, Wait, Dive };
+enum class Skill : std::uint8_t { Stand, Position, Approach, Dribble, Guard, Wait, Dive, Kick, Receive };
 const char* role_name(Role r);
 const char* skill_name(Skill s);
 
@@ -107,10 +122,26 @@ struct SoccerParams {
   double block_m = 0.2;               // ... passing it further than this to a side ...
   double dive_reach_m = 1.0;          // ... and no further than this
   double set_play_vx = 1.0;           // the touch that takes a set play
-  double taker_bar_s = 5.0;           // the set play's taker leaves the ball to others this long
+  double taker_bar_max_s = 20.0;      // the set play's taker leaves the ball to others until touched, at most this long
+  double touch_m = 0.3;               // another player this near the ball has touched it
   double taker_back_m = 0.7;          // ... standing this far behind it ...
   double taker_retreat_s = 1.0;       // ... after walking straight back this long ...
   double taker_retreat_vx = 0.6;      // ... at this VX
+  // Kicking.
+  double shoot_range_m = 4.5;         // shoot at the goal from within this, the way clear, when ...
+  double shoot_guard_m = 2.5;         // ... an opponent stands this near the goal's centre ...
+  double shoot_press_m = 2.0;         // ... or this near the ball (else it dribbles on)
+  double kick_ahead_m = 0.16;         // the ball's place before the kicking foot: ahead of the torso ...
+  double kick_foot_y_m = 0.055;       // ... and beside it (the foot's centre)
+  double kick_tolerance_m = 0.015;    // kick within this of the place, both ways ...
+  double kick_heading_tol_rad = 0.12; // ... facing the aim within this; once asked for, the kick
+  double kick_keep_m = 0.035;         // is asked for while the ball stays within this (the walk stops)
+  double kick_slow_m = 0.08;          // the placing steps slow to kick_slow_speed within this
+  double kick_gain_per_m = 2.5;       // the placing steps: VX, VY per metre of the ball's error
+  double kick_max_speed = 0.35;       // ... at most this (fractions of the fastest)
+  double kick_slow_speed = 0.12;
+  double kick_ball_age_s = 0.3;       // a kick is asked for only with the ball seen this recently
+  double receive_m = 2.5;             // an own set play's kick lands this far ahead: the receiver's spot
 };
 
 // Field-frame <-> team-frame (the right team's field turned by 180 deg).
@@ -131,6 +162,7 @@ struct SoccerDecision {
   Role role = Role::Supporter;
   Skill skill = Skill::Stand;
   std::optional<walk::FallSide> dive;        // the goalie dives this way (left / right of the robot)
+  std::optional<Side> kick;                  // kick with this foot (once the walk stands)
   std::optional<protocol::SayText> say;      // the claim, in this player's say slot
   world::Pose2 target;                       // field frame: where it is going (drawing)
   double cost_s = kMaxClaimCost_s;           // its own claim this cycle
@@ -159,7 +191,11 @@ class SoccerPlayer {
   Eigen::Vector2d aim(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
   // The goalie's dive, if the ball is a shot it can reach only so.
   std::optional<walk::FallSide> dive(const world::WorldState& ts) const;
-  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx);
+  // Dribbling towards the aim, or (kick) placing the ball before a foot and kicking it there.
+  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx, bool kick);
+  // Whether the striker kicks rather than dribbles (in play; set plays always kick).
+  bool kick_wanted(const world::WorldState& ts, const Eigen::Vector2d& ball, bool set_play) const;
+  SoccerDecision place_for_kick(const world::WorldState& ts, const Eigen::Vector2d& ball, const Eigen::Vector2d& d);
   SoccerDecision go_to(const world::WorldState& ts, const world::Pose2& target, Skill skill,
                        const std::optional<Eigen::Vector2d>& ball);
 
@@ -168,8 +204,15 @@ class SoccerPlayer {
   std::array<Claim, 11> claims_{};
   bool striker_ = false;
   bool dribbling_ = false;
+  std::optional<Side> kick_foot_;    // the kick's foot, kept while placing the ball
+  bool kick_asked_ = false;          // the kick asked for (the ball placed), kept within kick_keep_m
   bool taking_set_play_ = false;     // the striker in the own set play, last cycle
-  double barred_until_s_ = -1e9;     // the set play's taker until then
+  bool barred_ = false;              // the set play's taker, until another player touches the ball
+  double barred_since_s_ = -1e9;
+  // Whether another known player than this one is within touch_m of the ball.
+  bool touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
+  // The lowest fresh claim's number (this player's own included), 0 if none.
+  int striker_unum(int unum, double own_cost, double now_s) const;
   PoseFollower follower_;
   PoseFollower approach_;
 };

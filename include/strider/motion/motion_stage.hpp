@@ -8,7 +8,10 @@
 //   Fallen    the robot is down: joints relaxed towards a lying pose until it has settled;
 //   GetUp     the get-up motion for the side it lies on; once it is over and the torso stands
 //             upright, the walk restarts from Idle (its gentle start-up servo takes the robot
-//             from the motion's last pose into its stance) and takes over.
+//             from the motion's last pose into its stance) and takes over;
+//   Kick      a kick with the chosen foot (the `kick` steering verb, the soccer player's shot),
+//             the head on the head control's target; it ends in the walk's stance and the walk
+//             restarts from Idle, as after a get-up.
 //
 // Fall detection: the accelerometer, low-passed, gives the direction of "up" in the torso frame
 // (Strider axes: x forward, y left, z up). The robot is down when that direction is more than
@@ -41,7 +44,7 @@
 
 namespace strider::motion {
 
-enum class MotionKind : std::uint8_t { Walk, Fall, Fallen, GetUp };
+enum class MotionKind : std::uint8_t { Walk, Fall, Fallen, GetUp, Kick };
 std::string_view motion_name(MotionKind k);
 
 enum class LyingOn : std::uint8_t { None, Front, Back, Left, Right };
@@ -78,12 +81,14 @@ class FallDetector {
   double settled_s_ = 0.0;
 };
 
-struct GetUpMotions {
+// Every keyframe motion the stage plays.
+struct MotionLibrary {
   KeyframeMotion front;   // lying face down -> crouching on its feet
   KeyframeMotion back;    // lying face up -> crouching on its feet
   KeyframeMotion side;    // lying on the left side: a roll onto the back
   KeyframeMotion side_right;  // the same for the right side (side, mirrored)
   std::array<KeyframeMotion, 4> falls;  // indexed by FallDirection
+  std::array<KeyframeMotion, 2> kicks;  // indexed by Side: the kicking foot (the right mirrors the left)
 };
 
 struct MotionParams {
@@ -92,12 +97,15 @@ struct MotionParams {
   double min_lying_s = 0.2;         // lie at least this long first
   double upright_tilt_rad = 0.35;   // after a get-up: upright enough to hand over to the walk
   double limp_gain_per_s = 5.0;     // the servo's gain while lying (each joint held where it is)
+  double kick_request_s = 0.5;      // a kick request lapses this long after it was last made
+  double kick_settle_s = 0.3;       // the walk stands this long before a kick begins
 };
 
-// Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left}.yaml
-// (the right side's get-up and fall mirror the left's); `stance` is the walk's standing posture the get-ups end in
+// Loads params_dir/motion/{getup_front,getup_back,getup_side,fall_front,fall_back,fall_left,kick}.yaml
+// (the right side's get-up, fall and kick mirror the left's); `stance` is the walk's standing posture the get-ups
+// and the kick end in
 // (walk::WalkEngine::stance()). params::Error names a bad file.
-GetUpMotions load_get_up_motions(const std::filesystem::path& params_dir, const robot::RobotModel& model,
+MotionLibrary load_motion_library(const std::filesystem::path& params_dir, const robot::RobotModel& model,
                                  const JointArray<double>& stance);
 
 
@@ -108,17 +116,23 @@ struct MotionTelemetry {
   double in_kind_s = 0.0;           // time since this kind began
   std::uint64_t falls = 0;          // times the robot was found down
   std::uint64_t get_ups = 0;        // get-up motions begun
-  std::uint64_t stood_up = 0;       // hand-backs to the walk
+  std::uint64_t stood_up = 0;       // hand-backs to the walk after a fall
+  std::uint64_t kicks = 0;          // kicks begun
   double last_get_up_s = 0.0;       // duration of the last successful get-up (down -> walk)
 };
 
 class MotionStage {
  public:
-  MotionStage(const robot::RobotModel& model, GetUpMotions motions, const MotionParams& params,
+  MotionStage(const robot::RobotModel& model, MotionLibrary motions, const MotionParams& params,
               const control::JointServoParams& servo);
 
   // Ask for a deliberate fall (takes effect while walking or standing).
   void request_fall(FallDirection d);
+  // Ask for a kick with `foot`. It begins once the walk has stood (Idle) kick_settle_s, asked
+  // for again within kick_request_s (the caller stops the walk while kick_pending()); a request
+  // not taken within that time lapses.
+  void request_kick(Side foot);
+  bool kick_pending() const { return kick_requested_; }
   // The head's target while walking (head_control.hpp); without one the walk's (straight).
   void set_head(double yaw_rad, double pitch_rad) {
     head_set_ = true;
@@ -131,7 +145,7 @@ class MotionStage {
   template <typename RestartWalk>
   const protocol::EffectorCommand& step(const protocol::Perception& perception, walk::WalkEngine& walk,
                                         RestartWalk&& restart_walk) {
-    if (decide(perception)) restart_walk();
+    if (decide(perception, walk.telemetry().phase.state == walk::WalkState::Idle)) restart_walk();
     if (telemetry_.kind == MotionKind::Walk) {
       const walk::WalkOutput& w = walk.tick(perception);
       targets_ = w.target_rad;
@@ -148,17 +162,22 @@ class MotionStage {
   const FallDetector& detector() const { return detector_; }
 
  private:
-  bool decide(const protocol::Perception& perception);  // true: restart the walk now
+  // true: restart the walk now; walk_idle: the walk's state machine is in Idle.
+  bool decide(const protocol::Perception& perception, bool walk_idle);
   const protocol::EffectorCommand& play(const protocol::Perception& perception);
   void begin(MotionKind k, const KeyframeMotion* m, const protocol::Perception& perception);
 
-  GetUpMotions motions_;
+  MotionLibrary motions_;
   MotionParams params_;
   control::JointServo servo_;
   FallDetector detector_;
   KeyframePlayer player_;
   bool fall_requested_ = false;
   FallDirection fall_direction_ = FallDirection::Front;
+  bool kick_requested_ = false;
+  Side kick_foot_ = Side::Left;
+  double kick_request_age_s_ = 0.0;
+  double idle_s_ = 0.0;             // the walk has stood (Idle) this long
   double down_since_s_ = 0.0;       // time since the robot was found down (for last_get_up_s)
   bool counting_down_ = false;
   MotionTelemetry telemetry_;

@@ -18,9 +18,10 @@ enum class PerceptionPath { Exact, Wire };
 
 class EmbeddedWorld final : public ScenarioWorld {
  public:
-  // seed: the world's noise seed; noise: the server's beam and vision noise on or off.
+  // seed: the world's noise seed; noise: the server's beam and vision noise on or off; unum:
+  // the robot's number in team Strider (its own body parts are labelled with it).
   EmbeddedWorld(const robot::RobotModel& model, std::uint64_t seed, bool noise = false,
-                PerceptionPath path = PerceptionPath::Exact);
+                PerceptionPath path = PerceptionPath::Exact, int unum = 1);
 
   void place(double x_m, double y_m, double yaw_rad) override;
   void set_play_mode(protocol::PlayMode mode) override;
@@ -28,6 +29,7 @@ class EmbeddedWorld final : public ScenarioWorld {
   const protocol::Perception& perception() const override;
   const GroundTruth& truth() const override { return truth_; }
   void push_torso(const Eigen::Vector3d& world_impulse_n_s) override;
+  void place_ball(const Eigen::Vector3d& world_p_ball_m) override;
   const robot::RobotModel& model() const override;
 
   // Another robot of the same type, standing in the zero pose at (x, y) (its joints hold still

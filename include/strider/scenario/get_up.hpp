@@ -41,7 +41,7 @@ struct GetUpOutcome {
 };
 
 // Runs one trial on `world`, with a fresh copy of `walk` (the engine as built, in Idle).
-GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk, const motion::GetUpMotions& motions,
+GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk, const motion::MotionLibrary& motions,
                               const motion::MotionParams& params, const control::JointServoParams& servo,
                               const GetUpTrial& trial);
 
@@ -54,7 +54,7 @@ struct KnockedOver {
 };
 KnockedOver run_get_up_on_side(const WorldFactory& make_world, std::uint64_t seed, int attempts,
                                const std::function<GetUpTrial(int)>& trial_of, const walk::WalkEngine& walk,
-                               const motion::GetUpMotions& motions, const motion::MotionParams& params,
+                               const motion::MotionLibrary& motions, const motion::MotionParams& params,
                                const control::JointServoParams& servo);
 
 }  // namespace strider::scenario

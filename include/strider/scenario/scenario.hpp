@@ -54,6 +54,10 @@
 //                   gets it up and hands it back to the walk (get_up.hpp): per side the trials,
 //                   how many were up and still standing 2 s later, the mean and longest time
 //                   from down to the walk; table get_up.csv. Episodes: trials per side.
+//   kick            the robot stands, the ball is put at rest before a foot (the feet in turn,
+//                   0.13-0.19 m ahead of the foot's centre, up to 0.02 m to either side), the
+//                   kick plays (kick.hpp): the ball's travel and direction from the heading, the
+//                   falls; table kick.csv. Episodes: kicks.
 //
 // time_scale shortens every duration and distance of a scenario (the tests run 0.1 to 0.3);
 // push keeps at least 1 s of walking before and after the push, controller-noise 10 steps.
@@ -110,9 +114,9 @@ struct RunOptions {
   bool stability_end_at_emergency = false;
   // max-speed, stability, straight: the episode (0-based) whose cycles the result's log holds.
   int log_episode = 0;
-  // get-up: the motions (params/motion/, motion::load_get_up_motions) and the motion stage's
-  // parameters; the scenario refuses to run without motions.
-  std::optional<motion::GetUpMotions> get_up_motions;
+  // get-up, kick: the motions (params/motion/, motion::load_motion_library) and the motion
+  // stage's parameters; the scenarios refuse to run without motions.
+  std::optional<motion::MotionLibrary> motions;
   motion::MotionParams motion;
 };
 

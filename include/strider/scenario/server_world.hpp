@@ -106,6 +106,7 @@ class ServerWorld final : public ScenarioWorld {
   const GroundTruth& truth() const override { return truth_; }
   // Throws std::runtime_error: SimSpark servers have no push (see above).
   void push_torso(const Eigen::Vector3d& world_impulse_n_s) override;
+  void place_ball(const Eigen::Vector3d& world_p_ball_m) override;
   const robot::RobotModel& model() const override { return model_; }
 
   int unum() const { return unum_; }

@@ -62,6 +62,8 @@ class ScenarioWorld {
   virtual const GroundTruth& truth() const = 0;
   // An impulse (N s, field frame) at the torso's centre, applied over the next step.
   virtual void push_torso(const Eigen::Vector3d& world_impulse_n_s) = 0;
+  // Puts the ball at rest at a point (field frame); the truth shows it after the next step.
+  virtual void place_ball(const Eigen::Vector3d& world_p_ball_m) = 0;
   virtual const robot::RobotModel& model() const = 0;
 };
 

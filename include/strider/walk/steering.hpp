@@ -8,6 +8,7 @@
 //   walk VX VY TURN_RATE [GAME_TIME]
 //   stop [GAME_TIME]
 //   fall DIRECTION [GAME_TIME]
+//   kick FOOT [GAME_TIME]
 //   VX, VY     in [-1, 1]: fractions of the largest step forward / to the left
 //   TURN_RATE  rad/s, counter-clockwise positive, finite
 //   GAME_TIME  s, finite, >= 0: the sender's clock, used only to drop datagrams that arrive out
@@ -17,14 +18,18 @@
 // "fall" (Strider's too) asks for a deliberate fall, DIRECTION one of front, back, left, right:
 // get-up trials (motion/motion_stage.hpp). It is an event, not a walk request: the inbox hands it
 // out once (take_fall) and the held walk request stays as it was.
+// "kick" (Strider's too) asks for a kick with FOOT, left or right: the walk stops, and once it
+// stands the kick plays (motion/motion_stage.hpp); an event like "fall" (take_kick).
 
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
+#include "strider/common/joints.hpp"
+
 namespace strider::walk {
 
-enum class SteeringVerb : std::uint8_t { Walk, Stop, Fall };
+enum class SteeringVerb : std::uint8_t { Walk, Stop, Fall, Kick };
 enum class FallSide : std::uint8_t { Front, Back, Left, Right };
 
 struct SteeringMessage {
@@ -34,6 +39,7 @@ struct SteeringMessage {
   double turn_rate_rad_s = 0.0;
   std::optional<double> game_time_s;
   FallSide fall = FallSide::Front;  // Fall only
+  Side kick = Side::Left;           // Kick only: the kicking foot
 
   friend bool operator==(const SteeringMessage&, const SteeringMessage&) = default;
 };
@@ -41,8 +47,8 @@ struct SteeringMessage {
 enum class SteeringError : std::uint8_t {
   None,
   Empty,          // nothing but white space
-  UnknownVerb,    // the first word is not walk, stop or fall
-  BadDirection,   // fall's direction is not front, back, left or right
+  UnknownVerb,    // the first word is not walk, stop, fall or kick
+  BadDirection,   // fall's direction is not front, back, left or right; kick's foot not left or right
   MissingField,   // fewer numbers than the verb needs
   BadNumber,      // a field is not a finite decimal number
   OutOfRange,     // |VX| or |VY| > 1, or GAME_TIME < 0
@@ -72,6 +78,12 @@ class SteeringInbox {
     fall_.reset();
     return f;
   }
+  // The kick asked for since the last call, if any (a later one replaces an earlier one).
+  std::optional<Side> take_kick() {
+    const std::optional<Side> k = kick_;
+    kick_.reset();
+    return k;
+  }
   std::uint64_t accepted() const { return accepted_; }
   std::uint64_t malformed() const { return malformed_; }
   std::uint64_t stale() const { return stale_; }
@@ -80,6 +92,7 @@ class SteeringInbox {
  private:
   std::optional<SteeringMessage> latest_;
   std::optional<FallSide> fall_;
+  std::optional<Side> kick_;
   std::uint64_t accepted_ = 0;
   std::uint64_t malformed_ = 0;
   std::uint64_t stale_ = 0;

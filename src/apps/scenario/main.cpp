@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
         o.models.push_back(m);
       }
     const robot::RobotModel model = robot::load_robot_model(robots, robot_type);
-    o.get_up_motions = motion::load_get_up_motions(params_dir, model, walk::WalkEngine(model, o.walk).stance());
+    o.motions = motion::load_motion_library(params_dir, model, walk::WalkEngine(model, o.walk).stance());
     o.motion = motion::load_motion_config(params_dir).stage;
     scenario::ServerWorldOptions so;
     so.host = server_host;

@@ -29,7 +29,7 @@ struct GetUpEpisode {
 }  // namespace
 
 ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, int episodes) {
-  if (!o.get_up_motions) throw std::invalid_argument("get-up: no get-up motions given (RunOptions::get_up_motions)");
+  if (!o.motions) throw std::invalid_argument("get-up: no get-up motions given (RunOptions::motions)");
   // A world that cannot push (a SimSpark server) gets the deliberate falls only.
   bool can_push = true;
   try {
@@ -58,7 +58,7 @@ ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, i
           t.want = motion::lying_after(t.direction);
           return t;
         },
-        prototype, *o.get_up_motions, o.motion, o.walk.machine.servo);
+        prototype, *o.motions, o.motion, o.walk.machine.servo);
     r.outcome = ko.outcome;
     r.knocks = ko.knocks;
     return r;

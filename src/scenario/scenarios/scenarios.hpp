@@ -1,5 +1,5 @@
 #pragma once
-// The ten scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
+// The eleven scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
 // registry.cpp lists them) and the typed figures of those whose results another part of the
 // library reads: models reads max-speed's, the policy comparison stability's and straight's.
 // Each figures struct makes its scenario's metric list, so the metrics and their readers agree.
@@ -84,5 +84,7 @@ ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o, int
 ScenarioResult run_models(const WorldFactory& make_world, const RunOptions& o, int episodes);
 // get-up: `episodes` trials per side.
 ScenarioResult run_get_up(const WorldFactory& make_world, const RunOptions& o, int episodes);
+// kick: `episodes` kicks, the feet in turn.
+ScenarioResult run_kick(const WorldFactory& make_world, const RunOptions& o, int episodes);
 
 }  // namespace strider::scenario::detail

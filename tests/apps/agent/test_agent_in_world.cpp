@@ -85,7 +85,7 @@ struct Dribbled {
 Dribbled play(double x, double y, double yaw, double bx, double by, double limit_s) {
   const robot::RobotModel model = robot::load_robot_model(source("config/robots/nao.yaml"), 0);
   const walk::WalkEngineConfig config = walk::load_walk_engine_config(source("params"));
-  scenario::EmbeddedWorld world(model, 11, true, scenario::PerceptionPath::Wire);
+  scenario::EmbeddedWorld world(model, 11, true, scenario::PerceptionPath::Wire, 9);
   world.place(x, y, yaw);
   world.world().set_ball(Eigen::Vector3d(bx, by, 0.042));
   world.set_play_mode(protocol::PlayMode::PlayOn);
