@@ -3,7 +3,7 @@
 // away unknown to it, it finds itself again from the landmarks and walks back to its formation
 // position, facing the ball, as `strider-agent --formation` does on a server; playing
 // (`strider-agent --play`), the lone striker dribbles the ball into the opponent goal from the
-// kick-off and from in front of the ball.
+// kick-off and from in front of the ball, and takes a free kick with one kick.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,6 +127,50 @@ TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGo
   std::printf("%d goals of 6, %.1f s on average\n", goals, goals > 0 ? sum_s / goals : 0.0);
   if (goals > 0) {
     EXPECT_LT(sum_s / goals, 55.0);
+  }
+}
+
+// A free kick of the left team, number 9 near the ball: it places the ball before a foot and
+// kicks it, once; the referee's PlayOn follows the touch, as the server's does; then the taker
+// keeps off the ball (nobody else touches it here) for the 15 s watched.
+TEST(AgentTickInTheEmbeddedWorld, AFreeKickIsTakenWithOneKick) {
+  for (const auto& [x, y, yaw] : {std::tuple{2.2, 0.3, 0.0}, std::tuple{3.5, 1.5, -2.0}}) {
+    const robot::RobotModel model = robot::load_robot_model(source("config/robots/nao.yaml"), 0);
+    const walk::WalkEngineConfig config = walk::load_walk_engine_config(source("params"));
+    scenario::EmbeddedWorld world(model, 5, true, scenario::PerceptionPath::Wire, 9);
+    world.place(x, y, yaw);
+    const Eigen::Vector3d ball0(3.0, 0.5, 0.042);
+    world.world().set_ball(ball0);
+    protocol::PlayMode mode = protocol::PlayMode::FreeKickLeft;
+    world.set_play_mode(mode);
+    agent::AgentTick tick(model, config, policy::ResidualPolicy(), std::nullopt, nullptr, source("params"));
+    tick.set_team("Strider", 9);
+    tick.note_beam(x, y, yaw, false);
+    tick.set_home(-2.5, -3.0, 0.0);
+    tick.set_play(true);
+    double lowest_torso_m = 1.0, nearest_after_m = 10.0, touched_s = -1.0;
+    for (int c = 0; c < static_cast<int>(std::lround(30.0 / kCycle_s)); ++c) {
+      world.step(tick.step(world.perception(), mode));
+      const scenario::GroundTruth& g = world.truth();
+      lowest_torso_m = std::min(lowest_torso_m, g.world_p_torso_m.z());
+      if (touched_s < 0.0 && (g.world_p_ball_m - ball0).head<2>().norm() > 0.05) {
+        touched_s = c * kCycle_s;
+        mode = protocol::PlayMode::PlayOn;
+        world.set_play_mode(mode);
+      }
+      // The taker's bar lasts until somebody else touches the ball, at most taker_bar_max_s.
+      if (touched_s >= 0.0 && c * kCycle_s > touched_s + 1.0 && c * kCycle_s < touched_s + 15.0)
+        nearest_after_m = std::min(nearest_after_m, (g.world_p_ball_m - g.world_p_torso_m).head<2>().norm());
+    }
+    SCOPED_TRACE(::testing::Message() << "from " << x << ", " << y);
+    EXPECT_GE(touched_s, 0.0);
+    EXPECT_LT(touched_s, 20.0);
+    EXPECT_EQ(tick.motion().telemetry().kicks, 1u);
+    EXPECT_GT((world.truth().world_p_ball_m - ball0).head<2>().norm(), 1.5);
+    EXPECT_GT(lowest_torso_m, 0.25);  // it did not fall
+    EXPECT_GT(nearest_after_m, 0.3);  // no second touch
+    std::printf("free kick from (%.1f, %.1f): touched at %.1f s, the ball %.2f m on\n", x, y, touched_s,
+                (world.truth().world_p_ball_m - ball0).head<2>().norm());
   }
 }
 
