@@ -9,10 +9,11 @@ watched until it lies still. Each kick's travel and its direction from the robot
 LOG_DIR/kicks.csv (the kick scenario's columns), a summary to stdout, and the plot
 (scripts/plot_kicks.py) to LOG_DIR/kicks.png.
 
-  scripts/kick_on_server.py [--kicks 50] [--log-dir runs/kick-server] [-- AGENT FLAGS]
+  scripts/kick_on_server.py [--kicks 50] [--ahead M] [--log-dir runs/kick-server] [-- AGENT FLAGS]
 """
 import csv, math, os, re, subprocess, sys
 
+from match import Game
 from simspark_monitor import ROOT, Session, player, session_parser
 
 BALL_R = 0.042
@@ -27,18 +28,28 @@ def placement(k):
     return foot, 0.13 + 0.015 * (j % 5), -0.02 + 0.01 * ((j // 5 + 2 * j) % 5)
 
 
+GAME = Game()  # the play mode and score from the monitor's headers
+
+
+def state(mon, unum=1, side="matLeft"):
+    """player() that also keeps the monitor's header fields in GAME."""
+    _, robots = mon.full_state(GAME.read)
+    return next((r for r in robots if r.unum == unum and r.side == side), None)
+
+
 def wait_cycles(mon, n):
-    for _ in range(n): player(mon)
+    for _ in range(n): state(mon)
 
 
 def standing(mon):
-    _, r = player(mon)
-    return r is not None and r.up_z > 0.9 and r.z > 0.25
+    r = state(mon)
+    return r is not None and r.up_z > 0.8 and r.z > 0.25
 
 
 def main():
     ap, own, agent_flags = session_parser(__doc__)
     ap.add_argument("--kicks", type=int, default=50)
+    ap.add_argument("--ahead", type=float, help="every ball this far ahead of the foot's centre (m), instead of the grid")
     ap.add_argument("--log-dir", default="runs/kick-server")
     a = ap.parse_args(own)
     s = Session(a.server, a.agent, ["--steer-port", "0"] + agent_flags, a.log_dir, a.config)
@@ -47,23 +58,24 @@ def main():
         s.kick_off(a.settle_s)
         for k in range(a.kicks):
             foot, ahead, inside = placement(k)
-            s.mon.send("(playMode PlayOn)")
-            # Up and still (a fall's get-up, the last kick's hand-back to the walk).
+            if a.ahead is not None: ahead = a.ahead
+            s.mon.send("(time 0)(playMode PlayOn)")  # the game clock held off half time
+            # Up (a fall's get-up, the last kick's hand-back to the walk), then still a moment.
             for _ in range(1500):
                 if standing(s.mon): break
             wait_cycles(s.mon, 25)
-            _, r = player(s.mon)
+            r = state(s.mon)
             c, sn = math.cos(r.yaw), math.sin(r.yaw)
             side = FOOT_Y - inside if foot == "left" else -(FOOT_Y - inside)
             fx, fy = FOOT_X + ahead, side
             bx, by = r.x + c * fx - sn * fy, r.y + sn * fx + c * fy
             for _ in range(3):
                 s.mon.send(f"(ball (pos {bx:.4f} {by:.4f} {BALL_R}) (vel 0 0 0))")
-                player(s.mon)
+                state(s.mon)
             s.steer(f"kick {foot}")
             last, still, fell = (bx, by), 0, False
-            for cyc in range(400):  # at most 8 s
-                _, rr = player(s.mon)
+            for cyc in range(400):  # monitor full states, several cycles apart
+                rr = state(s.mon)
                 if rr is not None and rr.up_z < 0.5: fell = True
                 b = s.mon.ball
                 if b is None: continue
@@ -80,8 +92,8 @@ def main():
                          "fell": int(fell), "distance_m": round(dist, 4), "forward_m": round(fwd, 4),
                          "direction_deg": round(direction, 2), "robot_x": round(r.x, 3), "robot_y": round(r.y, 3),
                          "ball_end_x": round(last[0], 3), "ball_end_y": round(last[1], 3)})
-            print(f"  kick {k + 1:2} ({foot:5}, ball {ahead:.2f} ahead, {inside:+.2f} inside): {dist:.2f} m, "
-                  f"{direction:+.1f} deg{', fell' if fell else ''}", flush=True)
+            print(f"  kick {k + 1:2} ({foot:5}, ball {ahead:.3f} ahead, {inside:+.2f} inside): {dist:.2f} m, "
+                  f"{direction:+.1f} deg{', fell' if fell else ''} ({GAME.mode} at {GAME.time:.1f} s)", flush=True)
     finally:
         s.close()
     path = os.path.join(a.log_dir, "kicks.csv")

@@ -131,15 +131,15 @@ struct SoccerParams {
   double shoot_range_m = 4.5;         // shoot at the goal from within this, the way clear, when ...
   double shoot_guard_m = 2.5;         // ... an opponent stands this near the goal's centre ...
   double shoot_press_m = 2.0;         // ... or this near the ball (else it dribbles on)
-  double kick_ahead_m = 0.16;         // the ball's place before the kicking foot: ahead of the torso ...
+  double kick_ahead_m = 0.163;        // the ball's place before the kicking foot: ahead of the torso ...
   double kick_foot_y_m = 0.055;       // ... and beside it (the foot's centre)
   double kick_tolerance_m = 0.015;    // kick within this of the place, both ways ...
   double kick_heading_tol_rad = 0.12; // ... facing the aim within this; once asked for, the kick
   double kick_keep_m = 0.025;         // is asked for while the ball stays within this (the walk stops)
-  double kick_slow_m = 0.08;          // the placing steps slow to kick_slow_speed within this
+  double kick_slow_m = 0.12;          // the placing steps slow to kick_slow_speed within this
   double kick_gain_per_m = 2.5;       // the placing steps: VX, VY per metre of the ball's error
-  double kick_max_speed = 0.5;        // ... at most this (fractions of the fastest)
-  double kick_slow_speed = 0.12;
+  double kick_max_speed = 0.3;        // ... at most this (fractions of the fastest)
+  double kick_slow_speed = 0.1;
   double kick_ball_age_s = 0.3;       // a kick is asked for only with the ball seen this recently
   double receive_m = 2.5;             // an own set play's kick lands this far ahead: the receiver's spot
 };

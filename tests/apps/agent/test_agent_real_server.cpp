@@ -219,16 +219,14 @@ TEST(AgentOnRcssserver3d, RobovizDrawingsArriveEveryCycleWithThePoseWhereTheMoni
   EXPECT_TRUE(agent->running()) << agent->err();
 }
 
-TEST(AgentOnRcssserver3d, APlayingTeamTakesItsKickOffAndDribblesTowardsTheGoal) {
+TEST(AgentOnRcssserver3d, APlayingTeamKicksOffCleanlyAndTakesTheBallTowardsTheGoal) {
   STRIDER_REQUIRE_REAL_SERVER();
   const fs::path dir = fs::temp_directory_path() / ("strider_play_" + std::to_string(::getpid()));
   RealServer server(RealServer::Mode::Sync, dir / "server");
   server_test::Monitor monitor(server.monitor_port());
   // The goalie and the two kick-off players: three robots, so the server applies the rule that
-  // the kick-off's taker may not touch the ball again before another player has. The touch is
-  // not always one (docs/soccer.md: now and then the kick-off becomes the opponent's free kick,
-  // which nobody takes here: the server drops the ball 15 s later), so the test counts the foul
-  // and holds the team to the ball's progress.
+  // the kick-off's taker may not touch the ball again before another player has (a foul makes
+  // it the opponent's free kick, play mode 16). The kick-off is kicked: one touch.
   std::vector<std::unique_ptr<ChildProcess>> team;
   for (const int unum : {1, 10, 11}) {
     team.push_back(start_agent(server.agent_port(), "Strider", unum, {"--play"}, dir / ("agent" + std::to_string(unum))));
@@ -262,7 +260,8 @@ TEST(AgentOnRcssserver3d, APlayingTeamTakesItsKickOffAndDribblesTowardsTheGoal) 
   }, 400000);
   std::printf("the ball reached x %.2f m in 40 s of play; longest down %.1f s; the kick-off %s\n", furthest,
               longest_down, fouled ? "became a free kick for the opponent" : "was clean");
-  EXPECT_GT(furthest, 4.0) << "the ball did not go towards the opponent goal";
+  EXPECT_FALSE(fouled) << "the kick-off's taker touched the ball twice";
+  EXPECT_GT(furthest, 8.0) << "the ball did not go towards the opponent goal";
   EXPECT_LT(longest_down, 15.0);
   for (auto& a : team) EXPECT_TRUE(a->running()) << a->err();
 }
