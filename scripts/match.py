@@ -24,6 +24,10 @@ import argparse, bisect, csv, math, os, re, signal, statistics, subprocess, sys,
 from simspark_monitor import ROOT, Monitor, free_port, rcssserver3d_prefix, wait_for_port
 
 HEADER = {k: re.compile(r"\(" + k + r" ([^)]*)\)") for k in ("time", "half", "score_left", "score_right", "play_mode")}
+# The server's fouls (SoccerRuleAspect::EFoulType), sent to monitors as (foul INDEX TYPE TEAM UNUM).
+FOUL_TYPES = ["crowding", "touching", "illegal defence", "illegal attack", "incapable", "kick-off", "charging",
+              "self-collision"]
+FOUL = re.compile(r"\(foul (\d+) (\d+) (\d+) (\d+)\)")
 PLAY_MODES = ["BeforeKickOff", "KickOff_Left", "KickOff_Right", "PlayOn", "KickIn_Left", "KickIn_Right",
               "corner_kick_left", "corner_kick_right", "goal_kick_left", "goal_kick_right", "offside_left",
               "offside_right", "GameOver", "Goal_Left", "Goal_Right", "free_kick_left", "free_kick_right",
@@ -36,6 +40,7 @@ class Game:
     def __init__(self):
         self.time, self.half, self.score = 0.0, 1, [0, 0]
         self.mode = "BeforeKickOff"
+        self.fouls = {}  # index -> (type, team index 1 left / 2 right, unum)
 
     def read(self, m):
         head = m[:m.find("(RSG")] if "(RSG" in m else m[:400]
@@ -48,6 +53,9 @@ class Game:
             elif k == "score_left": self.score[0] = int(v)
             elif k == "score_right": self.score[1] = int(v)
             elif k == "play_mode": self.mode = PLAY_MODES[int(v)] if v.isdigit() and int(v) < len(PLAY_MODES) else v
+        if "(foul " in m:
+            for g in FOUL.finditer(m):
+                self.fouls[int(g.group(1))] = (int(g.group(2)), int(g.group(3)), int(g.group(4)))
 
 
 def full_state(mon, game):
@@ -142,6 +150,7 @@ def main():
         kicked_second = False
         down_since, falls, getups, longest_down = {}, {}, {}, {}
         kickoff_since, missed_kickoffs = None, 0
+        free_kicks, last_mode = {"left": 0, "right": 0}, None  # free kicks awarded to each side
         last_print = 0.0
         while True:
             ball, robots = full_state(mon, game)
@@ -161,6 +170,9 @@ def main():
                 elif key in down_since and up > 0.8:
                     longest_down[key] = max(longest_down.get(key, 0.0), t - down_since.pop(key))
                     getups[key[0]] = getups.get(key[0], 0) + 1
+            if game.mode != last_mode and "free_kick" in game.mode:
+                free_kicks["left" if game.mode.endswith("left") else "right"] += 1
+            last_mode = game.mode
             if game.mode.startswith("KickOff"):
                 if kickoff_since is None: kickoff_since = t
                 elif t - kickoff_since > 15.0:
@@ -222,6 +234,15 @@ def main():
             if "done after" not in text and "stopped" not in text and "signal" not in text:
                 failures.append(f"{team} {unum}: no clean end ({text.strip().splitlines()[-1:] if text else 'no log'})")
     lines.append(f"kick-offs not taken within 15 s: {missed_kickoffs}")
+    lines.append(f"free kicks awarded: to Strider {free_kicks['left']}, to the opponent {free_kicks['right']}")
+    for team, side, _ in teams:
+        index = 1 if side == "matLeft" else 2
+        kinds = {}
+        for kind, t_index, _ in game.fouls.values():
+            if t_index == index:
+                name = FOUL_TYPES[kind] if kind < len(FOUL_TYPES) else str(kind)
+                kinds[name] = kinds.get(name, 0) + 1
+        lines.append(f"{team}: fouls the server called: " + (", ".join(f"{n} {k}" for k, n in sorted(kinds.items())) or "none"))
     if any(v > 15.0 for v in longest_down.values()):
         notes.append("a robot lay more than 15 s")
     summary = "\n".join(lines + [f"FAILED: {f}" for f in failures] + [f"note: {n}" for n in notes])

@@ -10,6 +10,8 @@ double GroundTruth::yaw_rad() const { return std::atan2(world_R_torso(1, 0), wor
 
 double GroundTruth::tilt_rad() const { return std::acos(std::clamp(world_R_torso(2, 2), -1.0, 1.0)); }
 
+bool GroundTruth::upright() const { return tilt_rad() < 0.5 && world_p_torso_m.z() > 0.22; }
+
 namespace {
 // Torso centre above the ground with every joint at 0 and the soles on the ground (the sole
 // point lies 0.385 m below the torso centre on the NAO of nao.yaml), plus 5 mm to drop in.

@@ -10,9 +10,6 @@ namespace strider::scenario {
 
 namespace {
 
-// The torso counts as upright below this tilt and above this height.
-constexpr double kUprightTilt_rad = 0.5;
-constexpr double kUprightHeight_m = 0.22;
 // Heights of the COM and the torso in the walk's stance (type 0), the progress measure's 1.
 constexpr double kStandingCom_m = 0.26;
 constexpr double kStandingTorso_m = 0.32;
@@ -75,8 +72,7 @@ GetUpOutcome run_get_up_trial(ScenarioWorld& world, const walk::WalkEngine& walk
       out.stood = true;
       out.time_to_stand_s = m.last_get_up_s;
     }
-    const bool upright = g.tilt_rad() < kUprightTilt_rad && g.world_p_torso_m.z() > kUprightHeight_m;
-    if (!upright || m.kind != motion::MotionKind::Walk) break;  // down again
+    if (!g.upright() || m.kind != motion::MotionKind::Walk) break;  // down again
     up_for_s += kCycle_s;
     if (up_for_s >= trial.after_s) {
       out.stayed_up = true;

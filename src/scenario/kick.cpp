@@ -10,8 +10,6 @@ namespace strider::scenario {
 namespace {
 
 constexpr double kBallRadius_m = 0.042;
-constexpr double kUprightTilt_rad = 0.5;
-constexpr double kUprightHeight_m = 0.22;
 
 }  // namespace
 
@@ -76,8 +74,7 @@ KickOutcome run_kick_trial(ScenarioWorld& world, const walk::WalkEngine& walk, c
     if (handed_back || out.fell) after += kCycle_s;
     if (after >= trial.after_s && still_s >= 0.2) break;
   }
-  const bool upright = g.tilt_rad() < kUprightTilt_rad && g.world_p_torso_m.z() > kUprightHeight_m;
-  out.stood = handed_back && !out.fell && upright;
+  out.stood = handed_back && !out.fell && g.upright();
   const Eigen::Vector2d d = last - ball0;
   out.distance_m = d.norm();
   out.forward_m = d.dot(fwd);

@@ -15,15 +15,8 @@ namespace {
 using motion::FallDirection;
 using motion::LyingOn;
 
-struct Shipped {
-  walk::WalkEngineConfig walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  motion::MotionLibrary motions = motion::load_motion_library(strider::testing::source_dir() / "params", testing::nao(),
-                                                             walk::WalkEngine(testing::nao(), walk).stance());
-};
-const Shipped& shipped() {
-  static const Shipped s;
-  return s;
-}
+using testing::Shipped;
+using testing::shipped;
 
 GetUpOutcome trial(FallDirection d, bool push, bool walking, std::uint64_t seed) {
   const Shipped& s = shipped();

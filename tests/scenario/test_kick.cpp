@@ -14,15 +14,8 @@
 namespace strider::scenario {
 namespace {
 
-struct Shipped {
-  walk::WalkEngineConfig walk = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
-  motion::MotionLibrary motions = motion::load_motion_library(strider::testing::source_dir() / "params", testing::nao(),
-                                                             walk::WalkEngine(testing::nao(), walk).stance());
-};
-const Shipped& shipped() {
-  static const Shipped s;
-  return s;
-}
+using testing::Shipped;
+using testing::shipped;
 
 KickOutcome kick(Side foot, double ahead_m, double inside_m, double yaw_rad, std::uint64_t seed) {
   const Shipped& s = shipped();

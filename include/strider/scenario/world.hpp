@@ -46,6 +46,8 @@ struct GroundTruth {
   double yaw_rad() const;
   // Angle between the torso's z axis and the vertical.
   double tilt_rad() const;
+  // Standing: the torso within 0.5 rad of upright and more than 0.22 m above the ground.
+  bool upright() const;
 };
 
 class ScenarioWorld {
