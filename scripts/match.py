@@ -25,6 +25,8 @@ from simspark_monitor import ROOT, Monitor, free_port, rcssserver3d_prefix, wait
 
 HEADER = {k: re.compile(r"\(" + k + r" ([^)]*)\)") for k in ("time", "half", "score_left", "score_right", "play_mode")}
 # The server's fouls (SoccerRuleAspect::EFoulType), sent to monitors as (foul INDEX TYPE TEAM UNUM).
+# A foul that takes the player off the field is recorded every cycle while the server holds it in
+# the air (FoulHoldTime, 0.5 s) and once more when it puts it outside: one incident, 26 records.
 FOUL_TYPES = ["crowding", "touching", "illegal defence", "illegal attack", "incapable", "kick-off", "charging",
               "self-collision"]
 FOUL = re.compile(r"\(foul (\d+) (\d+) (\d+) (\d+)\)")
@@ -237,12 +239,17 @@ def main():
     lines.append(f"free kicks awarded: to Strider {free_kicks['left']}, to the opponent {free_kicks['right']}")
     for team, side, _ in teams:
         index = 1 if side == "matLeft" else 2
+        records = {}  # (type, unum) -> the records' indices
+        for i, (kind, t_index, unum) in game.fouls.items():
+            if t_index == index: records.setdefault((kind, unum), []).append(i)
         kinds = {}
-        for kind, t_index, _ in game.fouls.values():
-            if t_index == index:
-                name = FOUL_TYPES[kind] if kind < len(FOUL_TYPES) else str(kind)
-                kinds[name] = kinds.get(name, 0) + 1
-        lines.append(f"{team}: fouls the server called: " + (", ".join(f"{n} {k}" for k, n in sorted(kinds.items())) or "none"))
+        for (kind, unum), ids in records.items():
+            ids.sort()
+            incidents = 1 + sum(1 for a_, b_ in zip(ids, ids[1:]) if b_ - a_ > 3)  # a held player's records are consecutive
+            name = FOUL_TYPES[kind] if kind < len(FOUL_TYPES) else str(kind)
+            kinds[name] = kinds.get(name, 0) + incidents
+        lines.append(f"{team}: fouls the server called (incidents): "
+                     + (", ".join(f"{n} {k}" for k, n in sorted(kinds.items())) or "none"))
     if any(v > 15.0 for v in longest_down.values()):
         notes.append("a robot lay more than 15 s")
     summary = "\n".join(lines + [f"FAILED: {f}" for f in failures] + [f"note: {n}" for n in notes])

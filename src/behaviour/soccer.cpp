@@ -282,7 +282,7 @@ SoccerDecision SoccerPlayer::place_for_kick(const world::WorldState& ts, const E
   return out;
 }
 
-SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx, bool kick) {
+SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, bool kick) {
   SoccerDecision out;
   const Eigen::Vector2d p(ts.pose.x_m, ts.pose.y_m);
   const Eigen::Vector2d d = (aim(ts, ball) - ball).normalized();
@@ -311,7 +311,7 @@ SoccerDecision SoccerPlayer::dribble(const world::WorldState& ts, const Eigen::V
     const Eigen::Vector2d b = ball - p;
     const double by = -std::sin(th) * b.x() + std::cos(th) * b.y();
     out.message.verb = walk::SteeringVerb::Walk;
-    out.message.vx_fraction = vx * std::clamp(1.0 - std::abs(heading_err) / p_.keep_heading_rad, 0.3, 1.0);
+    out.message.vx_fraction = p_.dribble_vx * std::clamp(1.0 - std::abs(heading_err) / p_.keep_heading_rad, 0.3, 1.0);
     out.message.vy_fraction = std::clamp(p_.dribble_side_gain_per_m * by, -0.6, 0.6);
     out.message.turn_rate_rad_s = std::clamp(p_.dribble_turn_gain_per_s * heading_err, -1.0, 1.0);
     return out;
@@ -378,11 +378,9 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
     out.skill = Skill::Dive;
     out.target = ts.pose;
   } else if (striker_ && (phase == Phase::Play || phase == Phase::OwnSetPlay)) {
-    const bool set_play = phase == Phase::OwnSetPlay;
-    out = dribble(ts, *ball, set_play ? p_.set_play_vx : p_.dribble_vx, kick_wanted(ts, *ball, set_play));
+    out = dribble(ts, *ball, kick_wanted(ts, *ball, phase == Phase::OwnSetPlay));
   } else if (barred && now_s - barred_since_s_ < p_.taker_retreat_s) {
-    // The set play's taker, just after its tap: straight back, so that the step in progress is
-    // the last to touch the ball.
+    // The set play's taker, just after its kick: straight back, away from the ball.
     dribbling_ = false;
     out.skill = Skill::Wait;
     out.target = ts.pose;
@@ -419,7 +417,7 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
       const Eigen::Vector2d d = (aim(ts, *ball) - *ball).normalized();
       const Eigen::Vector2d land = *ball + d * p_.receive_m;
       const int striker = striker_unum(in.unum, cost, now_s);
-      double mine = (land - Eigen::Vector2d(ts.pose.x_m, ts.pose.y_m)).norm();
+      const double mine = (land - Eigen::Vector2d(ts.pose.x_m, ts.pose.y_m)).norm();
       bool nearest = striker != in.unum;
       for (int u = 2; u <= 11 && nearest; ++u) {
         const world::TrackedPlayer& t = ts.players[world::player_slot(true, u)];

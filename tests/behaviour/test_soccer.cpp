@@ -191,14 +191,14 @@ TEST(SoccerPlayer, AtTheOpponentsKickOffEverybodyWaitsOutsideTheCentreCircle) {
   EXPECT_EQ(q.step(input(s, PlayMode::KickOffLeft, 11), 0.0).role, Role::Striker);
 }
 
-TEST(SoccerPlayer, TheTakerOfAnOwnSetPlayTapsTheBallThenLeavesItToATeammate) {
+TEST(SoccerPlayer, TheTakerOfAnOwnSetPlayKicksTheBallThenLeavesItUntilAnotherPlayerTouchesIt) {
   SoccerPlayer p;
   const world::WorldState s = with_ball(at(-0.3, 0, 0), 0, 0);  // behind the ball, facing the goal
   const SoccerDecision tap = p.step(input(s, PlayMode::KickOffLeft, 11), 0.0);
   EXPECT_EQ(tap.role, Role::Striker);
   EXPECT_EQ(tap.skill, Skill::Kick);  // set plays are kicked: one touch
   EXPECT_GT(tap.message.vx_fraction, 0.0);
-  EXPECT_LE(tap.message.vx_fraction, SoccerParams{}.set_play_vx + 1e-12);
+  EXPECT_LE(tap.message.vx_fraction, SoccerParams{}.kick_max_speed + 1e-12);  // placing the ball: slow steps
   // Its touch turned the mode to PlayOn: it claims nothing and stands back until another player
   // has touched the ball.
   const world::WorldState after = with_ball(at(-0.3, 0, 0), 0.5, 0);

@@ -31,10 +31,10 @@
 //   BeforeKickOff, goals, game over: stand (the agent beams where the rules allow).
 // Set plays and the second touch: the server gives the opponents a free kick when the player who
 // took a kick-off or set play touches the ball again (more than 0.1 s after the first touch)
-// before anybody else has (SoccerRuleAspect::CheckFreeKickTakerFoul). So in the own set plays the
-// striker walks into the ball at set_play_vx (a slow push keeps the foot on the ball past 0.1 s:
-// on rcssserver3d-match every set play taken at 0.4 was a foul), and the taker (the striker when
-// the mode turned from the own set play to PlayOn) walks straight back (taker_retreat_s) and
+// before anybody else has (SoccerRuleAspect::CheckFreeKickTakerFoul). So the own set plays are
+// kicked (one short contact; a push with the walk touched the ball again within the step), and
+// the taker (the striker when the mode turned from the own set play to PlayOn) walks straight
+// back (taker_retreat_s) and
 // claims nothing until another player has touched the ball (a known player other than itself
 // within touch_m of it; at most taker_bar_max_s): a teammate plays the ball on. The kick-off
 // formation puts a second player near the ball; in the other own set plays one supporter (the
@@ -121,7 +121,6 @@ struct SoccerParams {
   double dive_horizon_s = 1.2;        // ... at the goalie's line within this ...
   double block_m = 0.2;               // ... passing it further than this to a side ...
   double dive_reach_m = 1.0;          // ... and no further than this
-  double set_play_vx = 1.0;           // the touch that takes a set play
   double taker_bar_max_s = 20.0;      // the set play's taker leaves the ball to others until touched, at most this long
   double touch_m = 0.3;               // another player this near the ball has touched it
   double taker_back_m = 0.7;          // ... standing this far behind it ...
@@ -192,7 +191,7 @@ class SoccerPlayer {
   // The goalie's dive, if the ball is a shot it can reach only so.
   std::optional<walk::FallSide> dive(const world::WorldState& ts) const;
   // Dribbling towards the aim, or (kick) placing the ball before a foot and kicking it there.
-  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, double vx, bool kick);
+  SoccerDecision dribble(const world::WorldState& ts, const Eigen::Vector2d& ball, bool kick);
   // Whether the striker kicks rather than dribbles (in play; set plays always kick).
   bool kick_wanted(const world::WorldState& ts, const Eigen::Vector2d& ball, bool set_play) const;
   SoccerDecision place_for_kick(const world::WorldState& ts, const Eigen::Vector2d& ball, const Eigen::Vector2d& d);
