@@ -120,7 +120,8 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
   detector_.update(perception, kCycle_s);
   idle_s_ = walk_idle && telemetry_.kind == MotionKind::Walk ? idle_s_ + kCycle_s : 0.0;
   kick_request_age_s_ += kCycle_s;
-  if (kick_request_age_s_ > params_.kick_request_s) kick_requested_ = false;
+  // A kick is for a robot that walks or stands: a request lapses, or dies with any other motion.
+  if (kick_request_age_s_ > params_.kick_request_s || telemetry_.kind != MotionKind::Walk) kick_requested_ = false;
   MotionTelemetry& t = telemetry_;
   t.tilt_rad = detector_.tilt_rad();
   t.lying = detector_.lying_on();
@@ -148,7 +149,6 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
         fallen();
       } else if (fall_requested_) {
         fall_requested_ = false;
-        kick_requested_ = false;
         begin(MotionKind::Fall, &motions_.falls[static_cast<std::size_t>(fall_direction_)], perception);
       } else if (kick_requested_ && idle_s_ >= params_.kick_settle_s) {
         kick_requested_ = false;
@@ -157,7 +157,6 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
       }
       return false;
     case MotionKind::Kick:
-      kick_requested_ = false;
       if (detector_.down()) {
         fallen();
       } else if (player_.done(t.in_kind_s)) {
@@ -167,7 +166,6 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
       return false;
     case MotionKind::Fall:
       fall_requested_ = false;
-      kick_requested_ = false;
       if (detector_.down()) {
         fallen();
       } else if (player_.done(t.in_kind_s) && t.in_kind_s > player_.motion()->duration_s() + 2.0) {
@@ -176,7 +174,6 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
       }
       return false;
     case MotionKind::Fallen:
-      kick_requested_ = false;
       // It came to rest upright (e.g. it sat back on its feet).
       if (!detector_.down() && detector_.settled() && t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       // Down, or at rest but leaning too far to walk (a crouch that tipped): the get-up for the
@@ -193,7 +190,6 @@ bool MotionStage::decide(const protocol::Perception& perception, bool walk_idle)
       }
       return false;
     case MotionKind::GetUp:
-      kick_requested_ = false;
       if (!player_.done(t.in_kind_s)) return false;
       if (t.tilt_rad < params_.upright_tilt_rad) return stood_up();
       begin(MotionKind::Fallen, nullptr, perception);  // still down: settle and try again
