@@ -480,13 +480,29 @@ RobotModel load_robot_model(const std::filesystem::path& path, int robot_type) {
   if (model.sensors.camera.interval_cycles < 1)
     r.fail("sensors.camera.interval_cycles", "must be >= 1");
 
-  // Feet: the sole point is the centre of the foot box's bottom face.
+  // Feet: the sole is the bottom face of the foot box, and of the toe box with it where the type
+  // has toes (the walk holds the toe straight, so the two boxes stand as one sole).
   for (const Side side : {Side::Left, Side::Right}) {
     const BodyId foot_id = side == Side::Left ? BodyId::LFoot : BodyId::RFoot;
     const Body& foot = model.body(foot_id);
     const auto* box = std::get_if<BoxShape>(&foot.mass_shape);
     if (!box) r.fail("bodies." + foot.name + ".shape", "a foot must be a box");
-    Foot f{foot_id, Eigen::Vector3d(0.0, 0.0, -0.5 * box->size_m.z()), Eigen::Vector3d::Zero()};
+    double back_m = -0.5 * box->size_m.x(), front_m = 0.5 * box->size_m.x();
+    double width_m = box->size_m.y();
+    if (model.has_toes()) {
+      const Body& toe = model.body(side == Side::Left ? BodyId::LToe : BodyId::RToe);
+      const auto* toe_box = std::get_if<BoxShape>(&toe.mass_shape);
+      if (!toe_box) r.fail("bodies." + toe.name + ".shape", "a toe must be a box");
+      const Eigen::Vector3d foot_p_toe = toe.torso_p_body_m - foot.torso_p_body_m;
+      const double toe_bottom_m = foot_p_toe.z() - 0.5 * toe_box->size_m.z();
+      if (std::abs(toe_bottom_m + 0.5 * box->size_m.z()) > 1e-6)
+        r.fail("bodies." + toe.name, "the toe's bottom face must lie in the foot's sole plane");
+      back_m = std::min(back_m, foot_p_toe.x() - 0.5 * toe_box->size_m.x());
+      front_m = std::max(front_m, foot_p_toe.x() + 0.5 * toe_box->size_m.x());
+      width_m = std::max(width_m, toe_box->size_m.y());
+    }
+    Foot f{foot_id, Eigen::Vector3d(0.5 * (back_m + front_m), 0.0, -0.5 * box->size_m.z()), Eigen::Vector3d::Zero(),
+           Eigen::Vector2d(front_m - back_m, width_m)};
     f.torso_p_sole_m = foot.torso_p_body_m + f.foot_p_sole_m;
     model.feet[side == Side::Left ? 0 : 1] = f;
   }

@@ -6,7 +6,6 @@
 #include <span>
 #include <stdexcept>
 #include <string>
-#include <variant>
 
 #include "strider/common/units.hpp"
 #include "strider/planning/walk_params.hpp"
@@ -170,13 +169,6 @@ Stance standing_posture(const robot::KinematicModel& kin, const std::array<robot
   return s;
 }
 
-const robot::BoxShape& foot_box(const robot::RobotModel& model) {
-  for (const robot::Collider& c : model.colliders)
-    if (c.body == robot::BodyId::LFoot)
-      if (const auto* box = std::get_if<robot::BoxShape>(&c.shape)) return *box;
-  throw std::invalid_argument("WalkEngine: the robot model has no box collider on the left foot (the sole)");
-}
-
 }  // namespace
 
 WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& config, policy::ResidualPolicy policy)
@@ -190,8 +182,8 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       dynamics_(config.walk.planners.model, standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_).split,
                 planning::com_motion(config.walk.planners)),
       hip_model_(planning::hip_model(dynamics_)),
-      sole_length_m_(foot_box(model).size_m.x()),
-      sole_width_m_(foot_box(model).size_m.y()),
+      sole_length_m_(model.foot(Side::Left).sole_size_m.x()),
+      sole_width_m_(model.foot(Side::Left).sole_size_m.y()),
       command_filter_(config.machine.command_time_constant_s),
       machine_(PhaseTimings{zmp_params_.single_support_s, zmp_params_.double_support_s, config.machine.initialize_s},
                config.machine.emergency.limits),

@@ -292,16 +292,32 @@ TEST_P(RsgCheck, SensorsMatchTheModelFiles) {
   EXPECT_EQ(model_.sensors.camera.interval_cycles, static_cast<int>(cams[0]->number("setInterval", 0)));
 }
 
-TEST_P(RsgCheck, SolePointsAreTheFootBoxBottoms) {
+// The sole spans the foot box's bottom face and, where the type has toes, the toe box's.
+TEST_P(RsgCheck, SolesAreTheFootAndToeBoxBottoms) {
   const rsg::Node& space = space_of(*scene_);
   const Eigen::Vector3d torso_pos = vec(space.resolve("body"), "setLocalPos");
   for (const Side side : {Side::Left, Side::Right}) {
-    const rsg::Node& foot = space.resolve(side == Side::Left ? "lfoot" : "rfoot");
-    const rsg::Node& rb = foot.resolve("boxBody");
-    const double half_height = 0.5 * rb.number("setBoxTotal", 3);
-    const Eigen::Vector3d sole = robot_vec(vec(foot, "setLocalPos") - torso_pos) - Eigen::Vector3d(0, 0, half_height);
-    expect_vec_near(model_.foot(side).torso_p_sole_m, sole, "sole");
-    expect_vec_near(model_.foot(side).foot_p_sole_m, Eigen::Vector3d(0, 0, -half_height), "foot_p_sole");
+    const char* names[] = {side == Side::Left ? "lfoot" : "rfoot", side == Side::Left ? "ltoe" : "rtoe"};
+    const int boxes = model_.has_toes() ? 2 : 1;
+    double back = 1e9, front = -1e9, width = 0.0, bottom = 0.0;
+    for (int i = 0; i < boxes; ++i) {
+      const rsg::Node& part = space.resolve(names[i]);
+      const rsg::Node& rb = part.resolve("boxBody");
+      const Eigen::Vector3d centre = robot_vec(vec(part, "setLocalPos") - torso_pos);
+      const double length = rb.number("setBoxTotal", 2), half_height = 0.5 * rb.number("setBoxTotal", 3);
+      back = std::min(back, centre.x() - 0.5 * length);
+      front = std::max(front, centre.x() + 0.5 * length);
+      width = std::max(width, rb.number("setBoxTotal", 1));
+      if (i == 0) bottom = centre.z() - half_height;
+      EXPECT_NEAR(centre.z() - half_height, bottom, kTol) << names[i] << ": the bottoms share a plane";
+    }
+    const Foot& foot = model_.foot(side);
+    const Eigen::Vector3d foot_centre = robot_vec(vec(space.resolve(names[0]), "setLocalPos") - torso_pos);
+    expect_vec_near(foot.torso_p_sole_m, Eigen::Vector3d(0.5 * (back + front), foot_centre.y(), bottom), "sole");
+    expect_vec_near(foot.foot_p_sole_m, foot.torso_p_sole_m - foot_centre, "foot_p_sole");
+    EXPECT_NEAR(foot.sole_size_m.x(), front - back, kTol);
+    EXPECT_NEAR(foot.sole_size_m.y(), width, kTol);
+    EXPECT_NEAR(foot.sole_size_m.x(), 0.16, kTol) << "every type stands on a 0.16 m sole";
   }
 }
 

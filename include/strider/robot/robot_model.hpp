@@ -216,12 +216,14 @@ struct Sensors {
   Camera camera;
 };
 
-// Sole of one foot: the centre of the bottom face of the foot box (for type 4: of the foot box
-// without the toe). The foot frame has its origin at the sole point and the foot body's axes.
+// Sole of one foot: the bottom face of the foot box, for type 4 together with the toe box's (the
+// toe held straight). The foot frame has its origin at the sole point, the sole's centre, and the
+// foot body's axes.
 struct Foot {
   BodyId body;                       // LFoot / RFoot
-  Eigen::Vector3d foot_p_sole_m;     // sole point in the foot body frame: (0, 0, -size_z / 2)
+  Eigen::Vector3d foot_p_sole_m;     // sole point in the foot body frame: (x, 0, -size_z / 2)
   Eigen::Vector3d torso_p_sole_m;    // sole point, torso frame, zero pose
+  Eigen::Vector2d sole_size_m;       // sole length (x) and width (y)
 };
 
 // ---- Per-type parameters (the columns of the server's robot type table) --------------------
