@@ -1,42 +1,43 @@
-# The default walk: the open-loop walk tuned on the courses for robot type 0, exactly as
-# params/walk_ga_open_loop.yaml (where its history is; a test keeps the two the same). It runs
-# without the LQG's corrections (walk.lqg.enabled: false). Before it the default was the
-# course-tuned walk with the LQG, params/walk_ga_course.yaml (robot types 1 and 4 still walk it:
-# walk_type1.yaml, walk_type4.yaml); the GA's eq. (10) walk is params/walk_ga_two_mass.yaml, the
-# hand-tuned set params/walk_hand_tuned.yaml, the paper's params/walk_paper_best.yaml.
+# The default walk: the speed walk tuned on the courses for robot types 0 and 4, exactly as
+# params/walk_ga_speed.yaml (where its history is; a test keeps the two the same). It runs
+# without the LQG's corrections (walk.lqg.enabled: false). Before it the default was the first
+# open-loop walk, params/walk_ga_open_loop.yaml, and before that the course-tuned walk with the
+# LQG, params/walk_ga_course.yaml (robot type 1 still walks it: walk_type1.yaml); the GA's
+# eq. (10) walk is params/walk_ga_two_mass.yaml, the hand-tuned set params/walk_hand_tuned.yaml,
+# the paper's params/walk_paper_best.yaml.
 # `strider-agent --describe-params` lists every key with its range; every key is required.
 walk:
   model: two_mass
-  single_support_s: 0.11094043366770388
-  double_support_s: 0.00906206093897978
+  single_support_s: 0.11094043366770391
+  double_support_s: 0.009062060938945283
   footstep:
-    nominal_foot_distance_m: 0.10127119278336165
-    max_step_length_m: 0.10708378343685473   # the tuned step: VX = 1 of the steering
+    nominal_foot_distance_m: 0.09973461947745929
+    max_step_length_m: 0.12189877875672223   # the tuned step: VX = 1 of the steering
     max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
     max_step_width_m: 0.05
     max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 48.582876612115385  # step length x (1 - |alpha| / this); 42.2 in the course-tuned walk, 32 before
+    turn_shortening_angle_deg: 53.72403960928779  # step length x (1 - |alpha| / this); 48.6 in the open-loop walk, 42.2 course-tuned
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
-    height_m: 0.03505363445991933
+    height_m: 0.04172944617753563
   com:
-    height_m: 0.25017397764874066
-    amplitude_m: -0.002602020966230363
+    height_m: 0.25897277294425913
+    amplitude_m: -0.0035145191547457984
     phase_deg: 0.0
   torso:
-    inclination_deg: -0.13387118042684476
-    amplitude_deg: -0.9805939424699928
+    inclination_deg: 2.2101843975026143
+    amplitude_deg: -0.6063991507910117
     phase_deg: 90.0
-    sway_amplitude_deg: 0.0
+    sway_amplitude_deg: 0.24294897356964584
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 6.569205096690677
+    amplitude_deg: 17.961719183170825
     phase_deg: 0.0
   command:
-    step_length_m: 0.10708378343685473
+    step_length_m: 0.12189877875672223
     step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
     step_angle_deg: 0.0   # -0.88 when tuned: likewise
   lqg:

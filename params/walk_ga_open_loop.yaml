@@ -6,8 +6,8 @@
 #   strider-optimize --config params/optimize/walk_open_loop_course.yaml --out runs/optimize/open-loop-course
 # Its start was the best of a first run of the same fitness with the LQG on; against the
 # course-tuned walk before it (params/walk_ga_course.yaml) it steps 0.107 m instead of 0.084 m,
-# every 0.111 s with 9 ms of double support, the COM 1 cm higher. params/walk.yaml is this walk,
-# value for value (a test keeps them so).
+# every 0.111 s with 9 ms of double support, the COM 1 cm higher. It was the default walk until
+# the second round, params/walk_ga_speed.yaml.
 walk:
   model: two_mass
   single_support_s: 0.11094043366770388

@@ -6,14 +6,14 @@
 # evaluation of the mean action; stage 2 starts from stage 1's best/, and best/policy.txt is each
 # stage's result. Then both are compared with the walk alone in the stability and straight
 # scenarios (OUT/compare-*). Installs the packages first (libtorch among them).
-#   scripts/train.sh [OUT]          the walk the shipped policies were trained on (params/walk_ga_course.yaml,
-#                                   the course-tuned walk with the LQG, the default walk until the open-loop one),
-#                                   params/train/ppo.yaml then ppo_stage2.yaml (default OUT runs/train)
+#   scripts/train.sh [OUT]          the walk the shipped policies were trained on (params/walk_ga_speed.yaml,
+#                                   the default walk), params/train/ppo.yaml then ppo_stage2.yaml
+#                                   (default OUT runs/train)
 #   scripts/train.sh --fast [OUT]   its 0.09 m step (params/walk_ga_two_mass_fast.yaml),
 #                                   params/train/ppo_fast.yaml then ppo_fast_stage2.yaml (runs/train_fast)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-walk=params/walk_ga_course.yaml
+walk=params/walk_ga_speed.yaml
 stage1=params/train/ppo.yaml
 stage2=params/train/ppo_stage2.yaml
 out=runs/train

@@ -2,9 +2,9 @@
 # a minute of the stability course (learn/walk_fitness.hpp, command-course with
 # optimize.course.stability_s), the course's path speed weighted 2. The start values are the best
 # walk of a first course run with the LQG on (docs/walk_tracking.md, "The LQG's corrections cost
-# speed"); this run made the default walk, params/walk_ga_open_loop.yaml (1142 candidates on 2
-# threads; its wall time in the docs). The base file must have the LQG off, as the shipped
-# params/walk.yaml has:
+# speed"); this run made params/walk_ga_open_loop.yaml, the default before the speed walk (1142
+# candidates on 2 threads; its wall time in the docs). The base file must have the LQG off, as
+# the shipped params/walk.yaml has:
 #   strider-optimize --config params/optimize/walk_open_loop_course.yaml --out runs/optimize/open-loop-course
 optimize:
   method: ga

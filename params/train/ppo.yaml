@@ -8,11 +8,11 @@
 #   difference was the last observation of the episodes that end at an Emergency;
 # - at 0.02 (this file) 31.29 s; the exploration std ended at 0.29 (0.16 at 0.05).
 # The shipped policy (params/policy/stability_two_mass_arms.policy) is this file's best/ on the
-# default walk (the course-tuned walk, closed loop), trained on the course and on random
-# commands: 0.82M steps in 202 s on 2 cores, its best evaluation at update 120 (0.49M steps,
-# 131 s); on the walk before, 2.46M steps peaked at 0.66M; the runs and their results:
+# default walk (the speed walk, open loop), trained on the course and on random commands: its
+# best evaluation at update 160 (0.66M of 0.82M steps); on the course-tuned walk it peaked at
+# update 120, on the walk before at 0.66M of 2.46M; the runs and their results:
 # docs/residual_policies.md.
-# scripts/train.sh runs this stage on that walk (params/walk_ga_course.yaml), then ppo_stage2.yaml from its best/.
+# scripts/train.sh runs this stage on that walk (params/walk_ga_speed.yaml), then ppo_stage2.yaml from its best/.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)

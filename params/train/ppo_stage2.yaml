@@ -8,8 +8,8 @@
 # target_kl 0.01 (this file), 25.82 s at 0.02 and 22.69 s at 0.05; later evaluations of a run
 # fell below its first ones, so the stage is short.
 # The shipped policy (params/policy/stability_two_mass.policy) is this file's best/ from stage 1's
-# best/ on the default walk (the course-tuned walk): 0.25M steps in 58 s on 2 cores, its best
-# evaluation at update 40 (0.16M steps, 38 s); docs/residual_policies.md.
+# best/ on the default walk (the speed walk): 0.25M steps, its best evaluation at update 40
+# (0.16M steps), as on the course-tuned walk before (58 s on 2 cores); docs/residual_policies.md.
 # Schema and ranges: src/train/ppo_config.cpp.
 ppo:
   hidden_layers: 2          # policy and value network: two hidden layers of 64 (tanh)

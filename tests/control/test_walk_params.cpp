@@ -67,18 +67,18 @@ std::vector<std::string> file_values(const char* name, bool without_step_length 
   return lines;
 }
 
-// The default walk is the open-loop course-tuned walk, value for value
-// (params/walk_ga_open_loop.yaml holds its history), without the LQG's corrections.
-TEST(WalkParams, DefaultFileIsTheOpenLoopCourseWalk) {
-  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_open_loop.yaml"));
+// The default walk is the speed walk, value for value (params/walk_ga_speed.yaml holds its
+// history), without the LQG's corrections.
+TEST(WalkParams, DefaultFileIsTheSpeedWalk) {
+  EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_speed.yaml"));
   EXPECT_FALSE(load_file("walk.yaml").lqg_enabled);
+  EXPECT_FALSE(load_file("walk_ga_open_loop.yaml").lqg_enabled);
   EXPECT_TRUE(load_file("walk_ga_course.yaml").lqg_enabled);
 }
 
-// Robot types 1 and 4 walk the course-tuned walk with the LQG (on the open-loop default they fell).
-TEST(WalkParams, TypesOneAndFourWalkTheCourseTunedWalk) {
+// Robot type 1 walks the course-tuned walk with the LQG (on the open-loop walks it fell).
+TEST(WalkParams, TypeOneWalksTheCourseTunedWalk) {
   EXPECT_EQ(file_values("walk_type1.yaml"), file_values("walk_ga_course.yaml"));
-  EXPECT_EQ(file_values("walk_type4.yaml"), file_values("walk_ga_course.yaml"));
 }
 
 // Robot type 3 walks the GA's eq. (10) walk, value for value (its file says why).

@@ -22,7 +22,7 @@ TEST(GetUpFitness, TheShippedFrontGetUpStandsAndWithoutItsHipYawPitchItDoesNot) 
                                        "getup_front.frames.3.joints_deg.LHipYawPitch"};
   double up_sum = 0.0;
   for (const std::uint64_t seed : {11u, 12u, 13u, 14u}) {
-    const std::vector<double> shipped{-88.8, -68.5};  // as in params/motion/getup_front.yaml
+    const std::vector<double> shipped{-89.9, -63.1};  // as in params/motion/getup_front.yaml
     const std::vector<double> none{0.0, 0.0};
     const double up = f.evaluate({names, shipped, seed});
     const double down = f.evaluate({names, none, seed});

@@ -73,6 +73,7 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
   for (std::uint64_t seed : {3u, 4u}) {
     env.reset(seed);
     int steps = 0;
+    double accel_z_sum = 0.0;
     StepResult r;
     do {
       expl[0] = 0.01 * std::sin(0.3 * steps);
@@ -81,14 +82,14 @@ TEST(StabilityEnvironment, TheHookActsAndTheRewardIsEq11) {
       EXPECT_NEAR((act - expl).cwiseAbs().maxCoeff(), 0.0, 1e-15);
       EXPECT_GE(r.reward, kAliveBonus);
       EXPECT_NEAR(r.forward_m, r.reward - kAliveBonus, 1e-15);
-      // The observation's accelerometer block: g on z, give or take the gait's vertical
-      // acceleration, while the robot is up (the default walk's COM sinusoid swings it by up to
-      // |A_z| (2 pi / T)^2 = 7 m/s^2; lying, z reads about 0).
-      EXPECT_GT(obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))],
-                2.0);
+      accel_z_sum += obs[static_cast<Eigen::Index>(policy::observation_index(policy::ObservationBlock::Accelerometer, 2))];
     } while (r.end == StepEnd::Continue);
     EXPECT_EQ(r.end, StepEnd::Truncated) << "seed " << seed;
     EXPECT_EQ(steps, 25) << "seed " << seed;  // 0.5 s at 0.02 s
+    // The observation's accelerometer block: g on z on average over the steps while the robot
+    // is up (the gait's vertical acceleration swings it by up to |A_z| (2 pi / T)^2, 10 m/s^2 on
+    // the default walk; lying, z reads about 0).
+    EXPECT_NEAR(accel_z_sum / steps, 9.81, 1.5) << "seed " << seed;
   }
 }
 

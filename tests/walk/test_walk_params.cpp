@@ -11,12 +11,12 @@
 namespace strider::walk {
 namespace {
 
-// A robot type's own walk file where the folder has one (params/: types 1-4), else walk.yaml.
+// A robot type's own walk file where the folder has one (params/: types 1-3), else walk.yaml.
 TEST(WalkFiles, ATypeWalksItsOwnFileWhereThereIsOne) {
   const std::filesystem::path dir = strider::testing::source_dir() / "params";
-  for (const int type : {1, 2, 3, 4})
+  for (const int type : {1, 2, 3})
     EXPECT_EQ(walk_file_for_type(dir, type), dir / ("walk_type" + std::to_string(type) + ".yaml")) << type;
-  EXPECT_EQ(walk_file_for_type(dir, 0), dir / "walk.yaml");
+  for (const int type : {0, 4}) EXPECT_EQ(walk_file_for_type(dir, type), dir / "walk.yaml") << type;
   EXPECT_EQ(walk_file_for_type("/nonexistent", 2), std::filesystem::path("/nonexistent") / "walk.yaml");
 }
 
