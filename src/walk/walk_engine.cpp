@@ -182,16 +182,15 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       dynamics_(config.walk.planners.model, standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_).split,
                 planning::com_motion(config.walk.planners)),
       hip_model_(planning::hip_model(dynamics_)),
-      sole_length_m_(model.foot(Side::Left).sole_size_m.x()),
-      sole_width_m_(model.foot(Side::Left).sole_size_m.y()),
       command_filter_(config.machine.command_time_constant_s),
       machine_(PhaseTimings{zmp_params_.single_support_s, zmp_params_.double_support_s, config.machine.initialize_s},
                config.machine.emergency.limits),
       heading_(config.machine.heading),
       controller_{control::LqgController(dynamics_, config.walk.lqg), control::LqgController(dynamics_, config.walk.lqg)},
       policy_(std::move(policy)) {
-  config_.walk.planners.footsteps.sole_length_m = sole_length_m_;
-  config_.walk.planners.footsteps.sole_width_m = sole_width_m_;
+  // The sole the footstep planner clears and the emergency trigger's support polygon stand on.
+  config_.walk.planners.footsteps.sole_length_m = model.foot(Side::Left).sole_size_m.x();
+  config_.walk.planners.footsteps.sole_width_m = model.foot(Side::Left).sole_size_m.y();
   const double d0 = config_.walk.planners.footsteps.nominal_foot_distance_m;
   planner_.feet.left = {{0.0, 0.5 * d0, 0.0}, planning::FootRole::Support};
   planner_.feet.right = {{0.0, -0.5 * d0, 0.0}, planning::FootRole::Swing};
@@ -314,9 +313,10 @@ MachineInput WalkEngine::machine_input(const SafetyInput& in) const {
   s.torso_tilt_rad = std::acos(std::clamp(in.estimate.support_R_torso(2, 2), -1.0, 1.0));
   s.torso_rate_rad_s = in.torso_gyro_rad_s.norm();
   std::array<SoleRect, 2> soles{};
-  soles[0] = {Eigen::Vector2d::Zero(), 0.0, sole_length_m_, sole_width_m_};
+  const planning::FootstepParams& feet = config_.walk.planners.footsteps;
+  soles[0] = {Eigen::Vector2d::Zero(), 0.0, feet.sole_length_m, feet.sole_width_m};
   const PlanFoot& o = in.previous.reference.polygon_foot;
-  soles[1] = {Eigen::Vector2d(o.x_m, o.y_m), o.yaw_rad, sole_length_m_, sole_width_m_};
+  soles[1] = {Eigen::Vector2d(o.x_m, o.y_m), o.yaw_rad, feet.sole_length_m, feet.sole_width_m};
   s.com_outside_support_m = distance_outside_support(in.measured.plan_p_com_m.head<2>(), soles);
   s.controller_error_m = in.previous.controller_error_m;
   return m;

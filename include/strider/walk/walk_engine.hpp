@@ -229,8 +229,6 @@ class WalkEngine {
   robot::ArmTargetModel arms_;
   planning::DynamicsModel dynamics_;
   planning::HipModel hip_model_;
-  double sole_length_m_ = 0.0;
-  double sole_width_m_ = 0.0;
   JointArray<double> stance_rad_{};
 
   // ---- State ----
