@@ -5,8 +5,8 @@
 # 60 s of the stability course, on the wire perception:
 #   strider-optimize --config params/optimize/walk_stability_course.yaml --out runs/optimize/stability-course
 # It gave the turn shortening 42 deg instead of 32 (more speed while turning), arm swing and
-# small changes elsewhere. It was the default walk until the open-loop walks; robot types 1 and 2
-# walk it (walk_type1.yaml, walk_type2.yaml at a shorter step; tests keep them so).
+# small changes elsewhere. It was the default walk until the open-loop walks; robot type 2 walks it
+# at a shorter step (walk_type2.yaml; a test keeps them so).
 walk:
   model: two_mass
   single_support_s: 0.10666669139068988

@@ -1,42 +1,50 @@
-# Robot type 1's walk: the course-tuned walk with the LQG, params/walk_ga_course.yaml value for
-# value (the default before the open-loop walk). On the open-loop default 3 of 10 in-process
-# stability courses fell, on this walk none (docs/walk_tracking.md, "Robot types").
+# The walk of robot type 1 (longer legs and arms), tuned for it without the LQG's corrections
+# (docs/walk_tracking.md, "Robot types 1-3 on walks of their own"): the GA of
+# params/optimize/walk_open_loop_speed.yaml from the speed walk (params/walk_ga_speed.yaml),
+# 842 candidates x 3 repeats (30 generations), seed 11, on robot type 1:
+#   strider-optimize --config params/optimize/walk_open_loop_speed.yaml --start params/walk_ga_speed.yaml \
+#     --robot-type 1 --generations 30 --seed 11 --out runs/optimize/type1-speed
+# then the step angle's bound raised from 28 to 36 deg by hand (at 28 it turned 90 deg/s in place
+# at 0.86 of the command: its slower steps need more angle each). Against the speed walk it steps
+# 0.123 m every 0.133 s, lifts the swing foot 4.8 cm and carries the COM 1 cm higher. Before it
+# type 1 walked the course-tuned walk with the LQG (params/walk_ga_course.yaml): on rcssserver3d 4
+# falls in 30 stability courses at 0.536 m/s; this walk none at 0.699 m/s.
 walk:
   model: two_mass
-  single_support_s: 0.10666669139068988
-  double_support_s: 0.0
+  single_support_s: 0.12933637315159804
+  double_support_s: 0.0040431991534419605
   footstep:
-    nominal_foot_distance_m: 0.1024974154676887
-    max_step_length_m: 0.084040958691018922   # the tuned step: VX = 1 of the steering
-    max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
+    nominal_foot_distance_m: 0.094998213609268523
+    max_step_length_m: 0.12314532241550329
+    max_backward_step_length_m: 0.05
     max_step_width_m: 0.05
-    max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 42.193431779037354  # step length x (1 - |alpha| / this); 32 before the course tuning (docs/walk_tracking.md)
+    max_step_angle_deg: 36.0
+    turn_shortening_angle_deg: 70.168250897953868
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
-    sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
+    sole_clearance_m: 0.02
   swing:
-    height_m: 0.029719067887524098
+    height_m: 0.047922560235881928
   com:
-    height_m: 0.24009351311610633
-    amplitude_m: 0.00052513196451223253
+    height_m: 0.26979301453033372
+    amplitude_m: -0.0023181303780870329
     phase_deg: 0.0
   torso:
-    inclination_deg: 0.63561912195183479
-    amplitude_deg: -1.1501550813152097
+    inclination_deg: 3.7629793698967098
+    amplitude_deg: -1.424800284756679
     phase_deg: 90.0
-    sway_amplitude_deg: 0.0
+    sway_amplitude_deg: 0.55121842321068659
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 2.2711940654002887
+    amplitude_deg: 19.679088813605755
     phase_deg: 0.0
   command:
-    step_length_m: 0.084040958691018922
-    step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
-    step_angle_deg: 0.0   # -0.88 when tuned: likewise
+    step_length_m: 0.12314532241550329
+    step_width_m: 0.0
+    step_angle_deg: 0.0
   lqg:
-    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
+    enabled: false
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

@@ -1,45 +1,50 @@
-# The walk of robot type 3 (longer legs, wider hips): the GA's eq. (10) walk, value for value as
-# params/walk_ga_two_mass.yaml (a test keeps them so), the default walk before the course tuning.
-# On the course-tuned default (params/walk.yaml) type 3 fell in 2 of the turn scenario's 30
-# trials and in 2 of 10 stability courses; on this walk in none of 30 and none of 20
-# (docs/walk_tracking.md). strider-agent and strider-scenario pick it for type 3
-# (walk::walk_file_for_type).
+# The walk of robot type 3 (longer legs, wider hips), tuned for it without the LQG's corrections
+# (docs/walk_tracking.md, "Robot types 1-3 on walks of their own"): the GA of
+# params/optimize/walk_open_loop_speed.yaml from the speed walk (params/walk_ga_speed.yaml),
+# 842 candidates x 3 repeats (30 generations), seed 31, on robot type 3:
+#   strider-optimize --config params/optimize/walk_open_loop_speed.yaml --start params/walk_ga_speed.yaml \
+#     --robot-type 3 --generations 30 --seed 31 --out runs/optimize/type3-speed
+# Against the speed walk it takes longer steps (0.130 m) more slowly (0.122 s of single support),
+# lifts the swing foot 5 cm and carries the COM 1 cm higher. Before it type 3 walked the GA's
+# eq. (10) walk (params/walk_ga_two_mass.yaml, with the LQG): on rcssserver3d 0.510 m/s on the
+# stability course, this walk 0.675 m/s with no fall in 30 episodes. strider-agent and
+# strider-scenario pick it for type 3 (walk::walk_file_for_type).
 walk:
   model: two_mass
-  single_support_s: 0.10666196219193735
-  double_support_s: 0.0
+  single_support_s: 0.12251249055654681
+  double_support_s: 0.010847815215395264
   footstep:
-    nominal_foot_distance_m: 0.1
-    max_step_length_m: 0.082628807249689337   # the tuned step: VX = 1 of the steering
-    max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
+    nominal_foot_distance_m: 0.099859772171757538
+    max_step_length_m: 0.13028013319202347
+    max_backward_step_length_m: 0.05
     max_step_width_m: 0.05
-    max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 32.0  # step length x (1 - |alpha| / this): 60 deg/s at 0.35 m/s, no fall (docs/walk_tracking.md)
+    max_step_angle_deg: 28.0
+    turn_shortening_angle_deg: 53.18684910732
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
-    sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
+    sole_clearance_m: 0.02
   swing:
-    height_m: 0.030770951815108652
+    height_m: 0.0498565118460704
   com:
-    height_m: 0.24
-    amplitude_m: 0.00054692943361857142
+    height_m: 0.26951732369341586
+    amplitude_m: -0.0028316352849428218
     phase_deg: 0.0
   torso:
-    inclination_deg: 0.97698868890524526
-    amplitude_deg: -1.0998886901537444
+    inclination_deg: 0.78686170119363952
+    amplitude_deg: -1.2750109344352507
     phase_deg: 90.0
-    sway_amplitude_deg: 0.0
+    sway_amplitude_deg: 1.1726889522278221
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 0.0
+    amplitude_deg: 20
     phase_deg: 0.0
   command:
-    step_length_m: 0.082628807249689337
-    step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
-    step_angle_deg: 0.0   # -0.88 when tuned: likewise
+    step_length_m: 0.13028013319202347
+    step_width_m: 0.0
+    step_angle_deg: 0.0
   lqg:
-    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
+    enabled: false
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

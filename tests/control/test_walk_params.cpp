@@ -76,14 +76,26 @@ TEST(WalkParams, DefaultFileIsTheSpeedWalk) {
   EXPECT_TRUE(load_file("walk_ga_course.yaml").lqg_enabled);
 }
 
-// Robot type 1 walks the course-tuned walk with the LQG (on the open-loop walks it fell).
-TEST(WalkParams, TypeOneWalksTheCourseTunedWalk) {
-  EXPECT_EQ(file_values("walk_type1.yaml"), file_values("walk_ga_course.yaml"));
+// Robot type 1 walks its own open-loop walk (its file says how it was tuned), with a wider step
+// angle bound than the speed walk's for its slower steps.
+TEST(WalkParams, TypeOneWalksItsOwnOpenLoopWalk) {
+  const WalkParams one = load_file("walk_type1.yaml");
+  const WalkParams speed = load_file("walk_ga_speed.yaml");
+  EXPECT_FALSE(one.lqg_enabled);
+  EXPECT_GT(one.planners.single_support_s + one.planners.double_support_s,
+            speed.planners.single_support_s + speed.planners.double_support_s);
+  EXPECT_GT(one.planners.footsteps.max_step_angle_rad, speed.planners.footsteps.max_step_angle_rad);
 }
 
-// Robot type 3 walks the GA's eq. (10) walk, value for value (its file says why).
-TEST(WalkParams, TypeThreeWalksTheEquationTenWalk) {
-  EXPECT_EQ(file_values("walk_type3.yaml"), file_values("walk_ga_two_mass.yaml"));
+// Robot type 3 walks its own open-loop walk (its file says how it was tuned): longer and slower
+// steps than the speed walk, the LQG off as in the walk it was tuned from.
+TEST(WalkParams, TypeThreeWalksItsOwnOpenLoopWalk) {
+  const WalkParams three = load_file("walk_type3.yaml");
+  const WalkParams speed = load_file("walk_ga_speed.yaml");
+  EXPECT_FALSE(three.lqg_enabled);
+  EXPECT_GT(three.planners.default_command.step_length_m, speed.planners.default_command.step_length_m);
+  EXPECT_GT(three.planners.single_support_s, speed.planners.single_support_s);
+  EXPECT_LE(three.planners.default_command.step_length_m, three.planners.footsteps.max_step_length_m);
 }
 
 // Robot type 2's walk is the course-tuned walk with a shorter step, every other value the same;
