@@ -5,8 +5,7 @@
 # 60 s of the stability course, on the wire perception:
 #   strider-optimize --config params/optimize/walk_stability_course.yaml --out runs/optimize/stability-course
 # It gave the turn shortening 42 deg instead of 32 (more speed while turning), arm swing and
-# small changes elsewhere. It was the default walk until the open-loop walks; robot type 2 walks it
-# at a shorter step (walk_type2.yaml; a test keeps them so).
+# small changes elsewhere. It was the default walk until the open-loop walks.
 walk:
   model: two_mass
   single_support_s: 0.10666669139068988

@@ -1,45 +1,50 @@
-# The walk of robot type 2 (its legs are type 0's, its body heavier): the course-tuned walk
-# with the LQG (params/walk_ga_course.yaml, the default before the open-loop walk) with a 0.06 m
-# step instead of 0.084 m, every other value the same (a test keeps them so). At the default
-# step type 2 falls within 2.5 s of starting at full speed; at 0.06 m the turn scenario's 30
-# trials and 10 command-tracking episodes run without a fall (docs/walk_tracking.md).
-# strider-agent and strider-scenario pick it for type 2 (walk::walk_file_for_type).
+# The walk of robot type 2 (type 0's legs; its ankles pitch faster and roll slower), tuned for it
+# without the LQG's corrections (docs/walk_tracking.md, "Robot types 1-3 on walks of their own"):
+# the GA of params/optimize/walk_open_loop_speed.yaml, 842 candidates x 3 repeats (30
+# generations), seed 21, on robot type 2, from its walk before with the LQG off (the base file
+# the same: the course-tuned walk, params/walk_ga_course.yaml, at a 0.06 m step):
+#   strider-optimize --config params/optimize/walk_open_loop_speed.yaml --params DIR \
+#     --start DIR/walk.yaml --robot-type 2 --generations 30 --seed 21 --out runs/optimize/type2-speed
+# (DIR: a copy of params/ whose walk.yaml is that start). It steps 0.077 m every 0.104 s and
+# sways the torso 2 deg. On the speed walk type 2 falls in every stability course. On
+# rcssserver3d its walk before fell twice in 30 stability courses at 0.388 m/s, this walk once at
+# 0.523 m/s. strider-agent and strider-scenario pick it for type 2 (walk::walk_file_for_type).
 walk:
   model: two_mass
-  single_support_s: 0.10666669139068988
-  double_support_s: 0.0
+  single_support_s: 0.10358660026245536
+  double_support_s: 0
   footstep:
-    nominal_foot_distance_m: 0.1024974154676887
-    max_step_length_m: 0.06   # VX = 1 of the steering
-    max_backward_step_length_m: 0.05   # VX = -1; 0.0826 m back fell in 3 of 3 minutes
+    nominal_foot_distance_m: 0.094117384032835372
+    max_step_length_m: 0.076696016194212638
+    max_backward_step_length_m: 0.05
     max_step_width_m: 0.05
-    max_step_angle_deg: 28.0   # 20 when tuned; 28 turns 90 deg/s (walk_machine.heading closes the loop)
-    turn_shortening_angle_deg: 42.193431779037354  # step length x (1 - |alpha| / this); 32 before the course tuning (docs/walk_tracking.md)
+    max_step_angle_deg: 28.0
+    turn_shortening_angle_deg: 46.95795498411406
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
-    sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
+    sole_clearance_m: 0.02
   swing:
-    height_m: 0.029719067887524098
+    height_m: 0.036745591262932142
   com:
-    height_m: 0.24009351311610633
-    amplitude_m: 0.00052513196451223253
+    height_m: 0.24044192342508436
+    amplitude_m: 0.00066152569718355844
     phase_deg: 0.0
   torso:
-    inclination_deg: 0.63561912195183479
-    amplitude_deg: -1.1501550813152097
+    inclination_deg: 0.41183690897769976
+    amplitude_deg: -0.94414259786404964
     phase_deg: 90.0
-    sway_amplitude_deg: 0.0
+    sway_amplitude_deg: 2.0552295129335367
     sway_phase_deg: 90.0
   arms:
     offset_deg: 0.0
-    amplitude_deg: 2.2711940654002887
+    amplitude_deg: 3.7240186627853706
     phase_deg: 0.0
   command:
-    step_length_m: 0.06
-    step_width_m: 0.0     # -0.0294 when tuned: a trim against drift, now the heading tracker's
-    step_angle_deg: 0.0   # -0.88 when tuned: likewise
+    step_length_m: 0.076696016194212638
+    step_width_m: 0.0
+    step_angle_deg: 0.0
   lqg:
-    enabled: true   # the LQG corrects the planned COM and lean (tuned so)
+    enabled: false
     state_weight: [1.0, 0.1, 1.0, 0.1]
     integral_weight: [1.0, 1.0]
     input_weight: [1.0, 1e-04]

@@ -98,13 +98,14 @@ TEST(WalkParams, TypeThreeWalksItsOwnOpenLoopWalk) {
   EXPECT_LE(three.planners.default_command.step_length_m, three.planners.footsteps.max_step_length_m);
 }
 
-// Robot type 2's walk is the course-tuned walk with a shorter step, every other value the same;
-// it is the one the agent and the scenarios load for type 2 (tests/walk: walk_file_for_type).
-TEST(WalkParams, TypeTwoWalksTheCourseTunedWalkWithAShorterStep) {
-  EXPECT_EQ(file_values("walk_type2.yaml", true), file_values("walk_ga_course.yaml", true));
+// Robot type 2 walks its own open-loop walk (its file says how it was tuned): shorter steps than
+// the speed walk's, at which type 2 falls.
+TEST(WalkParams, TypeTwoWalksItsOwnOpenLoopWalkWithAShorterStep) {
   const WalkParams two = load_file("walk_type2.yaml");
-  EXPECT_DOUBLE_EQ(two.planners.footsteps.max_step_length_m, 0.06);
-  EXPECT_DOUBLE_EQ(two.planners.default_command.step_length_m, 0.06);
+  const WalkParams speed = load_file("walk_ga_speed.yaml");
+  EXPECT_FALSE(two.lqg_enabled);
+  EXPECT_LT(two.planners.default_command.step_length_m, speed.planners.default_command.step_length_m);
+  EXPECT_LE(two.planners.default_command.step_length_m, two.planners.footsteps.max_step_length_m);
 }
 
 // The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
