@@ -76,36 +76,26 @@ TEST(WalkParams, DefaultFileIsTheSpeedWalk) {
   EXPECT_TRUE(load_file("walk_ga_course.yaml").lqg_enabled);
 }
 
-// Robot type 1 walks its own open-loop walk (its file says how it was tuned), with a wider step
-// angle bound than the speed walk's for its slower steps.
-TEST(WalkParams, TypeOneWalksItsOwnOpenLoopWalk) {
+// Robot types 1-3 walk open-loop walks of their own (each file says how it was tuned), with the
+// differences from the speed walk that made them.
+TEST(WalkParams, TypesOneToThreeWalkOpenLoopWalksOfTheirOwn) {
+  const WalkParams speed = load_file("walk_ga_speed.yaml");
   const WalkParams one = load_file("walk_type1.yaml");
-  const WalkParams speed = load_file("walk_ga_speed.yaml");
-  EXPECT_FALSE(one.lqg_enabled);
-  EXPECT_GT(one.planners.single_support_s + one.planners.double_support_s,
-            speed.planners.single_support_s + speed.planners.double_support_s);
-  EXPECT_GT(one.planners.footsteps.max_step_angle_rad, speed.planners.footsteps.max_step_angle_rad);
-}
-
-// Robot type 3 walks its own open-loop walk (its file says how it was tuned): longer and slower
-// steps than the speed walk, the LQG off as in the walk it was tuned from.
-TEST(WalkParams, TypeThreeWalksItsOwnOpenLoopWalk) {
-  const WalkParams three = load_file("walk_type3.yaml");
-  const WalkParams speed = load_file("walk_ga_speed.yaml");
-  EXPECT_FALSE(three.lqg_enabled);
-  EXPECT_GT(three.planners.default_command.step_length_m, speed.planners.default_command.step_length_m);
-  EXPECT_GT(three.planners.single_support_s, speed.planners.single_support_s);
-  EXPECT_LE(three.planners.default_command.step_length_m, three.planners.footsteps.max_step_length_m);
-}
-
-// Robot type 2 walks its own open-loop walk (its file says how it was tuned): shorter steps than
-// the speed walk's, at which type 2 falls.
-TEST(WalkParams, TypeTwoWalksItsOwnOpenLoopWalkWithAShorterStep) {
   const WalkParams two = load_file("walk_type2.yaml");
-  const WalkParams speed = load_file("walk_ga_speed.yaml");
-  EXPECT_FALSE(two.lqg_enabled);
+  const WalkParams three = load_file("walk_type3.yaml");
+  for (const WalkParams* w : {&one, &two, &three}) {
+    EXPECT_FALSE(w->lqg_enabled);
+    EXPECT_LE(w->planners.default_command.step_length_m, w->planners.footsteps.max_step_length_m);
+  }
+  const auto period = [](const WalkParams& w) { return w.planners.single_support_s + w.planners.double_support_s; };
+  // Type 1: slower steps, and a wider step angle bound for them (90 deg/s in place).
+  EXPECT_GT(period(one), period(speed));
+  EXPECT_GT(one.planners.footsteps.max_step_angle_rad, speed.planners.footsteps.max_step_angle_rad);
+  // Type 2: shorter steps (at the speed walk's it falls).
   EXPECT_LT(two.planners.default_command.step_length_m, speed.planners.default_command.step_length_m);
-  EXPECT_LE(two.planners.default_command.step_length_m, two.planners.footsteps.max_step_length_m);
+  // Type 3: longer and slower steps.
+  EXPECT_GT(three.planners.default_command.step_length_m, speed.planners.default_command.step_length_m);
+  EXPECT_GT(period(three), period(speed));
 }
 
 // The faster walk the second pair of residual policies trains on (params/train/ppo_fast.yaml) is
