@@ -87,7 +87,7 @@ TEST(WalkParams, TypesOneToThreeWalkOpenLoopWalksOfTheirOwn) {
     EXPECT_FALSE(w->lqg_enabled);
     EXPECT_LE(w->planners.default_command.step_length_m, w->planners.footsteps.max_step_length_m);
   }
-  const auto period = [](const WalkParams& w) { return w.planners.single_support_s + w.planners.double_support_s; };
+  const auto period = [](const WalkParams& w) { return planning::step_period_s(w.planners); };
   // Type 1: slower steps, and a wider step angle bound for them (90 deg/s in place).
   EXPECT_GT(period(one), period(speed));
   EXPECT_GT(one.planners.footsteps.max_step_angle_rad, speed.planners.footsteps.max_step_angle_rad);
