@@ -8,6 +8,7 @@
 # small changes elsewhere. It was the default walk until the open-loop walks.
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.10666669139068988
   double_support_s: 0.0
   footstep:
@@ -22,6 +23,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.029719067887524098
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.24009351311610633
     amplitude_m: 0.00052513196451223253

@@ -6,6 +6,7 @@
 # Use: strider-scenario max-speed --params params/walk_ga_lipm.yaml (with params/walk_machine.yaml).
 walk:
   model: lipm
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.12430232188184692
   double_support_s: 0.0
   footstep:
@@ -20,6 +21,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.025836515198830456
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.24
     amplitude_m: 0.0011688018091532209

@@ -5,6 +5,7 @@
 # Use: strider-scenario max-speed --params params/walk_ga_lipm_vertical_com.yaml (with params/walk_machine.yaml).
 walk:
   model: lipm_vertical_com
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.10747553407895201
   double_support_s: 0.0
   footstep:
@@ -19,6 +20,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.029640739548410996
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.24
     amplitude_m: 0.00028346727707999461

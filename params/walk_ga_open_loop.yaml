@@ -10,6 +10,7 @@
 # the second round, params/walk_ga_speed.yaml.
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.11094043366770388
   double_support_s: 0.00906206093897978
   footstep:
@@ -24,6 +25,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.03505363445991933
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.25017397764874066
     amplitude_m: -0.002602020966230363

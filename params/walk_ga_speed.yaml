@@ -11,6 +11,7 @@
 # test keeps them so).
 walk:
   model: two_mass
+  step_timing: whole_cycles   # the period in whole 20 ms cycles: 0.12 s, six cycles (docs/walk_tracking.md, "The step period in whole cycles")
   single_support_s: 0.11094043366770391
   double_support_s: 0.009062060938945283
   footstep:
@@ -25,6 +26,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.04172944617753563
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.25897277294425913
     amplitude_m: -0.0035145191547457984

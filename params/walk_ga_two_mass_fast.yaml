@@ -4,6 +4,7 @@
 # command; it is the walk the faster residual policies are trained on (params/train/ppo_fast.yaml).
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.10666196219193735
   double_support_s: 0.0
   footstep:
@@ -18,6 +19,7 @@ walk:
     sole_clearance_m: 0.02   # 0.01 when tuned: turning steps only; with 0.01 the feet met while turning
   swing:
     height_m: 0.030770951815108652
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.24
     amplitude_m: 0.00054692943361857142

@@ -8,6 +8,8 @@
 walk:
   # Dynamics model: lipm (eq. 2), lipm_vertical_com (eq. 2 + eq. 3), two_mass (eq. 4 + eq. 3). (one of {lipm, lipm_vertical_com, two_mass}, default two_mass)
   model: two_mass
+  # as_given: T_ss and T_ds as written; whole_cycles: the step period rounded to whole 20 ms cycles, T_ss taking the difference. (one of {as_given, whole_cycles}, default as_given)
+  step_timing: as_given
   # T_ss: single-support time of a step (the paper's step time). (real in [0.06, 1.0] s, default 0.2)
   single_support_s: 0.2
   # T_ds: double-support time of eq. (7); 0 as in the paper. (real in [0.0, 0.5] s, default 0.0)
@@ -34,6 +36,8 @@ walk:
   swing:
     # Z_swing: swing foot height at the apex, mid-step. (real in [0.0, 0.12] m, default 0.03)
     height_m: 0.03
+    # Fraction of T_ss over which the swing foot speeds up (and slows down) horizontally; 0.5: the paper's cubic spline. (real in [0.05, 0.5], default 0.5)
+    ramp_fraction: 0.5
   # COM height sinusoid, eq. (3).
   com:
     # z_0: mean COM height. (real in [0.1, 0.45] m, default 0.24)

@@ -11,6 +11,7 @@
 # falls in 30 stability courses at 0.536 m/s; this walk none at 0.699 m/s.
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.12933637315159804
   double_support_s: 0.0040431991534419605
   footstep:
@@ -25,6 +26,7 @@ walk:
     sole_clearance_m: 0.02
   swing:
     height_m: 0.047922560235881928
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.26979301453033372
     amplitude_m: -0.0023181303780870329

@@ -11,6 +11,7 @@
 # 0.523 m/s. strider-agent and strider-scenario pick it for type 2 (walk::walk_file_for_type).
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.10358660026245536
   double_support_s: 0
   footstep:
@@ -25,6 +26,7 @@ walk:
     sole_clearance_m: 0.02
   swing:
     height_m: 0.036745591262932142
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.24044192342508436
     amplitude_m: 0.00066152569718355844

@@ -11,6 +11,7 @@
 # strider-scenario pick it for type 3 (walk::walk_file_for_type).
 walk:
   model: two_mass
+  step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
   single_support_s: 0.12251249055654681
   double_support_s: 0.010847815215395264
   footstep:
@@ -25,6 +26,7 @@ walk:
     sole_clearance_m: 0.02
   swing:
     height_m: 0.0498565118460704
+    ramp_fraction: 0.5   # the paper's cubic spline
   com:
     height_m: 0.26951732369341586
     amplitude_m: -0.0028316352849428218

@@ -1,6 +1,9 @@
 #include "strider/planning/walk_params.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include "strider/common/units.hpp"
 
 namespace strider::planning {
 
@@ -12,6 +15,10 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
   walk.choice<DynamicsModelKind>(
       "model", p.model, std::span<const Choice<DynamicsModelKind>>(models), DynamicsModelKind::TwoMass,
       "Dynamics model: lipm (eq. 2), lipm_vertical_com (eq. 2 + eq. 3), two_mass (eq. 4 + eq. 3).");
+  walk.choice<StepTiming>(
+      "step_timing", p.step_timing, {{"as_given", StepTiming::AsGiven}, {"whole_cycles", StepTiming::WholeCycles}},
+      StepTiming::AsGiven,
+      "as_given: T_ss and T_ds as written; whole_cycles: the step period rounded to whole 20 ms cycles, T_ss taking the difference.");
   walk.real("single_support_s", p.single_support_s,
             {.unit = kSeconds, .def = 0.2, .min = 0.06, .max = 1.0,
              .doc = "T_ss: single-support time of a step (the paper's step time)."});
@@ -49,6 +56,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
   s.real("height_m", p.swing_height_m,
          {.unit = kMeters, .def = 0.03, .min = 0.0, .max = 0.12,
           .doc = "Z_swing: swing foot height at the apex, mid-step."});
+  s.real("ramp_fraction", p.swing_ramp_fraction,
+         {.unit = kUnitless, .def = 0.5, .min = 0.05, .max = 0.5,
+          .doc = "Fraction of T_ss over which the swing foot speeds up (and slows down) horizontally; 0.5: the paper's cubic spline, less: a flatter, lower-peak speed."});
 
   Block c = walk.block("com", "COM height sinusoid, eq. (3).");
   c.real("height_m", p.com_height_m,
@@ -95,7 +105,15 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
           .doc = "alpha: step angle (counter-clockwise +)."});
 }
 
-double step_period_s(const WalkPlannerParams& p) { return p.single_support_s + p.double_support_s; }
+double single_support_s(const WalkPlannerParams& p) {
+  if (p.step_timing == StepTiming::AsGiven) return p.single_support_s;
+  const double cycles = std::max(1.0, std::round((p.single_support_s + p.double_support_s) / kCycle_s));
+  double t_ss = cycles * kCycle_s - p.double_support_s;
+  while (t_ss < 0.5 * kCycle_s) t_ss += kCycle_s;
+  return t_ss;
+}
+
+double step_period_s(const WalkPlannerParams& p) { return single_support_s(p) + p.double_support_s; }
 
 WalkCommand forward_command(const WalkPlannerParams& p) {
   if (p.default_command.step_length_m > 0.0) return p.default_command;
@@ -121,11 +139,11 @@ SinusoidParams sinusoid_params(const WalkPlannerParams& p) {
 }
 
 ZmpParams zmp_params(const WalkPlannerParams& p) {
-  return ZmpParams{p.single_support_s, p.double_support_s};
+  return ZmpParams{single_support_s(p), p.double_support_s};
 }
 
 SwingParams swing_params(const WalkPlannerParams& p) {
-  return SwingParams{p.single_support_s, p.swing_height_m};
+  return SwingParams{single_support_s(p), p.swing_height_m, p.swing_ramp_fraction};
 }
 
 }  // namespace strider::planning

@@ -71,7 +71,11 @@ std::vector<std::string> file_values(const char* name, bool without_step_length 
 // history), without the LQG's corrections.
 TEST(WalkParams, DefaultFileIsTheSpeedWalk) {
   EXPECT_EQ(file_values("walk.yaml"), file_values("walk_ga_speed.yaml"));
-  EXPECT_FALSE(load_file("walk.yaml").lqg_enabled);
+  const WalkParams walk = load_file("walk.yaml");
+  EXPECT_FALSE(walk.lqg_enabled);
+  // Six whole cycles a step: every step sampled at the same times.
+  EXPECT_EQ(walk.planners.step_timing, planning::StepTiming::WholeCycles);
+  EXPECT_NEAR(planning::step_period_s(walk.planners), 6 * kCycle_s, 1e-15);
   EXPECT_FALSE(load_file("walk_ga_open_loop.yaml").lqg_enabled);
   EXPECT_TRUE(load_file("walk_ga_course.yaml").lqg_enabled);
 }

@@ -10,6 +10,7 @@
 #include "strider/planning/hip_planner.hpp"
 #include "strider/planning/sinusoid_planner.hpp"
 #include "strider/planning/swing_planner.hpp"
+#include "strider/planning/walk_params.hpp"
 #include "strider/planning/zmp_planner.hpp"
 
 namespace strider::planning {
@@ -191,6 +192,53 @@ TEST(SwingPlanner, SplineIsC2ThroughItsKnotsWithClampedEnds) {
   }
 }
 
+TEST(SwingPlanner, TheHorizontalTimeLawIsTheSplineAtHalfAndFlattensBelow) {
+  // r = 1/2: the clamped spline's 3 s^2 - 2 s^3 and its rate 6 s (1 - s).
+  for (double s : {0.0, 0.1, 0.37, 0.5, 0.81, 1.0}) {
+    EXPECT_NEAR(swing_progress(s, 0.5).value, 3 * s * s - 2 * s * s * s, 1e-14) << s;
+    EXPECT_NEAR(swing_progress(s, 0.5).rate, 6 * s * (1 - s), 1e-14) << s;
+  }
+  for (double r : {0.05, 0.1, 0.25, 0.4}) {
+    const double peak = 1.0 / (1.0 - 2.0 * r / 3.0);  // constant middle speed
+    EXPECT_NEAR(swing_progress(0.0, r).value, 0.0, 1e-15);
+    EXPECT_NEAR(swing_progress(1.0, r).value, 1.0, 1e-14);
+    EXPECT_NEAR(swing_progress(0.0, r).rate, 0.0, 1e-15);
+    EXPECT_NEAR(swing_progress(1.0, r).rate, 0.0, 1e-15);
+    EXPECT_NEAR(swing_progress(0.5, r).rate, peak, 1e-14);
+    EXPECT_NEAR(swing_progress(0.5, r).value, 0.5, 1e-14);
+    // Rate against finite differences, monotone, C1 at the ramp's end.
+    double last = -1.0;
+    for (int i = 1; i < 400; ++i) {
+      const double s = i / 400.0;
+      const double fd = (swing_progress(s + 1e-7, r).value - swing_progress(s - 1e-7, r).value) / 2e-7;
+      EXPECT_NEAR(fd, swing_progress(s, r).rate, 1e-5) << r << " " << s;
+      EXPECT_GT(swing_progress(s, r).value, last);
+      EXPECT_LE(swing_progress(s, r).rate, peak + 1e-12);
+      last = swing_progress(s, r).value;
+    }
+    EXPECT_NEAR(swing_progress(r - 1e-9, r).rate, swing_progress(r + 1e-9, r).rate, 1e-6);
+  }
+}
+
+TEST(SwingPlanner, AFlatterTimeLawReachesTheSameTargetAtALowerPeakSpeed) {
+  SwingParams cubic{0.2, 0.038, 0.5};
+  SwingParams flat{0.2, 0.038, 0.1};
+  SwingInput in;
+  in.start = FootPose{-0.1, 0.1, 0.0};
+  in.target = FootPose{0.1, 0.1, 0.0};
+  double peak_cubic = 0.0, peak_flat = 0.0;
+  for (int i = 0; i <= 200; ++i) {
+    in.t_s = 0.2 * i / 200.0;
+    peak_cubic = std::max(peak_cubic, plan_swing(in, cubic).vx_m_s);
+    peak_flat = std::max(peak_flat, plan_swing(in, flat).vx_m_s);
+    EXPECT_NEAR(plan_swing(in, flat).z_m, plan_swing(in, cubic).z_m, 1e-15);  // z keeps the spline
+  }
+  EXPECT_NEAR(peak_cubic, 1.5 * 0.2 / 0.2, 1e-12);               // 1.5 x the mean 1 m/s
+  EXPECT_NEAR(peak_flat, 0.2 / 0.2 / (1.0 - 0.2 / 3.0), 1e-12);  // 1.07 x
+  in.t_s = 0.2;
+  EXPECT_NEAR(plan_swing(in, flat).pose.x_m, 0.1, 1e-14);
+}
+
 TEST(SwingPlanner, LiftsToTheApexAndLandsOnTheTarget) {
   const SwingParams p{0.2, 0.038};
   SwingInput in;
@@ -218,6 +266,33 @@ TEST(SwingPlanner, LiftsToTheApexAndLandsOnTheTarget) {
   const SwingOutput rest = plan_swing(in, p);
   EXPECT_NEAR(rest.pose.x_m, 0.05, 1e-15);
   EXPECT_EQ(rest.z_m, 0.0);
+}
+
+// ---------------------------------------------------------------- step timing
+
+TEST(StepTiming, WholeCyclesRoundsThePeriodAndKeepsTheDoubleSupport) {
+  WalkPlannerParams p;
+  p.double_support_s = 0.009;
+  for (double t_ss : {0.1109, 0.111, 0.1205, 0.1295}) {
+    p.single_support_s = t_ss;
+    p.step_timing = StepTiming::AsGiven;
+    EXPECT_EQ(single_support_s(p), t_ss);
+    EXPECT_EQ(step_period_s(p), t_ss + 0.009);
+    p.step_timing = StepTiming::WholeCycles;
+    const double cycles = std::round((t_ss + 0.009) / 0.02);  // 6 for the first three, 7 for the last
+    EXPECT_NEAR(step_period_s(p), cycles * 0.02, 1e-15) << t_ss;
+    EXPECT_NEAR(single_support_s(p), cycles * 0.02 - 0.009, 1e-15) << t_ss;
+    EXPECT_EQ(zmp_params(p).single_support_s, single_support_s(p));
+    EXPECT_EQ(swing_params(p).single_support_s, single_support_s(p));
+    EXPECT_EQ(com_motion(p).step_period_s, step_period_s(p));
+  }
+  // The rounding moves T_ss by at most half a cycle, and never leaves it under half a cycle.
+  p.single_support_s = 0.06;
+  p.double_support_s = 0.075;  // 0.135 s -> 7 cycles
+  EXPECT_NEAR(single_support_s(p), 0.065, 1e-15);
+  p.single_support_s = 0.002;
+  p.double_support_s = 0.031;  // 0.033 s -> 2 cycles would leave 0.009 s: one more cycle
+  EXPECT_NEAR(single_support_s(p), 0.029, 1e-15);
 }
 
 // ---------------------------------------------------------------- sinusoid planner, eq. (3)

@@ -12,6 +12,12 @@
 // is Z_swing (3 s^2 - 2 s^3) (s the time fraction in the half) and z stays in [0, Z_swing],
 // reaching Z_swing exactly at the apex. During double support (t >= T_ss) the foot rests at
 // the target.
+//
+// The horizontal coordinates (x, y, yaw) may instead follow a flatter time law of the same
+// family: sigma(s) with a parabolic velocity ramp over the first and last fraction r of T_ss
+// and a constant velocity between, V = 1 / (1 - 2 r / 3). At r = 1/2 it is the spline's
+// 3 s^2 - 2 s^3; smaller r lowers the peak speed the legs' joints are asked for (1.5 x the mean
+// at r = 1/2, 1.07 x at r = 0.1), at a steeper start and stop. z keeps the spline.
 
 #include "strider/planning/footstep_planner.hpp"
 
@@ -20,6 +26,7 @@ namespace strider::planning {
 struct SwingParams {
   double single_support_s = 0.2;  // T_ss
   double swing_height_m = 0.03;    // Z_swing, above the ground
+  double ramp_fraction = 0.5;      // r of the horizontal time law; 0.5: the cubic spline
 };
 
 struct SwingInput {
@@ -45,6 +52,10 @@ struct SplineSample {
   double rate = 0.0;
 };
 [[nodiscard]] SplineSample clamped_spline3(double p0, double p1, double p2, double h, double t);
+
+// The horizontal time law: sigma(s) in [0, 1] and its rate d sigma / ds at s in [0, 1] (clamped
+// outside), ramp fraction r in (0, 1/2].
+[[nodiscard]] SplineSample swing_progress(double s, double ramp_fraction);
 
 // Pure, allocation-free.
 [[nodiscard]] SwingOutput plan_swing(const SwingInput& in, const SwingParams& p);

@@ -13,12 +13,21 @@
 
 namespace strider::planning {
 
+// How the step period T_ss + T_ds meets the 20 ms control cycle. The walk samples its plan once
+// a cycle; a period off the cycle's multiples moves those samples through the step from one step
+// to the next, and a fast walk's speed and balance depend on where they fall (a period 0.04 ms
+// short of the speed walk's 6 cycles falls). WholeCycles rounds the period to whole cycles,
+// T_ss taking the difference, so every step is sampled at the same times.
+enum class StepTiming { AsGiven, WholeCycles };
+
 struct WalkPlannerParams {
   DynamicsModelKind model = DynamicsModelKind::TwoMass;
-  double single_support_s = 0.2;   // T_ss
+  StepTiming step_timing = StepTiming::AsGiven;
+  double single_support_s = 0.2;   // T_ss as written; the planners take single_support_s(p)
   double double_support_s = 0.0;   // T_ds
   FootstepParams footsteps;
   double swing_height_m = 0.03;    // Z_swing
+  double swing_ramp_fraction = 0.5;  // the swing's horizontal time law (swing_planner.hpp)
   double com_height_m = 0.24;      // z_0 of eq. (3)
   double com_amplitude_m = 0.0;    // A_z
   double com_phase_rad = 0.0;      // phi
@@ -36,6 +45,9 @@ struct WalkPlannerParams {
 // Declares the planner keys inside an already opened block (`walk`).
 void declare_block(params::Block& walk, WalkPlannerParams& p);
 
+// T_ss as the planners and the state machine use it: as written, or (WholeCycles) the period
+// rounded to whole cycles (at least one) less T_ds, never below half a cycle.
+[[nodiscard]] double single_support_s(const WalkPlannerParams& p);
 [[nodiscard]] double step_period_s(const WalkPlannerParams& p);
 // The footstep planner turns by the step angle alpha every two steps (footstep_planner.hpp), so a
 // turn rate omega is alpha = omega * 2 * step period, and back.
