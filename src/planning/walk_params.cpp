@@ -1,7 +1,6 @@
 #include "strider/planning/walk_params.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "strider/common/units.hpp"
 
@@ -107,8 +106,7 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
 
 double single_support_s(const WalkPlannerParams& p) {
   if (p.step_timing == StepTiming::AsGiven) return p.single_support_s;
-  const double cycles = std::max(1.0, std::round((p.single_support_s + p.double_support_s) / kCycle_s));
-  double t_ss = cycles * kCycle_s - p.double_support_s;
+  double t_ss = whole_cycles_s(p.single_support_s + p.double_support_s) - p.double_support_s;
   while (t_ss < 0.5 * kCycle_s) t_ss += kCycle_s;
   return t_ss;
 }

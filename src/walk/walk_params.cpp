@@ -13,7 +13,7 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
           .doc = "The joint servo's gain during start-up."});
   m.real("initialize_s", p.initialize_s,
          {.unit = kSeconds, .def = 0.4, .min = 0.02, .max = 3.0,
-          .doc = "Initialize state: time to shift the COM over the first support foot."});
+          .doc = "Initialize state: time to shift the COM over the first support foot (rounded to whole 20 ms cycles: the first step starts on a cycle)."});
   m.real("initialize_shift_fraction", p.initialize_shift_fraction,
          {.def = 0.5, .min = 0, .max = 1,
           .doc = "Initialize moves the COM this part of the way from the feet's midpoint to the first support foot."});

@@ -297,6 +297,31 @@ TEST(WalkEngine, PolicyComHeightIsTheSetpointOfEachStep) {
   EXPECT_GT(checked, 20);
 }
 
+// Initialize and the steps last whole cycles, so every step starts on a cycle: the walk's plan is
+// sampled at the same times in each step, whatever initialize_s and T_ss say off the cycle.
+TEST(WalkEngine, EveryStepStartsOnACycleWhateverTheTimingsSay) {
+  for (const double initialize_s : {0.4, 0.41, 0.387}) {
+    WalkEngineConfig c = test_config();
+    c.machine.initialize_s = initialize_s;
+    c.walk.planners.step_timing = planning::StepTiming::WholeCycles;
+    c.walk.planners.single_support_s = 0.1913;  // with T_ds 0: 0.2 s, ten cycles
+    c.walk.planners.double_support_s = 0.0;
+    WalkEngine engine(nao(), c);
+    KinematicPlant plant(nao());
+    engine.set_command({0.04, 0.0, 0.0}, true);
+    int starts = 0;
+    for (int k = 0; k < 120; ++k) {
+      plant.step(engine);
+      const WalkPhase& p = engine.telemetry().phase;
+      if (!(p.entered && p.state == WalkState::SingleSupport)) continue;
+      ++starts;
+      EXPECT_NEAR(p.time_s, 0.0, 1e-9) << "initialize_s " << initialize_s << ", step " << p.steps;
+      EXPECT_NEAR(p.duration_s, 0.2, 1e-12);
+    }
+    EXPECT_GE(starts, 4) << initialize_s;
+  }
+}
+
 // Walks 0.04 m steps for 40 cycles (into a single support), then rolls the torso at rate_rad_s
 // until the walk enters Emergency, for at most 30 cycles; returns the cycles rolled.
 int roll_into_emergency(WalkEngine& engine, KinematicPlant& plant, double rate_rad_s) {
