@@ -106,9 +106,9 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
 
 double single_support_s(const WalkPlannerParams& p) {
   if (p.step_timing == StepTiming::AsGiven) return p.single_support_s;
-  double t_ss = whole_cycles_s(p.single_support_s + p.double_support_s) - p.double_support_s;
-  while (t_ss < 0.5 * kCycle_s) t_ss += kCycle_s;
-  return t_ss;
+  // Rounding moves T_ss by at most half a cycle, so one more cycle always lifts it to half a cycle.
+  const double t_ss = whole_cycles_s(p.single_support_s + p.double_support_s) - p.double_support_s;
+  return t_ss < 0.5 * kCycle_s ? t_ss + kCycle_s : t_ss;
 }
 
 double step_period_s(const WalkPlannerParams& p) { return single_support_s(p) + p.double_support_s; }

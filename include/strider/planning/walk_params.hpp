@@ -15,9 +15,9 @@ namespace strider::planning {
 
 // How the step period T_ss + T_ds meets the 20 ms control cycle. The walk samples its plan once
 // a cycle; a period off the cycle's multiples moves those samples through the step from one step
-// to the next, and a fast walk's speed and balance depend on where they fall (a period 0.04 ms
-// short of the speed walk's 6 cycles falls). WholeCycles rounds the period to whole cycles,
-// T_ss taking the difference, so every step is sampled at the same times.
+// to the next, and a fast walk's speed and balance depend on where they fall
+// (docs/walk_tracking.md). WholeCycles rounds the period to whole cycles, T_ss taking the
+// difference, so every step is sampled at the same times.
 enum class StepTiming { AsGiven, WholeCycles };
 
 struct WalkPlannerParams {
