@@ -6,7 +6,7 @@ For each scenario of --scenarios (default max-speed straight omni turn command-t
 push) and each world of --worlds (default embedded rcssserver3d), strider-scenario runs twice with
 the same seed, without a policy and with POLICY; "embedded" on the wire perception with the
 server's noise, "rcssserver3d" on a fresh rcssserver3d-sync (scripts/build-rcssserver3d.sh) per
-run. With --agent the same comparison through strider-agent on rcssserver3d as a user starts it:
+run (push in-process only: a server cannot push a robot). With --agent the same comparison through strider-agent on rcssserver3d as a user starts it:
 10 m straight (scripts/walk_on_server.py --move) and the stability course over UDP
 (scripts/steer_on_server.py course). Writes OUT/comparison.md (one row per scenario and world:
 its measures, walk alone against policy, and the verdict) and OUT/comparison.csv.
@@ -16,7 +16,7 @@ when none is worse and one is better by more than it, else "same". The policy ma
 row is worse and at least one is better.
 
   scripts/compare_policy.py POLICY [--worlds embedded rcssserver3d] [--scenarios ...] [--seed 1]
-      [--params FILE] [--agent] [--course-episodes 15] [--out DIR] [--threads 2]
+      [--params FILE] [--agent] [--course-episodes 15] [--out DIR] [--threads 2] [--reuse]
 """
 import argparse, csv, json, os, re, subprocess, sys, time
 
@@ -24,6 +24,7 @@ from simspark_monitor import ROOT, free_port, rcssserver3d_prefix, wait_for_port
 
 SCENARIO = os.path.join(ROOT, "build/release/src/apps/scenario/strider-scenario")
 ALL = ["max-speed", "straight", "omni", "turn", "command-tracking", "stability", "push"]
+OFF_SERVER = {"push"}  # a SimSpark server cannot push a robot: this runs in-process only
 
 
 def omni_error(m):
@@ -54,6 +55,7 @@ MEASURES = {
 
 
 def run_scenario(a, world, scenario, policy, out):
+    if a.reuse and os.path.exists(os.path.join(out, "metrics.json")): return read_metrics(out)
     flags = [scenario, "--seed", str(a.seed), "--no-plot", "--out", out]
     if a.params: flags += ["--params", a.params]
     if policy: flags += ["--policy", policy]
@@ -74,6 +76,10 @@ def run_scenario(a, world, scenario, policy, out):
                            stdout=open(out + ".log", "w"), stderr=subprocess.STDOUT)
         finally:
             server.kill(); server.wait()
+    return read_metrics(out)
+
+
+def read_metrics(out):
     m = json.load(open(os.path.join(out, "metrics.json")))
     return m, {k: x["value"] for k, x in m["metrics"].items()}
 
@@ -129,6 +135,7 @@ def main():
     ap.add_argument("--straight-runs", type=int, default=3)
     ap.add_argument("--course-episodes", type=int, default=15)
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--reuse", action="store_true", help="take a run's metrics.json from OUT where one is (resumes a comparison)")
     ap.add_argument("--out", default=os.path.join(ROOT, "runs/compare_policy"))
     a = ap.parse_args()
     a.policy = os.path.abspath(a.policy)
@@ -136,6 +143,7 @@ def main():
     rows, started = [], time.time()
     for world in a.worlds:
         for scenario in a.scenarios:
+            if world != "embedded" and scenario in OFF_SERVER: continue
             results = []
             for arm, policy in (("alone", None), ("policy", a.policy)):
                 out = os.path.join(a.out, world, scenario, arm)
