@@ -89,6 +89,12 @@ void declare_params(params::Block& root, TrainConfig& c) {
   env.boolean("wire_perception", e.wire_perception,
               {.def = false, .doc = "The perception as a server sends it: its wire text (two decimals) decoded again."});
   env.boolean("noise", e.noise, {.def = false, .doc = "The server's beam and vision noise."});
+  env.real("push_rate_per_s", e.push_rate_per_s,
+           {.def = 0.0, .min = 0.0, .max = 10.0,
+            .doc = "Mean rate of pushes of the torso during an episode (a Poisson process, evaluations alike; 0: none)."});
+  env.real("push_max_n_s", e.push_max_n_s,
+           {.def = 0.0, .min = 0.0, .max = 20.0,
+            .doc = "A push's horizontal impulse is drawn uniformly from [0, this] N s, its direction uniformly."});
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});

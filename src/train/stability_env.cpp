@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "strider/policy/residual_policy.hpp"
@@ -16,6 +17,7 @@ namespace {
 constexpr double kSettle_s = 1.0, kSettleMax_s = 3.0;
 constexpr std::uint64_t kWarmUpSalt = 0x3A7B11C0FFEEULL;  // the warm-up's length from the episode seed
 constexpr std::uint64_t kSteeringSalt = 0x51EE41A6ULL;     // the course or steering choice, and the steering
+constexpr std::uint64_t kPushSalt = 0x9D5E7A11ULL;         // the pushes
 constexpr double kSegmentMin_s = 2.0, kSegmentMax_s = 5.0;  // as the command-tracking scenario's
 }  // namespace
 
@@ -88,6 +90,16 @@ void StabilityEnvironment::cycle() {
   course_time_s_ += kCycle_s;
 }
 
+void StabilityEnvironment::maybe_push() {
+  if (!(params_.push_rate_per_s > 0.0)) return;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(push_rng_) >= params_.push_rate_per_s * kCycle_s) return;
+  const double size_n_s = params_.push_max_n_s * unit(push_rng_);
+  const double direction_rad = 2.0 * std::numbers::pi * unit(push_rng_);
+  world_->push_torso(size_n_s * Eigen::Vector3d(std::cos(direction_rad), std::sin(direction_rad), 0.0));
+  ++pushes_;
+}
+
 bool StabilityEnvironment::ended() const {
   const scenario::GroundTruth& now = world_->truth();
   return scenario::stability_fell(now) || scenario::stability_frozen(now) ||
@@ -98,6 +110,8 @@ void StabilityEnvironment::start_episode(std::uint64_t seed) {
   const scenario::CourseStart start = course_.reset(seed);
   std::mt19937_64 pick(seed ^ kSteeringSalt);
   steered_ = std::bernoulli_distribution(params_.command_fraction)(pick);
+  push_rng_.seed(seed ^ kPushSalt);
+  pushes_ = 0;
   steering_.reset(pick());
   course_time_s_ = 0.0;
   command_ = {};
@@ -123,6 +137,7 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
   const double px = g.world_p_torso_m.x(), py = g.world_p_torso_m.y();
   exploration_ = exploration;
   engine_->policy().set_exploration(exploration_);
+  maybe_push();
   cycle();
   observation = engine_->policy().last_observation();
   action = engine_->policy().last_action();

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "strider/policy/layout.hpp"
@@ -261,6 +262,37 @@ TEST(StabilityEnvironment, TheWirePerceptionHasTheServersTwoDecimals) {
   }
   EXPECT_LT(wire_off, 1e-6);
   EXPECT_GT(exact_off, 1.0);  // 20 exact angles: about 0.25 each off the grid
+}
+
+TEST(StabilityEnvironment, PushesComeAtTheirRateFromTheSeedAndMoveTheTorso) {
+  // stability.push_rate_per_s 2 over 10 s of the default walk: about 20 pushes (a Poisson
+  // count, sd 4.5), the same ones again from the same seed; with the rate 0 none, and the torso's
+  // path is not the pushed one's.
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  const auto walk_10_s = [&](const StabilityEnvParams& p) {
+    StabilityEnvironment env(model, config, p);
+    env.reset(3);
+    for (int i = 0; i < 500 && env.step(none, obs, act).end == StepEnd::Continue; ++i) {}
+    return std::pair{env.pushes(), Eigen::Vector3d(env.truth().world_p_torso_m)};
+  };
+  StabilityEnvParams p;
+  p.episode_cap_s = 10.0;
+  const auto [unpushed, unpushed_p] = walk_10_s(p);
+  EXPECT_EQ(unpushed, 0);
+  p.push_rate_per_s = 2.0;
+  p.push_max_n_s = 0.5;
+  const auto [pushes, pushed_p] = walk_10_s(p);
+  EXPECT_GE(pushes, 8);
+  EXPECT_LE(pushes, 32);
+  EXPECT_GT((pushed_p - unpushed_p).head<2>().norm(), 0.01) << "the pushes moved the torso";
+  const auto [again, again_p] = walk_10_s(p);
+  EXPECT_EQ(again, pushes);
+  EXPECT_EQ(again_p, pushed_p) << "the same seed, the same pushes";
 }
 
 }  // namespace

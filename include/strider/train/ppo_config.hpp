@@ -68,6 +68,10 @@ struct StabilityEnvParams {
   double command_fraction = 0.0;
   bool wire_perception = false;  // the perception decoded from the server's wire text (two decimals)
   bool noise = false;            // the server's beam and vision noise
+  // Pushes of the torso while walking: at this mean rate (a Poisson process; 0: none), each a
+  // horizontal impulse of a uniform size in [0, push_max_n_s] from a uniform direction.
+  double push_rate_per_s = 0.0;
+  double push_max_n_s = 0.0;
 };
 
 struct TrainConfig {

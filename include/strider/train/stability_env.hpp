@@ -31,6 +31,9 @@
 // (scenario/random_steering.hpp: the command-tracking scenario's distribution, 2-5 s each) as
 // the agent's steering gives them, instead of the course, and every episode then stands 1-3 s
 // before it starts. wire_perception and noise give the perception a server would send.
+// With StabilityEnvParams::push_rate_per_s > 0 the torso is pushed at random times of the
+// episode (a cycle holds a push with probability rate x 0.02 s), a horizontal impulse of uniform
+// size up to push_max_n_s from a uniform direction, drawn from the episode's seed.
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
@@ -44,6 +47,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <random>
 
 #include "strider/policy/mlp.hpp"
 #include "strider/robot/robot_model.hpp"
@@ -85,12 +89,14 @@ class StabilityEnvironment final : public Environment {
   double torso_height_m() const { return world_->truth().world_p_torso_m.z(); }
   const scenario::GroundTruth& truth() const { return world_->truth(); }
   std::size_t frozen_joints() const { return world_->truth().frozen_joints; }
+  int pushes() const { return pushes_; }  // this episode's so far
   bool steered() const { return steered_; }  // this episode follows random commands
   const planning::WalkCommand& command() const { return command_; }  // the last cycle's
 
  private:
   void start_episode(std::uint64_t seed);  // place, stand (1 s, or 1-3 s), episode time 0
   void cycle();                            // one cycle: the course's or the steering's command, the walk, the world
+  void maybe_push();                       // this cycle's push, if the draw gives one
   bool ended() const;                      // the episode's Terminal condition holds now
 
   const robot::RobotModel& model_;
@@ -108,6 +114,8 @@ class StabilityEnvironment final : public Environment {
   double course_time_s_ = 0.0;   // since the start, the warm-up included
   policy::Action exploration_ = policy::Action::Zero();
   double elapsed_s_ = 0.0;
+  std::mt19937_64 push_rng_;  // the pushes' times, sizes and directions, from the episode's seed
+  int pushes_ = 0;
 };
 
 }  // namespace strider::train
