@@ -53,6 +53,7 @@ stability:
   noise: true               # the server's beam and vision noise
   push_rate_per_s: 0.0       # pushes of the torso per second of episode (0: none)
   push_max_n_s: 0.0          # ... each up to this impulse, from any direction
+  turn_error_weight: 0.0     # reward: minus this x |yaw rate over two steps - commanded| x 0.02 s (0: eq. (11) alone)
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start;
                             # 40 s for 0.98M steps on from best/ did no better, see README)
   com_height_init_log_std: -1.0  # stage 2 only (the COM output is off in stage 1 and keeps its start)

@@ -46,5 +46,6 @@ stability:
   noise: false
   push_rate_per_s: 0.0       # pushes of the torso per second of episode (0: none)
   push_max_n_s: 0.0          # ... each up to this impulse, from any direction
+  turn_error_weight: 0.0     # reward: minus this x |yaw rate over two steps - commanded| x 0.02 s (0: eq. (11) alone)
   warm_up_max_s: 0.0        # training episodes start after up to this long on the course (0: at the start)
   com_height_init_log_std: -2.0  # the COM output's exploration at the start (stage 1 left it at -1)

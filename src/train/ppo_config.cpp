@@ -95,6 +95,10 @@ void declare_params(params::Block& root, TrainConfig& c) {
   env.real("push_max_n_s", e.push_max_n_s,
            {.def = 0.0, .min = 0.0, .max = 20.0,
             .doc = "A push's horizontal impulse is drawn uniformly from [0, this] N s, its direction uniformly."});
+  env.real("turn_error_weight", e.turn_error_weight,
+           {.def = 0.0, .min = 0.0, .max = 100.0,
+            .doc = "Reward term for turning as commanded: minus this x |yaw rate - commanded yaw rate| (rad/s) x 0.02 s "
+                   "per cycle, the yaw rate measured over the last two step periods (0: eq. (11) alone)."});
   env.real("episode_cap_s", e.episode_cap_s,
            {.unit = params::kSeconds, .def = 30.0, .min = 0.1, .max = 1e5, .doc = "Episode time cap."});
   env.integer("robot_type", e.robot_type, {.def = 0, .min = 0, .max = 4, .doc = "NAO robot type."});

@@ -45,7 +45,9 @@ ActionSpec stability_action_spec(const StabilityEnvParams& p) {
 StabilityEnvironment::StabilityEnvironment(const robot::RobotModel& model, const walk::WalkEngineConfig& config,
                                            const StabilityEnvParams& params)
     : model_(model), config_(config), params_(params), course_(config_.walk.planners),
-      step_period_s_(planning::step_period_s(config_.walk.planners)), steering_(kSegmentMin_s, kSegmentMax_s) {
+      step_period_s_(planning::step_period_s(config_.walk.planners)), steering_(kSegmentMin_s, kSegmentMax_s),
+      yaw_window_(std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(2.0 * step_period_s_ / kCycle_s)), 1,
+                                          kYawHistory - 1)) {
   config_.machine.emergency.limits.enabled = config_.machine.emergency.limits.enabled && params_.walk_emergency;
 }
 
@@ -100,6 +102,20 @@ void StabilityEnvironment::maybe_push() {
   ++pushes_;
 }
 
+double StabilityEnvironment::turn_penalty(const scenario::GroundTruth& now) {
+  const double yaw = now.yaw_rad();
+  unwrapped_yaw_rad_ = yaw_count_ == 0 ? yaw : unwrapped_yaw_rad_ + scenario::angle_difference(yaw, last_yaw_rad_);
+  last_yaw_rad_ = yaw;
+  yaw_history_[yaw_count_ % kYawHistory] = unwrapped_yaw_rad_;
+  ++yaw_count_;
+  if (yaw_count_ <= yaw_window_) return 0.0;  // less than two steps recorded yet
+  const double then = yaw_history_[(yaw_count_ - 1 - yaw_window_) % kYawHistory];
+  const double rate = (unwrapped_yaw_rad_ - then) / (static_cast<double>(yaw_window_) * kCycle_s);
+  const double commanded = scenario::commanded_velocity(command_.step_length_m, command_.step_width_m,
+                                                        command_.step_angle_rad, step_period_s_).yaw_rate_rad_s;
+  return std::abs(rate - commanded);
+}
+
 bool StabilityEnvironment::ended() const {
   const scenario::GroundTruth& now = world_->truth();
   return scenario::stability_fell(now) || scenario::stability_frozen(now) ||
@@ -112,6 +128,7 @@ void StabilityEnvironment::start_episode(std::uint64_t seed) {
   steered_ = std::bernoulli_distribution(params_.command_fraction)(pick);
   push_rng_.seed(seed ^ kPushSalt);
   pushes_ = 0;
+  yaw_count_ = 0;
   steering_.reset(pick());
   course_time_s_ = 0.0;
   command_ = {};
@@ -153,6 +170,8 @@ StepResult StabilityEnvironment::step(const Eigen::VectorXd& exploration, Eigen:
     r.reward = stability_reward(dx, dy, now.yaw_rad());
   }
   r.forward_m = r.reward - kAliveBonus;
+  turn_error_rad_s_ = turn_penalty(now);
+  r.reward -= params_.turn_error_weight * turn_error_rad_s_ * kCycle_s;
   elapsed_s_ += kCycle_s;
   if (ended())
     r.end = StepEnd::Terminal;

@@ -2,6 +2,7 @@
 // stretch of the scenario on the embedded simulator through the walk's policy hook.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -293,6 +294,54 @@ TEST(StabilityEnvironment, PushesComeAtTheirRateFromTheSeedAndMoveTheTorso) {
   const auto [again, again_p] = walk_10_s(p);
   EXPECT_EQ(again, pushes);
   EXPECT_EQ(again_p, pushed_p) << "the same seed, the same pushes";
+}
+
+TEST(StabilityEnvironment, TheTurnTermIsTheYawRateErrorOverAStep) {
+  // stability.turn_error_weight w: the reward is eq. (11)'s minus w |omega - omega_c| 0.02 s, omega
+  // the torso's yaw change over the last two step periods (12 cycles of the default walk) per second,
+  // recomputed here from the ground truth; the same seed with w = 0 walks the same episode.
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  const double period_s = planning::step_period_s(config.walk.planners);
+  const int window = static_cast<int>(std::lround(2.0 * period_s / kCycle_s));
+  ASSERT_EQ(window, 12);
+  StabilityEnvParams p;
+  p.episode_cap_s = 20.0;
+  p.command_fraction = 1.0;  // steered: turns, stops and straight stretches
+  StabilityEnvironment plain(model, config, p);
+  p.turn_error_weight = 2.0;
+  StabilityEnvironment weighted(model, config, p);
+  plain.reset(11);
+  weighted.reset(11);
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  std::vector<double> yaw;  // unwrapped
+  double last_wrapped = 0.0, largest = 0.0;
+  int checked = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const StepResult a = plain.step(none, obs, act);
+    const StepResult b = weighted.step(none, obs, act);
+    ASSERT_EQ(a.end, b.end);
+    const double y = weighted.truth().yaw_rad();
+    yaw.push_back(yaw.empty() ? y : yaw.back() + scenario::angle_difference(y, last_wrapped));
+    last_wrapped = y;
+    double error = 0.0;
+    if (static_cast<int>(yaw.size()) > window) {
+      const planning::WalkCommand& c = weighted.command();
+      const double commanded =
+          scenario::commanded_velocity(c.step_length_m, c.step_width_m, c.step_angle_rad, period_s).yaw_rate_rad_s;
+      error = std::abs((yaw.back() - yaw[yaw.size() - 1 - static_cast<std::size_t>(window)]) / (window * kCycle_s) - commanded);
+      ++checked;
+    }
+    EXPECT_NEAR(weighted.last_turn_error_rad_s(), error, 1e-9) << "cycle " << i;
+    EXPECT_NEAR(b.reward, a.reward - 2.0 * error * kCycle_s, 1e-12) << "cycle " << i;
+    largest = std::max(largest, error);
+    if (a.end != StepEnd::Continue) break;
+  }
+  EXPECT_GT(checked, 500);
+  EXPECT_GT(largest, 0.05) << "the commands' turns and changes show in the term";
 }
 
 }  // namespace

@@ -72,6 +72,9 @@ struct StabilityEnvParams {
   // horizontal impulse of a uniform size in [0, push_max_n_s] from a uniform direction.
   double push_rate_per_s = 0.0;
   double push_max_n_s = 0.0;
+  // Reward term for turning as commanded: minus this x |yaw rate - commanded yaw rate| x 0.02 s
+  // per cycle, the yaw rate over the last two step periods (0: eq. (11) alone).
+  double turn_error_weight = 0.0;
 };
 
 struct TrainConfig {

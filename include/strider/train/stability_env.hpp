@@ -34,6 +34,9 @@
 // With StabilityEnvParams::push_rate_per_s > 0 the torso is pushed at random times of the
 // episode (a cycle holds a push with probability rate x 0.02 s), a horizontal impulse of uniform
 // size up to push_max_n_s from a uniform direction, drawn from the episode's seed.
+// With StabilityEnvParams::turn_error_weight w > 0 the reward adds -w |omega - omega_c| 0.02 s,
+// omega the torso's yaw rate over the last two step periods (a left and a right step: the gait's
+// yaw sway averages out over them), omega_c the command's (the course's or the steering's).
 //
 // Observation: the 67 values of policy/layout.hpp the hook built this cycle. Action: the 9
 // outputs (8 arm residuals + COM height offset) the hook applied this cycle.
@@ -43,6 +46,7 @@
 // velocity turned by the torso's heading); a command without translation (a stop, a turn in
 // place) earns k alone.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -90,6 +94,7 @@ class StabilityEnvironment final : public Environment {
   const scenario::GroundTruth& truth() const { return world_->truth(); }
   std::size_t frozen_joints() const { return world_->truth().frozen_joints; }
   int pushes() const { return pushes_; }  // this episode's so far
+  double last_turn_error_rad_s() const { return turn_error_rad_s_; }  // |omega - omega_c| over the last two steps (0 early on)
   bool steered() const { return steered_; }  // this episode follows random commands
   const planning::WalkCommand& command() const { return command_; }  // the last cycle's
 
@@ -116,6 +121,15 @@ class StabilityEnvironment final : public Environment {
   double elapsed_s_ = 0.0;
   std::mt19937_64 push_rng_;  // the pushes' times, sizes and directions, from the episode's seed
   int pushes_ = 0;
+  // The torso's unwrapped yaw over the last kYawHistory cycles (a ring), for the turn term.
+  static constexpr std::size_t kYawHistory = 32;
+  std::array<double, kYawHistory> yaw_history_{};
+  std::size_t yaw_count_ = 0;       // cycles recorded this episode
+  std::size_t yaw_window_ = 1;      // cycles in two step periods, at most kYawHistory - 1
+  double unwrapped_yaw_rad_ = 0.0;
+  double last_yaw_rad_ = 0.0;
+  double turn_error_rad_s_ = 0.0;
+  double turn_penalty(const scenario::GroundTruth& now);  // this cycle's turn term (>= 0, before the weight)
 };
 
 }  // namespace strider::train
