@@ -102,6 +102,7 @@ class StabilityEnvironment final : public Environment {
   void start_episode(std::uint64_t seed);  // place, stand (1 s, or 1-3 s), episode time 0
   void cycle();                            // one cycle: the course's or the steering's command, the walk, the world
   void maybe_push();                       // this cycle's push, if the draw gives one
+  double turn_penalty(const scenario::GroundTruth& now);  // records the yaw; |omega - omega_c| (0 early on)
   bool ended() const;                      // the episode's Terminal condition holds now
 
   const robot::RobotModel& model_;
@@ -128,8 +129,7 @@ class StabilityEnvironment final : public Environment {
   std::size_t yaw_window_ = 1;      // cycles in two step periods, at most kYawHistory - 1
   double unwrapped_yaw_rad_ = 0.0;
   double last_yaw_rad_ = 0.0;
-  double turn_error_rad_s_ = 0.0;
-  double turn_penalty(const scenario::GroundTruth& now);  // this cycle's turn term (>= 0, before the weight)
+  double turn_error_rad_s_ = 0.0;  // the last step()'s
 };
 
 }  // namespace strider::train
