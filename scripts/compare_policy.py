@@ -18,9 +18,9 @@ row is worse and at least one is better.
   scripts/compare_policy.py POLICY [--worlds embedded rcssserver3d] [--scenarios ...] [--seed 1]
       [--params FILE] [--agent] [--course-episodes 15] [--out DIR] [--threads 2] [--reuse]
 """
-import argparse, csv, json, os, re, subprocess, sys, time
+import argparse, csv, json, os, subprocess, sys, time
 
-from simspark_monitor import ROOT, free_port, rcssserver3d_prefix, wait_for_port
+from simspark_monitor import ROOT, free_port, start_server, wait_for_port
 
 SCENARIO = os.path.join(ROOT, "build/release/src/apps/scenario/strider-scenario")
 ALL = ["max-speed", "straight", "omni", "turn", "command-tracking", "stability", "push"]
@@ -65,10 +65,7 @@ def run_scenario(a, world, scenario, policy, out):
                        stdout=open(out + ".log", "w"), stderr=subprocess.STDOUT)
     else:
         port, monitor = free_port(), free_port()
-        server = subprocess.Popen([os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port",
-                                   str(port), "--server-port", str(monitor)],
-                                  env=dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02"),
-                                  stdout=open(out + ".server.log", "w"), stderr=subprocess.STDOUT)
+        server = start_server("rcssserver3d", port, monitor, out + ".server.log")
         try:
             wait_for_port(port)
             subprocess.run([SCENARIO] + flags + ["--server", "127.0.0.1", "--port", str(port), "--monitor-port",
@@ -87,13 +84,14 @@ def read_metrics(out):
 def agent_runs(a, policy, out):
     """Through strider-agent on rcssserver3d: 10 m straight and the stability course; their measures."""
     flags = (["--walk-params", a.params] if a.params else []) + (["--policy", policy] if policy else [])
-    text = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/walk_on_server.py"), "--move", "--runs",
-                           str(a.straight_runs), "--log-dir", os.path.join(out, "straight"), "--", "--walk", "1", "0", "0"]
-                          + flags, capture_output=True, text=True).stdout
-    runs = re.findall(r"run \d+: (\w+) after [\d.]+ s, [\d.-]+ m forward \(([\d.]+) m/s\), ([+-][\d.]+) m", text)
-    arrived = [r for r in runs if r[0] == "reached"]
-    straight = {"falls": sum(r[0] == "FELL" for r in runs), "speed": sum(float(r[1]) for r in arrived) / max(len(arrived), 1),
-                "lateral": sum(abs(float(r[2])) for r in arrived) / max(len(arrived), 1)}
+    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/walk_on_server.py"), "--move", "--runs",
+                    str(a.straight_runs), "--log-dir", os.path.join(out, "straight"), "--", "--walk", "1", "0", "0"]
+                   + flags, capture_output=True, text=True)
+    runs = list(csv.DictReader(open(os.path.join(out, "straight", "runs.csv"))))
+    arrived = [r for r in runs if r["state"] == "reached"]
+    straight = {"falls": sum(int(r["fell"]) for r in runs),
+                "speed": sum(float(r["speed_m_s"]) for r in arrived) / max(len(arrived), 1),
+                "lateral": sum(abs(float(r["lateral_m"])) for r in arrived) / max(len(arrived), 1)}
     subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts/steer_on_server.py"), "course", "--episodes",
                     str(a.course_episodes), "--seed", str(a.seed), "--out", os.path.join(out, "course"), "--"] + flags,
                    capture_output=True, text=True)

@@ -36,6 +36,20 @@ def rcssserver3d_prefix():
                           capture_output=True, text=True).stdout.strip()
 
 
+def start_server(server, agent_port, monitor_port, log):
+    """A sync-mode server (rcssserver3d-sync without beam noise, or strider-sim without noise) on
+    the given ports, its output to the file log; the process."""
+    if server == "rcssserver3d":
+        cmd = [os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port", str(agent_port),
+               "--server-port", str(monitor_port)]
+        env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
+    else:
+        cmd = [os.path.join(ROOT, "build/release/src/apps/sim/strider-sim"), "--sync", "--no-noise",
+               "--agent-port", str(agent_port), "--server-port", str(monitor_port)]
+        env = dict(os.environ)
+    return subprocess.Popen(cmd, env=env, stdout=open(log, "w"), stderr=subprocess.STDOUT)
+
+
 class Torso:
     def __init__(self, slt, num, side):
         v = [float(x) for x in slt.split()]
@@ -117,16 +131,7 @@ class Session:
     def __init__(self, server, agent, agent_flags, log_dir, config=None):
         os.makedirs(log_dir, exist_ok=True)
         self.agent_port, self.monitor_port = free_port(), free_port()
-        if server == "rcssserver3d":
-            cmd = [os.path.join(rcssserver3d_prefix(), "bin/rcssserver3d-sync"), "--agent-port", str(self.agent_port),
-                   "--server-port", str(self.monitor_port)]
-            env = dict(os.environ, SIMSPARK_NO_BEAM_NOISE="1", SIMSPARK_MONITOR_STEP="0.02")
-        else:
-            cmd = [os.path.join(ROOT, "build/release/src/apps/sim/strider-sim"), "--sync", "--no-noise",
-                   "--agent-port", str(self.agent_port), "--server-port", str(self.monitor_port)]
-            env = dict(os.environ)
-        self.server = subprocess.Popen(cmd, env=env, stdout=open(os.path.join(log_dir, "server.log"), "w"),
-                                       stderr=subprocess.STDOUT)
+        self.server = start_server(server, self.agent_port, self.monitor_port, os.path.join(log_dir, "server.log"))
         self.agent = None
         self.others = []  # add_agent's
         self.log_dir = log_dir

@@ -7,12 +7,12 @@ BeforeKickOff (with --move the trainer then moves it to (-10, 0) facing +x), let
 SETTLE_S, kicks off (PlayOn) and follows the torso on
 the monitor until it has gone DISTANCE_M along x, fallen (torso below 0.25 m) or TIMEOUT_S of
 game time passed. Repeats --runs times (a fresh server each) and prints one line per run and the
-mean: time, speed, lateral deviation, heading change, falls.
+mean: time, speed, lateral deviation, heading change, falls; LOG_DIR/runs.csv holds the runs.
 
   scripts/walk_on_server.py [--server rcssserver3d|strider-sim] [--runs 3] [--distance-m 10]
       -- AGENT FLAGS (e.g. --walk-params params/walk_ga_two_mass.yaml --walk 1 0 0)
 """
-import argparse, math, os, sys
+import argparse, csv, math, os, sys
 
 from simspark_monitor import ROOT, Session, add_session_arguments, player, split_agent_flags
 
@@ -56,6 +56,12 @@ def main():
         state = "FELL" if r["fell"] else ("timeout" if r.get("timeout") else "reached")
         print(f"run {run}: {state} after {r['time']:.2f} s, {r['dx']:.2f} m forward ({r['dx'] / r['time']:.3f} m/s), "
               f"{r['dy']:+.2f} m to the left, heading {r['dyaw']:+.1f} deg", flush=True)
+    with open(os.path.join(a.log_dir, "runs.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["run", "state", "fell", "time_s", "forward_m", "speed_m_s", "lateral_m", "heading_deg"])
+        for run, r in enumerate(results):
+            w.writerow([run, "FELL" if r["fell"] else ("timeout" if r.get("timeout") else "reached"), int(r["fell"]),
+                        r["time"], r["dx"], r["dx"] / r["time"], r["dy"], r["dyaw"]])
     falls = sum(r["fell"] for r in results)
     ok = [r for r in results if not r["fell"] and not r.get("timeout")]
     if ok:

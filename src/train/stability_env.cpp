@@ -103,14 +103,14 @@ void StabilityEnvironment::maybe_push() {
 }
 
 double StabilityEnvironment::turn_penalty(const scenario::GroundTruth& now) {
-  const double yaw = now.yaw_rad();
-  unwrapped_yaw_rad_ = yaw_count_ == 0 ? yaw : unwrapped_yaw_rad_ + scenario::angle_difference(yaw, last_yaw_rad_);
-  last_yaw_rad_ = yaw;
-  yaw_history_[yaw_count_ % kYawHistory] = unwrapped_yaw_rad_;
+  // Unwrapped: the last entry plus the wrapped change from it.
+  const double prev = yaw_count_ == 0 ? now.yaw_rad() : yaw_history_[(yaw_count_ - 1) % kYawHistory];
+  const double yaw = prev + scenario::angle_difference(now.yaw_rad(), prev);
+  yaw_history_[yaw_count_ % kYawHistory] = yaw;
   ++yaw_count_;
   if (yaw_count_ <= yaw_window_) return 0.0;  // less than two steps recorded yet
   const double then = yaw_history_[(yaw_count_ - 1 - yaw_window_) % kYawHistory];
-  const double rate = (unwrapped_yaw_rad_ - then) / (static_cast<double>(yaw_window_) * kCycle_s);
+  const double rate = (yaw - then) / (static_cast<double>(yaw_window_) * kCycle_s);
   const double commanded = scenario::commanded_velocity(command_.step_length_m, command_.step_width_m,
                                                         command_.step_angle_rad, step_period_s_).yaw_rate_rad_s;
   return std::abs(rate - commanded);

@@ -296,7 +296,7 @@ TEST(StabilityEnvironment, PushesComeAtTheirRateFromTheSeedAndMoveTheTorso) {
   EXPECT_EQ(again_p, pushed_p) << "the same seed, the same pushes";
 }
 
-TEST(StabilityEnvironment, TheTurnTermIsTheYawRateErrorOverAStep) {
+TEST(StabilityEnvironment, TheTurnTermIsTheYawRateErrorOverTwoSteps) {
   // stability.turn_error_weight w: the reward is eq. (11)'s minus w |omega - omega_c| 0.02 s, omega
   // the torso's yaw change over the last two step periods (12 cycles of the default walk) per second,
   // recomputed here from the ground truth; the same seed with w = 0 walks the same episode.

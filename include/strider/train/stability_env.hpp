@@ -127,8 +127,6 @@ class StabilityEnvironment final : public Environment {
   std::array<double, kYawHistory> yaw_history_{};
   std::size_t yaw_count_ = 0;       // cycles recorded this episode
   std::size_t yaw_window_ = 1;      // cycles in two step periods, at most kYawHistory - 1
-  double unwrapped_yaw_rad_ = 0.0;
-  double last_yaw_rad_ = 0.0;
   double turn_error_rad_s_ = 0.0;  // the last step()'s
 };
 
