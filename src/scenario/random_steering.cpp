@@ -18,12 +18,25 @@ walk::SteeringMessage random_steering_message(std::mt19937_64& rng) {
   return m;
 }
 
+walk::SteeringMessage corner_steering_message(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::uniform_int_distribution<int> corner(-1, 1);
+  walk::SteeringMessage m;
+  if (u(rng) < 0.1) return m;  // stop
+  m.verb = walk::SteeringVerb::Walk;
+  m.vx_fraction = corner(rng);
+  m.vy_fraction = corner(rng);
+  m.turn_rate_rad_s = deg_to_rad(90.0) * corner(rng);
+  return m;
+}
+
 namespace {
-SteeringSegment next_segment(std::mt19937_64& rng, double t0_s, double min_s, double max_s) {
+SteeringSegment next_segment(std::mt19937_64& rng, double t0_s, double min_s, double max_s,
+                             SteeringDraw draw = random_steering_message) {
   SteeringSegment g;
   g.t0_s = t0_s;
   g.t1_s = t0_s + std::uniform_real_distribution<double>(min_s, max_s)(rng);
-  g.message = random_steering_message(rng);
+  g.message = draw(rng);
   return g;
 }
 void check_lengths(double min_s, double max_s) {
@@ -50,11 +63,12 @@ const walk::SteeringMessage& RandomSteering::at(double t_s) {
   return current_.message;
 }
 
-std::vector<SteeringSegment> random_steering_sequence(std::mt19937_64& rng, double end_s, double min_s, double max_s) {
+std::vector<SteeringSegment> random_steering_sequence(std::mt19937_64& rng, double end_s, double min_s, double max_s,
+                                                      SteeringDraw draw) {
   check_lengths(min_s, max_s);
   std::vector<SteeringSegment> out;
   for (double t = 0.0; t < end_s;) {
-    SteeringSegment g = next_segment(rng, t, min_s, max_s);
+    SteeringSegment g = next_segment(rng, t, min_s, max_s, draw);
     g.t1_s = std::min(end_s, g.t1_s);
     out.push_back(g);
     t = g.t1_s;

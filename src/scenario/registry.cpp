@@ -17,13 +17,14 @@ ScenarioResult result_of(const WorldFactory& make_world, const RunOptions& optio
   return run(make_world, options, episodes).result;
 }
 
-constexpr std::array<ScenarioEntry, 11> kScenarios{{
+constexpr std::array<ScenarioEntry, 12> kScenarios{{
     {"omni", 1, detail::run_omni},
     {"max-speed", 3, result_of<detail::run_max_speed>},
     {"stability", 4, result_of<detail::run_stability>},
     {"straight", 3, result_of<detail::run_straight>},
     {"turn", detail::kTurnTrials, detail::run_turn},
     {"command-tracking", 10, detail::run_command_tracking},
+    {"command-changes", 20, detail::run_command_changes},
     {"controller-noise", 1, detail::run_controller_noise},
     {"push", 12, detail::run_push},
     {"models", 3, detail::run_models},

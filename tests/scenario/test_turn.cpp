@@ -89,8 +89,9 @@ TEST(CommandTracking, TheDefaultWalkFollowsRandomCommandsWithoutAFall) {
   EXPECT_GE(r.value("segments"), 60.0);
   EXPECT_LT(rad_to_deg(r.value("turn_error")), 5.0);
   EXPECT_LT(r.value("lateral_error"), 0.05);
-  ASSERT_EQ(r.tables.size(), 1u);
+  ASSERT_EQ(r.tables.size(), 2u);
   EXPECT_EQ(r.tables.front().name, "segments");
+  EXPECT_TRUE(r.tables.back().rows.empty());  // the falls' table
 }
 
 }  // namespace

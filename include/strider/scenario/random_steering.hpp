@@ -17,6 +17,10 @@ namespace strider::scenario {
 // times in ten (else 0), a turn rate uniform up to 90 deg/s either way six times in ten (else 0).
 walk::SteeringMessage random_steering_message(std::mt19937_64& rng);
 
+// The hardest changes of command: a stop one time in ten, else VX, VY each one of -1, 0, 1 and the
+// turn rate one of -90, 0, +90 deg/s, uniformly (the range's 27 corners, edge middles and centre).
+walk::SteeringMessage corner_steering_message(std::mt19937_64& rng);
+
 // One message held over [t0_s, t1_s) of an episode.
 struct SteeringSegment {
   double t0_s = 0.0;
@@ -42,8 +46,11 @@ class RandomSteering {
 };
 
 // Segments covering [0, end_s), each lasting a time uniform in [min_s, max_s] (the last one cut
-// at end_s), each with a random_steering_message. Draws the length, then the message.
-std::vector<SteeringSegment> random_steering_sequence(std::mt19937_64& rng, double end_s, double min_s, double max_s);
+// at end_s), each with a message from `draw` (random_steering_message unless said). Draws the
+// length, then the message.
+using SteeringDraw = walk::SteeringMessage (*)(std::mt19937_64&);
+std::vector<SteeringSegment> random_steering_sequence(std::mt19937_64& rng, double end_s, double min_s, double max_s,
+                                                      SteeringDraw draw = random_steering_message);
 
 // The segment in force at time t_s: the last one with t0_s <= t_s (the first before it).
 const SteeringSegment& segment_at(std::span<const SteeringSegment> segments, double t_s);

@@ -29,6 +29,9 @@
 //                   gives them: VX in [-0.3, 1], VY, turn rates up to 90 deg/s, stops), each held
 //                   2-5 s: commanded against achieved velocity per segment (its first second
 //                   skipped), falls, emergencies; table segments.csv.
+//   command-changes the same over the range's corners: VX and VY each -1, 0 or 1, the turn rate
+//                   -90, 0 or +90 deg/s, stops, each held 2-8 s (full speed one way straight
+//                   to the other); and the commands at each fall, table falls.csv.
 //   controller-noise
 //                   the paper's Figures 4 and 5: the LQG (estimator, integral action, gains) of
 //                   each axis on the dynamics model itself, tracking the references of a forward

@@ -1,7 +1,11 @@
 // command-tracking: random steering commands held 2-5 s, commanded against achieved velocity per
-// segment, falls, emergencies; table segments.csv.
+// segment, falls, emergencies; table segments.csv. command-changes: the same on the range's
+// corner commands (random_steering.hpp: corner_steering_message) held 2-8 s, and the falls'
+// commands (table falls.csv: the command in force at each fall and the one before it).
 #include "scenarios/scenarios.hpp"
 
+#include <algorithm>
+#include <array>
 #include <random>
 #include <span>
 
@@ -32,15 +36,25 @@ struct TrackingEpisode {
 
 }  // namespace
 
-ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOptions& o, int episodes) {
+namespace {
+
+struct SteeringKind {
+  const char* name;
+  SteeringDraw draw;
+  double min_s, max_s;  // each command held a time uniform in [min_s, max_s]
+  const char* what;     // the commands, in the summary
+};
+
+ScenarioResult run_commands(const WorldFactory& make_world, const RunOptions& o, int episodes, const SteeringKind& kind) {
   const double s = o.time_scale;
   const double end_s = kTrackingEpisode_s * s, skip_s = kTrackingSkip_s * s;
   const int n = episodes;
   const planning::FootstepParams& limits = o.walk.walk.planners.footsteps;
-  auto eps = run_episodes<TrackingEpisode>(n, o, "command-tracking", [&](int e) {
+  auto eps = run_episodes<TrackingEpisode>(n, o, kind.name, [&](int e) {
     TrackingEpisode r;
     std::mt19937_64 rng(episode_seed(o, e));
-    const std::vector<SteeringSegment> steering = random_steering_sequence(rng, end_s, 2.0 * s, 5.0 * s);
+    const std::vector<SteeringSegment> steering =
+        random_steering_sequence(rng, end_s, kind.min_s * s, kind.max_s * s, kind.draw);
     auto world = make_world(episode_seed(o, e));
     Episode ep(*world, o.walk, o.policy, e, cycles_for(end_s));
     ep.start(0.0, 0.0, 0.0);
@@ -67,16 +81,32 @@ ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOpt
     return r;
   });
   ScenarioResult res;
-  res.name = "command-tracking";
+  res.name = kind.name;
   Table t{"segments",
           {"episode", "t0_s", "t1_s", "walk", "vx", "vy", "cmd_turn_deg_s", "cmd_forward_m_s", "cmd_lateral_m_s",
            "forward_m_s", "lateral_m_s", "turn_deg_s", "covered_s"},
           {}};
+  Table fall_table{"falls", {"episode", "fall_s", "walk", "vx", "vy", "turn_deg_s", "before_walk", "before_vx",
+                              "before_vy", "before_turn_deg_s"}, {}};
   int falls = 0, emergencies = 0, measured = 0;
   double turn_error = 0.0, forward_error = 0.0, lateral_error = 0.0, walked = 0.0;
   for (const TrackingEpisode& r : eps) {
     const Incidents& i = r.incidents;
     falls += i.fell ? 1 : 0;
+    if (i.fell) {  // the command in force at the fall, and the one before it (a stand before the first)
+      const auto at = std::find_if(r.segments.begin(), r.segments.end(),
+                                   [&](const TrackingSegment& g) { return i.fall_time_s < g.t1_s; });
+      const auto fields = [](const TrackingSegment* g) -> std::array<double, 4> {
+        if (g == nullptr) return {0.0, 0.0, 0.0, 0.0};
+        return {g->message.verb == walk::SteeringVerb::Walk ? 1.0 : 0.0, g->message.vx_fraction, g->message.vy_fraction,
+                rad_to_deg(g->message.turn_rate_rad_s)};
+      };
+      const TrackingSegment* now = at == r.segments.end() ? &r.segments.back() : &*at;
+      const auto a = fields(now);
+      const auto b = fields(now == &r.segments.front() ? nullptr : now - 1);
+      fall_table.rows.push_back({static_cast<double>(r.segments.front().episode), i.fall_time_s, a[0], a[1], a[2], a[3],
+                                 b[0], b[1], b[2], b[3]});
+    }
     emergencies += i.emergencies;
     walked += i.fell ? i.fall_time_s : end_s;
     for (const TrackingSegment& g : r.segments) {
@@ -93,8 +123,8 @@ ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOpt
     }
   }
   const double m = std::max(measured, 1);
-  res.summary.push_back(line("%d episodes of %.0f s, %zu segments of random commands (%d measured): %d falls, %d emergencies",
-                             n, end_s, t.rows.size(), measured, falls, emergencies));
+  res.summary.push_back(line("%d episodes of %.0f s, %zu segments of %s (%d measured): %d falls, %d emergencies", n,
+                             end_s, t.rows.size(), kind.what, measured, falls, emergencies));
   res.summary.push_back(line("mean |achieved - commanded| per segment: turn %.1f deg/s, forward %.3f m/s, sideways %.3f m/s",
                              rad_to_deg(turn_error / m), forward_error / m, lateral_error / m));
   res.summary.push_back(falls > 0 ? line("%.0f s of walking per fall", walked / falls)
@@ -107,8 +137,19 @@ ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOpt
   res.metrics.push_back({"forward_error", forward_error / m, "m/s"});
   res.metrics.push_back({"lateral_error", lateral_error / m, "m/s"});
   res.tables.push_back(std::move(t));
+  res.tables.push_back(std::move(fall_table));
   res.log = take_logged_episode(eps, o);
   return res;
+}
+
+}  // namespace
+
+ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOptions& o, int episodes) {
+  return run_commands(make_world, o, episodes, {"command-tracking", random_steering_message, 2.0, 5.0, "random commands"});
+}
+
+ScenarioResult run_command_changes(const WorldFactory& make_world, const RunOptions& o, int episodes) {
+  return run_commands(make_world, o, episodes, {"command-changes", corner_steering_message, 2.0, 8.0, "corner commands"});
 }
 
 }  // namespace strider::scenario::detail

@@ -1,5 +1,5 @@
 #pragma once
-// The eleven scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
+// The twelve scenarios' run functions (internal to strider_scenario; scenario.hpp describes each,
 // registry.cpp lists them) and the typed figures of those whose results another part of the
 // library reads: models reads max-speed's, the policy comparison stability's and straight's.
 // Each figures struct makes its scenario's metric list, so the metrics and their readers agree.
@@ -79,6 +79,7 @@ ScenarioRun<StabilityFigures> run_stability(const WorldFactory& make_world, cons
 ScenarioRun<StraightFigures> run_straight(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_turn(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_command_tracking(const WorldFactory& make_world, const RunOptions& o, int episodes);
+ScenarioResult run_command_changes(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_controller_noise(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_push(const WorldFactory& make_world, const RunOptions& o, int episodes);
 ScenarioResult run_models(const WorldFactory& make_world, const RunOptions& o, int episodes);
