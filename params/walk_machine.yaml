@@ -19,6 +19,7 @@ walk_machine:
     crouch_depth_m: 0.03       # COM lowered by this in Emergency
   command:
     time_constant_s: 0.3       # first-order lag on (X, Y, alpha); 0 = none
+    reversing_time_constant_s: 0.8   # ... on a component asked to reverse, until it crosses zero (docs/walk_tracking.md, "Changes of command")
   heading:                     # closed-loop turning on the IMU's heading (walk/heading_tracker.hpp)
     enabled: true              # false: the command's step angle as it is
     heading_gain: 0.5          # step angle per rad of heading error

@@ -8,15 +8,20 @@
 
 namespace strider::walk {
 
-CommandFilter::CommandFilter(double time_constant_s) : time_constant_s_(time_constant_s) {
-  if (!(time_constant_s >= 0.0) || !std::isfinite(time_constant_s))
-    throw std::invalid_argument("CommandFilter: time constant must be finite and >= 0 s");
+CommandFilter::CommandFilter(double time_constant_s, double reversing_time_constant_s)
+    : time_constant_s_(time_constant_s), reversing_time_constant_s_(reversing_time_constant_s) {
+  const auto ok = [](double tau) { return tau >= 0.0 && std::isfinite(tau); };
+  if (!ok(time_constant_s_) || !ok(reversing_time_constant_s_))
+    throw std::invalid_argument("CommandFilter: time constants must be finite and >= 0 s");
 }
 
 const WalkCommand& CommandFilter::step(const WalkCommand& target, double dt_s) {
-  // Exact zero-order-hold discretisation of tau dy/dt = u - y.
-  const double keep = time_constant_s_ > 0.0 ? std::exp(-dt_s / time_constant_s_) : 0.0;
-  const auto lag = [keep](double y, double u) { return u + (y - u) * keep; };
+  // Exact zero-order-hold discretisation of tau dy/dt = u - y, tau by whether the component reverses.
+  const auto keep_for = [dt_s](double tau) { return tau > 0.0 ? std::exp(-dt_s / tau) : 0.0; };
+  const double keep = keep_for(time_constant_s_), keep_reverse = keep_for(reversing_time_constant_s_);
+  const auto lag = [&](double y, double u) {
+    return u + (y - u) * (u * y < 0.0 ? keep_reverse : keep);
+  };
   value_.step_length_m = lag(value_.step_length_m, target.step_length_m);
   value_.step_width_m = lag(value_.step_width_m, target.step_width_m);
   value_.step_angle_rad = lag(value_.step_angle_rad, target.step_angle_rad);
@@ -27,8 +32,10 @@ WalkCommand command_from_steering(const SteeringMessage& message, const planning
                                   double step_period_s) {
   if (message.verb == SteeringVerb::Stop) return {};
   WalkCommand c;
-  c.step_length_m = message.vx_fraction * limits.max_step_length_m;
-  c.step_width_m = message.vy_fraction * limits.max_step_width_m;
+  // (VX, VY) beyond the unit circle keeps its direction at the largest step.
+  const double scale = 1.0 / std::max(1.0, std::hypot(message.vx_fraction, message.vy_fraction));
+  c.step_length_m = scale * message.vx_fraction * limits.max_step_length_m;
+  c.step_width_m = scale * message.vy_fraction * limits.max_step_width_m;
   c.step_angle_rad = std::clamp(planning::step_angle_for_turn_rate(message.turn_rate_rad_s, step_period_s),
                                 -limits.max_step_angle_rad, limits.max_step_angle_rad);
   return c;

@@ -35,6 +35,14 @@ double smooth_blend(double s) { return 0.5 - 0.5 * std::cos(kPi * std::clamp(s, 
 
 
 bool stepping(const WalkPhase& p) { return p.state == WalkState::SingleSupport || p.state == WalkState::DoubleSupport; }
+// A stop asked while stepping lets the walk step on until the smoothed command is within this
+// part of each of its limits: a robot stopped from full speed in one step falls forward.
+constexpr double kStopFraction = 0.15;
+bool slow_enough_to_stop(const WalkCommand& c, const planning::FootstepParams& f) {
+  return std::abs(c.step_length_m) <= kStopFraction * f.max_step_length_m &&
+         std::abs(c.step_width_m) <= kStopFraction * f.max_step_width_m &&
+         std::abs(c.step_angle_rad) <= kStopFraction * f.max_step_angle_rad;
+}
 // The first cycle of a step: the footstep planner places the swing foot, the LQGs restart.
 bool starts_step(const WalkPhase& p) { return p.entered && p.state == WalkState::SingleSupport; }
 // Time since the step began (its double support follows its single support).
@@ -182,7 +190,7 @@ WalkEngine::WalkEngine(const robot::RobotModel& model, const WalkEngineConfig& c
       dynamics_(config.walk.planners.model, standing_posture(kinematics_, leg_ik_, arms_, config_, sinusoid_params_).split,
                 planning::com_motion(config.walk.planners)),
       hip_model_(planning::hip_model(dynamics_)),
-      command_filter_(config.machine.command_time_constant_s),
+      command_filter_(config.machine.command_time_constant_s, config.machine.command_reversing_time_constant_s),
       machine_(PhaseTimings{zmp_params_.single_support_s, zmp_params_.double_support_s,
                             whole_cycles_s(config.machine.initialize_s)},
                config.machine.emergency.limits),
@@ -227,9 +235,14 @@ const WalkOutput& WalkEngine::tick(const protocol::Perception& perception) {
   t.sensed = estimation::make_estimator_input(kinematics_, perception, fk_measured_);
   t.estimate = estimation::step(t.sensed, config_.machine.estimator, estimator_);
   const Eigen::Vector3d& gyro = t.sensed.torso_gyro_rad_s;
-  t.command = filter_command({command_target_, recovering}, command_filter_);
+  // Asked to stand while stepping: the walk brakes (its command smoothed towards zero) and steps
+  // on until slow enough. Standing, the filter follows the held command, which a start takes up.
+  const bool braking = !walk_requested_ && stepping(last.phase);
+  t.command = filter_command({braking ? WalkCommand{} : command_target_, recovering}, command_filter_);
   t.measured = measure({t.estimate, gyro, last.phase.support, last.reference.other_foot});
-  const MachineInput machine_in = machine_input({walk_requested_ && !starting, t.command, t.estimate, gyro, t.measured, last});
+  const bool slowing = braking && !slow_enough_to_stop(t.command, config_.walk.planners.footsteps);
+  const MachineInput machine_in =
+      machine_input({(walk_requested_ || slowing) && !starting, t.command, t.estimate, gyro, t.measured, last});
   t.safety = machine_in.safety;
   t.phase = machine_.step(machine_in, kCycle_s);
   t.heading = track_heading({t.phase, t.command, t.estimate, t.sensed, recovering}, heading_);

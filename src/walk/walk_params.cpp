@@ -51,6 +51,9 @@ void declare_params(params::Block& root, WalkMachineParams& p) {
   c.real("time_constant_s", p.command_time_constant_s,
          {.unit = kSeconds, .def = 0.3, .min = 0, .max = 5,
           .doc = "First-order lag on (X, Y, alpha); 0 passes the command through."});
+  c.real("reversing_time_constant_s", p.command_reversing_time_constant_s,
+         {.unit = kSeconds, .def = 0.8, .min = 0, .max = 5,
+          .doc = "The lag of a component asked to reverse, until it crosses zero (a full reversal within a few steps falls)."});
   Block h = m.block("heading", "Closed-loop turning: the step angle corrected from the IMU's heading (walk/heading_tracker.hpp).");
   declare_block(h, p.heading);
 

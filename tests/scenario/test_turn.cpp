@@ -98,6 +98,26 @@ TEST(CommandTracking, TheDefaultWalkFollowsRandomCommandsWithoutAFall) {
 
 namespace {
 
+// The hardest changes (full speed one way to full speed the other, a stop from full speed, a
+// 90 deg/s turn to sideways walking), 10 episodes of 60 s on the wire perception: no fall. The
+// walk before stops slowed down, (VX, VY) kept to the unit circle and reversals lagged longer fell
+// in 4 of 20.
+TEST(CommandChanges, TheDefaultWalkTakesTheRangesCornersWithoutAFall) {
+  RunOptions o = default_walk();
+  o.episodes = 10;
+  const ScenarioResult r = run_scenario("command-changes", wire(), o);
+  EXPECT_EQ(r.value("falls"), 0.0);
+  EXPECT_LE(r.value("emergencies"), 1.0);
+  EXPECT_GE(r.value("segments"), 80.0);
+  ASSERT_EQ(r.tables.size(), 2u);
+  EXPECT_EQ(r.tables.back().name, "falls");
+  EXPECT_TRUE(r.tables.back().rows.empty());
+}
+
+}  // namespace
+
+namespace {
+
 // Robot type 2 walks its own file (params/walk_type2.yaml, a shorter step): random commands
 // without a fall.
 TEST(CommandTracking, TypeTwoFollowsRandomCommandsOnItsOwnWalkWithoutAFall) {

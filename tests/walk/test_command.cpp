@@ -39,6 +39,36 @@ TEST(CommandFilter, ZeroTimeConstantPassesThrough) {
   EXPECT_THROW(CommandFilter(-0.1), std::invalid_argument);
 }
 
+TEST(CommandFilter, AReversalLagsByItsOwnTimeConstantUntilItCrossesZero) {
+  const double tau = 0.3, tau_reverse = 0.8, dt = 0.02;
+  CommandFilter f(tau, tau_reverse);
+  const double y0 = 0.1, u = -0.05;
+  f.reset({y0, 0.0, 0.0});
+  const double crossing_s = tau_reverse * std::log((y0 - u) / -u);  // y(t) = u + (y0 - u) e^{-t/tau_r} = 0
+  int k = 1;
+  for (; k * dt < crossing_s; ++k) {
+    const double y = f.step({u, 0.0, 0.0}, dt).step_length_m;
+    ASSERT_NEAR(y, u + (y0 - u) * std::exp(-k * dt / tau_reverse), 1e-14) << "k=" << k;
+  }
+  // The cycle that crosses zero ends on the reversal's curve too; from there on the lag is tau.
+  double y = f.step({u, 0.0, 0.0}, dt).step_length_m;
+  ASSERT_NEAR(y, u + (y0 - u) * std::exp(-k * dt / tau_reverse), 1e-14);
+  ASSERT_LT(y, 0.0);
+  for (int j = 1; j <= 50; ++j) {
+    const double next = f.step({u, 0.0, 0.0}, dt).step_length_m;
+    ASSERT_NEAR(next, u + (y - u) * std::exp(-dt / tau), 1e-14) << "j=" << j;
+    y = next;
+  }
+  // Speeding up and slowing down on one side of zero (a stop included) take tau.
+  CommandFilter g(tau, tau_reverse);
+  g.reset({0.0, 0.04, -0.2});
+  const WalkCommand& z = g.step({0.0, 0.0, -0.3}, dt);
+  EXPECT_NEAR(z.step_width_m, 0.04 * std::exp(-dt / tau), 1e-15);
+  EXPECT_NEAR(z.step_angle_rad, -0.3 + 0.1 * std::exp(-dt / tau), 1e-15);
+  EXPECT_THROW(CommandFilter(0.3, -0.1), std::invalid_argument);
+  EXPECT_THROW(CommandFilter(0.3, std::nan("")), std::invalid_argument);
+}
+
 TEST(CommandFilter, IsIndependentOfTheCycleSplit) {
   // Exact discretisation: two cycles of 0.01 s equal one of 0.02 s.
   CommandFilter a(0.2), b(0.2);
@@ -55,14 +85,25 @@ TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
   limits.max_step_length_m = 0.08;
   limits.max_step_width_m = 0.05;
   limits.max_step_angle_rad = 0.35;
-  SteeringMessage m{SteeringVerb::Walk, 0.5, -1.0, 0.5, std::nullopt};
+  SteeringMessage m{SteeringVerb::Walk, 0.5, -0.8, 0.5, std::nullopt};
   WalkCommand c = command_from_steering(m, limits, 0.2);
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.04);
-  EXPECT_DOUBLE_EQ(c.step_width_m, -0.05);
+  EXPECT_DOUBLE_EQ(c.step_width_m, -0.04);
   EXPECT_DOUBLE_EQ(c.step_angle_rad, 0.2);  // 0.5 rad/s: alpha every two 0.2 s steps = 0.2 rad
   m.turn_rate_rad_s = -5.0;                 // -2 rad per two steps: clamped
   c = command_from_steering(m, limits, 0.2);
   EXPECT_DOUBLE_EQ(c.step_angle_rad, -0.35);
+  // Beyond the unit circle (VX, VY) keeps its direction at length 1; on it or inside, as it is.
+  m.vx_fraction = 1.0;
+  m.vy_fraction = 1.0;
+  c = command_from_steering(m, limits, 0.2);
+  EXPECT_DOUBLE_EQ(c.step_length_m, 0.08 / std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(c.step_width_m, 0.05 / std::sqrt(2.0));
+  m.vx_fraction = -0.6;
+  m.vy_fraction = 0.8;
+  c = command_from_steering(m, limits, 0.2);
+  EXPECT_NEAR(c.step_length_m, -0.048, 1e-15);
+  EXPECT_NEAR(c.step_width_m, 0.04, 1e-15);
   m.verb = SteeringVerb::Stop;
   c = command_from_steering(m, limits, 0.2);
   EXPECT_EQ(c.step_length_m, 0.0);

@@ -463,6 +463,34 @@ TEST(WalkEngine, StopEndsInIdleAndEveryJointIsCommanded) {
   for (std::size_t j = 0; j < nao().joint_count(); ++j) EXPECT_TRUE(cmd.send_hinge[j]) << names(joint_at(j)).label;
 }
 
+// A stop asked at full speed: the walk steps on while the smoothed step is above 15 % of the
+// largest (the lag's closed form says for how many cycles), then stands.
+TEST(WalkEngine, AStopAtFullSpeedStepsOnUntilTheStepIsShort) {
+  KinematicPlant plant(nao());
+  WalkEngineConfig c = test_config();
+  c.machine.command_time_constant_s = 0.3;  // the shipped lag: a few steps from full speed to 15 %
+  WalkEngine engine(nao(), c);
+  const double full = c.walk.planners.footsteps.max_step_length_m;
+  engine.set_command({full, 0.0, 0.0}, true);
+  for (int k = 0; k < 60; ++k) plant.step(engine);
+  const double x0 = engine.telemetry().command.step_length_m;
+  ASSERT_GT(x0, 0.9 * full);
+  const double tau = c.machine.command_time_constant_s;
+  const int short_after = static_cast<int>(std::ceil(tau * std::log(x0 / (0.15 * full)) / kCycle_s));
+  engine.set_command({}, false);
+  int idle_at = -1, steps_after_stop = 0;
+  for (int k = 1; k <= 80 && idle_at < 0; ++k) {
+    plant.step(engine);
+    const WalkTelemetry& t = engine.telemetry();
+    if (t.phase.entered && t.phase.state == WalkState::SingleSupport) ++steps_after_stop;
+    if (t.phase.state == WalkState::Idle) idle_at = k;
+  }
+  ASSERT_GT(idle_at, 0) << "never stood";
+  EXPECT_GE(idle_at, short_after);
+  EXPECT_GE(steps_after_stop, 2);
+  EXPECT_LE(std::abs(engine.telemetry().command.step_length_m), 0.15 * full);
+}
+
 TEST(WalkEngine, RejectsBadServoGainAndComHeightOutsideThePolicyBounds) {
   WalkEngineConfig c = test_config();
   c.machine.servo.gain_per_s = 0.0;

@@ -15,22 +15,32 @@ using planning::WalkCommand;
 // First-order lag on each component: tau * dy/dt = u - y. Discretised exactly for an input
 // held constant over the cycle: y_{k+1} = u + (y_k - u) * exp(-dt / tau); so the step response
 // from y_0 is y(t) = u + (y_0 - u) * exp(-t / tau) at every sample. tau = 0 passes u through.
+// A component asked to reverse (u on the other side of zero from y) lags by
+// reversing_time_constant_s until it crosses zero, every other change by time_constant_s: a
+// robot starts and stops as quickly as before, and brakes from full speed one way to the other
+// over more steps, since such a reversal within a few steps falls.
 class CommandFilter {
  public:
-  explicit CommandFilter(double time_constant_s = 0.0);  // throws std::invalid_argument if < 0
+  // Throws std::invalid_argument if either is negative or not finite.
+  CommandFilter(double time_constant_s, double reversing_time_constant_s);
+  explicit CommandFilter(double time_constant_s = 0.0) : CommandFilter(time_constant_s, time_constant_s) {}
 
   const WalkCommand& step(const WalkCommand& target, double dt_s);
   void reset(const WalkCommand& value) { value_ = value; }
   const WalkCommand& value() const { return value_; }
   double time_constant_s() const { return time_constant_s_; }
+  double reversing_time_constant_s() const { return reversing_time_constant_s_; }
 
  private:
   double time_constant_s_;
+  double reversing_time_constant_s_;
   WalkCommand value_{};
 };
 
 // A steering message as a walk command, scaled by the footstep planner's limits:
-//   X = VX * max_step_length_m, Y = VY * max_step_width_m,
+//   X = k VX * max_step_length_m, Y = k VY * max_step_width_m, k = 1 / max(1, |(VX, VY)|)
+// ((VX, VY) held to the unit circle: "walk 1 1 0" walks diagonally at the largest step, not a
+// full step forward and a full step sideways at once, which falls at changes of command),
 //   alpha = clamp(TURN_RATE * 2 * step_period_s, +-max_step_angle_rad)
 // (the footstep planner turns by alpha every two steps, so the robot turns at TURN_RATE).
 // A Stop message gives the zero command.

@@ -30,6 +30,7 @@ struct WalkMachineParams {
                                            // the feet's midpoint to the first support foot
   EmergencyParams emergency;
   double command_time_constant_s = 0.3;
+  double command_reversing_time_constant_s = 0.8;
   HeadingTrackerParams heading;  // closed-loop turning (heading_tracker.hpp)
   std::string policy_file;  // empty: no policy, zero residuals; relative paths from the repo root
   double min_com_height_m = 0.15;  // bounds on the COM height the policy may set
