@@ -261,7 +261,8 @@ def run_commands(a, agent_flags):
             print(f"episode {e}: no fall in {end['end_s']:.1f} s, {len(segs)} commands" +
                   ("" if end["end_s"] >= a.episode_s - 0.1 else " (the field's edge)"), flush=True)
     per_fall = f"{walked / len(falls):.0f} s per fall" if falls else f"no fall in {walked:.0f} s"
-    print(f"{a.server}: {a.episodes} episodes of random commands, {len(rows)} commands, {len(falls)} falls, {per_fall}")
+    kind = "corner commands" if a.corners else "random commands"
+    print(f"{a.server}: {a.episodes} episodes of {kind}, {len(rows)} commands, {len(falls)} falls, {per_fall}")
     write(a, "commands.csv", rows)
     return len(falls)
 
