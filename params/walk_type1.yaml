@@ -8,7 +8,10 @@
 # at 0.86 of the command: its slower steps need more angle each). Against the speed walk it steps
 # 0.123 m every 0.133 s, lifts the swing foot 4.8 cm and carries the COM 1 cm higher. Before it
 # type 1 walked the course-tuned walk with the LQG (params/walk_ga_course.yaml): on rcssserver3d 4
-# falls in 30 stability courses at 0.536 m/s; this walk none at 0.699 m/s.
+# falls in 30 stability courses at 0.536 m/s; this walk none at 0.699 m/s. Then the turn
+# shortening lowered from 70.2 to 55 deg by hand: changes of command into full speed and 90 deg/s
+# fell (docs/walk_tracking.md, "Changes of command"); on rcssserver3d the course stays without a
+# fall, at 0.677 m/s.
 walk:
   model: two_mass
   step_timing: as_given   # T_ss and T_ds as written (whole_cycles: the period in whole 20 ms cycles)
@@ -20,7 +23,7 @@ walk:
     max_backward_step_length_m: 0.05
     max_step_width_m: 0.05
     max_step_angle_deg: 36.0
-    turn_shortening_angle_deg: 70.168250897953868
+    turn_shortening_angle_deg: 55.0   # 70.2 as tuned: full speed into a 90 deg/s turn fell (docs/walk_tracking.md, "Changes of command")
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
