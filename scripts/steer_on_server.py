@@ -51,28 +51,12 @@ def start(a, agent_flags, name, x, y, yaw):
 
 
 def turn_trial(a, agent_flags, vx, rate_deg_s):
-    s = start(a, agent_flags, f"turn_{vx:g}_{rate_deg_s:+g}", -8.0, 0.0, 0.0)
-    try:
-        s.steer(f"walk {vx:g} 0 0")
-        t0, p = player(s.mon)
-        turning = False
-        yaw_prev, turned, measured, fwd = p.yaw, 0.0, 0.0, 0.0
-        prev = p
-        while True:
-            t, p = player(s.mon)
-            if p.z < TURN_FALL_Z: return dict(fell=True, fall_time=t - t0, rate=turned / measured if measured else 0.0,
-                                         measured=measured, fwd=fwd / measured if measured else 0.0)
-            if not turning and t - t0 >= 2.0:
-                s.steer(f"walk {vx:g} 0 {math.radians(rate_deg_s):.6f}"); turning = True
-            if t - t0 >= 4.0:  # the last 8 s of the turn
-                dt = t - prev_t
-                turned += unwrap(p.yaw - prev.yaw); measured += dt
-                fwd += (p.x - prev.x) * math.cos(prev.yaw) + (p.y - prev.y) * math.sin(prev.yaw)
-            prev, prev_t = p, t
-            if t - t0 >= 12.0:
-                return dict(fell=False, fall_time=-1.0, rate=turned / measured, measured=measured, fwd=fwd / measured)
-    finally:
-        s.close()
+    """2 s of "walk VX 0 0", then 10 s of the turn, measured over its last 8 s (Segment.SKIP_S)."""
+    plan = [(f"walk {vx:g} 0 0", 2.0), (f"walk {vx:g} 0 {math.radians(rate_deg_s):.6f}", 10.0)]
+    segs, end = held_commands(a, agent_flags, f"turn_{vx:g}_{rate_deg_s:+g}", plan, at=(-8.0, 0.0))
+    n = segs[1].span if len(segs) > 1 else 0.0
+    return dict(fell=end["fall_s"] >= 0, fall_time=end["fall_s"], rate=segs[1].turned / n if n else 0.0,
+                measured=n, fwd=segs[1].fwd / n if n else 0.0)
 
 
 def run_turn(a, agent_flags):
@@ -173,10 +157,11 @@ class Segment:
                     sideways_m_s=self.side / n, turn_deg_s=math.degrees(self.turned / n))
 
 
-def held_commands(a, agent_flags, name, commands):
-    """One episode from a stand: each (command, seconds) in turn. Returns the segments and the fall
-    time (-1: none)."""
-    x, y = start_for(commands)
+def held_commands(a, agent_flags, name, commands, at=None):
+    """One episode from a stand at `at` (x, y; start_for's place if None), facing +x: each (command,
+    seconds) in turn. Returns the segments and how it ended: fall_s (-1: no fall), end_s and the
+    torso's x, y there (an episode also ends at the field's edge)."""
+    x, y = at if at is not None else start_for(commands)
     s = start(a, agent_flags, name, x, y, 0.0)
     segs = []
     try:

@@ -36,6 +36,17 @@ WorldFactory wire() {
   };
 }
 
+// A commands scenario's result (command-tracking, command-changes) with no fall: at least
+// min_segments measured, the segments table and an empty falls table.
+void expect_no_fall(const ScenarioResult& r, double min_segments) {
+  EXPECT_EQ(r.value("falls"), 0.0);
+  EXPECT_GE(r.value("segments"), min_segments);
+  ASSERT_EQ(r.tables.size(), 2u);
+  EXPECT_EQ(r.tables.front().name, "segments");
+  EXPECT_EQ(r.tables.back().name, "falls");
+  EXPECT_TRUE(r.tables.back().rows.empty());
+}
+
 struct Trial {
   double forward = 0, cmd_deg_s = 0, got_deg_s = 0, ratio = 0, fell = 0;
 };
@@ -85,18 +96,10 @@ TEST(CommandTracking, TheDefaultWalkFollowsRandomCommandsWithoutAFall) {
   RunOptions o = default_walk();
   o.episodes = 5;
   const ScenarioResult r = run_scenario("command-tracking", wire(), o);
-  EXPECT_EQ(r.value("falls"), 0.0);
-  EXPECT_GE(r.value("segments"), 60.0);
+  expect_no_fall(r, 60.0);
   EXPECT_LT(rad_to_deg(r.value("turn_error")), 5.0);
   EXPECT_LT(r.value("lateral_error"), 0.05);
-  ASSERT_EQ(r.tables.size(), 2u);
-  EXPECT_EQ(r.tables.front().name, "segments");
-  EXPECT_TRUE(r.tables.back().rows.empty());  // the falls' table
 }
-
-}  // namespace
-
-namespace {
 
 // The hardest changes (full speed one way to full speed the other, a stop from full speed, a
 // 90 deg/s turn to sideways walking), 10 episodes of 60 s on the wire perception: no fall. The
@@ -106,12 +109,8 @@ TEST(CommandChanges, TheDefaultWalkTakesTheRangesCornersWithoutAFall) {
   RunOptions o = default_walk();
   o.episodes = 10;
   const ScenarioResult r = run_scenario("command-changes", wire(), o);
-  EXPECT_EQ(r.value("falls"), 0.0);
+  expect_no_fall(r, 80.0);
   EXPECT_LE(r.value("emergencies"), 1.0);
-  EXPECT_GE(r.value("segments"), 80.0);
-  ASSERT_EQ(r.tables.size(), 2u);
-  EXPECT_EQ(r.tables.back().name, "falls");
-  EXPECT_TRUE(r.tables.back().rows.empty());
 }
 
 }  // namespace

@@ -32,11 +32,13 @@ struct TrackingEpisode {
   RunLog log;
   std::vector<TrackingSegment> segments;
   Incidents incidents;
+  std::size_t fall_segment = 0;  // the segment in force at the fall (incidents.fell)
 };
 
-}  // namespace
-
-namespace {
+// A message as the falls table writes it: walk (1) or stop (0), VX, VY, the turn rate in deg/s.
+std::array<double, 4> message_columns(const walk::SteeringMessage& m) {
+  return {m.verb == walk::SteeringVerb::Walk ? 1.0 : 0.0, m.vx_fraction, m.vy_fraction, rad_to_deg(m.turn_rate_rad_s)};
+}
 
 struct SteeringKind {
   const char* name;
@@ -64,6 +66,8 @@ ScenarioResult run_commands(const WorldFactory& make_world, const RunOptions& o,
     }
     const auto& rows = ep.log().rows();
     r.incidents = incidents_of(rows);
+    if (r.incidents.fell)
+      r.fall_segment = static_cast<std::size_t>(&segment_at(steering, r.incidents.fall_time_s) - steering.data());
     const std::span<const CycleRow> upright(rows.data(), r.incidents.first_fall);
     for (const SteeringSegment& q : steering) {
       TrackingSegment& g = r.segments.emplace_back();
@@ -94,18 +98,13 @@ ScenarioResult run_commands(const WorldFactory& make_world, const RunOptions& o,
     const Incidents& i = r.incidents;
     falls += i.fell ? 1 : 0;
     if (i.fell) {  // the command in force at the fall, and the one before it (a stand before the first)
-      const auto at = std::find_if(r.segments.begin(), r.segments.end(),
-                                   [&](const TrackingSegment& g) { return i.fall_time_s < g.t1_s; });
-      const auto fields = [](const TrackingSegment* g) -> std::array<double, 4> {
-        if (g == nullptr) return {0.0, 0.0, 0.0, 0.0};
-        return {g->message.verb == walk::SteeringVerb::Walk ? 1.0 : 0.0, g->message.vx_fraction, g->message.vy_fraction,
-                rad_to_deg(g->message.turn_rate_rad_s)};
-      };
-      const TrackingSegment* now = at == r.segments.end() ? &r.segments.back() : &*at;
-      const auto a = fields(now);
-      const auto b = fields(now == &r.segments.front() ? nullptr : now - 1);
-      fall_table.rows.push_back({static_cast<double>(r.segments.front().episode), i.fall_time_s, a[0], a[1], a[2], a[3],
-                                 b[0], b[1], b[2], b[3]});
+      const std::size_t k = r.fall_segment;
+      const auto now = message_columns(r.segments[k].message);
+      const auto before = k > 0 ? message_columns(r.segments[k - 1].message) : std::array<double, 4>{};
+      std::vector<double>& row = fall_table.rows.emplace_back();
+      row = {static_cast<double>(r.segments[k].episode), i.fall_time_s};
+      row.insert(row.end(), now.begin(), now.end());
+      row.insert(row.end(), before.begin(), before.end());
     }
     emergencies += i.emergencies;
     walked += i.fell ? i.fall_time_s : end_s;
