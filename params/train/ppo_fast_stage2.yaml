@@ -42,6 +42,7 @@ stability:
   robot_type: 0
   walk_emergency: false     # episodes end at a fall or a freeze only (the paper); true: also where the walk enters Emergency
   command_fraction: 0.0      # the stability course alone (as this walk's policies were trained)
+  corner_fraction: 0.0        # ... of those, the share jumping between the range's corners (the command-changes scenario's)
   wire_perception: false
   noise: false
   push_rate_per_s: 0.0       # pushes of the torso per second of episode (0: none)

@@ -46,6 +46,7 @@ stability:
   robot_type: 0
   walk_emergency: true      # episodes also end where the walk enters Emergency (false: trigger off)
   command_fraction: 0.5      # half the episodes steered by random commands (the command-tracking scenario's), half the course
+  corner_fraction: 0.0        # ... of those, the share jumping between the range's corners (the command-changes scenario's)
   wire_perception: true     # the perception as a server sends it (two decimals)
   noise: true               # the server's beam and vision noise
   push_rate_per_s: 0.0       # pushes of the torso per second of episode (0: none)

@@ -46,13 +46,14 @@ void check_lengths(double min_s, double max_s) {
 
 RandomSteering::RandomSteering(double min_s, double max_s) : min_s_(min_s), max_s_(max_s) { check_lengths(min_s, max_s); }
 
-void RandomSteering::reset(std::uint64_t seed) {
+void RandomSteering::reset(std::uint64_t seed, SteeringDraw draw) {
   rng_.seed(seed);
+  draw_ = draw;
   started_ = false;
 }
 
 SteeringSegment RandomSteering::next() {
-  current_ = next_segment(rng_, started_ ? current_.t1_s : 0.0, min_s_, max_s_);
+  current_ = next_segment(rng_, started_ ? current_.t1_s : 0.0, min_s_, max_s_, draw_);
   started_ = true;
   return current_;
 }

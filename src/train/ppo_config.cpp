@@ -86,6 +86,10 @@ void declare_params(params::Block& root, TrainConfig& c) {
            {.def = 0.0, .min = 0.0, .max = 1.0,
             .doc = "Share of episodes steered by random command sequences (forward and back, sideways, turns to 90 deg/s, "
                    "stops; 2-5 s each, as the command-tracking scenario draws them) instead of the stability course."});
+  env.real("corner_fraction", e.corner_fraction,
+           {.def = 0.0, .min = 0.0, .max = 1.0,
+            .doc = "Of the command episodes, the share whose commands jump between the range's corners (VX, VY each -1, 0 "
+                   "or 1, turn -90, 0 or 90 deg/s, stops; as the command-changes scenario draws them)."});
   env.boolean("wire_perception", e.wire_perception,
               {.def = false, .doc = "The perception as a server sends it: its wire text (two decimals) decoded again."});
   env.boolean("noise", e.noise, {.def = false, .doc = "The server's beam and vision noise."});

@@ -129,7 +129,10 @@ void StabilityEnvironment::start_episode(std::uint64_t seed) {
   push_rng_.seed(seed ^ kPushSalt);
   pushes_ = 0;
   yaw_count_ = 0;
-  steering_.reset(pick());
+  const std::uint64_t steering_seed = pick();
+  // Of the steered episodes, corner_fraction jump between the range's corners (the command-changes scenario's draw).
+  const bool corners = params_.corner_fraction > 0.0 && std::bernoulli_distribution(params_.corner_fraction)(pick);
+  steering_.reset(steering_seed, corners ? scenario::corner_steering_message : scenario::random_steering_message);
   course_time_s_ = 0.0;
   command_ = {};
   engine_ = std::make_unique<walk::WalkEngine>(model_, config_,

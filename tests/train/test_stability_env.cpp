@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "strider/common/units.hpp"
 #include "strider/policy/layout.hpp"
 #include "strider/robot/robot_model.hpp"
 #include "strider/scenario/metrics.hpp"
@@ -197,6 +198,48 @@ TEST(StabilityEnvironment, AWarmUpStartsTrainingEpisodesLaterOnTheCourse) {
   EXPECT_DOUBLE_EQ(env.time_s(), kCycle_s);
   env.reset_for_evaluation(seed);
   EXPECT_EQ(env.truth().time_s, start_s);
+}
+
+// The turn rates an episode's commands ask for over 20 s with the zero residual.
+std::vector<double> commanded_turn_rates(StabilityEnvironment& env, std::uint64_t seed, double period_s) {
+  Eigen::VectorXd obs(static_cast<Eigen::Index>(policy::kObservationSize));
+  Eigen::VectorXd act(static_cast<Eigen::Index>(policy::kActionSize));
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(policy::kActionSize));
+  std::vector<double> rates;
+  env.reset(seed);
+  for (int i = 0; i < 1000 && env.step(none, obs, act).end == StepEnd::Continue; ++i) {
+    const planning::WalkCommand& c = env.command();
+    rates.push_back(
+        scenario::commanded_velocity(c.step_length_m, c.step_width_m, c.step_angle_rad, period_s).yaw_rate_rad_s);
+  }
+  return rates;
+}
+
+TEST(StabilityEnvironment, CornerEpisodesTurnAtTheRangesEndsOrNotAtAll) {
+  // stability.corner_fraction 1: every steered episode's turn rate is -90, 0 or +90 deg/s (the
+  // corner draw); with 0 the whole range's draw gives rates in between.
+  const robot::RobotModel model =
+      robot::load_robot_model(strider::testing::source_dir() / "config/robots/nao.yaml", 0);
+  const walk::WalkEngineConfig config = walk::load_walk_engine_config(strider::testing::source_dir() / "params");
+  const double period_s = planning::step_period_s(config.walk.planners);
+  StabilityEnvParams p;
+  p.episode_cap_s = 20.0;
+  p.command_fraction = 1.0;
+  StabilityEnvironment whole(model, config, p);
+  p.corner_fraction = 1.0;
+  StabilityEnvironment corners(model, config, p);
+  const double full = deg_to_rad(90.0);
+  int turning = 0, between = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (double r : commanded_turn_rates(corners, seed, period_s)) {
+      const double off = std::min({std::abs(r), std::abs(r - full), std::abs(r + full)});
+      EXPECT_LT(off, 1e-9) << "seed " << seed << ": " << r;
+      turning += std::abs(r) > 1.0 ? 1 : 0;
+    }
+    for (double r : commanded_turn_rates(whole, seed, period_s)) between += std::abs(r) > 0.05 && std::abs(r) < full - 0.05 ? 1 : 0;
+  }
+  EXPECT_GT(turning, 0);
+  EXPECT_GT(between, 0);
 }
 
 TEST(StabilityEnvironment, CommandEpisodesFollowRandomSteeringAndTheMixFollowsTheSeed) {

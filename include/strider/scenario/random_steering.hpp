@@ -28,12 +28,15 @@ struct SteeringSegment {
   walk::SteeringMessage message;
 };
 
+// How a segment's message is drawn: random_steering_message or corner_steering_message.
+using SteeringDraw = walk::SteeringMessage (*)(std::mt19937_64&);
+
 // An endless random sequence: each next() segment starts where the last ended and lasts a time
-// uniform in [min_s, max_s]; draws the length, then the message.
+// uniform in [min_s, max_s]; draws the length, then the message (from `draw` since the last reset).
 class RandomSteering {
  public:
   RandomSteering(double min_s, double max_s);
-  void reset(std::uint64_t seed);  // the next segment starts at 0
+  void reset(std::uint64_t seed, SteeringDraw draw = random_steering_message);  // the next segment starts at 0
   SteeringSegment next();
   // The message in force at t_s (t_s not decreasing between calls since reset).
   const walk::SteeringMessage& at(double t_s);
@@ -41,6 +44,7 @@ class RandomSteering {
  private:
   double min_s_, max_s_;
   std::mt19937_64 rng_;
+  SteeringDraw draw_ = random_steering_message;
   SteeringSegment current_;
   bool started_ = false;
 };
@@ -48,7 +52,6 @@ class RandomSteering {
 // Segments covering [0, end_s), each lasting a time uniform in [min_s, max_s] (the last one cut
 // at end_s), each with a message from `draw` (random_steering_message unless said). Draws the
 // length, then the message.
-using SteeringDraw = walk::SteeringMessage (*)(std::mt19937_64&);
 std::vector<SteeringSegment> random_steering_sequence(std::mt19937_64& rng, double end_s, double min_s, double max_s,
                                                       SteeringDraw draw = random_steering_message);
 

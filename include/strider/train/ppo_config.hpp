@@ -66,6 +66,9 @@ struct StabilityEnvParams {
   // Share of episodes steered by random commands (scenario/random_steering.hpp) instead of the
   // stability course; which one an episode gets follows from its seed.
   double command_fraction = 0.0;
+  // Of those steered episodes, this share draws the range's corner commands
+  // (scenario::corner_steering_message) instead of commands from the whole range.
+  double corner_fraction = 0.0;
   bool wire_perception = false;  // the perception decoded from the server's wire text (two decimals)
   bool noise = false;            // the server's beam and vision noise
   // Pushes of the torso while walking: at this mean rate (a Poisson process; 0: none), each a

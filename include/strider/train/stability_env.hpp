@@ -30,7 +30,9 @@
 // episode's seed, evaluations alike) starts the same way but is steered by random commands
 // (scenario/random_steering.hpp: the command-tracking scenario's distribution, 2-5 s each) as
 // the agent's steering gives them, instead of the course, and every episode then stands 1-3 s
-// before it starts. wire_perception and noise give the perception a server would send.
+// before it starts; corner_fraction of those jump between the range's corners instead
+// (scenario::corner_steering_message, the command-changes scenario's draw). wire_perception and
+// noise give the perception a server would send.
 // With StabilityEnvParams::push_rate_per_s > 0 the torso is pushed at random times of the
 // episode (a cycle holds a push with probability rate x 0.02 s), a horizontal impulse of uniform
 // size up to push_max_n_s from a uniform direction, drawn from the episode's seed.
