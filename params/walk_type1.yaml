@@ -27,6 +27,7 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
+    forward_speed_curve: [0.25, 0.5, 0.75]   # speed in proportion to the step (not measured for this walk)
   swing:
     height_m: 0.047922560235881928
     ramp_fraction: 0.5   # the paper's cubic spline

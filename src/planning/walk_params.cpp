@@ -41,6 +41,10 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
   f.real("turn_shortening_angle_deg", fp.turn_shortening_angle_rad,
          {.unit = kDegrees, .def = 0.0, .min = 0.0, .max = 180.0,
           .doc = "The step length is scaled by 1 - |alpha| / this (not below 0): a turning walk steps shorter. 0: never."});
+  f.reals("forward_speed_curve", fp.forward_speed_curve,
+          {.def = {0.25, 0.5, 0.75}, .min = 0.01, .max = 0.99,
+           .doc = "The forward speed walked, as a fraction of the largest step's, at 1/4, 1/2 and 3/4 of that step, rising "
+                  "(measured: steer_on_server.py hold); VX of the steering is a fraction of that speed. 0.25 0.5 0.75: none."});
   f.real("min_foot_distance_m", fp.min_foot_distance_m,
          {.unit = kMeters, .def = 0.08, .min = 0.02, .max = 0.3,
           .doc = "Least lateral distance of the swing foot from the support foot (no crossing)."});

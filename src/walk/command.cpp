@@ -28,13 +28,30 @@ const WalkCommand& CommandFilter::step(const WalkCommand& target, double dt_s) {
   return value_;
 }
 
+double step_fraction_for_speed(double speed_fraction, const std::array<double, 3>& curve) {
+  // The curve through (0, 0), (1/4, curve[0]), (1/2, curve[1]), (3/4, curve[2]), (1, 1), inverted piecewise linearly.
+  const std::array<double, 5> speed{0.0, curve[0], curve[1], curve[2], 1.0};
+  const double v = std::clamp(speed_fraction, 0.0, 1.0);
+  std::size_t k = 0;
+  while (k < 3 && v > speed[k + 1]) ++k;
+  return 0.25 * (static_cast<double>(k) + (v - speed[k]) / (speed[k + 1] - speed[k]));
+}
+
+bool speed_curve_rises(const std::array<double, 3>& curve) {
+  return 0.0 < curve[0] && curve[0] < curve[1] && curve[1] < curve[2] && curve[2] < 1.0;
+}
+
 WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s) {
   if (message.verb == SteeringVerb::Stop) return {};
   WalkCommand c;
   // (VX, VY) beyond the unit circle keeps its direction at the largest step.
   const double scale = 1.0 / std::max(1.0, std::hypot(message.vx_fraction, message.vy_fraction));
-  c.step_length_m = scale * message.vx_fraction * limits.max_step_length_m;
+  // VX is a fraction of the fastest speed that way: forward through the measured speed curve,
+  // back of the largest backward step.
+  const double vx = scale * message.vx_fraction;
+  c.step_length_m = vx < 0.0 ? vx * limits.max_backward_step_length_m
+                             : step_fraction_for_speed(vx, limits.forward_speed_curve) * limits.max_step_length_m;
   c.step_width_m = scale * message.vy_fraction * limits.max_step_width_m;
   c.step_angle_rad = std::clamp(planning::step_angle_for_turn_rate(message.turn_rate_rad_s, step_period_s),
                                 -limits.max_step_angle_rad, limits.max_step_angle_rad);

@@ -2,6 +2,7 @@
 // steering-to-command conversion.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "strider/walk/command.hpp"
@@ -80,9 +81,52 @@ TEST(CommandFilter, IsIndependentOfTheCycleSplit) {
   EXPECT_NEAR(a.value().step_angle_rad, b.value().step_angle_rad, 1e-15);
 }
 
+TEST(SteeringToCommand, TheSpeedCurveInvertsToTheStepThatWalksTheSpeed) {
+  // The curve's own points come back as their steps; between them the inverse is linear; the
+  // identity curve is the identity; beyond [0, 1] the ends.
+  const std::array<double, 3> curve{0.258, 0.541, 0.856};
+  EXPECT_NEAR(step_fraction_for_speed(0.258, curve), 0.25, 1e-12);
+  EXPECT_NEAR(step_fraction_for_speed(0.541, curve), 0.5, 1e-12);
+  EXPECT_NEAR(step_fraction_for_speed(0.856, curve), 0.75, 1e-12);
+  EXPECT_NEAR(step_fraction_for_speed(0.5 * (0.541 + 0.856), curve), 0.625, 1e-12);
+  EXPECT_NEAR(step_fraction_for_speed(0.928, curve), 0.875, 1e-12);
+  EXPECT_NEAR(step_fraction_for_speed(0.129, curve), 0.125, 1e-12);
+  EXPECT_EQ(step_fraction_for_speed(0.0, curve), 0.0);
+  EXPECT_EQ(step_fraction_for_speed(1.0, curve), 1.0);
+  EXPECT_EQ(step_fraction_for_speed(1.5, curve), 1.0);
+  EXPECT_EQ(step_fraction_for_speed(-0.2, curve), 0.0);
+  for (double v = 0.0; v <= 1.0; v += 0.05) EXPECT_NEAR(step_fraction_for_speed(v, {0.25, 0.5, 0.75}), v, 1e-12);
+  double last = -1.0;
+  for (double v = 0.0; v <= 1.0; v += 0.01) {
+    const double s = step_fraction_for_speed(v, curve);
+    EXPECT_GT(s, last);
+    last = s;
+  }
+  EXPECT_TRUE(speed_curve_rises(curve));
+  EXPECT_FALSE(speed_curve_rises({0.3, 0.3, 0.8}));
+  EXPECT_FALSE(speed_curve_rises({0.6, 0.5, 0.8}));
+  EXPECT_FALSE(speed_curve_rises({0.0, 0.5, 0.8}));
+  EXPECT_FALSE(speed_curve_rises({0.2, 0.5, 1.0}));
+}
+
+TEST(SteeringToCommand, ForwardVxWalksTheSpeedCurvesStep) {
+  planning::FootstepParams limits;
+  limits.max_step_length_m = 0.12;
+  limits.forward_speed_curve = {0.258, 0.541, 0.856};
+  SteeringMessage m{SteeringVerb::Walk, 0.541, 0.0, 0.0, std::nullopt};
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.06, 1e-12);
+  m.vx_fraction = 1.0;
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.12, 1e-12);
+  // On the unit circle's scale first: (1, 1) asks 1/sqrt(2) of the speed forward.
+  m.vy_fraction = 1.0;
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m,
+              0.12 * step_fraction_for_speed(1.0 / std::sqrt(2.0), limits.forward_speed_curve), 1e-12);
+}
+
 TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
   planning::FootstepParams limits;
   limits.max_step_length_m = 0.08;
+  limits.max_backward_step_length_m = 0.03;
   limits.max_step_width_m = 0.05;
   limits.max_step_angle_rad = 0.35;
   SteeringMessage m{SteeringVerb::Walk, 0.5, -0.8, 0.5, std::nullopt};
@@ -99,11 +143,17 @@ TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
   c = command_from_steering(m, limits, 0.2);
   EXPECT_DOUBLE_EQ(c.step_length_m, 0.08 / std::sqrt(2.0));
   EXPECT_DOUBLE_EQ(c.step_width_m, 0.05 / std::sqrt(2.0));
+  // Backwards VX is a fraction of the largest backward step: -1 the largest, -0.5 half of it.
   m.vx_fraction = -0.6;
   m.vy_fraction = 0.8;
   c = command_from_steering(m, limits, 0.2);
-  EXPECT_NEAR(c.step_length_m, -0.048, 1e-15);
+  EXPECT_NEAR(c.step_length_m, -0.018, 1e-15);
   EXPECT_NEAR(c.step_width_m, 0.04, 1e-15);
+  m.vy_fraction = 0.0;
+  m.vx_fraction = -1.0;
+  EXPECT_DOUBLE_EQ(command_from_steering(m, limits, 0.2).step_length_m, -0.03);
+  m.vx_fraction = -0.5;
+  EXPECT_DOUBLE_EQ(command_from_steering(m, limits, 0.2).step_length_m, -0.015);
   m.verb = SteeringVerb::Stop;
   c = command_from_steering(m, limits, 0.2);
   EXPECT_EQ(c.step_length_m, 0.0);

@@ -32,6 +32,8 @@
 // Afterwards the step is recorded: the landed foot becomes the next support foot and the roles
 // toggle (phi_l, phi_r swap sign).
 
+#include <array>
+
 #include "strider/planning/sinusoid_planner.hpp"
 
 namespace strider::planning {
@@ -76,6 +78,10 @@ struct FootstepParams {
   double min_foot_distance_m = 0.08;
   double max_foot_distance_m = 0.20;
   double turn_shortening_angle_rad = 0.0;  // X scaled by 1 - |alpha| / this; 0: never
+  // The forward speed walked, as a fraction of the largest step's, at 1/4, 1/2 and 3/4 of that
+  // step (measured); the steering's VX is a fraction of that speed (walk::command_from_steering).
+  // {0.25, 0.5, 0.75}: speed in proportion to the step.
+  std::array<double, 3> forward_speed_curve{0.25, 0.5, 0.75};
   double sole_clearance_m = 0.02;  // least planned gap between the soles of a turning step
                                    // (0.01 let the feet meet in 62 of 100 stability episodes of
                                    // the GA two-mass walk, 0.02 in none)

@@ -4,6 +4,8 @@
 // rotation, smoothed by a first-order lag so that a sudden change of the signal becomes a gradual
 // change of the steps.
 
+#include <array>
+
 #include "strider/planning/footstep_planner.hpp"
 #include "strider/walk/steering.hpp"
 
@@ -37,8 +39,16 @@ class CommandFilter {
   WalkCommand value_{};
 };
 
+// The step, as a fraction of the largest, whose forward speed is speed_fraction of the largest
+// step's on a walk whose speed at 1/4, 1/2, 3/4 of the step is curve (FootstepParams::
+// forward_speed_curve; speed_curve_rises must hold): the curve inverted piecewise linearly.
+double step_fraction_for_speed(double speed_fraction, const std::array<double, 3>& curve);
+bool speed_curve_rises(const std::array<double, 3>& curve);  // 0 < c0 < c1 < c2 < 1
+
 // A steering message as a walk command, scaled by the footstep planner's limits:
-//   X = k VX * max_step_length_m, Y = k VY * max_step_width_m, k = 1 / max(1, |(VX, VY)|)
+//   X = f(k VX) * max_step_length_m forward (f: step_fraction_for_speed on the walk's forward
+//   speed curve), k VX * max_backward_step_length_m back,
+//   Y = k VY * max_step_width_m, k = 1 / max(1, |(VX, VY)|)
 // ((VX, VY) held to the unit circle: "walk 1 1 0" walks diagonally at the largest step, not a
 // full step forward and a full step sideways at once, which falls at changes of command),
 //   alpha = clamp(TURN_RATE * 2 * step_period_s, +-max_step_angle_rad)
