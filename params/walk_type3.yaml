@@ -25,6 +25,7 @@ walk:
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
     forward_speed_curve: [0.25, 0.5, 0.75]   # speed in proportion to the step (not measured for this walk)
+    speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.0498565118460704
     ramp_fraction: 0.5   # the paper's cubic spline

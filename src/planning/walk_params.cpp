@@ -45,6 +45,10 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
           {.def = {0.25, 0.5, 0.75}, .min = 0.01, .max = 0.99,
            .doc = "The forward speed walked, as a fraction of the largest step's, at 1/4, 1/2 and 3/4 of that step, rising "
                   "(measured: steer_on_server.py hold); VX of the steering is a fraction of that speed. 0.25 0.5 0.75: none."});
+  f.reals("speed_envelope_turn_deg_s", fp.speed_envelope_turn_rad_s,
+          {.unit = kDegPerSecond, .def = {60.0, 90.0}, .min = 1.0, .max = 1000.0,
+           .doc = "The steering's speed envelope: |(VX, VY)| up to 1 at turn rates up to the first (deg/s), held to 1/2 from "
+                  "the second on, linearly between; the second above the first."});
   f.real("min_foot_distance_m", fp.min_foot_distance_m,
          {.unit = kMeters, .def = 0.08, .min = 0.02, .max = 0.3,
           .doc = "Least lateral distance of the swing foot from the support foot (no crossing)."});

@@ -37,6 +37,12 @@ double step_fraction_for_speed(double speed_fraction, const std::array<double, 3
   return 0.25 * (static_cast<double>(k) + (v - speed[k]) / (speed[k + 1] - speed[k]));
 }
 
+double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope_rad_s) {
+  const double turn = std::abs(turn_rate_rad_s), full = envelope_rad_s[0], half = envelope_rad_s[1];
+  if (turn <= full) return 1.0;
+  return std::max(0.5, 1.0 - 0.5 * (turn - full) / (half - full));
+}
+
 bool speed_curve_rises(const std::array<double, 3>& curve) {
   return 0.0 < curve[0] && curve[0] < curve[1] && curve[1] < curve[2] && curve[2] < 1.0;
 }
@@ -45,8 +51,10 @@ WalkCommand command_from_steering(const SteeringMessage& message, const planning
                                   double step_period_s) {
   if (message.verb == SteeringVerb::Stop) return {};
   WalkCommand c;
-  // (VX, VY) beyond the unit circle keeps its direction at the largest step.
-  const double scale = 1.0 / std::max(1.0, std::hypot(message.vx_fraction, message.vy_fraction));
+  // (VX, VY) beyond the speed envelope (the unit circle, smaller at fast turns) keeps its direction on it.
+  const double reach = speed_reach(message.turn_rate_rad_s, limits.speed_envelope_turn_rad_s);
+  const double length = std::hypot(message.vx_fraction, message.vy_fraction);
+  const double scale = length > reach ? reach / length : 1.0;
   // VX is a fraction of the fastest speed that way: forward through the measured speed curve,
   // back of the largest backward step.
   const double vx = scale * message.vx_fraction;

@@ -112,6 +112,10 @@ const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("WalkEngine: " + what); };
   if (!(c.machine.servo.gain_per_s > 0.0)) fail("walk_machine.joint_servo.gain_per_s must be > 0");
   const std::array<double, 3>& curve = c.walk.planners.footsteps.forward_speed_curve;
+  const std::array<double, 2>& envelope = c.walk.planners.footsteps.speed_envelope_turn_rad_s;
+  if (!(envelope[1] > envelope[0]))
+    fail("walk.footstep.speed_envelope_turn_deg_s [" + std::to_string(rad_to_deg(envelope[0])) + ", " +
+         std::to_string(rad_to_deg(envelope[1])) + "] must rise");
   if (!speed_curve_rises(curve))
     fail("walk.footstep.forward_speed_curve [" + std::to_string(curve[0]) + ", " + std::to_string(curve[1]) + ", " +
          std::to_string(curve[2]) + "] must rise strictly between 0 and 1");

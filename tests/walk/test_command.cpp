@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "strider/common/units.hpp"
 #include "strider/walk/command.hpp"
 
 namespace strider::walk {
@@ -123,6 +124,34 @@ TEST(SteeringToCommand, ForwardVxWalksTheSpeedCurvesStep) {
               0.12 * step_fraction_for_speed(1.0 / std::sqrt(2.0), limits.forward_speed_curve), 1e-12);
 }
 
+TEST(SteeringToCommand, FastTurnsWalkWithinTheSpeedEnvelope) {
+  // |(VX, VY)| up to 1 turning up to 60 deg/s, 1/2 from 90 deg/s on, linearly between: at 75
+  // deg/s 3/4; either way of turning; inside the envelope a command is as it is.
+  const std::array<double, 2> envelope{deg_to_rad(60.0), deg_to_rad(90.0)};
+  EXPECT_EQ(speed_reach(0.0, envelope), 1.0);
+  EXPECT_EQ(speed_reach(deg_to_rad(60.0), envelope), 1.0);
+  EXPECT_NEAR(speed_reach(deg_to_rad(75.0), envelope), 0.75, 1e-12);
+  EXPECT_NEAR(speed_reach(-deg_to_rad(75.0), envelope), 0.75, 1e-12);
+  EXPECT_NEAR(speed_reach(deg_to_rad(90.0), envelope), 0.5, 1e-12);
+  EXPECT_EQ(speed_reach(deg_to_rad(130.0), envelope), 0.5);
+  planning::FootstepParams limits;
+  limits.max_step_length_m = 0.12;
+  limits.max_step_width_m = 0.05;
+  limits.max_step_angle_rad = 0.5;
+  limits.speed_envelope_turn_rad_s = envelope;
+  SteeringMessage m{SteeringVerb::Walk, 1.0, 0.0, deg_to_rad(90.0), std::nullopt};
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.06, 1e-12);
+  m.vx_fraction = 0.4;  // inside
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.048, 1e-12);
+  m.vx_fraction = 0.6;  // (0.6, 0.8) at 75 deg/s: held to length 3/4
+  m.vy_fraction = 0.8;
+  m.turn_rate_rad_s = -deg_to_rad(75.0);
+  const WalkCommand c = command_from_steering(m, limits, 0.12);
+  EXPECT_NEAR(c.step_length_m, 0.45 * 0.12, 1e-12);
+  EXPECT_NEAR(c.step_width_m, 0.6 * 0.05, 1e-12);
+  EXPECT_NEAR(c.step_angle_rad, -deg_to_rad(75.0) * 0.24, 1e-12);  // the turn is kept
+}
+
 TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
   planning::FootstepParams limits;
   limits.max_step_length_m = 0.08;
@@ -138,6 +167,7 @@ TEST(SteeringToCommand, ScalesByTheLargestStepAndClampsTheTurn) {
   c = command_from_steering(m, limits, 0.2);
   EXPECT_DOUBLE_EQ(c.step_angle_rad, -0.35);
   // Beyond the unit circle (VX, VY) keeps its direction at length 1; on it or inside, as it is.
+  m.turn_rate_rad_s = 0.5;
   m.vx_fraction = 1.0;
   m.vy_fraction = 1.0;
   c = command_from_steering(m, limits, 0.2);

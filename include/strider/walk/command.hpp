@@ -45,12 +45,17 @@ class CommandFilter {
 double step_fraction_for_speed(double speed_fraction, const std::array<double, 3>& curve);
 bool speed_curve_rises(const std::array<double, 3>& curve);  // 0 < c0 < c1 < c2 < 1
 
+// The longest (VX, VY) the steering walks at this turn rate: 1 up to envelope_rad_s[0], 1/2 from
+// envelope_rad_s[1] on (> envelope_rad_s[0]), linearly between (FootstepParams::speed_envelope_turn_rad_s).
+double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope_rad_s);
+
 // A steering message as a walk command, scaled by the footstep planner's limits:
 //   X = f(k VX) * max_step_length_m forward (f: step_fraction_for_speed on the walk's forward
 //   speed curve), k VX * max_backward_step_length_m back,
-//   Y = k VY * max_step_width_m, k = 1 / max(1, |(VX, VY)|)
+//   Y = k VY * max_step_width_m, k = min(1, r / |(VX, VY)|), r = speed_reach(TURN_RATE)
 // ((VX, VY) held to the unit circle: "walk 1 1 0" walks diagonally at the largest step, not a
-// full step forward and a full step sideways at once, which falls at changes of command),
+// full step forward and a full step sideways at once, which falls at changes of command; and to
+// half of it at fast turns: "walk 1 0 1.57" walks half speed, as the walk's range has it),
 //   alpha = clamp(TURN_RATE * 2 * step_period_s, +-max_step_angle_rad)
 // (the footstep planner turns by alpha every two steps, so the robot turns at TURN_RATE).
 // A Stop message gives the zero command.
