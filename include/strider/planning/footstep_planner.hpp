@@ -84,7 +84,7 @@ struct FootstepParams {
   std::array<double, 3> forward_speed_curve{0.25, 0.5, 0.75};
   // The steering's speed envelope: |(VX, VY)| up to 1 while turning up to the first rate, held
   // to 1/2 from the second on, linearly between (rad/s).
-  std::array<double, 2> speed_envelope_turn_rad_s{1.0471975511965976, 1.5707963267948966};
+  std::array<double, 2> speed_envelope_turn_rad_s{deg_to_rad(60.0), deg_to_rad(90.0)};
   double sole_clearance_m = 0.02;  // least planned gap between the soles of a turning step
                                    // (0.01 let the feet meet in 62 of 100 stability episodes of
                                    // the GA two-mass walk, 0.02 in none)
