@@ -65,7 +65,8 @@ GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& targ
     out.message.turn_rate_rad_s = turn_to(bearing);
     return out;
   }
-  out.message.vx_fraction = std::clamp(p_.forward_gain_per_m * ex, -0.5, 1.0);
+  const double vx = p_.forward_gain_per_m * ex;
+  out.message.vx_fraction = std::clamp(vx < 0.0 ? vx * p_.backward_vx_scale : vx, -1.0, 1.0);
   out.message.vy_fraction = std::clamp(p_.side_gain_per_m * ey, -p_.max_side, p_.max_side);
   out.message.turn_rate_rad_s = turn_to(facing);
   return out;

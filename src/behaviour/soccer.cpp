@@ -109,6 +109,8 @@ SoccerPlayer::SoccerPlayer(const SoccerParams& p) : p_(p) {
   GoToPoseParams a;
   a.near_m = 1.5;
   a.forward_gain_per_m = p_.approach_gain_per_m;
+  a.backward_vx_scale = p_.backward_vx_scale;
+  a.max_side = p_.approach_max_side;
   a.arrive_m = 0.0;  // never "there": the dribble takes over once aligned
   a.leave_m = 0.0;
   approach_ = PoseFollower(a);
@@ -143,11 +145,14 @@ bool SoccerPlayer::goalie_may_play(const world::WorldState& ts, const Eigen::Vec
          ts.ball_v_m_s.norm() < p_.dive_min_speed_m_s;
 }
 
-bool SoccerPlayer::touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball) const {
+bool SoccerPlayer::touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball) {
+  // A player beside a ball that lies still has not touched it: the server counts contacts only.
   const Eigen::Vector2d self(ts.pose.x_m, ts.pose.y_m);
+  bool near = false;
   for (const world::TrackedPlayer& o : ts.players)
-    if (o.known && (o.p_m - self).norm() > 0.25 && (o.p_m - ball).norm() < p_.touch_m) return true;
-  return false;
+    near |= o.known && (o.p_m - self).norm() > 0.25 && (o.p_m - ball).norm() < p_.touch_m;
+  if (!near) untouched_ball_ = ball;
+  return near && (ball - untouched_ball_).norm() > p_.touch_moved_m;
 }
 
 int SoccerPlayer::striker_unum(int unum, double own_cost, double now_s) const {
@@ -276,7 +281,8 @@ SoccerDecision SoccerPlayer::place_for_kick(const world::WorldState& ts, const E
   }
   const double vmax = std::hypot(ex, ey) < p_.kick_slow_m ? p_.kick_slow_speed : p_.kick_max_speed;
   out.message.verb = walk::SteeringVerb::Walk;
-  out.message.vx_fraction = std::clamp(p_.kick_gain_per_m * ex, -vmax, vmax);
+  const double vx = std::clamp(p_.kick_gain_per_m * ex, -vmax, vmax);
+  out.message.vx_fraction = vx < 0.0 ? std::max(-1.0, vx * p_.backward_vx_scale) : vx;
   out.message.vy_fraction = std::clamp(p_.kick_gain_per_m * ey, -vmax, vmax);
   out.message.turn_rate_rad_s = std::clamp(1.5 * heading_err, -0.6, 0.6);
   return out;
@@ -353,8 +359,9 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
     barred_ = phase == Phase::Play;
     barred_since_s_ = now_s;
   }
+  const bool touched = barred_ && ball && touched_by_other(ts, *ball);
   if (barred_ && (phase != Phase::Play || now_s - barred_since_s_ > p_.taker_bar_max_s ||
-                  (ball && now_s - barred_since_s_ > p_.taker_retreat_s && touched_by_other(ts, *ball))))
+                  (now_s - barred_since_s_ > p_.taker_retreat_s && touched)))
     barred_ = false;
   const bool barred = barred_;
   const bool able = !in.down && ts.localised && ts.position_sd_m() < 0.5 && ball.has_value() && !barred;

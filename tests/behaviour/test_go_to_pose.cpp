@@ -37,6 +37,17 @@ TEST(PoseFollower, FarAwayItTurnsTowardsTheTargetAndWalksWhenFacingIt) {
   EXPECT_LT(g.message.turn_rate_rad_s, -0.5);
 }
 
+TEST(PoseFollower, NearATargetBehindItStepsBackAsFastAsItWouldStepForward) {
+  // VX < 0 is a fraction of the walk's shorter backward step: the same metres per metre of error.
+  GoToPoseParams p;
+  PoseFollower f(p);
+  const double ahead = f.step(at(0, 0, 0), {0.2, 0, 0}, 0.0).message.vx_fraction;
+  const double behind = f.step(at(0, 0, 0), {-0.2, 0, 0}, 0.0).message.vx_fraction;
+  EXPECT_NEAR(ahead, 0.2 * p.forward_gain_per_m, 1e-12);
+  EXPECT_NEAR(behind, -0.2 * p.forward_gain_per_m * p.backward_vx_scale, 1e-12);
+  EXPECT_EQ(f.step(at(0, 0, 0), {-0.9, 0, 0}, 0.0).message.vx_fraction, -1.0);  // the fastest backward
+}
+
 TEST(PoseFollower, OnTheSpotItTurnsToTheBallThenStands) {
   PoseFollower f;
   world::WorldState s = at(-5, 0, 0.0);

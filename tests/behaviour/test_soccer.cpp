@@ -209,10 +209,14 @@ TEST(SoccerPlayer, TheTakerOfAnOwnSetPlayKicksTheBallThenLeavesItUntilAnotherPla
     EXPECT_EQ(d.cost_s, kMaxClaimCost_s) << t;
     EXPECT_LT(d.target.x_m, 0.5) << t;
   }
-  world::WorldState touched = after;
-  touched.players[world::player_slot(false, 7)].known = true;
-  touched.players[world::player_slot(false, 7)].p_m = Eigen::Vector2d(0.7, 0.05);
-  EXPECT_EQ(p.step(input(touched, PlayMode::PlayOn, 11), 12.1).role, Role::Striker);
+  // A player next to the ball that lies still has not touched it; one that moves it has.
+  world::WorldState beside = after;
+  beside.players[world::player_slot(false, 7)].known = true;
+  beside.players[world::player_slot(false, 7)].p_m = Eigen::Vector2d(0.7, 0.05);
+  EXPECT_NE(p.step(input(beside, PlayMode::PlayOn, 11), 12.1).role, Role::Striker);
+  world::WorldState touched = with_ball(beside, 0.8, 0);
+  touched.players[world::player_slot(false, 7)].p_m = Eigen::Vector2d(0.9, 0.05);
+  EXPECT_EQ(p.step(input(touched, PlayMode::PlayOn, 11), 12.2).role, Role::Striker);
   // Nobody touches it: the bar ends after taker_bar_max_s.
   SoccerPlayer r;
   r.step(input(s, PlayMode::KickOffLeft, 11), 0.0);

@@ -36,7 +36,8 @@
 // the taker (the striker when the mode turned from the own set play to PlayOn) walks straight
 // back (taker_retreat_s) and
 // claims nothing until another player has touched the ball (a known player other than itself
-// within touch_m of it; at most taker_bar_max_s): a teammate plays the ball on. The kick-off
+// within touch_m of it while the ball moves touch_moved_m from where it lay before that player
+// came near; at most taker_bar_max_s): a teammate plays the ball on. The kick-off
 // formation puts a second player near the ball; in the other own set plays one supporter (the
 // one nearest to where the kick lands, receive_m ahead of the ball towards the aim, that the
 // striker is not) waits 0.5 m short of that point to receive it.
@@ -95,7 +96,8 @@ struct SoccerParams {
   double keep_behind_min_m = 0.02;    // ... and not behind the torso
   double lateral_slack_per_m = 0.1;   // the lateral tolerances grow by this per metre behind the ball
   double approach_gain_per_m = 2.5;   // the approach's forward speed (VX) per metre to go, near the ball
-  double dribble_vx = 0.8;
+  double approach_max_side = 1.0;     // ... and its fastest sideways speed (VY)
+  double dribble_vx = 0.88;            // 0.8 of the default walk's step (its speed curve)
   double dribble_turn_gain_per_s = 1.5;
   double dribble_side_gain_per_m = 2.0;
   double line_lookahead_m = 1e6;     // dribbling steers back onto the ball's line over this distance
@@ -122,10 +124,11 @@ struct SoccerParams {
   double block_m = 0.2;               // ... passing it further than this to a side ...
   double dive_reach_m = 1.0;          // ... and no further than this
   double taker_bar_max_s = 20.0;      // the set play's taker leaves the ball to others until touched, at most this long
-  double touch_m = 0.3;               // another player this near the ball has touched it
+  double touch_m = 0.3;               // another player this near the ball ...
+  double touch_moved_m = 0.15;        // ... that moves this far has touched it
   double taker_back_m = 0.7;          // ... standing this far behind it ...
   double taker_retreat_s = 1.0;       // ... after walking straight back this long ...
-  double taker_retreat_vx = 0.6;      // ... at this VX
+  double taker_retreat_vx = 1.0;      // ... at this VX (the walk's backward step)
   // Kicking.
   double shoot_range_m = 4.5;         // shoot at the goal from within this, the way clear, when ...
   double shoot_guard_m = 2.5;         // ... an opponent stands this near the goal's centre ...
@@ -139,6 +142,7 @@ struct SoccerParams {
   double kick_gain_per_m = 2.5;       // the placing steps: VX, VY per metre of the ball's error
   double kick_max_speed = 0.3;        // ... at most this (fractions of the fastest)
   double kick_slow_speed = 0.1;
+  double backward_vx_scale = 2.4;     // a backward VX over a forward one of the same speed (GoToPoseParams)
   double kick_ball_age_s = 0.3;       // a kick is asked for only with the ball seen this recently
   double receive_m = 2.5;             // an own set play's kick lands this far ahead: the receiver's spot
 };
@@ -208,8 +212,10 @@ class SoccerPlayer {
   bool taking_set_play_ = false;     // the striker in the own set play, last cycle
   bool barred_ = false;              // the set play's taker, until another player touches the ball
   double barred_since_s_ = -1e9;
-  // Whether another known player than this one is within touch_m of the ball.
-  bool touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball) const;
+  Eigen::Vector2d untouched_ball_{0.0, 0.0};  // the ball, last seen with no other player near
+  // Whether another known player than this one is within touch_m of the ball and the ball has
+  // moved touch_moved_m since no other player was near (updates untouched_ball_).
+  bool touched_by_other(const world::WorldState& ts, const Eigen::Vector2d& ball);
   // The lowest fresh claim's number (this player's own included), 0 if none.
   int striker_unum(int unum, double own_cost, double now_s) const;
   PoseFollower follower_;

@@ -237,7 +237,7 @@ TEST(AgentOnRcssserver3d, APlayingTeamKicksOffCleanlyAndTakesTheBallTowardsTheGo
   monitor.send("(kickOff Left)");
   monitor.next();
   const double t0 = monitor.game_time_s();
-  double furthest = 0.0;
+  double furthest = 0.0, furthest_40s = 0.0;
   bool fouled = false;
   std::map<int, double> down_since;
   double longest_down = 0.0;
@@ -246,6 +246,7 @@ TEST(AgentOnRcssserver3d, APlayingTeamKicksOffCleanlyAndTakesTheBallTowardsTheGo
     if (++messages % 25 == 0) monitor.send("(reqfullstate)");  // the play mode, surely (updates may omit it)
     const double t = monitor.game_time_s();
     if (const auto b = monitor_client::find_ball(monitor.scene())) furthest = std::max(furthest, static_cast<double>(b->x()));
+    if (t - t0 <= 40.0) furthest_40s = furthest;
     fouled |= monitor.scene().header.count("play_mode") && monitor.scene().header.at("play_mode").at(0) == "16";  // free_kick_right
     for (const auto& r : monitor.robots()) {
       if (!r.unum) continue;
@@ -256,12 +257,12 @@ TEST(AgentOnRcssserver3d, APlayingTeamKicksOffCleanlyAndTakesTheBallTowardsTheGo
         down_since.erase(*r.unum);
       }
     }
-    return t - t0 > 40.0;
-  }, 400000);
-  std::printf("the ball reached x %.2f m in 40 s of play; longest down %.1f s; the kick-off %s\n", furthest,
-              longest_down, fouled ? "became a free kick for the opponent" : "was clean");
+    return t - t0 > 60.0;
+  }, 600000);
+  std::printf("the ball reached x %.2f m in 40 s of play, %.2f m in 60 s; longest down %.1f s; the kick-off %s\n",
+              furthest_40s, furthest, longest_down, fouled ? "became a free kick for the opponent" : "was clean");
   EXPECT_FALSE(fouled) << "the kick-off's taker touched the ball twice";
-  EXPECT_GT(furthest, 8.0) << "the ball did not go towards the opponent goal";
+  EXPECT_GT(furthest, 12.0) << "the ball did not go towards the opponent goal";
   EXPECT_LT(longest_down, 15.0);
   for (auto& a : team) EXPECT_TRUE(a->running()) << a->err();
 }
