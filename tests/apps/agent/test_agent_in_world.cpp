@@ -117,6 +117,8 @@ TEST(AgentTickInTheEmbeddedWorld, PlayingAloneTheStrikerDribblesTheBallIntoTheGo
                                           std::tuple{4.0, -2.0, 0.5, 3.0, -3.0}, std::tuple{6.0, 0.0, 3.0, 4.0, 0.5},
                                           std::tuple{1.0, 5.0, 0.0, 2.0, 4.0}, std::tuple{3.0, -1.0, 1.5, 3.5, -1.5}}) {
     const Dribbled d = play(x, y, yaw, bx, by, 90.0);
+    std::printf("from (%.1f, %.1f), the ball at (%.1f, %.1f): %s %.1f s\n", x, y, bx, by, d.goal_s ? "a goal in" : "no goal in",
+                d.goal_s.value_or(90.0));
     EXPECT_TRUE(d.goal_s) << "from " << x << ", " << y << ": the ball ended at x " << d.ball_x_m;
     EXPECT_GT(d.lowest_torso_m, 0.25) << "from " << x << ", " << y;  // it did not fall
     if (d.goal_s) {
