@@ -12,6 +12,24 @@ namespace strider::agent {
 namespace {
 // A `kick` datagram is asked for this long at most (the walk finishes its step and stands first).
 constexpr double kSteeredKickWait_s = 2.0;
+
+// The behaviours ask for backward moves at the speed per metre of their forward ones: VX < 0 is
+// a fraction of the walk's backward step, VX > 0 of its forward one.
+double backward_vx_scale(const planning::FootstepParams& f) {
+  return f.max_backward_step_length_m > 0.0 ? f.max_step_length_m / f.max_backward_step_length_m : 1.0;
+}
+
+behaviour::GoToPoseParams follower_params(const planning::FootstepParams& f) {
+  behaviour::GoToPoseParams p;
+  p.backward_vx_scale = backward_vx_scale(f);
+  return p;
+}
+
+behaviour::SoccerParams soccer_params(const planning::FootstepParams& f) {
+  behaviour::SoccerParams p;
+  p.backward_vx_scale = backward_vx_scale(f);
+  return p;
+}
 }  // namespace
 
 using protocol::PlayMode;
@@ -38,6 +56,8 @@ AgentTick::AgentTick(const robot::RobotModel& model, const walk::WalkEngineConfi
       motion_(model, motion::load_motion_library(params_dir, model, engine_.stance()), motion_config_.stage,
               config.machine.servo),
       world_(model),
+      follower_(follower_params(config.walk.planners.footsteps)),
+      player_(soccer_params(config.walk.planners.footsteps)),
       footstep_limits_(config.walk.planners.footsteps),
       step_period_s_(planning::step_period_s(config.walk.planners)),
       fixed_(fixed),

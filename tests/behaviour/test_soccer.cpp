@@ -316,6 +316,21 @@ TEST(SoccerPlayer, TheStrikerPlacesTheBallBeforeAFootAndThenAsksForTheKick) {
     EXPECT_GT(d.message.vy_fraction, 0.0);
     EXPECT_LE(d.message.vx_fraction, k.kick_max_speed);
   }
+  // 0.02 m short: in line it steps on; 0.03 m beside the place it holds back (the walk's lag
+  // would carry the toe to the ball before the sidestep is done).
+  for (const double off : {0.0, 0.03}) {
+    SoccerPlayer p;
+    const world::WorldState s = with_ball(at(10.0 - k.kick_ahead_m - 0.02, -k.kick_foot_y_m - off, 0.0), 10.0, 0.0);
+    p.step(input(s, PlayMode::FreeKickLeft, 9), 0.0);
+    const SoccerDecision d = p.step(input(s, PlayMode::FreeKickLeft, 9), 0.02);
+    EXPECT_FALSE(d.kick.has_value()) << off;
+    if (off == 0.0) {
+      EXPECT_GT(d.message.vx_fraction, 0.0);
+    } else {
+      EXPECT_LT(d.message.vx_fraction, 0.0);
+      EXPECT_GT(d.message.vy_fraction, 0.0);
+    }
+  }
 }
 
 TEST(SoccerPlayer, ItShootsPastAGoalieOrAPressingOpponentAndDribblesWhenNobodyIsThere) {

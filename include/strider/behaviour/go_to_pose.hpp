@@ -26,8 +26,9 @@ struct GoToPoseParams {
   double turn_gain_per_s = 1.5;     // turn rate per rad of heading error
   double max_turn_rad_s = 1.0;
   double forward_gain_per_m = 1.0;  // VX per metre ahead (near)
-  // A backward VX is a fraction of the walk's backward step, 0.41 of its forward one (0.05 of
-  // 0.122 m): VX per metre behind is the forward gain times this, for the same speed per metre.
+  // A backward VX is a fraction of the walk's backward step: VX per metre behind is the forward
+  // gain times this, for the same speed per metre (the walk's forward step over its backward
+  // step; the default walk's 0.122 over 0.05 m here, the agent sets its walk's).
   double backward_vx_scale = 2.4;
   double side_gain_per_m = 1.5;     // VY per metre to the side (near)
   double max_side = 0.6;

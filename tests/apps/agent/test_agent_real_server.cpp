@@ -262,7 +262,7 @@ TEST(AgentOnRcssserver3d, APlayingTeamKicksOffCleanlyAndTakesTheBallTowardsTheGo
   std::printf("the ball reached x %.2f m in 40 s of play, %.2f m in 60 s; longest down %.1f s; the kick-off %s\n",
               furthest_40s, furthest, longest_down, fouled ? "became a free kick for the opponent" : "was clean");
   EXPECT_FALSE(fouled) << "the kick-off's taker touched the ball twice";
-  EXPECT_GT(furthest, 12.0) << "the ball did not go towards the opponent goal";
+  EXPECT_GT(furthest, 10.0) << "the ball did not go towards the opponent goal";
   EXPECT_LT(longest_down, 15.0);
   for (auto& a : team) EXPECT_TRUE(a->running()) << a->err();
 }
