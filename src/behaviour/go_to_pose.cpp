@@ -7,6 +7,10 @@
 
 namespace strider::behaviour {
 
+double walk_vx(double vx, double backward_vx_scale) {
+  return std::clamp(vx < 0.0 ? vx * backward_vx_scale : vx, -1.0, 1.0);
+}
+
 GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& target) {
   double facing = target.theta_rad;
   if (s.ball_known) facing = std::atan2(s.ball_p_m.y() - s.pose.y_m, s.ball_p_m.x() - s.pose.x_m);
@@ -65,8 +69,7 @@ GoToPose PoseFollower::step(const world::WorldState& s, const world::Pose2& targ
     out.message.turn_rate_rad_s = turn_to(bearing);
     return out;
   }
-  const double vx = p_.forward_gain_per_m * ex;
-  out.message.vx_fraction = std::clamp(vx < 0.0 ? vx * p_.backward_vx_scale : vx, -1.0, 1.0);
+  out.message.vx_fraction = walk_vx(p_.forward_gain_per_m * ex, p_.backward_vx_scale);
   out.message.vy_fraction = std::clamp(p_.side_gain_per_m * ey, -p_.max_side, p_.max_side);
   out.message.turn_rate_rad_s = turn_to(facing);
   return out;

@@ -106,6 +106,9 @@ world::Pose2 to_field_frame(const world::Pose2& p, TeamSide side) {
 }
 
 SoccerPlayer::SoccerPlayer(const SoccerParams& p) : p_(p) {
+  GoToPoseParams f;
+  f.backward_vx_scale = p_.backward_vx_scale;
+  follower_ = PoseFollower(f);
   GoToPoseParams a;
   a.near_m = 1.5;
   a.forward_gain_per_m = p_.approach_gain_per_m;
@@ -284,8 +287,8 @@ SoccerDecision SoccerPlayer::place_for_kick(const world::WorldState& ts, const E
   // Sideways or turned still, it stops short of the place: the walk's lag carries it on, and a
   // toe at the ball is the set play's first touch before the kick.
   const bool aside = std::abs(ey) >= p_.kick_tolerance_m || std::abs(heading_err) >= p_.kick_heading_tol_rad;
-  const double vx = std::clamp(p_.kick_gain_per_m * (ex - (aside ? p_.kick_hold_m : 0.0)), -vmax, vmax);
-  out.message.vx_fraction = vx < 0.0 ? std::max(-1.0, vx * p_.backward_vx_scale) : vx;
+  out.message.vx_fraction =
+      walk_vx(std::clamp(p_.kick_gain_per_m * (ex - (aside ? p_.kick_hold_m : 0.0)), -vmax, vmax), p_.backward_vx_scale);
   out.message.vy_fraction = std::clamp(p_.kick_gain_per_m * ey, -vmax, vmax);
   out.message.turn_rate_rad_s = std::clamp(1.5 * heading_err, -0.6, 0.6);
   return out;
@@ -361,6 +364,7 @@ SoccerDecision SoccerPlayer::step(const SoccerInput& in, double now_s) {
   if (taking_set_play_ && phase != Phase::OwnSetPlay) {
     barred_ = phase == Phase::Play;
     barred_since_s_ = now_s;
+    if (ball) untouched_ball_ = *ball;  // not where an earlier set play's ball lay
   }
   const bool touched = barred_ && ball && touched_by_other(ts, *ball);
   if (barred_ && (phase != Phase::Play || now_s - barred_since_s_ > p_.taker_bar_max_s ||

@@ -41,6 +41,10 @@ struct GoToPose {
   bool arrived = false;             // standing on the pose, facing
 };
 
+// The steering VX for a move asked in forward-step units: a backward one scaled by
+// backward_vx_scale (VX < 0 is a fraction of the walk's shorter backward step), within [-1, 1].
+double walk_vx(double vx, double backward_vx_scale);
+
 class PoseFollower {
  public:
   explicit PoseFollower(const GoToPoseParams& p = {}) : p_(p) {}
