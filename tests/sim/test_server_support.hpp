@@ -2,9 +2,11 @@
 // Helpers for the TCP tests of strider-sim: a monitor that follows the scene with the test
 // monitor client, and the rotation helpers its checks use.
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.hpp"
@@ -17,11 +19,26 @@ namespace server_test {
 // The child processes (strider-sim, strider-agent) are tests/support/child_process.hpp's.
 using Process = strider::testing::ChildProcess;
 
+// A connection to the monitor port. rcssserver3d can open it a moment after the agent port that
+// RealServer waits for (a test's monitor was refused once under load), so a refusal is retried
+// for up to 10 s. (Probing the port first instead cost the server's first scene update to the
+// real monitor its full state now and then.)
+inline strider::net::Connection connect_monitor(std::uint16_t port) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  for (;;) {
+    try {
+      return strider::net::Connection("127.0.0.1", port, strider::net::ConnectionOptions{.read_timeout_s = 20.0});
+    } catch (const strider::net::NetError& e) {
+      if (e.kind() != strider::net::NetErrorKind::Refused || std::chrono::steady_clock::now() > deadline) throw;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 // A monitor client on the monitor port: keeps its scene up to date with every message.
 class Monitor {
  public:
-  explicit Monitor(std::uint16_t port)
-      : conn_("127.0.0.1", port, strider::net::ConnectionOptions{.read_timeout_s = 20.0}) {
+  explicit Monitor(std::uint16_t port) : conn_(connect_monitor(port)) {
     next();  // the full state the server sends at once
   }
 

@@ -104,13 +104,10 @@ class RealServer {
                                    std::to_string(monitor_port_)},
           output_dir);
       const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-      // Both ports must accept: the agent port can open a moment before the monitor port (under
-      // load a test's monitor was refused once). Probing costs the server one connect and close
-      // of an agent that never sent a scene, and of a monitor (as scripts/simspark_monitor.py's).
-      bool agents = false;
+      // The agent port opens last (the monitor port is bound first); probing it costs the
+      // server one connect and close of an agent that never sent a scene.
       while (process_->running() && std::chrono::steady_clock::now() < deadline) {
-        agents = agents || accepts(agent_port_);
-        if (agents && accepts(monitor_port_)) return;
+        if (accepts(agent_port_)) return;
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
       process_.reset();
