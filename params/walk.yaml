@@ -21,7 +21,7 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
-    forward_speed_curve: [0.258, 0.541, 0.856]   # forward speed at 1/4, 1/2, 3/4 of the step, of the full step's (rcssserver3d, held 30 s: 0.209, 0.438, 0.693 of 0.809 m/s)
+    speed_curve_m_s: [-0.372, -0.286, -0.207, -0.117, -0.027, 0.209, 0.437, 0.696, 0.809]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 0; type 4 within 0.01 m/s)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.04172944617753563

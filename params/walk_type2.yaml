@@ -24,7 +24,7 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
-    forward_speed_curve: [0.25, 0.5, 0.75]   # speed in proportion to the step (not measured for this walk)
+    speed_curve_m_s: [-0.404, -0.324, -0.244, -0.149, -0.043, 0.115, 0.276, 0.445, 0.585]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 2)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.036745591262932142

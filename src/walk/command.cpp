@@ -28,13 +28,13 @@ const WalkCommand& CommandFilter::step(const WalkCommand& target, double dt_s) {
   return value_;
 }
 
-double step_fraction_for_speed(double speed_fraction, const std::array<double, 3>& curve) {
-  // The curve through (0, 0), (1/4, curve[0]), (1/2, curve[1]), (3/4, curve[2]), (1, 1), inverted piecewise linearly.
-  const std::array<double, 5> speed{0.0, curve[0], curve[1], curve[2], 1.0};
-  const double v = std::clamp(speed_fraction, 0.0, 1.0);
+double step_fraction_for_vx(double vx, const std::array<double, 9>& curve) {
+  // The speed asked, then the curve through (-1 + k / 4, curve[k]) inverted piecewise linearly.
+  const double v = std::clamp(vx, -1.0, 1.0);
+  const double speed = v < 0.0 ? -v * curve[0] : v * curve[8];
   std::size_t k = 0;
-  while (k < 3 && v > speed[k + 1]) ++k;
-  return 0.25 * (static_cast<double>(k) + (v - speed[k]) / (speed[k + 1] - speed[k]));
+  while (k < 7 && speed > curve[k + 1]) ++k;
+  return std::clamp(-1.0 + 0.25 * (static_cast<double>(k) + (speed - curve[k]) / (curve[k + 1] - curve[k])), -1.0, 1.0);
 }
 
 double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope_rad_s) {
@@ -43,8 +43,11 @@ double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope
   return std::max(0.5, 1.0 - 0.5 * (turn - full) / (half - full));
 }
 
-bool speed_curve_rises(const std::array<double, 3>& curve) {
-  return 0.0 < curve[0] && curve[0] < curve[1] && curve[1] < curve[2] && curve[2] < 1.0;
+bool speed_curve_rises(const std::array<double, 9>& curve) {
+  if (!(curve[0] < 0.0 && curve[8] > 0.0)) return false;
+  for (std::size_t k = 0; k < 8; ++k)
+    if (!(curve[k] < curve[k + 1])) return false;
+  return true;
 }
 
 WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
@@ -55,11 +58,9 @@ WalkCommand command_from_steering(const SteeringMessage& message, const planning
   const double reach = speed_reach(message.turn_rate_rad_s, limits.speed_envelope_turn_rad_s);
   const double length = std::hypot(message.vx_fraction, message.vy_fraction);
   const double scale = length > reach ? reach / length : 1.0;
-  // VX is a fraction of the fastest speed that way: forward through the measured speed curve,
-  // back of the largest backward step.
-  const double vx = scale * message.vx_fraction;
-  c.step_length_m = vx < 0.0 ? vx * limits.max_backward_step_length_m
-                             : step_fraction_for_speed(vx, limits.forward_speed_curve) * limits.max_step_length_m;
+  // VX is a fraction of the fastest speed that way, through the walk's measured speed curve.
+  const double f = step_fraction_for_vx(scale * message.vx_fraction, limits.speed_curve_m_s);
+  c.step_length_m = f * (f < 0.0 ? limits.max_backward_step_length_m : limits.max_step_length_m);
   c.step_width_m = scale * message.vy_fraction * limits.max_step_width_m;
   c.step_angle_rad = std::clamp(planning::step_angle_for_turn_rate(message.turn_rate_rad_s, step_period_s),
                                 -limits.max_step_angle_rad, limits.max_step_angle_rad);

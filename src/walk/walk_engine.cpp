@@ -111,14 +111,16 @@ void set_arms(const robot::ArmTargetModel& arms, const robot::ArmAngles& left_po
 const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("WalkEngine: " + what); };
   if (!(c.machine.servo.gain_per_s > 0.0)) fail("walk_machine.joint_servo.gain_per_s must be > 0");
-  const std::array<double, 3>& curve = c.walk.planners.footsteps.forward_speed_curve;
+  const std::array<double, 9>& curve = c.walk.planners.footsteps.speed_curve_m_s;
   const std::array<double, 2>& envelope = c.walk.planners.footsteps.speed_envelope_turn_rad_s;
   if (!(envelope[1] > envelope[0]))
     fail("walk.footstep.speed_envelope_turn_deg_s [" + std::to_string(rad_to_deg(envelope[0])) + ", " +
          std::to_string(rad_to_deg(envelope[1])) + "] must rise");
-  if (!speed_curve_rises(curve))
-    fail("walk.footstep.forward_speed_curve [" + std::to_string(curve[0]) + ", " + std::to_string(curve[1]) + ", " +
-         std::to_string(curve[2]) + "] must rise strictly between 0 and 1");
+  if (!speed_curve_rises(curve)) {
+    std::string values;
+    for (double v : curve) values += (values.empty() ? "" : ", ") + std::to_string(v);
+    fail("walk.footstep.speed_curve_m_s [" + values + "] must rise strictly, from below 0 m/s to above it");
+  }
   if (!(c.walk.lqg.cycle_s > 0.0) || std::abs(c.walk.lqg.cycle_s - kCycle_s) > 1e-12)
     fail("lqg.cycle_s must be the cycle, " + std::to_string(kCycle_s) + " s");
   const double z0 = c.walk.planners.com_height_m, az = std::abs(c.walk.planners.com_amplitude_m);

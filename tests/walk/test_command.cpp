@@ -82,46 +82,80 @@ TEST(CommandFilter, IsIndependentOfTheCycleSplit) {
   EXPECT_NEAR(a.value().step_angle_rad, b.value().step_angle_rad, 1e-15);
 }
 
+// The default walk's measured curve: the speed at the step fractions -1, -3/4, ..., 1 (m/s).
+constexpr std::array<double, 9> kCurve{-0.372, -0.286, -0.207, -0.117, -0.027, 0.209, 0.437, 0.696, 0.809};
+constexpr std::array<double, 9> kLinear{-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0};
+
 TEST(SteeringToCommand, TheSpeedCurveInvertsToTheStepThatWalksTheSpeed) {
-  // The curve's own points come back as their steps; between them the inverse is linear; the
-  // identity curve is the identity; beyond [0, 1] the ends.
-  const std::array<double, 3> curve{0.258, 0.541, 0.856};
-  EXPECT_NEAR(step_fraction_for_speed(0.258, curve), 0.25, 1e-12);
-  EXPECT_NEAR(step_fraction_for_speed(0.541, curve), 0.5, 1e-12);
-  EXPECT_NEAR(step_fraction_for_speed(0.856, curve), 0.75, 1e-12);
-  EXPECT_NEAR(step_fraction_for_speed(0.5 * (0.541 + 0.856), curve), 0.625, 1e-12);
-  EXPECT_NEAR(step_fraction_for_speed(0.928, curve), 0.875, 1e-12);
-  EXPECT_NEAR(step_fraction_for_speed(0.129, curve), 0.125, 1e-12);
-  EXPECT_EQ(step_fraction_for_speed(0.0, curve), 0.0);
-  EXPECT_EQ(step_fraction_for_speed(1.0, curve), 1.0);
-  EXPECT_EQ(step_fraction_for_speed(1.5, curve), 1.0);
-  EXPECT_EQ(step_fraction_for_speed(-0.2, curve), 0.0);
-  for (double v = 0.0; v <= 1.0; v += 0.05) EXPECT_NEAR(step_fraction_for_speed(v, {0.25, 0.5, 0.75}), v, 1e-12);
-  double last = -1.0;
-  for (double v = 0.0; v <= 1.0; v += 0.01) {
-    const double s = step_fraction_for_speed(v, curve);
+  // Each measured point comes back as its step (VX: its speed over the fastest that way); between
+  // them the inverse is linear; beyond [-1, 1] the ends.
+  for (std::size_t k = 0; k < kCurve.size(); ++k) {
+    const double vx = kCurve[k] < 0.0 ? -kCurve[k] / kCurve.front() : kCurve[k] / kCurve.back();
+    EXPECT_NEAR(step_fraction_for_vx(vx, kCurve), -1.0 + 0.25 * static_cast<double>(k), 1e-12) << k;
+  }
+  const double mid = 0.5 * (kCurve[6] + kCurve[7]) / kCurve.back();
+  EXPECT_NEAR(step_fraction_for_vx(mid, kCurve), 0.625, 1e-12);
+  const double back_mid = -0.5 * (kCurve[1] + kCurve[2]) / kCurve.front();
+  EXPECT_NEAR(step_fraction_for_vx(back_mid, kCurve), -0.625, 1e-12);
+  EXPECT_EQ(step_fraction_for_vx(1.5, kCurve), 1.0);
+  EXPECT_EQ(step_fraction_for_vx(-1.5, kCurve), -1.0);
+  double last = -2.0;
+  for (double v = -1.0; v <= 1.0; v += 0.01) {
+    const double s = step_fraction_for_vx(v, kCurve);
     EXPECT_GT(s, last);
     last = s;
   }
-  EXPECT_TRUE(speed_curve_rises(curve));
-  EXPECT_FALSE(speed_curve_rises({0.3, 0.3, 0.8}));
-  EXPECT_FALSE(speed_curve_rises({0.6, 0.5, 0.8}));
-  EXPECT_FALSE(speed_curve_rises({0.0, 0.5, 0.8}));
-  EXPECT_FALSE(speed_curve_rises({0.2, 0.5, 1.0}));
 }
 
-TEST(SteeringToCommand, ForwardVxWalksTheSpeedCurvesStep) {
+TEST(SteeringToCommand, VxZeroStepsWhereTheCurveWalksNoSpeed) {
+  // A walk whose step in place drifts back 0.027 m/s steps forward a little at VX 0: where the
+  // line between the points at 0 and 1/4 of the step crosses zero speed.
+  EXPECT_NEAR(step_fraction_for_vx(0.0, kCurve), 0.25 * 0.027 / (0.209 + 0.027), 1e-12);
+  std::array<double, 9> ahead = kCurve;  // one drifting forward steps back a little
+  ahead[4] = 0.03;
+  EXPECT_NEAR(step_fraction_for_vx(0.0, ahead), -0.25 * 0.03 / (0.03 + 0.117), 1e-12);
+  // The curve in proportion to the step is the identity.
+  for (double v = -1.0; v <= 1.0; v += 0.05) EXPECT_NEAR(step_fraction_for_vx(v, kLinear), v, 1e-12);
+}
+
+TEST(SteeringToCommand, ASpeedCurveMustRiseThroughZero) {
+  EXPECT_TRUE(speed_curve_rises(kCurve));
+  EXPECT_TRUE(speed_curve_rises(kLinear));
+  std::array<double, 9> c = kCurve;
+  c[6] = c[5];
+  EXPECT_FALSE(speed_curve_rises(c));
+  c = kCurve;
+  c[8] = 0.6;  // the largest step slower than 3/4 of it
+  EXPECT_FALSE(speed_curve_rises(c));
+  c = kLinear;
+  for (double& v : c) v += 1.5;  // never backward
+  EXPECT_FALSE(speed_curve_rises(c));
+  c = kLinear;
+  for (double& v : c) v -= 1.5;  // never forward
+  EXPECT_FALSE(speed_curve_rises(c));
+}
+
+TEST(SteeringToCommand, VxWalksTheSpeedCurvesStepEitherWay) {
   planning::FootstepParams limits;
   limits.max_step_length_m = 0.12;
-  limits.forward_speed_curve = {0.258, 0.541, 0.856};
-  SteeringMessage m{SteeringVerb::Walk, 0.541, 0.0, 0.0, std::nullopt};
+  limits.max_backward_step_length_m = 0.05;
+  limits.speed_curve_m_s = kCurve;
+  SteeringMessage m{SteeringVerb::Walk, 0.437 / 0.809, 0.0, 0.0, std::nullopt};
   EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.06, 1e-12);
   m.vx_fraction = 1.0;
   EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.12, 1e-12);
+  m.vx_fraction = -0.207 / 0.372;
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, -0.025, 1e-12);
+  m.vx_fraction = -1.0;
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, -0.05, 1e-12);
+  m.vx_fraction = 0.0;
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.12 * step_fraction_for_vx(0.0, kCurve), 1e-12);
+  EXPECT_GT(command_from_steering(m, limits, 0.12).step_length_m, 0.0);
   // On the unit circle's scale first: (1, 1) asks 1/sqrt(2) of the speed forward.
+  m.vx_fraction = 1.0;
   m.vy_fraction = 1.0;
   EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m,
-              0.12 * step_fraction_for_speed(1.0 / std::sqrt(2.0), limits.forward_speed_curve), 1e-12);
+              0.12 * step_fraction_for_vx(1.0 / std::sqrt(2.0), kCurve), 1e-12);
 }
 
 TEST(SteeringToCommand, FastTurnsWalkWithinTheSpeedEnvelope) {

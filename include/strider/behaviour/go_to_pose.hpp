@@ -26,10 +26,10 @@ struct GoToPoseParams {
   double turn_gain_per_s = 1.5;     // turn rate per rad of heading error
   double max_turn_rad_s = 1.0;
   double forward_gain_per_m = 1.0;  // VX per metre ahead (near)
-  // A backward VX is a fraction of the walk's backward step: VX per metre behind is the forward
-  // gain times this, for the same speed per metre (the walk's forward step over its backward
-  // step; the default walk's 0.122 over 0.05 m here, the agent sets its walk's).
-  double backward_vx_scale = 2.4;
+  // A backward VX is a fraction of the walk's fastest backward speed: VX per metre behind is the
+  // forward gain times this, for the same speed per metre (the walk's fastest forward speed over
+  // its fastest backward one; about the default walk's here, the agent sets its walk's).
+  double backward_vx_scale = 2.2;
   double side_gain_per_m = 1.5;     // VY per metre to the side (near)
   double max_side = 0.6;
   double avoid_m = 0.55;            // keep this far from other players' centres while walking far
@@ -42,7 +42,7 @@ struct GoToPose {
 };
 
 // The steering VX for a move asked in forward-step units: a backward one scaled by
-// backward_vx_scale (VX < 0 is a fraction of the walk's shorter backward step), within [-1, 1].
+// backward_vx_scale (VX < 0 is a fraction of the walk's slower backward speed), within [-1, 1].
 double walk_vx(double vx, double backward_vx_scale);
 
 class PoseFollower {

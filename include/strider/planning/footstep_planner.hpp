@@ -78,10 +78,11 @@ struct FootstepParams {
   double min_foot_distance_m = 0.08;
   double max_foot_distance_m = 0.20;
   double turn_shortening_angle_rad = 0.0;  // X scaled by 1 - |alpha| / this; 0: never
-  // The forward speed walked, as a fraction of the largest step's, at 1/4, 1/2 and 3/4 of that
-  // step (measured); the steering's VX is a fraction of that speed (walk::command_from_steering).
-  // {0.25, 0.5, 0.75}: speed in proportion to the step.
-  std::array<double, 3> forward_speed_curve{0.25, 0.5, 0.75};
+  // The forward speed walked (m/s, measured with the steps held) at the step fractions -1, -3/4,
+  // ..., 3/4, 1 (of max_backward_step_length_m back, of max_step_length_m forward), rising; the
+  // steering's VX is a fraction of the speed at 1 forward and at -1 back, so that VX 0.5 walks
+  // half of VX 1's speed and VX 0 none where the step in place drifts (walk::command_from_steering).
+  std::array<double, 9> speed_curve_m_s{-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0};
   // The steering's speed envelope: |(VX, VY)| up to 1 while turning up to the first rate, held
   // to 1/2 from the second on, linearly between (rad/s).
   std::array<double, 2> speed_envelope_turn_rad_s{deg_to_rad(60.0), deg_to_rad(90.0)};

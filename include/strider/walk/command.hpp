@@ -39,19 +39,21 @@ class CommandFilter {
   WalkCommand value_{};
 };
 
-// The step, as a fraction of the largest, whose forward speed is speed_fraction of the largest
-// step's on a walk whose speed at 1/4, 1/2, 3/4 of the step is curve (FootstepParams::
-// forward_speed_curve; speed_curve_rises must hold): the curve inverted piecewise linearly.
-double step_fraction_for_speed(double speed_fraction, const std::array<double, 3>& curve);
-bool speed_curve_rises(const std::array<double, 3>& curve);  // 0 < c0 < c1 < c2 < 1
+// The step, as a signed fraction of the largest that way (-1: the largest backward step, 1: the
+// largest forward step), that walks VX of the fastest speed that way (VX in [-1, 1]; clamped) on
+// a walk whose speed at the fractions -1, -3/4, ..., 1 is curve (FootstepParams::speed_curve_m_s;
+// speed_curve_rises must hold): the curve inverted piecewise linearly. VX 0 gives the step that
+// walks no speed, which is not the zero step where the step in place drifts.
+double step_fraction_for_vx(double vx, const std::array<double, 9>& curve);
+bool speed_curve_rises(const std::array<double, 9>& curve);  // curve[0] < 0 < curve[8], strictly rising
 
 // The longest (VX, VY) the steering walks at this turn rate: 1 up to envelope_rad_s[0], 1/2 from
 // envelope_rad_s[1] on (> envelope_rad_s[0]), linearly between (FootstepParams::speed_envelope_turn_rad_s).
 double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope_rad_s);
 
 // A steering message as a walk command, scaled by the footstep planner's limits:
-//   X = f(k VX) * max_step_length_m forward (f: step_fraction_for_speed on the walk's forward
-//   speed curve), k VX * max_backward_step_length_m back,
+//   X = f(k VX) * max_step_length_m where f >= 0, f(k VX) * max_backward_step_length_m where
+//   f < 0 (f: step_fraction_for_vx on the walk's measured speed curve),
 //   Y = k VY * max_step_width_m, k = min(1, r / |(VX, VY)|), r = speed_reach(TURN_RATE)
 // ((VX, VY) held to the unit circle: "walk 1 1 0" walks diagonally at the largest step, not a
 // full step forward and a full step sideways at once, which falls at changes of command; and to
