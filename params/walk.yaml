@@ -21,7 +21,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
-    speed_curve_m_s: [-0.372, -0.286, -0.207, -0.117, -0.027, 0.209, 0.437, 0.696, 0.809]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 0; type 4 within 0.01 m/s)
+    forward_speed_curve_m_s: [-0.372, -0.286, -0.207, -0.117, -0.027, 0.209, 0.437, 0.696, 0.809]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 0; type 4 within 0.01 m/s)
+    sideways_speed_curve_m_s: [0.040, 0.091, 0.139, 0.183]   # measured: the speed at 1/4, 1/2, 3/4, 1 of the widest step (strider-sim through the agent, 30 s, type 0)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.04172944617753563

@@ -21,7 +21,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
-    speed_curve_m_s: [-1, -0.75, -0.5, -0.25, 0, 0.25, 0.5, 0.75, 1]   # in proportion to the step: not measured (held, some steps of this walk fall or slow down)
+    forward_speed_curve_m_s: [-1, -0.75, -0.5, -0.25, 0, 0.25, 0.5, 0.75, 1]   # in proportion to the step: not measured (held, some steps of this walk fall or slow down)
+    sideways_speed_curve_m_s: [0.25, 0.5, 0.75, 1]   # in proportion to the step: not measured
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.029719067887524098

@@ -23,7 +23,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02   # 0.01 when first tuned: turning steps only; with 0.01 the feet met while turning
-    speed_curve_m_s: [-0.375, -0.286, -0.198, -0.105, -0.011, 0.190, 0.400, 0.621, 0.741]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 0)
+    forward_speed_curve_m_s: [-0.375, -0.286, -0.198, -0.105, -0.011, 0.190, 0.400, 0.621, 0.741]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 0)
+    sideways_speed_curve_m_s: [0.047, 0.093, 0.142, 0.190]   # measured: the speed at 1/4, 1/2, 3/4, 1 of the widest step (strider-sim through the agent, 30 s, type 0)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.03505363445991933

@@ -27,7 +27,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
-    speed_curve_m_s: [-0.343, -0.271, -0.194, -0.112, -0.029, 0.179, 0.393, 0.582, 0.754]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 1)
+    forward_speed_curve_m_s: [-0.343, -0.271, -0.194, -0.112, -0.029, 0.179, 0.393, 0.582, 0.754]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 1)
+    sideways_speed_curve_m_s: [0.027, 0.065, 0.110, 0.152]   # measured: the speed at 1/4, 1/2, 3/4, 1 of the widest step (strider-sim through the agent, 30 s, type 1)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.047922560235881928

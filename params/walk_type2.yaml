@@ -24,7 +24,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
-    speed_curve_m_s: [-0.404, -0.324, -0.244, -0.149, -0.043, 0.115, 0.276, 0.445, 0.585]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 2)
+    forward_speed_curve_m_s: [-0.404, -0.324, -0.244, -0.149, -0.043, 0.115, 0.276, 0.445, 0.585]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 2)
+    sideways_speed_curve_m_s: [0.022, 0.071, 0.120, 0.170]   # measured: the speed at 1/4, 1/2, 3/4, 1 of the widest step (strider-sim through the agent, 30 s, type 2)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.036745591262932142

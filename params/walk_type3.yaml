@@ -24,7 +24,8 @@ walk:
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
-    speed_curve_m_s: [-0.337, -0.265, -0.186, -0.100, -0.013, 0.218, 0.445, 0.679, 0.747]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 3)
+    forward_speed_curve_m_s: [-0.337, -0.265, -0.186, -0.100, -0.013, 0.218, 0.445, 0.679, 0.747]   # measured: the speed with the step held at -1, -3/4, ..., 1 of the largest (strider-sim through the agent, 30 s, type 3)
+    sideways_speed_curve_m_s: [0.041, 0.087, 0.129, 0.176]   # measured: the speed at 1/4, 1/2, 3/4, 1 of the widest step (strider-sim through the agent, 30 s, type 3)
     speed_envelope_turn_deg_s: [60, 90]   # full speed up to 60 deg/s of turn, half from 90 (the walk's range)
   swing:
     height_m: 0.0498565118460704

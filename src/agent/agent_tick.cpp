@@ -16,7 +16,7 @@ constexpr double kSteeredKickWait_s = 2.0;
 // The behaviours ask for backward moves at the speed per metre of their forward ones: VX < 0 is
 // a fraction of the walk's fastest backward speed, VX > 0 of its fastest forward one.
 double backward_vx_scale(const planning::FootstepParams& f) {
-  return f.speed_curve_m_s.front() < 0.0 ? f.speed_curve_m_s.back() / -f.speed_curve_m_s.front() : 1.0;
+  return f.forward_speed_curve_m_s.front() < 0.0 ? f.forward_speed_curve_m_s.back() / -f.forward_speed_curve_m_s.front() : 1.0;
 }
 
 behaviour::GoToPoseParams follower_params(const planning::FootstepParams& f) {

@@ -41,12 +41,16 @@ void declare_block(params::Block& walk, WalkPlannerParams& p) {
   f.real("turn_shortening_angle_deg", fp.turn_shortening_angle_rad,
          {.unit = kDegrees, .def = 0.0, .min = 0.0, .max = 180.0,
           .doc = "The step length is scaled by 1 - |alpha| / this (not below 0): a turning walk steps shorter. 0: never."});
-  f.reals("speed_curve_m_s", fp.speed_curve_m_s,
+  f.reals("forward_speed_curve_m_s", fp.forward_speed_curve_m_s,
           {.unit = kMetersPerSecond, .def = {-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0}, .min = -5.0, .max = 5.0,
            .doc = "The forward speed walked with the step held at -1, -3/4, ..., 3/4, 1 of the largest (backward, forward), "
                   "rising from below 0 to above it (measured: steer_on_server.py hold on a linear curve); VX of the steering "
                   "is a fraction of the speed at 1 forward, of that at -1 back. -1 -0.75 ... 1: the speed in proportion to "
                   "the step."});
+  f.reals("sideways_speed_curve_m_s", fp.sideways_speed_curve_m_s,
+          {.unit = kMetersPerSecond, .def = {0.25, 0.5, 0.75, 1.0}, .min = 0.001, .max = 5.0,
+           .doc = "The sideways speed walked with the step held at 1/4, 1/2, 3/4 and 1 of the widest, rising (measured as "
+                  "the forward curve); VY of the steering is a fraction of the speed at 1. 0.25 0.5 0.75 1: in proportion."});
   f.reals("speed_envelope_turn_deg_s", fp.speed_envelope_turn_rad_s,
           {.unit = kDegPerSecond, .def = {60.0, 90.0}, .min = 1.0, .max = 1000.0,
            .doc = "The steering's speed envelope: |(VX, VY)| up to 1 at turn rates up to the first (deg/s), held to 1/2 from "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 
 #include "strider/planning/walk_params.hpp"
@@ -28,13 +29,36 @@ const WalkCommand& CommandFilter::step(const WalkCommand& target, double dt_s) {
   return value_;
 }
 
-double step_fraction_for_vx(double vx, const std::array<double, 9>& curve) {
-  // The speed asked, then the curve through (-1 + k / 4, curve[k]) inverted piecewise linearly.
-  const double v = std::clamp(vx, -1.0, 1.0);
-  const double speed = v < 0.0 ? -v * curve[0] : v * curve[8];
+namespace {
+// The fraction whose speed is `speed` on a rising curve of speeds at the fractions first, first +
+// 1/4, ...: the curve inverted piecewise linearly, the ends beyond it.
+double fraction_for_speed(double speed, std::span<const double> curve, double first) {
+  const std::size_t last = curve.size() - 1;
+  if (speed <= curve.front()) return first;
+  if (speed >= curve[last]) return first + 0.25 * static_cast<double>(last);
   std::size_t k = 0;
-  while (k < 7 && speed > curve[k + 1]) ++k;
-  return std::clamp(-1.0 + 0.25 * (static_cast<double>(k) + (speed - curve[k]) / (curve[k + 1] - curve[k])), -1.0, 1.0);
+  while (k + 1 < last && speed > curve[k + 1]) ++k;
+  return first + 0.25 * (static_cast<double>(k) + (speed - curve[k]) / (curve[k + 1] - curve[k]));
+}
+
+bool strictly_rising(std::span<const double> curve) {
+  for (std::size_t k = 0; k + 1 < curve.size(); ++k)
+    if (!(curve[k] < curve[k + 1])) return false;
+  return true;
+}
+}  // namespace
+
+double step_fraction_for_vx(double vx, const std::array<double, 9>& curve) {
+  // The speed asked: VX of the fastest speed that way; the curve is at the fractions -1, -3/4, ..., 1.
+  const double v = std::clamp(vx, -1.0, 1.0);
+  return fraction_for_speed(v < 0.0 ? -v * curve.front() : v * curve.back(), curve, -1.0);
+}
+
+double step_fraction_for_vy(double vy, const std::array<double, 4>& curve) {
+  // Either way alike, through (0, 0) and the curve at 1/4, ..., 1.
+  const std::array<double, 5> through_zero{0.0, curve[0], curve[1], curve[2], curve[3]};
+  const double v = std::clamp(std::abs(vy), 0.0, 1.0);
+  return std::copysign(fraction_for_speed(v * curve[3], through_zero, 0.0), vy);
 }
 
 double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope_rad_s) {
@@ -44,11 +68,10 @@ double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope
 }
 
 bool speed_curve_rises(const std::array<double, 9>& curve) {
-  if (!(curve[0] < 0.0 && curve[8] > 0.0)) return false;
-  for (std::size_t k = 0; k < 8; ++k)
-    if (!(curve[k] < curve[k + 1])) return false;
-  return true;
+  return curve.front() < 0.0 && curve.back() > 0.0 && strictly_rising(curve);
 }
+
+bool speed_curve_rises(const std::array<double, 4>& curve) { return curve.front() > 0.0 && strictly_rising(curve); }
 
 WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s) {
@@ -59,9 +82,9 @@ WalkCommand command_from_steering(const SteeringMessage& message, const planning
   const double length = std::hypot(message.vx_fraction, message.vy_fraction);
   const double scale = length > reach ? reach / length : 1.0;
   // VX is a fraction of the fastest speed that way, through the walk's measured speed curve.
-  const double f = step_fraction_for_vx(scale * message.vx_fraction, limits.speed_curve_m_s);
+  const double f = step_fraction_for_vx(scale * message.vx_fraction, limits.forward_speed_curve_m_s);
   c.step_length_m = f * (f < 0.0 ? limits.max_backward_step_length_m : limits.max_step_length_m);
-  c.step_width_m = scale * message.vy_fraction * limits.max_step_width_m;
+  c.step_width_m = step_fraction_for_vy(scale * message.vy_fraction, limits.sideways_speed_curve_m_s) * limits.max_step_width_m;
   c.step_angle_rad = std::clamp(planning::step_angle_for_turn_rate(message.turn_rate_rad_s, step_period_s),
                                 -limits.max_step_angle_rad, limits.max_step_angle_rad);
   return c;

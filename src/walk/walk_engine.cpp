@@ -111,7 +111,7 @@ void set_arms(const robot::ArmTargetModel& arms, const robot::ArmAngles& left_po
 const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("WalkEngine: " + what); };
   if (!(c.machine.servo.gain_per_s > 0.0)) fail("walk_machine.joint_servo.gain_per_s must be > 0");
-  const std::array<double, 9>& curve = c.walk.planners.footsteps.speed_curve_m_s;
+  const std::array<double, 9>& curve = c.walk.planners.footsteps.forward_speed_curve_m_s;
   const std::array<double, 2>& envelope = c.walk.planners.footsteps.speed_envelope_turn_rad_s;
   if (!(envelope[1] > envelope[0]))
     fail("walk.footstep.speed_envelope_turn_deg_s [" + std::to_string(rad_to_deg(envelope[0])) + ", " +
@@ -119,8 +119,12 @@ const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   if (!speed_curve_rises(curve)) {
     std::string values;
     for (double v : curve) values += (values.empty() ? "" : ", ") + std::to_string(v);
-    fail("walk.footstep.speed_curve_m_s [" + values + "] must rise strictly, from below 0 m/s to above it");
+    fail("walk.footstep.forward_speed_curve_m_s [" + values + "] must rise strictly, from below 0 m/s to above it");
   }
+  const std::array<double, 4>& side = c.walk.planners.footsteps.sideways_speed_curve_m_s;
+  if (!speed_curve_rises(side))
+    fail("walk.footstep.sideways_speed_curve_m_s [" + std::to_string(side[0]) + ", " + std::to_string(side[1]) + ", " +
+         std::to_string(side[2]) + ", " + std::to_string(side[3]) + "] must rise strictly from above 0 m/s");
   if (!(c.walk.lqg.cycle_s > 0.0) || std::abs(c.walk.lqg.cycle_s - kCycle_s) > 1e-12)
     fail("lqg.cycle_s must be the cycle, " + std::to_string(kCycle_s) + " s");
   const double z0 = c.walk.planners.com_height_m, az = std::abs(c.walk.planners.com_amplitude_m);

@@ -135,11 +135,35 @@ TEST(SteeringToCommand, ASpeedCurveMustRiseThroughZero) {
   EXPECT_FALSE(speed_curve_rises(c));
 }
 
+TEST(SteeringToCommand, VyWalksTheSidewaysCurvesStepEitherWayAlike) {
+  // A walk that loses small sideways steps (type 2's curve): its points come back as their steps,
+  // each way; VY 0 is the zero step; the proportional curve is the identity.
+  const std::array<double, 4> side{0.022, 0.071, 0.120, 0.170};
+  for (std::size_t k = 0; k < side.size(); ++k) {
+    const double step = 0.25 * static_cast<double>(k + 1);
+    EXPECT_NEAR(step_fraction_for_vy(side[k] / side[3], side), step, 1e-12) << k;
+    EXPECT_NEAR(step_fraction_for_vy(-side[k] / side[3], side), -step, 1e-12) << k;
+  }
+  EXPECT_NEAR(step_fraction_for_vy(0.5 * 0.022 / 0.170, side), 0.125, 1e-12);
+  EXPECT_EQ(step_fraction_for_vy(0.0, side), 0.0);
+  EXPECT_EQ(step_fraction_for_vy(2.0, side), 1.0);
+  EXPECT_EQ(step_fraction_for_vy(-2.0, side), -1.0);
+  for (double v = -1.0; v <= 1.0; v += 0.05) EXPECT_NEAR(step_fraction_for_vy(v, {0.25, 0.5, 0.75, 1.0}), v, 1e-12);
+  EXPECT_TRUE(speed_curve_rises(side));
+  EXPECT_FALSE(speed_curve_rises(std::array<double, 4>{0.0, 0.071, 0.120, 0.170}));
+  EXPECT_FALSE(speed_curve_rises(std::array<double, 4>{0.022, 0.071, 0.071, 0.170}));
+  planning::FootstepParams limits;
+  limits.max_step_width_m = 0.05;
+  limits.sideways_speed_curve_m_s = side;
+  const SteeringMessage m{SteeringVerb::Walk, 0.0, -0.071 / 0.170, 0.0, std::nullopt};
+  EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_width_m, -0.025, 1e-12);
+}
+
 TEST(SteeringToCommand, VxWalksTheSpeedCurvesStepEitherWay) {
   planning::FootstepParams limits;
   limits.max_step_length_m = 0.12;
   limits.max_backward_step_length_m = 0.05;
-  limits.speed_curve_m_s = kCurve;
+  limits.forward_speed_curve_m_s = kCurve;
   SteeringMessage m{SteeringVerb::Walk, 0.437 / 0.809, 0.0, 0.0, std::nullopt};
   EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_length_m, 0.06, 1e-12);
   m.vx_fraction = 1.0;

@@ -82,7 +82,10 @@ struct FootstepParams {
   // ..., 3/4, 1 (of max_backward_step_length_m back, of max_step_length_m forward), rising; the
   // steering's VX is a fraction of the speed at 1 forward and at -1 back, so that VX 0.5 walks
   // half of VX 1's speed and VX 0 none where the step in place drifts (walk::command_from_steering).
-  std::array<double, 9> speed_curve_m_s{-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0};
+  std::array<double, 9> forward_speed_curve_m_s{-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0};
+  // The sideways speed walked (m/s, measured likewise) at 1/4, 1/2, 3/4 and 1 of max_step_width_m,
+  // either way, rising; the steering's VY is a fraction of the speed at 1.
+  std::array<double, 4> sideways_speed_curve_m_s{0.25, 0.5, 0.75, 1.0};
   // The steering's speed envelope: |(VX, VY)| up to 1 while turning up to the first rate, held
   // to 1/2 from the second on, linearly between (rad/s).
   std::array<double, 2> speed_envelope_turn_rad_s{deg_to_rad(60.0), deg_to_rad(90.0)};

@@ -41,11 +41,16 @@ class CommandFilter {
 
 // The step, as a signed fraction of the largest that way (-1: the largest backward step, 1: the
 // largest forward step), that walks VX of the fastest speed that way (VX in [-1, 1]; clamped) on
-// a walk whose speed at the fractions -1, -3/4, ..., 1 is curve (FootstepParams::speed_curve_m_s;
+// a walk whose speed at the fractions -1, -3/4, ..., 1 is curve (FootstepParams::forward_speed_curve_m_s;
 // speed_curve_rises must hold): the curve inverted piecewise linearly. VX 0 gives the step that
 // walks no speed, which is not the zero step where the step in place drifts.
 double step_fraction_for_vx(double vx, const std::array<double, 9>& curve);
 bool speed_curve_rises(const std::array<double, 9>& curve);  // curve[0] < 0 < curve[8], strictly rising
+// Likewise sideways, where the step in place walks no speed: the signed fraction of the widest step
+// that walks VY of the fastest sideways speed on a walk whose speed at 1/4, 1/2, 3/4, 1 of that
+// step is curve (FootstepParams::sideways_speed_curve_m_s; speed_curve_rises must hold).
+double step_fraction_for_vy(double vy, const std::array<double, 4>& curve);
+bool speed_curve_rises(const std::array<double, 4>& curve);  // 0 < curve[0] < ... < curve[3]
 
 // The longest (VX, VY) the steering walks at this turn rate: 1 up to envelope_rad_s[0], 1/2 from
 // envelope_rad_s[1] on (> envelope_rad_s[0]), linearly between (FootstepParams::speed_envelope_turn_rad_s).
@@ -54,7 +59,8 @@ double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope
 // A steering message as a walk command, scaled by the footstep planner's limits:
 //   X = f(k VX) * max_step_length_m where f >= 0, f(k VX) * max_backward_step_length_m where
 //   f < 0 (f: step_fraction_for_vx on the walk's measured speed curve),
-//   Y = k VY * max_step_width_m, k = min(1, r / |(VX, VY)|), r = speed_reach(TURN_RATE)
+//   Y = g(k VY) * max_step_width_m (g: step_fraction_for_vy on the sideways speed curve),
+//   k = min(1, r / |(VX, VY)|), r = speed_reach(TURN_RATE)
 // ((VX, VY) held to the unit circle: "walk 1 1 0" walks diagonally at the largest step, not a
 // full step forward and a full step sideways at once, which falls at changes of command; and to
 // half of it at fast turns: "walk 1 0 1.57" walks half speed, as the walk's range has it),
