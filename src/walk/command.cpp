@@ -73,14 +73,31 @@ bool speed_curve_rises(const std::array<double, 9>& curve) {
 
 bool speed_curve_rises(const std::array<double, 4>& curve) { return curve.front() > 0.0 && strictly_rising(curve); }
 
+namespace {
+// k of command_from_steering: (VX, VY) beyond the speed envelope (the unit circle, smaller at
+// fast turns) keeps its direction on it.
+double envelope_scale(const SteeringMessage& message, const planning::FootstepParams& limits) {
+  const double reach = speed_reach(message.turn_rate_rad_s, limits.speed_envelope_turn_rad_s);
+  const double length = std::hypot(message.vx_fraction, message.vy_fraction);
+  return length > reach ? reach / length : 1.0;
+}
+}  // namespace
+
+AskedVelocity asked_velocity(const SteeringMessage& message, const planning::FootstepParams& limits) {
+  if (message.verb == SteeringVerb::Stop) return {};
+  const double scale = envelope_scale(message, limits);
+  const double vx = std::clamp(scale * message.vx_fraction, -1.0, 1.0);
+  const double vy = std::clamp(scale * message.vy_fraction, -1.0, 1.0);
+  const auto& forward = limits.forward_speed_curve_m_s;
+  return {vx < 0.0 ? -vx * forward.front() : vx * forward.back(), vy * limits.sideways_speed_curve_m_s.back(),
+          message.turn_rate_rad_s};
+}
+
 WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s) {
   if (message.verb == SteeringVerb::Stop) return {};
   WalkCommand c;
-  // (VX, VY) beyond the speed envelope (the unit circle, smaller at fast turns) keeps its direction on it.
-  const double reach = speed_reach(message.turn_rate_rad_s, limits.speed_envelope_turn_rad_s);
-  const double length = std::hypot(message.vx_fraction, message.vy_fraction);
-  const double scale = length > reach ? reach / length : 1.0;
+  const double scale = envelope_scale(message, limits);
   // VX is a fraction of the fastest speed that way, through the walk's measured speed curve.
   const double f = step_fraction_for_vx(scale * message.vx_fraction, limits.forward_speed_curve_m_s);
   c.step_length_m = f * (f < 0.0 ? limits.max_backward_step_length_m : limits.max_step_length_m);

@@ -159,6 +159,31 @@ TEST(SteeringToCommand, VyWalksTheSidewaysCurvesStepEitherWayAlike) {
   EXPECT_NEAR(command_from_steering(m, limits, 0.12).step_width_m, -0.025, 1e-12);
 }
 
+TEST(SteeringToCommand, TheAskedVelocityIsTheCurvesSpeedOnTheEnvelope) {
+  planning::FootstepParams limits;
+  limits.forward_speed_curve_m_s = kCurve;
+  limits.sideways_speed_curve_m_s = {0.040, 0.091, 0.139, 0.183};
+  SteeringMessage m{SteeringVerb::Walk, 0.5, 0.0, 0.3, std::nullopt};
+  AskedVelocity a = asked_velocity(m, limits);
+  EXPECT_NEAR(a.forward_m_s, 0.5 * 0.809, 1e-12);
+  EXPECT_EQ(a.lateral_m_s, 0.0);
+  EXPECT_EQ(a.yaw_rate_rad_s, 0.3);
+  m.vx_fraction = -0.5;
+  m.vy_fraction = -0.5;
+  a = asked_velocity(m, limits);
+  EXPECT_NEAR(a.forward_m_s, -0.5 * 0.372, 1e-12);
+  EXPECT_NEAR(a.lateral_m_s, -0.5 * 0.183, 1e-12);
+  // Beyond the unit circle, and halved at 90 deg/s of turn, as the command is.
+  m = {SteeringVerb::Walk, 1.0, 1.0, 0.0, std::nullopt};
+  EXPECT_NEAR(asked_velocity(m, limits).forward_m_s, 0.809 / std::sqrt(2.0), 1e-12);
+  m = {SteeringVerb::Walk, 1.0, 0.0, deg_to_rad(90.0), std::nullopt};
+  EXPECT_NEAR(asked_velocity(m, limits).forward_m_s, 0.5 * 0.809, 1e-12);
+  m.verb = SteeringVerb::Stop;
+  a = asked_velocity(m, limits);
+  EXPECT_EQ(a.forward_m_s, 0.0);
+  EXPECT_EQ(a.yaw_rate_rad_s, 0.0);
+}
+
 TEST(SteeringToCommand, VxWalksTheSpeedCurvesStepEitherWay) {
   planning::FootstepParams limits;
   limits.max_step_length_m = 0.12;

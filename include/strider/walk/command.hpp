@@ -70,4 +70,14 @@ double speed_reach(double turn_rate_rad_s, const std::array<double, 2>& envelope
 WalkCommand command_from_steering(const SteeringMessage& message, const planning::FootstepParams& limits,
                                   double step_period_s);
 
+// What a steering message asks for in the robot's frame, as the walk's measured curves give it:
+// k VX of the fastest speed that way, k VY of the fastest sideways speed, TURN_RATE (k as above;
+// zero for Stop). The measure command tracking is held to.
+struct AskedVelocity {
+  double forward_m_s = 0.0;
+  double lateral_m_s = 0.0;
+  double yaw_rate_rad_s = 0.0;
+};
+AskedVelocity asked_velocity(const SteeringMessage& message, const planning::FootstepParams& limits);
+
 }  // namespace strider::walk

@@ -75,10 +75,9 @@ ScenarioResult run_commands(const WorldFactory& make_world, const RunOptions& o,
       g.t0_s = q.t0_s;
       g.t1_s = q.t1_s;
       g.message = q.message;
-      const planning::WalkCommand c = walk::command_from_steering(g.message, limits, step_period(o));
-      g.commanded = commanded_velocity(c.step_length_m, c.step_width_m, c.step_angle_rad, step_period(o));
-      if (g.message.verb == walk::SteeringVerb::Walk)  // the turn asked, not the clamped step angle's
-        g.commanded.yaw_rate_rad_s = g.message.turn_rate_rad_s;
+      // What the steering asks (the walk's measured speed each way, the turn rate), not the plan's speed.
+      const walk::AskedVelocity asked = walk::asked_velocity(g.message, limits);
+      g.commanded = {asked.forward_m_s, asked.lateral_m_s, asked.yaw_rate_rad_s, 0.0};
       g.achieved = achieved_velocity(upright, g.t0_s + skip_s, g.t1_s);
     }
     r.log = std::move(ep.log());
