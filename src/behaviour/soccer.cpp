@@ -284,11 +284,12 @@ SoccerDecision SoccerPlayer::place_for_kick(const world::WorldState& ts, const E
   }
   const double vmax = std::hypot(ex, ey) < p_.kick_slow_m ? p_.kick_slow_speed : p_.kick_max_speed;
   out.message.verb = walk::SteeringVerb::Walk;
-  // Sideways or turned still, it stops short of the place: the walk's lag carries it on, and a
-  // toe at the ball is the set play's first touch before the kick.
+  // It aims short of the place, further while sideways or turned still: the walk's lag carries it
+  // on, and a toe at the ball is the set play's first touch before the kick.
   const bool aside = std::abs(ey) >= p_.kick_tolerance_m || std::abs(heading_err) >= p_.kick_heading_tol_rad;
+  const double short_m = aside ? p_.kick_hold_m : p_.kick_short_m;
   out.message.vx_fraction =
-      walk_vx(std::clamp(p_.kick_gain_per_m * (ex - (aside ? p_.kick_hold_m : 0.0)), -vmax, vmax), p_.backward_vx_scale);
+      walk_vx(std::clamp(p_.kick_gain_per_m * (ex - short_m), -vmax, vmax), p_.backward_vx_scale);
   out.message.vy_fraction = std::clamp(p_.kick_gain_per_m * ey, -vmax, vmax);
   out.message.turn_rate_rad_s = std::clamp(1.5 * heading_err, -0.6, 0.6);
   return out;

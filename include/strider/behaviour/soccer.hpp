@@ -142,7 +142,8 @@ struct SoccerParams {
   double kick_gain_per_m = 2.5;       // the placing steps: VX, VY per metre of the ball's error
   double kick_max_speed = 0.3;        // ... at most this (fractions of the fastest)
   double kick_slow_speed = 0.1;
-  double kick_hold_m = 0.03;          // ... and stop this far short while beside the place or turned
+  double kick_short_m = 0.011;        // ... and aim this far short of the place (within the tolerance: the walk's lag carries it on)
+  double kick_hold_m = 0.03;          // ... or this far short while beside the place or turned
   double backward_vx_scale = 2.2;     // a backward VX over a forward one of the same speed (as GoToPoseParams')
   double kick_ball_age_s = 0.3;       // a kick is asked for only with the ball seen this recently
   double receive_m = 2.5;             // an own set play's kick lands this far ahead: the receiver's spot
