@@ -23,7 +23,7 @@ walk:
     max_backward_step_length_m: 0.05
     max_step_width_m: 0.05
     max_step_angle_deg: 36.0
-    turn_shortening_angle_deg: 55.0   # 70.2 as tuned: full speed into a 90 deg/s turn fell (docs/walk_tracking.md, "Changes of command")
+    turn_shortening_angle_deg: 60.0   # 70.2 as tuned: full speed into a 90 deg/s turn fell; 55 fell at half speed (docs/walk_tracking.md, "Changes of command", "Type 1 at 90 deg/s")
     min_foot_distance_m: 0.08
     max_foot_distance_m: 0.2
     sole_clearance_m: 0.02
