@@ -116,15 +116,16 @@ const WalkEngineConfig& validated(const WalkEngineConfig& c) {
   if (!(envelope[1] > envelope[0]))
     fail("walk.footstep.speed_envelope_turn_deg_s [" + std::to_string(rad_to_deg(envelope[0])) + ", " +
          std::to_string(rad_to_deg(envelope[1])) + "] must rise");
-  if (!speed_curve_rises(curve)) {
-    std::string values;
-    for (double v : curve) values += (values.empty() ? "" : ", ") + std::to_string(v);
-    fail("walk.footstep.forward_speed_curve_m_s [" + values + "] must rise strictly, from below 0 m/s to above it");
-  }
+  const auto listed = [](std::span<const double> values) {
+    std::string s;
+    for (double v : values) s += (s.empty() ? "" : ", ") + std::to_string(v);
+    return "[" + s + "]";
+  };
+  if (!speed_curve_rises(curve))
+    fail("walk.footstep.forward_speed_curve_m_s " + listed(curve) + " must rise strictly, from below 0 m/s to above it");
   const std::array<double, 4>& side = c.walk.planners.footsteps.sideways_speed_curve_m_s;
   if (!speed_curve_rises(side))
-    fail("walk.footstep.sideways_speed_curve_m_s [" + std::to_string(side[0]) + ", " + std::to_string(side[1]) + ", " +
-         std::to_string(side[2]) + ", " + std::to_string(side[3]) + "] must rise strictly from above 0 m/s");
+    fail("walk.footstep.sideways_speed_curve_m_s " + listed(side) + " must rise strictly from above 0 m/s");
   if (!(c.walk.lqg.cycle_s > 0.0) || std::abs(c.walk.lqg.cycle_s - kCycle_s) > 1e-12)
     fail("lqg.cycle_s must be the cycle, " + std::to_string(kCycle_s) + " s");
   const double z0 = c.walk.planners.com_height_m, az = std::abs(c.walk.planners.com_amplitude_m);
