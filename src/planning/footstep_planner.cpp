@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-namespace strider::planning {
+#include "strider/common/units.hpp"
 
-StepAction step_action(const WalkCommand& command, Side swing, const FootstepParams& p) {
+namespace strider::planning {
+namespace {
+// The in-place turn's share fades between these fractions of the largest step.
+constexpr double kMidpointFull = 0.05, kMidpointNone = 0.15;
+}  // namespace
+
+StepAction step_action(const WalkCommand& command, Side swing, const FootstepParams& p, const FootPose& swing_in_support) {
   const double side = swing == Side::Left ? 1.0 : -1.0;  // +y for a left swing foot
   const double y = std::clamp(command.step_width_m, -p.max_step_width_m, p.max_step_width_m);
   const double a =
@@ -13,7 +19,8 @@ StepAction step_action(const WalkCommand& command, Side swing, const FootstepPar
   // A turning walk steps shorter, on both steps of the pair.
   const double shortening =
       p.turn_shortening_angle_rad > 0.0 ? std::max(0.0, 1.0 - std::abs(a) / p.turn_shortening_angle_rad) : 1.0;
-  const double x = std::clamp(command.step_length_m, -p.max_backward_step_length_m, p.max_step_length_m) * shortening;
+  const double x_asked = std::clamp(command.step_length_m, -p.max_backward_step_length_m, p.max_step_length_m);
+  const double x = x_asked * shortening;
   StepAction s;
   // Turn: open towards the swing side, close to parallel otherwise.
   s.dtheta_rad = (side * a > 0.0) ? a : 0.0;
@@ -25,11 +32,27 @@ StepAction step_action(const WalkCommand& command, Side swing, const FootstepPar
                          0.5 * p.sole_length_m * std::abs(std::sin(s.dtheta_rad)) + p.sole_clearance_m;
     lateral = std::max(lateral, clear);
   }
+  // In place the feet turn about their midpoint (footstep_planner.hpp); walking, about the swing
+  // foot, as the walks were tuned. The midpoint's share: all below kMidpointFull of the largest
+  // step (either way, forward or sideways), none above kMidpointNone.
+  const double reach = x_asked >= 0.0 ? p.max_step_length_m : p.max_backward_step_length_m;
+  const double step_fraction = std::max(reach > 0.0 ? std::abs(x_asked) / reach : 0.0,
+                                        p.max_step_width_m > 0.0 ? std::abs(y) / p.max_step_width_m : 0.0);
+  const double midpoint_share = std::clamp((kMidpointNone - step_fraction) / (kMidpointNone - kMidpointFull), 0.0, 1.0);
+  const double beta = wrap_angle(swing_in_support.theta_rad);  // the support foot turned against the swing foot
+  if (s.dtheta_rad == 0.0 && beta != 0.0 && midpoint_share > 0.0) {
+    // The closing step: 2 L / (1 + cos beta) from the turned foot, L the opening step's width
+    // (the support foot's lateral offset in the swing foot's frame).
+    const double opened = std::abs(std::sin(beta) * swing_in_support.x_m - std::cos(beta) * swing_in_support.y_m);
+    lateral += midpoint_share * std::max(0.0, 2.0 * opened / (1.0 + std::cos(beta)) - lateral);
+  }
   s.dy_m = side * std::clamp(lateral, p.min_foot_distance_m, p.max_foot_distance_m);
+  // The opening step: (D / 2) sin(dtheta) back, D the feet's present distance.
+  const double pivot = midpoint_share * 0.5 * std::abs(swing_in_support.y_m) * std::sin(std::abs(s.dtheta_rad));
   // Forward: shortened so that the feet stay within max_foot_distance_m.
   const double max_dx = std::sqrt(std::max(
       0.0, p.max_foot_distance_m * p.max_foot_distance_m - s.dy_m * s.dy_m));
-  s.dx_m = std::clamp(x, -max_dx, max_dx);
+  s.dx_m = std::clamp(x - pivot, -max_dx, max_dx);
   return s;
 }
 
@@ -44,7 +67,11 @@ FootstepOutput plan_footstep(const FootstepInput& in, const FootstepParams& p) {
   const Side swing = in.feet.swing_side();
   const FootState& support = in.feet.foot(other(swing));
   FootstepOutput out;
-  out.action = step_action(in.command, swing, p);
+  const FootPose& from = in.feet.foot(swing).pose;
+  const double c = std::cos(support.pose.theta_rad), sn = std::sin(support.pose.theta_rad);
+  const double dx = from.x_m - support.pose.x_m, dy = from.y_m - support.pose.y_m;
+  const FootPose swing_in_support{c * dx + sn * dy, -sn * dx + c * dy, wrap_angle(from.theta_rad - support.pose.theta_rad)};
+  out.action = step_action(in.command, swing, p, swing_in_support);
   out.support = support.pose;
   out.target = compose(support.pose, out.action);
   // s' = t(s, a): the swing foot has landed; roles toggle.

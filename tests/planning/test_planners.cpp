@@ -375,6 +375,52 @@ TEST(FootstepPlanner, ForwardSidewaysAndTurningCommands) {
   EXPECT_NEAR(h.right.pose.theta_rad, deg_to_rad(20), 1e-12);
 }
 
+namespace {
+// The feet's midpoint and mean yaw.
+FootPose midpoint(const FeetState& f) {
+  return {0.5 * (f.left.pose.x_m + f.right.pose.x_m), 0.5 * (f.left.pose.y_m + f.right.pose.y_m),
+          f.left.pose.theta_rad + 0.5 * wrap_angle(f.right.pose.theta_rad - f.left.pose.theta_rad)};
+}
+}  // namespace
+
+TEST(FootstepPlanner, TurningInPlaceTurnsAboutTheFeetsMidpoint) {
+  FootstepParams p;
+  p.nominal_foot_distance_m = 0.1;
+  p.max_step_angle_rad = deg_to_rad(30);
+  p.sole_length_m = 0.16;  // the NAO's sole: turned steps open wider than d_0 to clear it
+  p.sole_width_m = 0.08;
+  FeetState s;
+  s.left = FootState{{0.0, 0.05, 0.0}, FootRole::Swing};
+  s.right = FootState{{0.0, -0.05, 0.0}, FootRole::Support};
+  const double alpha = deg_to_rad(20);
+  // The opening step's width: the clearance rule (footstep_planner.hpp), beyond d_0 at 20 deg.
+  const double opened = 0.04 * (1.0 + std::cos(alpha)) + 0.08 * std::sin(alpha) + p.sole_clearance_m;
+  ASSERT_GT(opened, p.nominal_foot_distance_m);
+  FootPose settled;  // the midpoint after the first pair
+  for (int pair = 0; pair < 9; ++pair) {  // 180 deg
+    for (int i = 0; i < 2; ++i) s = plan_footstep(FootstepInput{s, WalkCommand{0, 0, alpha}}, p).next;
+    const FootPose m = midpoint(s);
+    EXPECT_NEAR(m.theta_rad, alpha * (pair + 1), 1e-12);
+    // Closed form of the steady pair: the closing step lands 2 L / (1 + cos alpha) from the turned
+    // foot, L the opening step's width.
+    EXPECT_NEAR(std::hypot(s.left.pose.x_m - s.right.pose.x_m, s.left.pose.y_m - s.right.pose.y_m),
+                2.0 * opened / (1.0 + std::cos(alpha)), 1e-12);
+    if (pair == 0) settled = m;
+    // The first pair (from feet d_0 apart) moves the midpoint once; from then on it stays.
+    EXPECT_NEAR(m.x_m, settled.x_m, 1e-12);
+    EXPECT_NEAR(m.y_m, settled.y_m, 1e-12);
+  }
+  // That first move: by L / (1 + cos alpha) - d_0 / 2 across and by the wider stance's pivot
+  // along, under 2 cm; about the swing foot the midpoint walks a circle of d_0 / 2 = 5 cm.
+  EXPECT_LT(std::hypot(settled.x_m, settled.y_m), 0.02);
+  // Walking (from 0.15 of the largest step), the turn keeps the swing foot's pivot.
+  const FootPose turned{-0.02, -0.11, -alpha};
+  const WalkCommand walking{0.3 * p.max_step_length_m, 0.0, alpha};
+  const StepAction a = step_action(walking, Side::Right, p, turned), b = step_action(walking, Side::Right, p);
+  EXPECT_EQ(a.dx_m, b.dx_m);
+  EXPECT_EQ(a.dy_m, b.dy_m);
+}
+
 TEST(FootstepPlanner, TurningShortensBothStepsOfThePair) {
   FootstepParams p;
   p.max_step_angle_rad = deg_to_rad(20);

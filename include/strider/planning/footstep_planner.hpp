@@ -29,6 +29,13 @@
 //   the lateral distance |dy| in [min_foot_distance_m, max_foot_distance_m] on the swing foot's
 //   own side of the support foot (the feet never cross);
 //   the Euclidean distance |(dx, dy)| <= max_foot_distance_m (dx is shortened to fit).
+// Turning in place (|X| and |Y| below 0.05 of their largest; blended out by 0.15) the feet turn about
+// their midpoint, not about the opening (swing) foot, which would carry the robot round a circle
+// of d_0 / 2 and more: the opening step lands (D / 2) sin(dtheta) further back (D the feet's
+// distance before it), and the closing step 2 L / (1 + cos beta) from the turned foot (L the
+// opening step's width, beta its turn), the stance that keeps a pair's widening for clearance from
+// carrying the midpoint towards the turn. Walking turns keep the swing foot's pivot (the walks were
+// tuned on it). docs/walk_tracking.md, "Turning in place about the feet's midpoint".
 // Afterwards the step is recorded: the landed foot becomes the next support foot and the roles
 // toggle (phi_l, phi_r swap sign).
 
@@ -121,9 +128,11 @@ struct FootstepOutput {
 // as swing = the left foot's role decides (see FeetState::swing_side).
 [[nodiscard]] FootstepOutput plan_footstep(const FootstepInput& in, const FootstepParams& p);
 
-// Applies the limits and the rules above to a command for the given swing side.
-[[nodiscard]] StepAction step_action(const WalkCommand& command, Side swing,
-                                     const FootstepParams& p);
+// Applies the limits and the rules above to a command for the given swing side; the swing
+// foot's pose in the support foot's frame sets the turn about the midpoint (above; the default,
+// feet together and parallel, turns about the swing foot).
+[[nodiscard]] StepAction step_action(const WalkCommand& command, Side swing, const FootstepParams& p,
+                                     const FootPose& swing_in_support = {});
 
 // support (+) relative pose: the pose `rel` expressed in `support`'s frame, to world.
 [[nodiscard]] FootPose compose(const FootPose& support, const StepAction& rel);
