@@ -63,15 +63,17 @@ FootPose compose(const FootPose& support, const StepAction& rel) {
                   support.y_m + s * rel.dx_m + c * rel.dy_m, support.theta_rad + rel.dtheta_rad};
 }
 
+FootPose relative(const FootPose& origin, const FootPose& f) {
+  const double c = std::cos(origin.theta_rad), s = std::sin(origin.theta_rad);
+  const double dx = f.x_m - origin.x_m, dy = f.y_m - origin.y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, wrap_angle(f.theta_rad - origin.theta_rad)};
+}
+
 FootstepOutput plan_footstep(const FootstepInput& in, const FootstepParams& p) {
   const Side swing = in.feet.swing_side();
   const FootState& support = in.feet.foot(other(swing));
   FootstepOutput out;
-  const FootPose& from = in.feet.foot(swing).pose;
-  const double c = std::cos(support.pose.theta_rad), sn = std::sin(support.pose.theta_rad);
-  const double dx = from.x_m - support.pose.x_m, dy = from.y_m - support.pose.y_m;
-  const FootPose swing_in_support{c * dx + sn * dy, -sn * dx + c * dy, wrap_angle(from.theta_rad - support.pose.theta_rad)};
-  out.action = step_action(in.command, swing, p, swing_in_support);
+  out.action = step_action(in.command, swing, p, relative(support.pose, in.feet.foot(swing).pose));
   out.support = support.pose;
   out.target = compose(support.pose, out.action);
   // s' = t(s, a): the swing foot has landed; roles toggle.

@@ -52,9 +52,8 @@ double step_time_s(const WalkPhase& p, double single_support_s) {
 
 // A pose of the odometry frame in the plan frame whose origin is `plan_origin`, and back.
 PlanFoot to_plan(const planning::FootPose& plan_origin, const planning::FootPose& f) {
-  const double c = std::cos(plan_origin.theta_rad), s = std::sin(plan_origin.theta_rad);
-  const double dx = f.x_m - plan_origin.x_m, dy = f.y_m - plan_origin.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, 0.0, wrap_angle(f.theta_rad - plan_origin.theta_rad)};
+  const planning::FootPose r = planning::relative(plan_origin, f);
+  return {r.x_m, r.y_m, 0.0, r.theta_rad};
 }
 planning::FootPose to_odometry(const planning::FootPose& plan_origin, const PlanFoot& f) {
   const double c = std::cos(plan_origin.theta_rad), s = std::sin(plan_origin.theta_rad);

@@ -462,6 +462,11 @@ TEST(FootstepPlanner, ComposeIsARigidTransform) {
   EXPECT_NEAR(std::cos(support.theta_rad) * dx + std::sin(support.theta_rad) * dy, a.dx_m, 1e-15);
   EXPECT_NEAR(-std::sin(support.theta_rad) * dx + std::cos(support.theta_rad) * dy, a.dy_m, 1e-15);
   EXPECT_NEAR(t.theta_rad - support.theta_rad, a.dtheta_rad, 1e-15);
+  // relative() undoes it.
+  const FootPose r = relative(support, t);
+  EXPECT_NEAR(r.x_m, a.dx_m, 1e-15);
+  EXPECT_NEAR(r.y_m, a.dy_m, 1e-15);
+  EXPECT_NEAR(r.theta_rad, a.dtheta_rad, 1e-15);
 }
 
 }  // namespace

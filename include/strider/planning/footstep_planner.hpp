@@ -136,5 +136,7 @@ struct FootstepOutput {
 
 // support (+) relative pose: the pose `rel` expressed in `support`'s frame, to world.
 [[nodiscard]] FootPose compose(const FootPose& support, const StepAction& rel);
+// The inverse: the pose `f` expressed in `origin`'s frame (its yaw wrapped to [-pi, pi]).
+[[nodiscard]] FootPose relative(const FootPose& origin, const FootPose& f);
 
 }  // namespace strider::planning
